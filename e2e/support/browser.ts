@@ -1,0 +1,23 @@
+// Which Chromium the browser tests launch: $CHROMIUM_PATH, else Debian's /usr/bin/chromium, else Playwright's own.
+import { existsSync } from 'node:fs';
+import type { LaunchOptions } from '@playwright/test';
+
+const FLAGS = [
+  '--no-sandbox',
+  '--disable-gpu',
+  '--disable-background-networking',
+  '--disable-component-update',
+  '--disable-sync',
+  '--no-first-run',
+];
+
+export function chromiumExecutable(): string | undefined {
+  const fromEnv = process.env.CHROMIUM_PATH;
+  if (fromEnv) return fromEnv;
+  return existsSync('/usr/bin/chromium') ? '/usr/bin/chromium' : undefined;
+}
+
+export function chromiumLaunchOptions(): LaunchOptions {
+  const executablePath = chromiumExecutable();
+  return executablePath ? { executablePath, args: FLAGS } : { args: FLAGS };
+}
