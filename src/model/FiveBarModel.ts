@@ -1,0 +1,211 @@
+// The five-bar lab's state and actions (paper §3.2): geometry, mode, inputs and chosen branches; derives posture and curves once per change.
+import {
+  angleOf,
+  cross,
+  distance,
+  fiveBarA2,
+  fiveBarB1,
+  fiveBarB2,
+  fiveBarInverse,
+  fiveBarJacobians,
+  fiveBarJointSingularCurves,
+  fiveBarTaskSingularCurves,
+  fiveBarWorkspace,
+  sub,
+  type Arc,
+  type FiveBarGeometry,
+  type FiveBarJacobians,
+  type JointSingularCurve,
+  type Sign,
+  type TaskSingularCurve,
+  type Vec2,
+} from '../core';
+import { Emitter } from './Emitter';
+import { fiveBarPosture, type FiveBarInputs, type FiveBarPosture } from './fiveBarPosture';
+import type { KinematicsMode, LabChange } from './labTypes';
+import { LENGTH_RANGE, OFFSET_RANGE } from './limits';
+
+export const FIVE_BAR_DEFAULT: FiveBarInputs = {
+  mode: 'fk',
+  geometry: { b: 1, L1: 1, L2: 1.4, L3: 1.4, L4: 1 },
+  theta: [(2 * Math.PI) / 3, Math.PI / 3],
+  target: { x: 0.5, y: 0.866 + Math.sqrt(1.96 - 1) },
+  assemblyMode: 1,
+  workingModes: [-1, 1],
+};
+
+const sign = (v: number): Sign => (v < 0 ? -1 : 1);
+const flip = (s: Sign): Sign => (s === 1 ? -1 : 1);
+const lengthOk = (l: number): boolean => l >= LENGTH_RANGE.min && l <= LENGTH_RANGE.max;
+
+export class FiveBarModel {
+  readonly changed = new Emitter<LabChange>();
+  private inputs: FiveBarInputs;
+  private postureCache: FiveBarPosture | null = null;
+  private curveGeometry: FiveBarGeometry | null = null;
+  private workspaceCache: Arc[] = [];
+  private jointCurvesCache: JointSingularCurve[] = [];
+  private readonly taskCurvesCache = new Map<string, TaskSingularCurve[]>();
+
+  constructor(initial: FiveBarInputs = FIVE_BAR_DEFAULT) {
+    this.inputs = initial;
+    this.settle();
+  }
+
+  get state(): Readonly<FiveBarInputs> {
+    return this.inputs;
+  }
+
+  get posture(): FiveBarPosture {
+    this.postureCache ??= fiveBarPosture(this.inputs);
+    return this.postureCache;
+  }
+
+  get jacobians(): FiveBarJacobians | null {
+    const p = this.posture;
+    return p.P ? fiveBarJacobians(this.inputs.geometry, p.theta[0], p.theta[1], p.P) : null;
+  }
+
+  /** All four inverse solutions of the current gripper position (the other branches, shown in p2). */
+  get inverseSolutions(): readonly [number, number][] {
+    const p = this.posture.P;
+    return p ? fiveBarInverse(this.inputs.geometry, p) : [];
+  }
+
+  get workspace(): readonly Arc[] {
+    this.refreshCurves();
+    return this.workspaceCache;
+  }
+
+  get jointSingularCurves(): readonly JointSingularCurve[] {
+    this.refreshCurves();
+    return this.jointCurvesCache;
+  }
+
+  /** Task-space type-2 singular curves of the chosen working modes (shown in inverse mode). */
+  get taskSingularCurves(): readonly TaskSingularCurve[] {
+    this.refreshCurves();
+    const wm = this.inputs.workingModes;
+    const key = `${wm[0]}${wm[1]}`;
+    let curves = this.taskCurvesCache.get(key);
+    if (!curves) {
+      curves = fiveBarTaskSingularCurves(this.inputs.geometry, wm);
+      this.taskCurvesCache.set(key, curves);
+    }
+    return curves;
+  }
+
+  setMode(mode: KinematicsMode): void {
+    if (mode === this.inputs.mode) return;
+    const p = this.posture;
+    if (mode === 'ik') {
+      this.update({ mode, target: p.P ?? this.inputs.target, workingModes: p.workingModes ?? this.inputs.workingModes }, 'mode');
+    } else {
+      this.update({ mode, theta: p.theta, assemblyMode: p.assemblyMode ?? this.inputs.assemblyMode }, 'mode');
+    }
+  }
+
+  setTheta(theta1: number, theta2: number): void {
+    if (!Number.isFinite(theta1) || !Number.isFinite(theta2)) return;
+    this.update({ theta: [theta1, theta2] }, 'posture');
+  }
+
+  setTarget(p: Vec2): void {
+    if (!Number.isFinite(p.x) || !Number.isFinite(p.y)) return;
+    this.update({ target: { x: p.x, y: p.y } }, 'posture');
+  }
+
+  flipAssemblyMode(): void {
+    this.update({ assemblyMode: flip(this.inputs.assemblyMode) }, 'mode');
+  }
+
+  flipWorkingMode(chain: 0 | 1): void {
+    const wm = this.inputs.workingModes;
+    this.update({ workingModes: chain === 0 ? [flip(wm[0]), wm[1]] : [wm[0], flip(wm[1])] }, 'mode');
+  }
+
+  /** Rubber drag of A2 along the x axis: the bar A2B2 stretches, B2 and everything else stay. Returns false if refused. */
+  moveA2(x: number): boolean {
+    if (!Number.isFinite(x) || x < OFFSET_RANGE.min || x > OFFSET_RANGE.max) return false;
+    const g = this.inputs.geometry;
+    const B2 = this.posture.B2;
+    const A2 = { x, y: 0 };
+    const L4 = distance(A2, B2);
+    if (!lengthOk(L4)) return false;
+    return this.rubber({ ...g, b: x, L4 }, [this.posture.theta[0], angleOf(A2, B2)]);
+  }
+
+  /** Rubber drag of B1: L1 and L2 stretch so A1, B2 and P stay where they are. */
+  moveB1(q: Vec2): boolean {
+    const P = this.anchor();
+    const L1 = Math.hypot(q.x, q.y);
+    const L2 = distance(q, P);
+    if (!lengthOk(L1) || !lengthOk(L2)) return false;
+    return this.rubber({ ...this.inputs.geometry, L1, L2 }, [Math.atan2(q.y, q.x), this.posture.theta[1]]);
+  }
+
+  /** Rubber drag of B2: L4 and L3 stretch so A2, B1 and P stay where they are. */
+  moveB2(q: Vec2): boolean {
+    const g = this.inputs.geometry;
+    const A2 = fiveBarA2(g);
+    const P = this.anchor();
+    const L4 = distance(q, A2);
+    const L3 = distance(q, P);
+    if (!lengthOk(L4) || !lengthOk(L3)) return false;
+    return this.rubber({ ...g, L3, L4 }, [this.posture.theta[0], angleOf(A2, q)]);
+  }
+
+  /** Replaces inputs wholesale (URL, typed values, presets); the caller has validated them. */
+  apply(patch: Partial<FiveBarInputs>): void {
+    this.update(patch, 'all');
+  }
+
+  /** Where the gripper is, or was when the loop last closed: the point rubber drags keep fixed. */
+  private anchor(): Vec2 {
+    return this.posture.P ?? this.inputs.target;
+  }
+
+  private rubber(geometry: FiveBarGeometry, theta: [number, number]): boolean {
+    const P = this.anchor();
+    const B1 = fiveBarB1(geometry, theta[0]);
+    const B2 = fiveBarB2(geometry, theta[1]);
+    const closed = this.posture.closed;
+    // Re-read the branch labels from the stretched posture so the gripper stays exactly where it was.
+    const assemblyMode = closed ? sign(cross(sub(B2, B1), sub(P, B1))) : this.inputs.assemblyMode;
+    const workingModes: [Sign, Sign] = closed
+      ? [sign(cross(B1, sub(P, B1))), sign(cross(sub(B2, fiveBarA2(geometry)), sub(P, B2)))]
+      : [this.inputs.workingModes[0], this.inputs.workingModes[1]];
+    this.update({ geometry, theta, target: P, assemblyMode, workingModes }, 'all');
+    return true;
+  }
+
+  private update(patch: Partial<FiveBarInputs>, kind: 'posture' | 'mode' | 'all'): void {
+    const geometryChanged = patch.geometry !== undefined && patch.geometry !== this.inputs.geometry;
+    const wmChanged = patch.workingModes !== undefined;
+    this.inputs = { ...this.inputs, ...patch };
+    this.settle();
+    if (geometryChanged) this.taskCurvesCache.clear();
+    this.changed.emit({
+      geometry: geometryChanged,
+      mode: kind !== 'posture' || wmChanged,
+      posture: true,
+    });
+  }
+
+  /** Records the last closed posture in the state, so the robot resumes from it after a "broken" stretch. */
+  private settle(): void {
+    this.postureCache = null;
+    const p = this.posture;
+    if (this.inputs.mode === 'fk' && p.P) this.inputs = { ...this.inputs, target: p.P };
+    if (this.inputs.mode === 'ik') this.inputs = { ...this.inputs, theta: p.theta };
+  }
+
+  private refreshCurves(): void {
+    const g = this.inputs.geometry;
+    if (this.curveGeometry === g) return;
+    this.curveGeometry = g;
+    this.workspaceCache = fiveBarWorkspace(g);
+    this.jointCurvesCache = fiveBarJointSingularCurves(g);
+    this.taskCurvesCache.clear();
+  }
+}

@@ -1,0 +1,118 @@
+// The five-bar lab's URL schema: robot=five-bar, mode, b, L1..L4, t1, t2 (degrees), x, y, asm, wm; invalid values are refused one by one.
+import {
+  fiveBarForwardBranch,
+  fiveBarInverseBranch,
+  type FiveBarGeometry,
+  type Sign,
+} from '../core';
+import type { FiveBarInputs } from './fiveBarPosture';
+import { LENGTH_RANGE, OFFSET_RANGE, POSITION_RANGE } from './limits';
+import {
+  buildQuery,
+  degrees,
+  formatQueryNumber,
+  formatSigns,
+  parseNumber,
+  parseSigns,
+  radians,
+} from './queryValues';
+
+const GEOMETRY_KEYS = ['b', 'L1', 'L2', 'L3', 'L4'] as const;
+const ANGLE_RANGE = { min: -360, max: 360 } as const;
+
+export type QueryResult<T> = { state: T; notices: string[] };
+
+/** Applies the query on top of `base`; every refused value leaves the base value and adds a notice. */
+export function parseFiveBarQuery(params: URLSearchParams, base: FiveBarInputs): QueryResult<FiveBarInputs> {
+  const notices: string[] = [];
+  const read = (key: string, range: { min: number; max: number }, unit = ''): number | undefined => {
+    const raw = params.get(key);
+    if (raw === null) return undefined;
+    const parsed = parseNumber(key, raw, range, unit);
+    if (!parsed.ok) {
+      notices.push(parsed.message);
+      return undefined;
+    }
+    return parsed.value;
+  };
+
+  const geometry: FiveBarGeometry = { ...base.geometry };
+  for (const key of GEOMETRY_KEYS) {
+    const v = read(key, key === 'b' ? OFFSET_RANGE : LENGTH_RANGE);
+    if (v !== undefined) geometry[key] = v;
+  }
+
+  let mode = base.mode;
+  const rawMode = params.get('mode');
+  if (rawMode !== null) {
+    if (rawMode === 'fk' || rawMode === 'ik') mode = rawMode;
+    else notices.push(`mode=${rawMode} must be fk or ik`);
+  }
+
+  let assemblyMode = base.assemblyMode;
+  const rawAsm = params.get('asm');
+  if (rawAsm !== null) {
+    const parsed = parseSigns('asm', rawAsm, 1);
+    if (parsed.ok) assemblyMode = parsed.value[0] ?? assemblyMode;
+    else notices.push(parsed.message);
+  }
+  let workingModes = base.workingModes;
+  const rawWm = params.get('wm');
+  if (rawWm !== null) {
+    const parsed = parseSigns('wm', rawWm, 2);
+    if (parsed.ok) workingModes = [parsed.value[0] ?? 1, parsed.value[1] ?? 1];
+    else notices.push(parsed.message);
+  }
+
+  const t1 = read('t1', ANGLE_RANGE, '°');
+  const t2 = read('t2', ANGLE_RANGE, '°');
+  const x = read('x', POSITION_RANGE);
+  const y = read('y', POSITION_RANGE);
+
+  const state: FiveBarInputs = { mode, geometry, theta: base.theta, target: base.target, assemblyMode, workingModes };
+  const theta: [number, number] = [t1 !== undefined ? radians(t1) : base.theta[0], t2 !== undefined ? radians(t2) : base.theta[1]];
+  const target = { x: x ?? base.target.x, y: y ?? base.target.y };
+  const hasTheta = t1 !== undefined || t2 !== undefined;
+  const hasTarget = x !== undefined || y !== undefined;
+
+  // The mode's own input wins; the other one is only used when the mode's input is absent.
+  const tryTheta = (): boolean => {
+    const p = fiveBarForwardBranch(geometry, theta[0], theta[1], assemblyMode);
+    if (!p) return false;
+    state.theta = theta;
+    state.target = p;
+    return true;
+  };
+  const tryTarget = (wm: readonly [Sign, Sign]): boolean => {
+    const t = fiveBarInverseBranch(geometry, target, wm);
+    if (!t) return false;
+    state.theta = t;
+    state.target = target;
+    return true;
+  };
+  const thetaText = `t1=${params.get('t1') ?? ''}, t2=${params.get('t2') ?? ''}`;
+  const targetText = `x=${params.get('x') ?? ''}, y=${params.get('y') ?? ''}`;
+  if (mode === 'fk') {
+    if (hasTheta && !tryTheta()) notices.push(`the angles ${thetaText} give no real position for this design; kept the previous posture`);
+    else if (!hasTheta && hasTarget && !tryTarget(workingModes)) notices.push(`the position ${targetText} is outside the workspace; kept the previous posture`);
+  } else {
+    if (hasTarget && !tryTarget(workingModes)) notices.push(`the position ${targetText} is outside the workspace; kept the previous posture`);
+    else if (!hasTarget && hasTheta && !tryTheta()) notices.push(`the angles ${thetaText} give no real position for this design; kept the previous posture`);
+  }
+  return { state, notices };
+}
+
+export function fiveBarQuery(s: FiveBarInputs, closedTheta: readonly [number, number]): string {
+  const g = s.geometry;
+  return buildQuery([
+    ['robot', 'five-bar'],
+    ['mode', s.mode],
+    ...GEOMETRY_KEYS.map((k) => [k, formatQueryNumber(g[k])] as const),
+    ['t1', formatQueryNumber(degrees(closedTheta[0]))],
+    ['t2', formatQueryNumber(degrees(closedTheta[1]))],
+    ['x', formatQueryNumber(s.target.x)],
+    ['y', formatQueryNumber(s.target.y)],
+    ['asm', formatSigns([s.assemblyMode])],
+    ['wm', formatSigns(s.workingModes)],
+  ]);
+}

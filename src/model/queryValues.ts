@@ -1,0 +1,48 @@
+// Reading and writing lab state in a URL query: number parsing with ranges, branch signs, and compact formatting.
+import type { Sign } from '../core';
+
+export type Range = { readonly min: number; readonly max: number };
+
+/** A parsed value, or the reason it was refused (shown to the user as a notice). */
+export type Parsed<T> = { ok: true; value: T } | { ok: false; message: string };
+
+export function parseNumber(key: string, raw: string, range: Range, unit = ''): Parsed<number> {
+  const text = raw.trim();
+  const value = text === '' ? Number.NaN : Number(text);
+  if (!Number.isFinite(value)) return { ok: false, message: `${key}=${raw} is not a number` };
+  if (value < range.min || value > range.max) {
+    return { ok: false, message: `${key}=${raw} is outside ${range.min}…${range.max}${unit}` };
+  }
+  return { ok: true, value };
+}
+
+/**
+ * Branch signs such as `+`, `-+`, `+-+`. A literal `+` in a query decodes to a space, so spaces read as `+`.
+ */
+export function parseSigns(key: string, raw: string, count: number): Parsed<Sign[]> {
+  const text = raw.replace(/ /g, '+');
+  if (text.length !== count || !/^[+-]+$/.test(text)) {
+    return { ok: false, message: `${key}=${raw} must be ${count} sign${count > 1 ? 's' : ''} (+ or -)` };
+  }
+  return { ok: true, value: Array.from(text, (c) => (c === '-' ? -1 : 1)) };
+}
+
+export const formatSigns = (signs: readonly Sign[]): string => signs.map((s) => (s === 1 ? '+' : '-')).join('');
+
+/** Shortest decimal that round-trips to within 1e-9 relative: keeps URLs short but states exact enough. */
+export function formatQueryNumber(v: number): string {
+  if (Object.is(v, -0)) return '0';
+  for (let digits = 4; digits < 17; digits++) {
+    const s = Number(v.toFixed(digits));
+    if (Math.abs(s - v) <= 1e-10 * Math.max(1, Math.abs(v))) return String(s);
+  }
+  return String(v);
+}
+
+export const degrees = (radians: number): number => (radians * 180) / Math.PI;
+export const radians = (deg: number): number => (deg * Math.PI) / 180;
+
+/** Builds a query string leaving `+` and `-` readable (URLSearchParams would write `%2B`). */
+export function buildQuery(entries: readonly (readonly [string, string])[]): string {
+  return entries.map(([k, v]) => `${encodeURIComponent(k)}=${encodeURIComponent(v).replace(/%2B/g, '+')}`).join('&');
+}

@@ -1,0 +1,215 @@
+// A HiDPI canvas panel with a static and a dynamic layer, a handle overlay, and pan/pinch/wheel zoom.
+import type { Vec2 } from '../core';
+import { requestFrame } from './frameScheduler';
+import { ViewTransform, type Bounds } from './ViewTransform';
+
+export type DrawLayer = (ctx: CanvasRenderingContext2D, t: ViewTransform, width: number, height: number) => void;
+
+export type PanelOptions = {
+  className: string;
+  label: string;
+  /** Pan with one pointer, zoom with two or with the wheel. */
+  zoomable: boolean;
+  /** The model rectangle shown by default and after "reset view". */
+  home: () => Bounds;
+  drawStatic: DrawLayer;
+  drawDynamic: DrawLayer;
+  /** Called after the view transform or size changed (handles reposition). */
+  onViewChange: () => void;
+  /** A pointer pressed on the background of a non-zoomable panel (e.g. jump to a point in the θ1θ2 plane). */
+  onBackgroundDrag?: (model: Vec2, phase: 'start' | 'move' | 'end') => void;
+  resetLabel?: string;
+};
+
+export class CanvasPanel {
+  readonly element: HTMLDivElement;
+  readonly handleLayer: HTMLDivElement;
+  readonly transform = new ViewTransform();
+  width = 0;
+  height = 0;
+  private readonly staticCanvas: HTMLCanvasElement;
+  private readonly dynamicCanvas: HTMLCanvasElement;
+  private readonly pointers = new Map<number, Vec2>();
+  private pinchDistance = 0;
+  private viewTouched = false;
+  private readonly redrawStatic = (): void => { this.draw(this.staticCanvas, this.options.drawStatic); };
+  private readonly redrawDynamic = (): void => { this.draw(this.dynamicCanvas, this.options.drawDynamic); };
+  private readonly notifyView = (): void => { this.options.onViewChange(); };
+
+  constructor(private readonly options: PanelOptions) {
+    this.element = document.createElement('div');
+    this.element.className = `panel ${options.className}`;
+    this.element.setAttribute('role', 'group');
+    this.element.setAttribute('aria-label', options.label);
+    this.staticCanvas = this.makeCanvas();
+    this.dynamicCanvas = this.makeCanvas();
+    this.handleLayer = document.createElement('div');
+    this.handleLayer.className = 'handle-layer';
+    this.element.append(this.staticCanvas, this.dynamicCanvas, this.handleLayer);
+    if (options.zoomable) this.addResetButton(options.resetLabel ?? 'Reset view');
+    this.listen();
+    new ResizeObserver(() => {
+      this.resize();
+    }).observe(this.element);
+  }
+
+  invalidateStatic(): void {
+    requestFrame(this.redrawStatic);
+  }
+
+  invalidateDynamic(): void {
+    requestFrame(this.redrawDynamic);
+  }
+
+  resetView(): void {
+    this.viewTouched = false;
+    this.fitHome();
+  }
+
+  /** Re-fits the default view if the user has not panned or zoomed (e.g. after the geometry grew). */
+  refitIfUntouched(): void {
+    if (!this.viewTouched) this.fitHome();
+  }
+
+  /** Pointer position in the panel, in model coordinates. */
+  modelAt(clientX: number, clientY: number): Vec2 {
+    const r = this.element.getBoundingClientRect();
+    return this.transform.toModel({ x: clientX - r.left, y: clientY - r.top });
+  }
+
+  private fitHome(): void {
+    if (this.width === 0 || this.height === 0) return;
+    this.transform.fit(this.options.home(), this.width, this.height);
+    this.viewChanged();
+  }
+
+  private viewChanged(): void {
+    this.invalidateStatic();
+    this.invalidateDynamic();
+    requestFrame(this.notifyView);
+  }
+
+  private makeCanvas(): HTMLCanvasElement {
+    const c = document.createElement('canvas');
+    c.setAttribute('aria-hidden', 'true');
+    return c;
+  }
+
+  private resize(): void {
+    const r = this.element.getBoundingClientRect();
+    const w = Math.round(r.width);
+    const h = Math.round(r.height);
+    if (w === this.width && h === this.height) return;
+    const first = this.width === 0;
+    if (!first && this.viewTouched) {
+      // Keep the view centred on the same model point when the panel changes size.
+      this.transform.pan((w - this.width) / 2, (h - this.height) / 2);
+    }
+    this.width = w;
+    this.height = h;
+    const dpr = window.devicePixelRatio || 1;
+    for (const c of [this.staticCanvas, this.dynamicCanvas]) {
+      c.width = Math.max(1, Math.round(w * dpr));
+      c.height = Math.max(1, Math.round(h * dpr));
+    }
+    if (first || !this.viewTouched) this.fitHome();
+    else this.viewChanged();
+  }
+
+  private draw(canvas: HTMLCanvasElement, layer: DrawLayer): void {
+    const ctx = canvas.getContext('2d');
+    if (!ctx || this.width === 0) return;
+    const dpr = canvas.width / this.width;
+    ctx.setTransform(1, 0, 0, 1, 0, 0);
+    ctx.clearRect(0, 0, canvas.width, canvas.height);
+    ctx.setTransform(dpr, 0, 0, dpr, 0, 0);
+    layer(ctx, this.transform, this.width, this.height);
+  }
+
+  private addResetButton(label: string): void {
+    const button = document.createElement('button');
+    button.type = 'button';
+    button.className = 'reset-view';
+    button.textContent = '⤢';
+    button.setAttribute('aria-label', label);
+    button.title = label;
+    button.addEventListener('click', () => {
+      this.resetView();
+    });
+    this.element.append(button);
+  }
+
+  private local(e: MouseEvent): Vec2 {
+    const r = this.element.getBoundingClientRect();
+    return { x: e.clientX - r.left, y: e.clientY - r.top };
+  }
+
+  private listen(): void {
+    const el = this.element;
+    el.addEventListener('pointerdown', (e) => {
+      if (e.target !== this.dynamicCanvas && e.target !== this.handleLayer) return;
+      el.setPointerCapture(e.pointerId);
+      this.pointers.set(e.pointerId, this.local(e));
+      if (this.pointers.size === 2) this.pinchDistance = this.pointerSpread();
+      if (!this.options.zoomable && this.pointers.size === 1) {
+        this.options.onBackgroundDrag?.(this.modelAt(e.clientX, e.clientY), 'start');
+      }
+      e.preventDefault();
+    });
+    el.addEventListener('pointermove', (e) => {
+      const last = this.pointers.get(e.pointerId);
+      if (!last) return;
+      const now = this.local(e);
+      if (!this.options.zoomable) {
+        this.pointers.set(e.pointerId, now);
+        this.options.onBackgroundDrag?.(this.modelAt(e.clientX, e.clientY), 'move');
+        return;
+      }
+      if (this.pointers.size === 1) {
+        this.transform.pan(now.x - last.x, now.y - last.y);
+      } else if (this.pointers.size === 2) {
+        const before = this.pointerCentre();
+        this.pointers.set(e.pointerId, now);
+        const spread = this.pointerSpread();
+        const after = this.pointerCentre();
+        if (this.pinchDistance > 0 && spread > 0) this.transform.zoomAt(after.x, after.y, spread / this.pinchDistance);
+        this.transform.pan(after.x - before.x, after.y - before.y);
+        this.pinchDistance = spread;
+      }
+      this.pointers.set(e.pointerId, now);
+      this.viewTouched = true;
+      this.viewChanged();
+    });
+    const end = (e: PointerEvent): void => {
+      if (!this.pointers.delete(e.pointerId)) return;
+      if (!this.options.zoomable && this.pointers.size === 0) {
+        this.options.onBackgroundDrag?.(this.modelAt(e.clientX, e.clientY), 'end');
+      }
+      this.pinchDistance = this.pointers.size === 2 ? this.pointerSpread() : 0;
+    };
+    el.addEventListener('pointerup', end);
+    el.addEventListener('pointercancel', end);
+    el.addEventListener(
+      'wheel',
+      (e) => {
+        if (!this.options.zoomable) return;
+        e.preventDefault();
+        const p = this.local(e);
+        this.transform.zoomAt(p.x, p.y, Math.exp(-e.deltaY * (e.deltaMode === 1 ? 0.05 : 0.0015)));
+        this.viewTouched = true;
+        this.viewChanged();
+      },
+      { passive: false },
+    );
+  }
+
+  private pointerSpread(): number {
+    const [a, b] = [...this.pointers.values()];
+    return a && b ? Math.hypot(a.x - b.x, a.y - b.y) : 0;
+  }
+
+  private pointerCentre(): Vec2 {
+    const [a, b] = [...this.pointers.values()];
+    return a && b ? { x: (a.x + b.x) / 2, y: (a.y + b.y) / 2 } : { x: 0, y: 0 };
+  }
+}

@@ -1,0 +1,127 @@
+// One interactive handle: an invisible, focusable 44+ px target over its drawn point, whose role (drag or tap) comes from the mode.
+import type { Vec2 } from '../core';
+import type { CanvasPanel } from './CanvasPanel';
+
+export type HandleRole = 'drag' | 'tap' | 'inactive';
+
+export type HandleSpec = {
+  /** Accessible name, e.g. "θ1" or "B1"; also what tests look the handle up by. */
+  name: string;
+  /** Where the handle sits, in the panel's model coordinates. */
+  position: () => Vec2;
+  role: () => HandleRole;
+  /** What a drag or a tap does, said to assistive technology. */
+  hint: () => string;
+  /** The pointer moved to `p` (model coordinates, corrected for where on the handle it was grabbed). */
+  drag?: (p: Vec2) => void;
+  tap?: () => void;
+  /** Keyboard nudge: dx, dy ∈ {−1, 0, 1}; fine for Shift. */
+  nudge?: (dx: number, dy: number, fine: boolean) => void;
+  /** Drag began or ended (for throttled announcements, history, etc.). */
+  dragState?: (active: boolean) => void;
+};
+
+/** Pointer travel (CSS px) under which a press counts as a tap. */
+const TAP_SLOP = 8;
+
+const KEY_STEPS: Record<string, [number, number]> = {
+  ArrowLeft: [-1, 0],
+  ArrowRight: [1, 0],
+  ArrowUp: [0, 1],
+  ArrowDown: [0, -1],
+};
+
+export class Handle {
+  readonly element: HTMLDivElement;
+  private grabOffset: Vec2 = { x: 0, y: 0 };
+  private pressStart: Vec2 | null = null;
+  private moved = false;
+  private activePointer: number | null = null;
+
+  constructor(
+    private readonly panel: CanvasPanel,
+    readonly spec: HandleSpec,
+  ) {
+    const el = document.createElement('div');
+    el.className = 'handle';
+    el.setAttribute('role', 'button');
+    el.setAttribute('aria-label', spec.name);
+    el.dataset.handle = spec.name;
+    this.element = el;
+    panel.handleLayer.append(el);
+    this.listen();
+    this.refresh();
+  }
+
+  /** Moves the target over its point and updates its role (called once per frame when something changed). */
+  refresh(): void {
+    const v = this.panel.transform.toView(this.spec.position());
+    const inside = Number.isFinite(v.x) && Number.isFinite(v.y) && v.x > -40 && v.y > -40 && v.x < this.panel.width + 40 && v.y < this.panel.height + 40;
+    this.element.style.transform = `translate(${(inside ? v.x : -1000).toFixed(1)}px, ${(inside ? v.y : -1000).toFixed(1)}px)`;
+    const role = this.spec.role();
+    this.element.dataset.role = role;
+    this.element.tabIndex = role === 'inactive' ? -1 : 0;
+    this.element.setAttribute('aria-disabled', String(role === 'inactive'));
+    this.element.setAttribute('aria-roledescription', role === 'drag' ? 'draggable point' : role === 'tap' ? 'toggle' : 'marker');
+    const hint = this.spec.hint();
+    if (this.element.title !== hint) {
+      this.element.title = hint;
+      this.element.setAttribute('aria-description', hint);
+    }
+  }
+
+  private listen(): void {
+    const el = this.element;
+    el.addEventListener('pointerdown', (e) => {
+      const role = this.spec.role();
+      if (role === 'inactive' || this.activePointer !== null) return;
+      e.preventDefault();
+      e.stopPropagation();
+      el.setPointerCapture(e.pointerId);
+      this.activePointer = e.pointerId;
+      this.pressStart = { x: e.clientX, y: e.clientY };
+      this.moved = false;
+      const at = this.panel.modelAt(e.clientX, e.clientY);
+      const p = this.spec.position();
+      this.grabOffset = { x: p.x - at.x, y: p.y - at.y };
+      if (role === 'drag') this.spec.dragState?.(true);
+      el.classList.add('active');
+    });
+    el.addEventListener('pointermove', (e) => {
+      if (e.pointerId !== this.activePointer || !this.pressStart) return;
+      if (Math.hypot(e.clientX - this.pressStart.x, e.clientY - this.pressStart.y) > TAP_SLOP) this.moved = true;
+      if (this.spec.role() !== 'drag') return;
+      const at = this.panel.modelAt(e.clientX, e.clientY);
+      this.spec.drag?.({ x: at.x + this.grabOffset.x, y: at.y + this.grabOffset.y });
+    });
+    const finish = (e: PointerEvent, cancelled: boolean): void => {
+      if (e.pointerId !== this.activePointer) return;
+      this.activePointer = null;
+      el.classList.remove('active');
+      const role = this.spec.role();
+      if (role === 'drag') this.spec.dragState?.(false);
+      else if (role === 'tap' && !cancelled && !this.moved) this.spec.tap?.();
+      this.pressStart = null;
+    };
+    el.addEventListener('pointerup', (e) => {
+      finish(e, false);
+    });
+    el.addEventListener('pointercancel', (e) => {
+      finish(e, true);
+    });
+    el.addEventListener('lostpointercapture', (e) => {
+      finish(e, true);
+    });
+    el.addEventListener('keydown', (e) => {
+      const role = this.spec.role();
+      const step = KEY_STEPS[e.key];
+      if (role === 'drag' && step) {
+        e.preventDefault();
+        this.spec.nudge?.(step[0], step[1], e.shiftKey);
+      } else if (role === 'tap' && (e.key === 'Enter' || e.key === ' ')) {
+        e.preventDefault();
+        this.spec.tap?.();
+      }
+    });
+  }
+}

@@ -1,0 +1,61 @@
+// Panel p4: a read-only table of design parameters and inputs/outputs; each value carries data-param and its exact data-value.
+
+export type ReadoutField = {
+  /** data-param key, e.g. "L1" or "theta1". */
+  param: string;
+  /** Visible label, e.g. "L₁" or "θ₁". */
+  label: string;
+  kind: 'length' | 'angle' | 'position';
+  /** Current value (radians for angles) or null when undefined (the loop does not close). */
+  value: () => number | null;
+  group: 'design' | 'posture';
+};
+
+const DEGREE = 180 / Math.PI;
+
+export class Readout {
+  readonly element: HTMLElement;
+  private readonly cells: { field: ReadoutField; value: HTMLElement; text: string }[] = [];
+
+  constructor(title: string, fields: readonly ReadoutField[], private readonly format: (v: number, digits: number) => string) {
+    this.element = document.createElement('section');
+    this.element.className = 'readout';
+    this.element.setAttribute('aria-label', title);
+    for (const group of ['design', 'posture'] as const) {
+      const list = document.createElement('dl');
+      list.className = `readout-${group}`;
+      for (const field of fields.filter((f) => f.group === group)) {
+        const row = document.createElement('div');
+        row.className = 'readout-row';
+        const dt = document.createElement('dt');
+        dt.textContent = field.label;
+        const dd = document.createElement('dd');
+        const value = document.createElement('span');
+        value.className = 'value';
+        value.dataset.param = field.param;
+        const unit = document.createElement('span');
+        unit.className = 'unit';
+        unit.textContent = field.kind === 'angle' ? '°' : '';
+        dd.append(value, unit);
+        row.append(dt, dd);
+        list.append(row);
+        this.cells.push({ field, value, text: '' });
+      }
+      this.element.append(list);
+    }
+  }
+
+  refresh(): void {
+    for (const cell of this.cells) {
+      const v = cell.field.value();
+      const shown = v === null || !Number.isFinite(v) ? null : cell.field.kind === 'angle' ? v * DEGREE : v;
+      const text = shown === null ? '—' : this.format(shown, cell.field.kind === 'angle' ? 1 : 3);
+      if (text === cell.text) continue;
+      cell.text = text;
+      cell.value.textContent = text;
+      // The exact value (degrees for angles) lets tests and scripts check the kinematics without rounding.
+      if (shown === null) delete cell.value.dataset.value;
+      else cell.value.dataset.value = String(shown);
+    }
+  }
+}

@@ -1,0 +1,139 @@
+// The five-bar lab (paper §3.2): panels p1–p4, the branch labels and the plain-language notice, kept in step with the model.
+import type { FiveBarModel } from '../../model/FiveBarModel';
+import type { LabChange } from '../../model/labTypes';
+import { fill, type Catalogue } from '../../i18n/en';
+import { formatFixed as formatFixedLocale } from '../formatNumber';
+import { requestFrame } from '../frameScheduler';
+import { ModeSelector } from '../ModeSelector';
+import { Readout } from '../Readout';
+import { fiveBarJointPanel } from './jointPanel';
+import { fiveBarRobotPanel } from './robotPanel';
+import type { Sign } from '../../core';
+
+export type LabViewOptions = {
+  locale: string;
+  geometryLocked: boolean;
+  /** Called once per frame in which the state changed (URL, announcements, embedding). */
+  onStateChange: () => void;
+};
+
+const signText = (s: Sign | null): string => (s === null ? '—' : s === 1 ? '+' : '−');
+
+export class FiveBarLab {
+  readonly element: HTMLElement;
+  private readonly refreshPosture = (): void => {
+    this.readout.refresh();
+    for (const h of this.handles) h.refresh();
+    this.jointHandle.refresh();
+    this.refreshLabels();
+    this.options.onStateChange();
+  };
+  private readonly robot;
+  private readonly joint;
+  private readonly handles;
+  private readonly jointHandle;
+  private readonly readout: Readout;
+  private readonly selector: ModeSelector;
+  private readonly branchLine: HTMLElement;
+  private readonly notice: HTMLElement;
+  dragging = false;
+
+  constructor(
+    readonly model: FiveBarModel,
+    private readonly text: Catalogue,
+    private readonly options: LabViewOptions,
+  ) {
+    const onDrag = (active: boolean): void => {
+      this.dragging = active;
+    };
+    const robot = fiveBarRobotPanel(model, text, { geometryLocked: () => options.geometryLocked, onDrag });
+    this.robot = robot.panel;
+    this.handles = robot.handles;
+    const joint = fiveBarJointPanel(model, text, onDrag);
+    this.joint = joint.panel;
+    this.jointHandle = joint.handle;
+
+    this.selector = new ModeSelector('five-bar-mode', text.kinematics, { fk: text.forward, ik: text.inverse }, (mode) => {
+      model.setMode(mode);
+    });
+    const g = (): Readonly<FiveBarModel['state']['geometry']> => model.state.geometry;
+    const p = (): FiveBarModel['posture'] => model.posture;
+    this.readout = new Readout(
+      text.readout,
+      [
+        { param: 'b', label: 'b', kind: 'length', group: 'design', value: () => g().b },
+        { param: 'L1', label: 'L1', kind: 'length', group: 'design', value: () => g().L1 },
+        { param: 'L2', label: 'L2', kind: 'length', group: 'design', value: () => g().L2 },
+        { param: 'L3', label: 'L3', kind: 'length', group: 'design', value: () => g().L3 },
+        { param: 'L4', label: 'L4', kind: 'length', group: 'design', value: () => g().L4 },
+        { param: 'theta1', label: 'θ1', kind: 'angle', group: 'posture', value: () => (model.state.mode === 'fk' || p().chainReaches[0] ? p().theta[0] : null) },
+        { param: 'theta2', label: 'θ2', kind: 'angle', group: 'posture', value: () => (model.state.mode === 'fk' || p().chainReaches[1] ? p().theta[1] : null) },
+        { param: 'x', label: 'x', kind: 'position', group: 'posture', value: () => (model.state.mode === 'ik' ? model.state.target.x : (p().P?.x ?? null)) },
+        { param: 'y', label: 'y', kind: 'position', group: 'posture', value: () => (model.state.mode === 'ik' ? model.state.target.y : (p().P?.y ?? null)) },
+      ],
+      (v, digits) => formatFixedLocale(options.locale, v, digits),
+    );
+    this.branchLine = document.createElement('p');
+    this.branchLine.className = 'branch-line';
+    const note = document.createElement('p');
+    note.className = 'units-note';
+    note.textContent = text.lengthsNote;
+    this.readout.element.append(this.branchLine, note);
+    this.notice = document.createElement('p');
+    this.notice.className = 'notice';
+    this.notice.setAttribute('role', 'status');
+
+    const side = document.createElement('div');
+    side.className = 'lab-side';
+    const controls = document.createElement('div');
+    controls.className = 'lab-controls';
+    controls.append(this.selector.element, this.readout.element);
+    side.append(this.joint.element, controls);
+    this.element = document.createElement('section');
+    this.element.className = 'lab lab-five-bar';
+    this.element.dataset.mode = model.state.mode;
+    const main = document.createElement('div');
+    main.className = 'lab-main';
+    main.append(this.robot.element, this.notice);
+    this.element.append(main, side);
+
+    model.changed.subscribe((change) => {
+      this.onChange(change);
+    });
+    this.onChange({ geometry: true, mode: true, posture: true });
+  }
+
+  /** Re-fits p1 to the design (after a URL, preset or typed change, not during a drag). */
+  resetView(): void {
+    this.robot.resetView();
+  }
+
+  private onChange(change: LabChange): void {
+    if (change.geometry || change.mode) {
+      this.robot.invalidateStatic();
+      this.joint.invalidateStatic();
+      this.selector.refresh(this.model.state.mode);
+      this.element.dataset.mode = this.model.state.mode;
+    }
+    this.robot.invalidateDynamic();
+    this.joint.invalidateDynamic();
+    requestFrame(this.refreshPosture);
+  }
+
+  private refreshLabels(): void {
+    const p = this.model.posture;
+    const wm = p.workingModes;
+    const line = `${this.text.assemblyMode}: ${signText(p.assemblyMode)} · ${this.text.workingModes}: ${wm ? `${signText(wm[0])}${signText(wm[1])}` : '—'}`;
+    if (this.branchLine.textContent !== line) this.branchLine.textContent = line;
+    this.branchLine.dataset.assemblyMode = p.assemblyMode === null ? '' : p.assemblyMode === 1 ? '+' : '-';
+    this.branchLine.dataset.workingModes = wm ? `${wm[0] === 1 ? '+' : '-'}${wm[1] === 1 ? '+' : '-'}` : '';
+    let message = '';
+    if (p.reason === 'fk-unreachable') message = this.text.fkNoSolution;
+    else if (p.reason === 'ik-outside-workspace') {
+      const chains = !p.chainReaches[0] && !p.chainReaches[1] ? this.text.bothChains : !p.chainReaches[0] ? this.text.chain1 : this.text.chain2;
+      message = fill(this.text.ikOutside, { chains });
+    }
+    if (this.notice.textContent !== message) this.notice.textContent = message;
+    this.notice.hidden = message === '';
+  }
+}

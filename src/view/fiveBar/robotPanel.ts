@@ -1,0 +1,177 @@
+// Five-bar panel p1: the robot in the XY plane, the blue workspace boundary, the red task-space singular curves (inverse mode), and its six handles.
+import { fiveBarA2, type Vec2 } from '../../core';
+import type { FiveBarModel } from '../../model/FiveBarModel';
+import { CanvasPanel } from '../CanvasPanel';
+import { bar, baseJoint, geometryHandle, grid, inputHandle, joint, openEnd, strokeArcs, strokePolylines } from '../draw';
+import { Handle, type HandleSpec } from '../Handle';
+import { BROKEN_DASH, palette, SINGULAR_DASH } from '../palette';
+import type { Bounds } from '../ViewTransform';
+import type { Catalogue } from '../../i18n/en';
+
+const DEG = Math.PI / 180;
+const mid = (a: Vec2, b: Vec2): Vec2 => ({ x: (a.x + b.x) / 2, y: (a.y + b.y) / 2 });
+
+export type RobotPanelOptions = { geometryLocked: () => boolean; onDrag: (active: boolean) => void };
+
+/** The model rectangle that holds the reachable workspace and the robot itself. */
+function fiveBarHome(model: FiveBarModel): Bounds {
+  const g = model.state.geometry;
+  const r1 = g.L1 + g.L2;
+  const r2 = g.L3 + g.L4;
+  const p = model.posture;
+  const xs = [Math.max(-r1, g.b - r2), Math.min(r1, g.b + r2), 0, g.b, p.B1.x, p.B2.x, p.ends[0].x, p.ends[1].x];
+  const ry = Math.min(r1, r2);
+  const ys = [-ry, ry, 0, p.B1.y, p.B2.y, p.ends[0].y, p.ends[1].y];
+  return { xMin: Math.min(...xs), xMax: Math.max(...xs), yMin: Math.min(...ys), yMax: Math.max(...ys) };
+}
+
+export function fiveBarRobotPanel(model: FiveBarModel, text: Catalogue, options: RobotPanelOptions): { panel: CanvasPanel; handles: Handle[] } {
+  const handles: Handle[] = [];
+  const panel = new CanvasPanel({
+    className: 'panel-robot',
+    label: text.robotPanel,
+    zoomable: true,
+    resetLabel: text.resetView,
+    home: () => fiveBarHome(model),
+    onViewChange: () => {
+      for (const h of handles) h.refresh();
+    },
+    drawStatic: (ctx, t, w, h) => {
+      grid(ctx, t, w, h);
+      ctx.lineWidth = 2.5;
+      ctx.strokeStyle = palette.workspace;
+      ctx.setLineDash([]);
+      strokeArcs(ctx, t, model.workspace);
+      if (model.state.mode === 'ik') {
+        ctx.lineWidth = 2;
+        ctx.strokeStyle = palette.singular;
+        ctx.setLineDash(SINGULAR_DASH);
+        strokePolylines(ctx, t, model.taskSingularCurves.map((c) => c.points));
+        ctx.setLineDash([]);
+      }
+    },
+    drawDynamic: (ctx, t) => {
+      const p = model.posture;
+      const ik = model.state.mode === 'ik';
+      bar(ctx, t, p.A1, p.A2, palette.axis, 2, [4, 4]);
+      bar(ctx, t, p.A1, p.B1, palette.bar, 6);
+      bar(ctx, t, p.A2, p.B2, palette.bar, 6);
+      const [end1, end2] = p.ends;
+      bar(ctx, t, p.B1, end1, p.closed || (ik && p.chainReaches[0]) ? palette.distal : palette.broken, 5, p.closed ? [] : BROKEN_DASH);
+      bar(ctx, t, p.B2, end2, p.closed || (ik && p.chainReaches[1]) ? palette.distal : palette.broken, 5, p.closed ? [] : BROKEN_DASH);
+      baseJoint(ctx, t, p.A1);
+      baseJoint(ctx, t, p.A2);
+      joint(ctx, t, p.B1);
+      joint(ctx, t, p.B2);
+      if (!p.closed) {
+        openEnd(ctx, t, end1);
+        openEnd(ctx, t, end2);
+      }
+      inputHandle(ctx, t, mid(p.A1, p.B1), 7);
+      inputHandle(ctx, t, mid(p.A2, p.B2), 7);
+      inputHandle(ctx, t, gripper(), 9);
+      if (!options.geometryLocked()) {
+        geometryHandle(ctx, t, p.A2, 8);
+        geometryHandle(ctx, t, p.B1);
+        geometryHandle(ctx, t, p.B2);
+      }
+    },
+  });
+
+  /** Where the P handle sits: the gripper, or the target / the gap's middle when the loop is open. */
+  const gripper = (): Vec2 => {
+    const p = model.posture;
+    if (p.P) return p.P;
+    return model.state.mode === 'ik' ? model.state.target : mid(p.ends[0], p.ends[1]);
+  };
+  const fk = (): boolean => model.state.mode === 'fk';
+  const geometryRole = (): 'drag' | 'inactive' => (options.geometryLocked() ? 'inactive' : 'drag');
+  const angleStep = (fine: boolean): number => (fine ? 0.1 : 1) * DEG;
+  const pointStep = (fine: boolean): number => (fine ? 0.002 : 0.02);
+
+  const crank = (chain: 0 | 1): HandleSpec => ({
+    name: chain === 0 ? 'θ1' : 'θ2',
+    position: () => {
+      const p = model.posture;
+      return chain === 0 ? mid(p.A1, p.B1) : mid(p.A2, p.B2);
+    },
+    role: () => (fk() ? 'drag' : 'tap'),
+    hint: () => (fk() ? text.hintDragAngle : text.hintFlipWorkingMode),
+    drag: (q) => {
+      const base = chain === 0 ? { x: 0, y: 0 } : fiveBarA2(model.state.geometry);
+      if (q.x === base.x && q.y === base.y) return;
+      const angle = Math.atan2(q.y - base.y, q.x - base.x);
+      const [t1, t2] = model.state.theta;
+      model.setTheta(chain === 0 ? angle : t1, chain === 0 ? t2 : angle);
+    },
+    nudge: (dx, dy, fine) => {
+      const d = (dx + dy) * angleStep(fine);
+      const [t1, t2] = model.state.theta;
+      model.setTheta(chain === 0 ? t1 + d : t1, chain === 0 ? t2 : t2 + d);
+    },
+    tap: () => {
+      model.flipWorkingMode(chain);
+    },
+    dragState: options.onDrag,
+  });
+
+  const specs: HandleSpec[] = [
+    crank(0),
+    crank(1),
+    {
+      name: 'P',
+      position: gripper,
+      role: () => (fk() ? 'tap' : 'drag'),
+      hint: () => (fk() ? text.hintFlipAssembly : text.hintDragP),
+      drag: (q) => {
+        model.setTarget(q);
+      },
+      nudge: (dx, dy, fine) => {
+        const p = model.state.target;
+        model.setTarget({ x: p.x + dx * pointStep(fine), y: p.y + dy * pointStep(fine) });
+      },
+      tap: () => {
+        model.flipAssemblyMode();
+      },
+      dragState: options.onDrag,
+    },
+    {
+      name: 'A2',
+      position: () => model.posture.A2,
+      role: geometryRole,
+      hint: () => text.hintDragGeometry,
+      drag: (q) => model.moveA2(q.x),
+      nudge: (dx, _dy, fine) => model.moveA2(model.state.geometry.b + dx * pointStep(fine)),
+      dragState: options.onDrag,
+    },
+    {
+      name: 'B1',
+      position: () => model.posture.B1,
+      role: geometryRole,
+      hint: () => text.hintDragGeometry,
+      drag: (q) => model.moveB1(q),
+      nudge: (dx, dy, fine) => {
+        const b = model.posture.B1;
+        model.moveB1({ x: b.x + dx * pointStep(fine), y: b.y + dy * pointStep(fine) });
+      },
+      dragState: options.onDrag,
+    },
+    {
+      name: 'B2',
+      position: () => model.posture.B2,
+      role: geometryRole,
+      hint: () => text.hintDragGeometry,
+      drag: (q) => model.moveB2(q),
+      nudge: (dx, dy, fine) => {
+        const b = model.posture.B2;
+        model.moveB2({ x: b.x + dx * pointStep(fine), y: b.y + dy * pointStep(fine) });
+      },
+      dragState: options.onDrag,
+    },
+  ];
+  for (const spec of specs) handles.push(new Handle(panel, spec));
+  for (const h of handles) {
+    if (['A2', 'B1', 'B2'].includes(h.spec.name)) h.element.classList.add('handle-geometry');
+  }
+  return { panel, handles };
+}

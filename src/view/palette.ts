@@ -1,0 +1,24 @@
+// Colours and line styles of the paper's figures (yellow = input, magenta = geometry, blue = workspace, red = singular), at WCAG AA contrast on the panel background.
+
+export const palette = {
+  background: '#fbfbf7',
+  grid: '#e3e5ea',
+  axis: '#b7bcc8',
+  text: '#2a2f3a',
+  bar: '#1f2a44',
+  distal: '#38507a',
+  broken: '#b0341e',
+  joint: '#ffffff',
+  workspace: '#1565c0',
+  singular: '#c62828',
+  input: '#f5c400',
+  inputEdge: '#4d3d00',
+  geometry: '#c2185b',
+  geometryEdge: '#5e0b2c',
+  platform: '#5b8c3a',
+} as const;
+
+/** Singular curves are dashed so they differ from the solid workspace boundary without colour. */
+export const SINGULAR_DASH = [7, 5];
+/** Bars of a loop that cannot close are dotted. */
+export const BROKEN_DASH = [3, 4];
