@@ -1,0 +1,44 @@
+// Reading the lab from the page: readout values (exact, from data-value), handle centres, branch labels, console errors.
+import { expect, type Page } from '@playwright/test';
+import type { Point } from './gestures';
+
+export async function readValue(page: Page, param: string): Promise<number> {
+  const raw = await page.locator(`.lab:not([hidden]) [data-param="${param}"]`).getAttribute('data-value');
+  expect(raw, `readout ${param} has a value`).not.toBeNull();
+  const v = Number(raw);
+  expect(Number.isFinite(v), `readout ${param}=${String(raw)} is finite`).toBe(true);
+  return v;
+}
+
+export async function readValues<K extends string>(page: Page, params: readonly K[]): Promise<Record<K, number>> {
+  const out = {} as Record<K, number>;
+  for (const p of params) out[p] = await readValue(page, p);
+  return out;
+}
+
+export const rad = (deg: number): number => (deg * Math.PI) / 180;
+export const deg = (r: number): number => (r * 180) / Math.PI;
+/** Difference of two angles in degrees, folded to (−180, 180]. */
+export const angleGap = (a: number, b: number): number => Math.abs(((((a - b) % 360) + 540) % 360) - 180);
+
+export async function handleCentre(page: Page, name: string): Promise<Point> {
+  const box = await page.locator(`.lab:not([hidden]) [data-handle="${name}"]`).boundingBox();
+  expect(box, `handle ${name} is on screen`).not.toBeNull();
+  if (!box) throw new Error(`no handle ${name}`);
+  return { x: box.x + box.width / 2, y: box.y + box.height / 2 };
+}
+
+/** Collects console errors and uncaught exceptions for the whole test. */
+export function watchConsole(page: Page): string[] {
+  const errors: string[] = [];
+  page.on('console', (m) => {
+    if (m.type() === 'error') errors.push(m.text());
+  });
+  page.on('pageerror', (e) => errors.push(String(e)));
+  return errors;
+}
+
+/** Every readout value text, for NaN / Infinity checks. */
+export async function readoutTexts(page: Page): Promise<string[]> {
+  return page.locator('[data-param]').allTextContents();
+}
