@@ -11,3 +11,5 @@ export * from './fiveBarSingularCurves';
 export * from './polynomialRoots';
 export * from './threeRRR';
 export * from './threeRRRForward';
+export * from './threeRRRJacobian';
+export * from './threeRRRWorkspace';

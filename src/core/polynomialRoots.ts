@@ -1,0 +1,214 @@
+// All complex roots of a real polynomial by the Aberth–Ehrlich iteration (Aberth 1973; Ehrlich 1967), allocation-free on the hot path.
+//
+// Why Aberth–Ehrlich and not Durand–Kerner: it converges cubically to simple roots, simultaneously for all roots and
+// without deflation, so a pair of real roots 1e-4 apart stays two roots instead of being merged (DESIGN.md §3, trap 2).
+// Initial guesses follow Bini (1996, "Numerical computation of polynomial zeros by means of Aberth's method"): circles
+// whose radii come from the upper convex hull of the Newton polygon (k, log|c_k|), so roots of very different
+// magnitudes start near their own circle. Stopping follows the same paper: a root is frozen once |p(z)| is below the
+// rounding-error bound of its Horner evaluation, i.e. once it is as good as double precision can tell.
+
+export type Complex = { re: number; im: number };
+
+const EPS = 2.220446049250313e-16;
+/** |p(z)| ≤ STOP·Σ|c_k||z|^k: z is an exact root of a polynomial whose coefficients moved by ~STOP relative. */
+const STOP = 16 * EPS;
+/** Angular offset of the initial circle points; irrational in π so no guess starts on the real axis (Bini 1996). */
+const OFFSET = 0.4;
+
+let doneBuffer = new Uint8Array(16);
+let logBuffer = new Float64Array(17);
+
+/**
+ * Initial guesses on circles from the upper convex hull of the Newton polygon {(k, log|c_k|)}: the hull edge from
+ * k_i to k_j carries k_j − k_i roots of modulus about (|c_{k_i}|/|c_{k_j}|)^{1/(k_j − k_i)} (Bini 1996, §3).
+ * Requires c[n] ≠ 0.
+ */
+export function aberthInitialGuesses(c: ArrayLike<number>, n: number, re: Float64Array, im: Float64Array): void {
+  if (logBuffer.length < n + 1) logBuffer = new Float64Array(n + 1);
+  const logs = logBuffer;
+  for (let k = 0; k <= n; k++) logs[k] = Math.log(Math.abs(c[k] as number)); // −Infinity for a zero coefficient
+  let placed = 0;
+  let i = 0;
+  // Zero low-order coefficients are roots at 0: they start on a small circle inside the first hull circle.
+  while (i < n && c[i] === 0) i++;
+  const zeros = i;
+  while (i < n) {
+    // Next hull vertex after i: the j > i with the largest slope (log|c_j| − log|c_i|)/(j − i).
+    const li = logs[i] as number;
+    let best = n;
+    let bestSlope = -Infinity;
+    for (let j = i + 1; j <= n; j++) {
+      const slope = ((logs[j] as number) - li) / (j - i);
+      if (slope >= bestSlope) {
+        bestSlope = slope;
+        best = j;
+      }
+    }
+    placeOnCircle(re, im, placed, best - i, Math.exp(-bestSlope), OFFSET + (2 * Math.PI * i) / n);
+    placed += best - i;
+    i = best;
+  }
+  const inner = 1e-3 * (placed > 0 ? Math.min(1, Math.hypot(re[0] as number, im[0] as number)) : 1);
+  placeOnCircle(re, im, placed, zeros, inner, OFFSET);
+}
+
+/** count points radius·e(start + 2πk/count), by rotating one unit vector (two trig calls per circle). */
+function placeOnCircle(re: Float64Array, im: Float64Array, from: number, count: number, radius: number, start: number): void {
+  if (count === 0) return;
+  const stepC = Math.cos((2 * Math.PI) / count);
+  const stepS = Math.sin((2 * Math.PI) / count);
+  let x = radius * Math.cos(start);
+  let y = radius * Math.sin(start);
+  for (let k = 0; k < count; k++) {
+    re[from + k] = x;
+    im[from + k] = y;
+    const nx = x * stepC - y * stepS;
+    y = x * stepS + y * stepC;
+    x = nx;
+  }
+}
+
+/**
+ * Aberth–Ehrlich iteration in Gauss–Seidel form (each new root is used at once) for
+ * p(z) = c[0] + c[1]·z + … + c[n]·z^n with real coefficients and c[n] ≠ 0.
+ * The n roots, with multiplicity, are written to re[0..n−1], im[0..n−1]. Pass `warmStart` to iterate from the values
+ * already in re/im instead of fresh initial guesses. Returns the number of sweeps used (maxIterations when some
+ * root did not meet the stopping test — the roots are then the best estimates, never NaN).
+ */
+export function aberthEhrlich(
+  c: ArrayLike<number>,
+  n: number,
+  re: Float64Array,
+  im: Float64Array,
+  maxIterations = 60,
+  warmStart = false,
+): number {
+  if (n === 1) {
+    re[0] = -(c[0] as number) / (c[1] as number);
+    im[0] = 0;
+    return 0;
+  }
+  if (!warmStart) aberthInitialGuesses(c, n, re, im);
+  if (doneBuffer.length < n) doneBuffer = new Uint8Array(n);
+  const done = doneBuffer;
+  done.fill(0, 0, n);
+  const cn = c[n] as number;
+  let sweep = 0;
+  while (sweep < maxIterations) {
+    sweep++;
+    let active = 0;
+    for (let i = 0; i < n; i++) {
+      if (done[i] === 1) continue;
+      const zr = re[i] as number;
+      const zi = im[i] as number;
+      const modulus = Math.sqrt(zr * zr + zi * zi);
+      // Horner for p and p′, and the running bound Σ|c_k||z|^k for the stopping test.
+      let pr = cn;
+      let pi = 0;
+      let dr = 0;
+      let di = 0;
+      let bound = Math.abs(cn);
+      for (let k = n - 1; k >= 0; k--) {
+        const ndr = dr * zr - di * zi + pr;
+        di = dr * zi + di * zr + pi;
+        dr = ndr;
+        const npr = pr * zr - pi * zi + (c[k] as number);
+        pi = pr * zi + pi * zr;
+        pr = npr;
+        bound = bound * modulus + Math.abs(c[k] as number);
+      }
+      const p2 = pr * pr + pi * pi;
+      if (p2 <= STOP * STOP * bound * bound) {
+        done[i] = 1;
+        continue;
+      }
+      active++;
+      // ratio = p′/p, then the Aberth correction w = 1 / (p′/p − Σ_{j≠i} 1/(z_i − z_j)).
+      // Smith's division keeps p′/p finite when |p|² would underflow (roots of tiny modulus).
+      let qr: number;
+      let qi: number;
+      if (Math.abs(pr) >= Math.abs(pi)) {
+        const f = pi / pr;
+        const den = pr + pi * f;
+        qr = (dr + di * f) / den;
+        qi = (di - dr * f) / den;
+      } else {
+        const f = pr / pi;
+        const den = pi + pr * f;
+        qr = (dr * f + di) / den;
+        qi = (di * f - dr) / den;
+      }
+      for (let j = 0; j < n; j++) {
+        if (j === i) continue;
+        const er = zr - (re[j] as number);
+        const ei = zi - (im[j] as number);
+        const e2 = er * er + ei * ei;
+        if (e2 === 0) continue;
+        qr -= er / e2;
+        qi += ei / e2;
+      }
+      if ((qr === 0 && qi === 0) || !Number.isFinite(qr) || !Number.isFinite(qi)) {
+        // A stationary point of the Aberth function: nudge the root off it (a rare tie, never a NaN).
+        re[i] = zr + 1e-8 * (1 + modulus);
+        im[i] = zi + 1e-8 * (1 + modulus);
+        continue;
+      }
+      // w = 1/q, again by Smith's method.
+      let wr: number;
+      let wi: number;
+      if (Math.abs(qr) >= Math.abs(qi)) {
+        const f = qi / qr;
+        const den = qr + qi * f;
+        wr = 1 / den;
+        wi = -f / den;
+      } else {
+        const f = qr / qi;
+        const den = qi + qr * f;
+        wr = f / den;
+        wi = -1 / den;
+      }
+      re[i] = zr - wr;
+      im[i] = zi - wi;
+      if (wr * wr + wi * wi <= 4 * EPS * EPS * (zr * zr + zi * zi)) done[i] = 1;
+    }
+    if (active === 0) break;
+  }
+  return sweep;
+}
+
+/**
+ * All roots of p(z) = coefficients[0] + coefficients[1]·z + … (ascending powers, real), with multiplicity.
+ * Exactly-zero leading coefficients lower the degree (those roots are at infinity and are not returned); exactly-zero
+ * trailing coefficients are roots at 0. The zero polynomial and constants have no roots: [] is returned.
+ */
+export function polynomialRoots(coefficients: readonly number[]): Complex[] {
+  for (const [k, v] of coefficients.entries()) {
+    if (!Number.isFinite(v)) throw new RangeError(`coefficients[${k}] must be a finite number (got ${String(v)})`);
+  }
+  let top = coefficients.length - 1;
+  while (top >= 0 && coefficients[top] === 0) top--;
+  let low = 0;
+  while (low < top && coefficients[low] === 0) low++;
+  const roots: Complex[] = [];
+  for (let k = 0; k < low; k++) roots.push({ re: 0, im: 0 });
+  const n = top - low;
+  if (n <= 0) return top < 0 ? [] : roots;
+  const c = new Float64Array(coefficients.slice(low, top + 1));
+  const re = new Float64Array(n);
+  const im = new Float64Array(n);
+  aberthEhrlich(c, n, re, im, 200);
+  for (let k = 0; k < n; k++) roots.push({ re: re[k] as number, im: im[k] as number });
+  return roots;
+}
+
+/** p(z) for real ascending coefficients at a complex z, by Horner. */
+export function evaluatePolynomial(coefficients: ArrayLike<number>, z: Complex): Complex {
+  let pr = 0;
+  let pi = 0;
+  for (let k = coefficients.length - 1; k >= 0; k--) {
+    const npr = pr * z.re - pi * z.im + (coefficients[k] as number);
+    pi = pr * z.im + pi * z.re;
+    pr = npr;
+  }
+  return { re: pr, im: pi };
+}

@@ -1,0 +1,175 @@
+// 3RRR geometry (base, platform, elbows), inverse kinematics with working-mode labels and loop closure (DESIGN.md §1–2, paper Fig. 4).
+import { chainAngle, type Sign } from './fiveBar';
+import { cross, signOf, sub, type Vec2 } from './vec';
+import { assertFinite, assertGeometry } from './validate';
+
+export type ThreeRRRGeometry = {
+  Qx: number;
+  Rx: number;
+  Ry: number;
+  h: number;
+  a1: number;
+  b1: number;
+  a2: number;
+  b2: number;
+  a3: number;
+  b3: number;
+};
+/** Platform centre G = (x, y) and orientation φ (direction of AB). */
+export type Pose = { x: number; y: number; phi: number };
+/** Working mode of each chain: sign of cross(Di − Oi, Vi − Di) with O = P, Q, R and V = A, B, C. */
+export type ThreeRRRWorkingModes = readonly [Sign, Sign, Sign];
+export type ThreeRRRAngles = [number, number, number];
+
+export const THREE_RRR_LENGTHS = ['h', 'a1', 'b1', 'a2', 'b2', 'a3', 'b3'] as const;
+export const THREE_RRR_COORDINATES = ['Qx', 'Rx', 'Ry'] as const;
+
+export function assertThreeRRRGeometry(g: ThreeRRRGeometry): void {
+  assertGeometry(g, THREE_RRR_LENGTHS, THREE_RRR_COORDINATES);
+}
+
+export function assertPose(pose: Pose): void {
+  assertFinite(pose.x, 'x');
+  assertFinite(pose.y, 'y');
+  assertFinite(pose.phi, 'phi');
+}
+
+export function assertAngles(theta: readonly [number, number, number]): void {
+  assertFinite(theta[0], 'theta1');
+  assertFinite(theta[1], 'theta2');
+  assertFinite(theta[2], 'theta3');
+}
+
+/** Platform circumradius r = h/√3. */
+export const platformRadius = (g: ThreeRRRGeometry): number => g.h / Math.sqrt(3);
+
+/** Base joints P = (0, 0), Q = (Qx, 0), R = (Rx, Ry). */
+export function threeRRRBase(g: ThreeRRRGeometry): { P: Vec2; Q: Vec2; R: Vec2 } {
+  assertThreeRRRGeometry(g);
+  return { P: { x: 0, y: 0 }, Q: { x: g.Qx, y: 0 }, R: { x: g.Rx, y: g.Ry } };
+}
+
+// e(φ + 7π/6), e(φ − π/6), e(φ + π/2) by rotating e(φ) = (c, s): the vertex offsets of A, B, C from G over r.
+const COS_30 = Math.sqrt(3) / 2;
+
+/** A, B, C for G = (x, y), cos φ = c, sin φ = s, circumradius r; written as plain numbers so hot paths can inline. */
+function vertices(x: number, y: number, c: number, s: number, r: number): { A: Vec2; B: Vec2; C: Vec2 } {
+  return {
+    // e(φ + 7π/6) = −e(φ + π/6) = (−(c·cos30 − s/2), −(s·cos30 + c/2))
+    A: { x: x - r * (c * COS_30 - s / 2), y: y - r * (s * COS_30 + c / 2) },
+    // e(φ − π/6) = (c·cos30 + s/2, s·cos30 − c/2)
+    B: { x: x + r * (c * COS_30 + s / 2), y: y + r * (s * COS_30 - c / 2) },
+    // e(φ + π/2) = (−s, c)
+    C: { x: x - r * s, y: y + r * c },
+  };
+}
+
+/** Platform vertices A = G + r·e(φ + 7π/6), B = G + r·e(φ − π/6), C = G + r·e(φ + π/2), r = h/√3. */
+export function threeRRRPlatform(g: ThreeRRRGeometry, pose: Pose): { A: Vec2; B: Vec2; C: Vec2 } {
+  assertThreeRRRGeometry(g);
+  assertPose(pose);
+  return vertices(pose.x, pose.y, Math.cos(pose.phi), Math.sin(pose.phi), platformRadius(g));
+}
+
+/** Elbows D = P + a1·e(θ1), E = Q + a2·e(θ2), F = R + a3·e(θ3). */
+export function threeRRRElbows(g: ThreeRRRGeometry, theta: readonly [number, number, number]): { D: Vec2; E: Vec2; F: Vec2 } {
+  assertThreeRRRGeometry(g);
+  assertAngles(theta);
+  return elbows(g, theta[0], theta[1], theta[2]);
+}
+
+function elbows(g: ThreeRRRGeometry, t1: number, t2: number, t3: number): { D: Vec2; E: Vec2; F: Vec2 } {
+  return {
+    D: { x: g.a1 * Math.cos(t1), y: g.a1 * Math.sin(t1) },
+    E: { x: g.Qx + g.a2 * Math.cos(t2), y: g.a2 * Math.sin(t2) },
+    F: { x: g.Rx + g.a3 * Math.cos(t3), y: g.Ry + g.a3 * Math.sin(t3) },
+  };
+}
+
+/** The eight working-mode combinations in the fixed order +++, ++−, +−+, +−−, −++, −+−, −−+, −−− (chain 3 varies fastest). */
+export const THREE_RRR_WORKING_MODES: readonly ThreeRRRWorkingModes[] = [
+  [1, 1, 1],
+  [1, 1, -1],
+  [1, -1, 1],
+  [1, -1, -1],
+  [-1, 1, 1],
+  [-1, 1, -1],
+  [-1, -1, 1],
+  [-1, -1, -1],
+];
+
+/** Each chain's crank angle is one circle–circle intersection (chainAngle), per working mode. */
+function chainAngles(g: ThreeRRRGeometry, A: Vec2, B: Vec2, C: Vec2, mode: Sign): [number | null, number | null, number | null] {
+  return [
+    chainAngle({ x: 0, y: 0 }, g.a1, A, g.b1, mode),
+    chainAngle({ x: g.Qx, y: 0 }, g.a2, B, g.b2, mode),
+    chainAngle({ x: g.Rx, y: g.Ry }, g.a3, C, g.b3, mode),
+  ];
+}
+
+/** Inverse solution for the given working modes, or null when some chain cannot reach its platform vertex. */
+export function threeRRRInverseBranch(g: ThreeRRRGeometry, pose: Pose, workingModes: ThreeRRRWorkingModes): ThreeRRRAngles | null {
+  assertThreeRRRGeometry(g);
+  assertPose(pose);
+  const { A, B, C } = vertices(pose.x, pose.y, Math.cos(pose.phi), Math.sin(pose.phi), platformRadius(g));
+  const t1 = chainAngle({ x: 0, y: 0 }, g.a1, A, g.b1, workingModes[0]);
+  const t2 = chainAngle({ x: g.Qx, y: 0 }, g.a2, B, g.b2, workingModes[1]);
+  const t3 = chainAngle({ x: g.Rx, y: g.Ry }, g.a3, C, g.b3, workingModes[2]);
+  return t1 === null || t2 === null || t3 === null ? null : [t1, t2, t3];
+}
+
+/**
+ * All eight inverse solutions, in the order of THREE_RRR_WORKING_MODES (+++ … −−−), or [] when any chain cannot reach.
+ * A chain at a tangency (stretched or folded) gives the same angle for both of its modes, so solutions repeat there.
+ */
+export function threeRRRInverse(g: ThreeRRRGeometry, pose: Pose): ThreeRRRAngles[] {
+  assertThreeRRRGeometry(g);
+  assertPose(pose);
+  const { A, B, C } = vertices(pose.x, pose.y, Math.cos(pose.phi), Math.sin(pose.phi), platformRadius(g));
+  const plus = chainAngles(g, A, B, C, 1);
+  const minus = chainAngles(g, A, B, C, -1);
+  const [p1, p2, p3] = plus;
+  const [m1, m2, m3] = minus;
+  if (p1 === null || p2 === null || p3 === null || m1 === null || m2 === null || m3 === null) return [];
+  return [
+    [p1, p2, p3],
+    [p1, p2, m3],
+    [p1, m2, p3],
+    [p1, m2, m3],
+    [m1, p2, p3],
+    [m1, p2, m3],
+    [m1, m2, p3],
+    [m1, m2, m3],
+  ];
+}
+
+/** Working modes of a posture: sign of cross(Di − Oi, Vi − Di) for each chain (0 counts as +). */
+export function threeRRRWorkingModes(g: ThreeRRRGeometry, theta: readonly [number, number, number], pose: Pose): ThreeRRRWorkingModes {
+  assertThreeRRRGeometry(g);
+  assertAngles(theta);
+  assertPose(pose);
+  const { D, E, F } = elbows(g, theta[0], theta[1], theta[2]);
+  const { A, B, C } = vertices(pose.x, pose.y, Math.cos(pose.phi), Math.sin(pose.phi), platformRadius(g));
+  return [
+    signOf(cross(D, sub(A, D))),
+    signOf(cross(sub(E, { x: g.Qx, y: 0 }), sub(B, E))),
+    signOf(cross(sub(F, { x: g.Rx, y: g.Ry }), sub(C, F))),
+  ];
+}
+
+/** Loop closure: max over the chains of | |Vi − Di| − bi |, 0 for an assembled posture (used to classify real roots). */
+export function threeRRRLoopResidual(g: ThreeRRRGeometry, theta: readonly [number, number, number], pose: Pose): number {
+  assertThreeRRRGeometry(g);
+  assertAngles(theta);
+  assertPose(pose);
+  const { D, E, F } = elbows(g, theta[0], theta[1], theta[2]);
+  const { A, B, C } = vertices(pose.x, pose.y, Math.cos(pose.phi), Math.sin(pose.phi), platformRadius(g));
+  return Math.max(
+    Math.abs(Math.hypot(A.x - D.x, A.y - D.y) - g.b1),
+    Math.abs(Math.hypot(B.x - E.x, B.y - E.y) - g.b2),
+    Math.abs(Math.hypot(C.x - F.x, C.y - F.y) - g.b3),
+  );
+}
+
+/** Internal helpers shared with the forward solver, Jacobians and workspace (not re-validated). */
+export const threeRRRInternal = { vertices, elbows };
