@@ -9,6 +9,10 @@ export default defineConfig({
     assetsInlineLimit: 0,
     sourcemap: false,
   },
+  // The frame benchmark serves the build cross-origin isolated, which gives performance.now() 5 µs resolution instead of 100 µs.
+  preview: process.env.BENCH_ISOLATED
+    ? { headers: { 'Cross-Origin-Opener-Policy': 'same-origin', 'Cross-Origin-Embedder-Policy': 'require-corp' } }
+    : {},
   test: {
     include: ['tests/**/*.test.ts'],
     benchmark: { include: ['bench/**/*.bench.ts'] },

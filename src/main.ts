@@ -6,6 +6,7 @@ import { fiveBarQuery, parseFiveBarQuery } from './model/fiveBarQuery';
 import { FIVE_BAR_DEFAULT } from './model/FiveBarModel';
 import { FiveBarLab } from './view/fiveBar/FiveBarLab';
 import { AppShell } from './view/AppShell';
+import { onFrameWork } from './view/frameScheduler';
 
 const text = en;
 const params = new URLSearchParams(window.location.search);
@@ -28,3 +29,10 @@ const lab = new FiveBarLab(model, text, { locale: 'en', geometryLocked: false, o
 const shell = new AppShell(text);
 shell.mount(document.getElementById('app') ?? document.body, lab.element);
 if (restored.notices.length > 0) shell.showNotices(restored.notices);
+
+// ?bench collects each frame's main-thread work for `npm run bench:browser`.
+if (params.has('bench')) {
+  const frames: number[] = [];
+  (window as unknown as { __frameWork: number[] }).__frameWork = frames;
+  onFrameWork((ms) => frames.push(ms));
+}

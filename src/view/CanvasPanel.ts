@@ -3,7 +3,29 @@ import type { Vec2 } from '../core';
 import { requestFrame } from './frameScheduler';
 import { ViewTransform, type Bounds } from './ViewTransform';
 
-export type DrawLayer = (ctx: CanvasRenderingContext2D, t: ViewTransform, width: number, height: number) => void;
+/** A view-space rectangle (CSS px). */
+export type Rect = { x: number; y: number; w: number; h: number };
+
+/**
+ * Draws one layer. A dynamic layer may return the rectangle it drew into: the next redraw then clears only
+ * that rectangle, which matters on phones where a full-canvas clear at device resolution is most of a frame.
+ */
+export type DrawLayer = (ctx: CanvasRenderingContext2D, t: ViewTransform, width: number, height: number) => Rect | undefined | void;
+
+/** The view rectangle covering `points` plus `margin` px on every side. */
+export function rectAround(points: readonly { x: number; y: number }[], margin: number): Rect {
+  let xMin = Infinity;
+  let yMin = Infinity;
+  let xMax = -Infinity;
+  let yMax = -Infinity;
+  for (const p of points) {
+    if (p.x < xMin) xMin = p.x;
+    if (p.x > xMax) xMax = p.x;
+    if (p.y < yMin) yMin = p.y;
+    if (p.y > yMax) yMax = p.y;
+  }
+  return { x: xMin - margin, y: yMin - margin, w: xMax - xMin + 2 * margin, h: yMax - yMin + 2 * margin };
+}
 
 export type PanelOptions = {
   className: string;
@@ -32,6 +54,10 @@ export class CanvasPanel {
   private readonly pointers = new Map<number, Vec2>();
   private pinchDistance = 0;
   private viewTouched = false;
+  private cachedRect: DOMRect | null = null;
+  private readonly contexts = new Map<HTMLCanvasElement, CanvasRenderingContext2D>();
+  /** What each layer last drew into, so the next redraw clears just that. */
+  private readonly drawn = new Map<HTMLCanvasElement, Rect>();
   private readonly redrawStatic = (): void => { this.draw(this.staticCanvas, this.options.drawStatic); };
   private readonly redrawDynamic = (): void => { this.draw(this.dynamicCanvas, this.options.drawDynamic); };
   private readonly notifyView = (): void => { this.options.onViewChange(); };
@@ -73,8 +99,19 @@ export class CanvasPanel {
 
   /** Pointer position in the panel, in model coordinates. */
   modelAt(clientX: number, clientY: number): Vec2 {
-    const r = this.element.getBoundingClientRect();
+    const r = this.rect();
     return this.transform.toModel({ x: clientX - r.left, y: clientY - r.top });
+  }
+
+  /** The panel's page rectangle, read at most once per frame: reading it mid-drag would force a layout on every move. */
+  private rect(): DOMRect {
+    if (!this.cachedRect) {
+      this.cachedRect = this.element.getBoundingClientRect();
+      requestAnimationFrame(() => {
+        this.cachedRect = null;
+      });
+    }
+    return this.cachedRect;
   }
 
   private fitHome(): void {
@@ -108,6 +145,7 @@ export class CanvasPanel {
     this.width = w;
     this.height = h;
     const dpr = window.devicePixelRatio || 1;
+    this.drawn.clear();
     for (const c of [this.staticCanvas, this.dynamicCanvas]) {
       c.width = Math.max(1, Math.round(w * dpr));
       c.height = Math.max(1, Math.round(h * dpr));
@@ -117,13 +155,17 @@ export class CanvasPanel {
   }
 
   private draw(canvas: HTMLCanvasElement, layer: DrawLayer): void {
-    const ctx = canvas.getContext('2d');
+    const ctx = this.contexts.get(canvas) ?? canvas.getContext('2d');
+    if (ctx) this.contexts.set(canvas, ctx);
     if (!ctx || this.width === 0) return;
     const dpr = canvas.width / this.width;
-    ctx.setTransform(1, 0, 0, 1, 0, 0);
-    ctx.clearRect(0, 0, canvas.width, canvas.height);
     ctx.setTransform(dpr, 0, 0, dpr, 0, 0);
-    layer(ctx, this.transform, this.width, this.height);
+    const dirty = this.drawn.get(canvas);
+    if (dirty && Number.isFinite(dirty.x + dirty.y + dirty.w + dirty.h)) ctx.clearRect(dirty.x, dirty.y, dirty.w, dirty.h);
+    else ctx.clearRect(0, 0, this.width, this.height);
+    const drawn = layer(ctx, this.transform, this.width, this.height);
+    if (drawn) this.drawn.set(canvas, drawn);
+    else this.drawn.delete(canvas);
   }
 
   private addResetButton(label: string): void {
@@ -140,7 +182,7 @@ export class CanvasPanel {
   }
 
   private local(e: MouseEvent): Vec2 {
-    const r = this.element.getBoundingClientRect();
+    const r = this.rect();
     return { x: e.clientX - r.left, y: e.clientY - r.top };
   }
 

@@ -1,6 +1,7 @@
 // One interactive handle: an invisible, focusable 44+ px target over its drawn point, whose role (drag or tap) comes from the mode.
 import type { Vec2 } from '../core';
 import type { CanvasPanel } from './CanvasPanel';
+import { timedInput } from './frameScheduler';
 
 export type HandleRole = 'drag' | 'tap' | 'inactive';
 
@@ -37,6 +38,7 @@ export class Handle {
   private pressStart: Vec2 | null = null;
   private moved = false;
   private activePointer: number | null = null;
+  private readonly shown = { transform: '', role: '', hint: '' };
 
   constructor(
     private readonly panel: CanvasPanel,
@@ -57,14 +59,23 @@ export class Handle {
   refresh(): void {
     const v = this.panel.transform.toView(this.spec.position());
     const inside = Number.isFinite(v.x) && Number.isFinite(v.y) && v.x > -40 && v.y > -40 && v.x < this.panel.width + 40 && v.y < this.panel.height + 40;
-    this.element.style.transform = `translate(${(inside ? v.x : -1000).toFixed(1)}px, ${(inside ? v.y : -1000).toFixed(1)}px)`;
+    const transform = `translate(${(inside ? v.x : -1000).toFixed(1)}px, ${(inside ? v.y : -1000).toFixed(1)}px)`;
+    // Writes only what changed: this runs every frame of a drag, and every DOM write costs style work.
+    if (transform !== this.shown.transform) {
+      this.shown.transform = transform;
+      this.element.style.transform = transform;
+    }
     const role = this.spec.role();
-    this.element.dataset.role = role;
-    this.element.tabIndex = role === 'inactive' ? -1 : 0;
-    this.element.setAttribute('aria-disabled', String(role === 'inactive'));
-    this.element.setAttribute('aria-roledescription', role === 'drag' ? 'draggable point' : role === 'tap' ? 'toggle' : 'marker');
+    if (role !== this.shown.role) {
+      this.shown.role = role;
+      this.element.dataset.role = role;
+      this.element.tabIndex = role === 'inactive' ? -1 : 0;
+      this.element.setAttribute('aria-disabled', String(role === 'inactive'));
+      this.element.setAttribute('aria-roledescription', role === 'drag' ? 'draggable point' : role === 'tap' ? 'toggle' : 'marker');
+    }
     const hint = this.spec.hint();
-    if (this.element.title !== hint) {
+    if (hint !== this.shown.hint) {
+      this.shown.hint = hint;
       this.element.title = hint;
       this.element.setAttribute('aria-description', hint);
     }
@@ -91,8 +102,10 @@ export class Handle {
       if (e.pointerId !== this.activePointer || !this.pressStart) return;
       if (Math.hypot(e.clientX - this.pressStart.x, e.clientY - this.pressStart.y) > TAP_SLOP) this.moved = true;
       if (this.spec.role() !== 'drag') return;
-      const at = this.panel.modelAt(e.clientX, e.clientY);
-      this.spec.drag?.({ x: at.x + this.grabOffset.x, y: at.y + this.grabOffset.y });
+      timedInput(() => {
+        const at = this.panel.modelAt(e.clientX, e.clientY);
+        this.spec.drag?.({ x: at.x + this.grabOffset.x, y: at.y + this.grabOffset.y });
+      });
     });
     const finish = (e: PointerEvent, cancelled: boolean): void => {
       if (e.pointerId !== this.activePointer) return;

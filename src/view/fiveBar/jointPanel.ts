@@ -1,7 +1,7 @@
 // Five-bar panel p2: the (θ1, θ2) square [−π, π]² with the red joint-space singular curves and the yellow point of the current angles.
 import { wrapAngle, type Vec2 } from '../../core';
 import type { FiveBarModel } from '../../model/FiveBarModel';
-import { CanvasPanel } from '../CanvasPanel';
+import { CanvasPanel, rectAround } from '../CanvasPanel';
 import { inputHandle, strokePolylines } from '../draw';
 import { Handle } from '../Handle';
 import { palette, SINGULAR_DASH } from '../palette';
@@ -89,6 +89,8 @@ export function fiveBarJointPanel(model: FiveBarModel, text: Catalogue, onDrag: 
         }
       }
       inputHandle(ctx, t, point(), 8);
+      const shown = [point(), ...(model.state.mode === 'ik' ? model.inverseSolutions.map(([a, b]) => ({ x: a, y: b })) : [])];
+      return rectAround(shown.map((q) => t.toView(q)), 14);
     },
   });
   handle = new Handle(panel, {

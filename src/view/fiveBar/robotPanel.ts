@@ -1,7 +1,7 @@
 // Five-bar panel p1: the robot in the XY plane, the blue workspace boundary, the red task-space singular curves (inverse mode), and its six handles.
 import { fiveBarA2, type Vec2 } from '../../core';
 import type { FiveBarModel } from '../../model/FiveBarModel';
-import { CanvasPanel } from '../CanvasPanel';
+import { CanvasPanel, rectAround } from '../CanvasPanel';
 import { bar, baseJoint, geometryHandle, grid, inputHandle, joint, openEnd, strokeArcs, strokePolylines } from '../draw';
 import { Handle, type HandleSpec } from '../Handle';
 import { BROKEN_DASH, palette, SINGULAR_DASH } from '../palette';
@@ -75,6 +75,7 @@ export function fiveBarRobotPanel(model: FiveBarModel, text: Catalogue, options:
         geometryHandle(ctx, t, p.B1);
         geometryHandle(ctx, t, p.B2);
       }
+      return rectAround([p.A1, p.A2, p.B1, p.B2, end1, end2, gripper()].map((q) => t.toView(q)), 24);
     },
   });
 

@@ -1,0 +1,46 @@
+// Frame-work benchmark: scripted ~300-frame drags on a throttled phone; prints p50, p95 and frames over 16.7 ms per scenario.
+import { test, type CDPSession, type Page } from '@playwright/test';
+
+type Scenario = { name: string; url: string; mode?: 'Inverse kinematics'; handle: string; path: (t: number) => { dx: number; dy: number } };
+
+const FRAMES = 300;
+const scenarios: Scenario[] = [
+  { name: 'five-bar forward: θ1 drag', url: './?robot=five-bar&bench', handle: 'θ1', path: (t) => ({ dx: 40 * Math.sin(2 * Math.PI * t), dy: 30 * Math.sin(4 * Math.PI * t) }) },
+  { name: 'five-bar forward: θ1θ2 drag', url: './?robot=five-bar&bench', handle: 'θ1θ2', path: (t) => ({ dx: 60 * Math.sin(2 * Math.PI * t), dy: 60 * Math.cos(2 * Math.PI * t) - 60 }) },
+  { name: 'five-bar inverse: P drag', url: './?robot=five-bar&bench', mode: 'Inverse kinematics', handle: 'P', path: (t) => ({ dx: 60 * Math.sin(2 * Math.PI * t), dy: 40 * Math.sin(4 * Math.PI * t) }) },
+  { name: 'five-bar geometry: B1 drag', url: './?robot=five-bar&bench', handle: 'B1', path: (t) => ({ dx: 30 * Math.sin(2 * Math.PI * t), dy: 30 * Math.sin(4 * Math.PI * t) }) },
+];
+
+const percentile = (sorted: number[], p: number): number => sorted[Math.min(sorted.length - 1, Math.floor(p * sorted.length))] ?? Number.NaN;
+
+async function touchDrag(session: CDPSession, page: Page, x: number, y: number, s: Scenario): Promise<void> {
+  await session.send('Input.dispatchTouchEvent', { type: 'touchStart', touchPoints: [{ x, y, id: 1 }] });
+  for (let i = 1; i <= FRAMES; i++) {
+    const { dx, dy } = s.path(i / FRAMES);
+    await session.send('Input.dispatchTouchEvent', { type: 'touchMove', touchPoints: [{ x: x + dx, y: y + dy, id: 1 }] });
+    // One move per frame, as a finger on a 60 Hz screen.
+    await page.evaluate(() => new Promise((resolve) => requestAnimationFrame(resolve)));
+  }
+  await session.send('Input.dispatchTouchEvent', { type: 'touchEnd', touchPoints: [] });
+}
+
+for (const s of scenarios) {
+  test(s.name, async ({ page }) => {
+    await page.goto(s.url);
+    if (s.mode) await page.getByRole('radio', { name: s.mode }).check();
+    const session = await page.context().newCDPSession(page);
+    await session.send('Emulation.setCPUThrottlingRate', { rate: 4 });
+    const box = await page.locator(`[data-handle="${s.handle}"]`).boundingBox();
+    if (!box) throw new Error(`no handle ${s.handle}`);
+    await page.evaluate(() => {
+      (window as unknown as { __frameWork: number[] }).__frameWork.length = 0;
+    });
+    await touchDrag(session, page, box.x + box.width / 2, box.y + box.height / 2, s);
+    const frames = await page.evaluate(() => [...(window as unknown as { __frameWork: number[] }).__frameWork]);
+    const sorted = [...frames].sort((a, b) => a - b);
+    const over = frames.filter((ms) => ms > 16.7).length;
+    console.log(
+      `${s.name.padEnd(32)} frames ${String(frames.length).padStart(4)}  p50 ${percentile(sorted, 0.5).toFixed(2)} ms  p95 ${percentile(sorted, 0.95).toFixed(2)} ms  max ${(sorted[sorted.length - 1] ?? 0).toFixed(2)} ms  over 16.7 ms: ${over}`,
+    );
+  });
+}
