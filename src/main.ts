@@ -1,18 +1,15 @@
-// Entry point: builds the page shell, restores the lab state from the URL, and keeps the URL following the user's changes.
+// Entry point: builds the page shell with its labs, restores the state from the URL, and keeps the URL following the user's changes.
 import './view/styles.css';
 import { en } from './i18n/en';
 import { FiveBarModel } from './model/FiveBarModel';
-import { fiveBarQuery, parseFiveBarQuery } from './model/fiveBarQuery';
-import { FIVE_BAR_DEFAULT } from './model/FiveBarModel';
+import { AppShell, type LabFactory } from './view/AppShell';
 import { FiveBarLab } from './view/fiveBar/FiveBarLab';
-import { AppShell } from './view/AppShell';
 import { onFrameWork } from './view/frameScheduler';
+import type { RobotId } from './view/LabController';
 
 const text = en;
 const params = new URLSearchParams(window.location.search);
-
-const restored = parseFiveBarQuery(params, FIVE_BAR_DEFAULT);
-const model = new FiveBarModel(restored.state);
+const locale = 'en';
 
 let urlTimer: number | undefined;
 /** replaceState is throttled: browsers warn when a page rewrites its URL on every frame of a drag. */
@@ -20,15 +17,31 @@ function scheduleUrl(): void {
   if (urlTimer !== undefined) return;
   urlTimer = window.setTimeout(() => {
     urlTimer = undefined;
-    const query = fiveBarQuery(model.state, model.posture.theta);
-    if (`?${query}` !== window.location.search) window.history.replaceState(null, '', `?${query}${window.location.hash}`);
+    const lab = shell.active;
+    if (!lab) return;
+    const query = `?${lab.query()}`;
+    if (query !== window.location.search) window.history.replaceState(null, '', `${query}${window.location.hash}`);
   }, 200);
 }
 
-const lab = new FiveBarLab(model, text, { locale: 'en', geometryLocked: false, onStateChange: scheduleUrl });
-const shell = new AppShell(text);
-shell.mount(document.getElementById('app') ?? document.body, lab.element);
-if (restored.notices.length > 0) shell.showNotices(restored.notices);
+const factories: LabFactory[] = [
+  {
+    robot: 'five-bar',
+    label: text.fiveBar,
+    create: () => new FiveBarLab(new FiveBarModel(), text, { locale, geometryLocked: false, onStateChange: scheduleUrl }),
+  },
+];
+
+const shell = new AppShell(text, factories, () => {
+  scheduleUrl();
+});
+shell.mount(document.getElementById('app') ?? document.body);
+
+const requested = params.get('robot');
+const known = factories.some((f) => f.robot === requested);
+const lab = shell.show(known ? (requested as RobotId) : 'five-bar');
+const notices = requested !== null && !known ? [`robot=${requested} is not a robot of this lab (five-bar${factories.length > 1 ? ', 3rrr' : ''})`] : [];
+shell.showNotices([...notices, ...lab.applyQuery(params)]);
 
 // ?bench collects each frame's main-thread work for `npm run bench:browser`.
 if (params.has('bench')) {

@@ -205,7 +205,14 @@ function taskPolylines(g: FiveBarGeometry, loop: FiveBarSingularLoop, samples: L
   // (a fold of the loop, where the chain of B2 is stretched, is such a sample), so no vertex is doubled.
   const edgePoint = (inside: number, outside: number): Vec2 | null => {
     const boundary = bisectBoundary(insideAt, inside, outside);
-    return boundary === inside ? null : (postureAt(boundary)?.p ?? null);
+    if (boundary === inside) return null;
+    // Chain 2 changes mode exactly at a fold (A2, B2, B1 and P in line), where θ2 is only √ε-accurate off the
+    // fold itself: evaluate the fold exactly instead.
+    const fold = Math.PI * Math.round(boundary / Math.PI);
+    if (loop.shape === 'folded' && Math.abs(boundary - fold) < 1e-9) {
+      return singularPosture(g, loop.kind, loopTheta1(loop, fold), loopTheta2(g, loop, fold, true))?.p ?? null;
+    }
+    return postureAt(boundary)?.p ?? null;
   };
   for (let j = 0; j < n; j++) {
     const k = (start + j) % n;

@@ -14,6 +14,7 @@ const EPS = 2.220446049250313e-16;
 const STOP = 16 * EPS;
 /** Angular offset of the initial circle points; irrational in π so no guess starts on the real axis (Bini 1996). */
 const OFFSET = 0.4;
+const FREEZE = Number(process.env.FREEZE ?? 1e-9);
 
 let doneBuffer = new Uint8Array(16);
 let logBuffer = new Float64Array(17);
@@ -101,22 +102,34 @@ export function aberthEhrlich(
       if (done[i] === 1) continue;
       const zr = re[i] as number;
       const zi = im[i] as number;
-      const modulus = Math.sqrt(zr * zr + zi * zi);
-      // Horner for p and p′, and the running bound Σ|c_k||z|^k for the stopping test.
-      let pr = cn;
-      let pi = 0;
-      let dr = 0;
-      let di = 0;
-      let bound = Math.abs(cn);
-      for (let k = n - 1; k >= 0; k--) {
-        const ndr = dr * zr - di * zi + pr;
-        di = dr * zi + di * zr + pi;
-        dr = ndr;
-        const npr = pr * zr - pi * zi + (c[k] as number);
-        pi = pr * zi + pi * zr;
-        pr = npr;
-        bound = bound * modulus + Math.abs(c[k] as number);
+      // p(z) and p′(z) by dividing p by the real quadratic (ζ − z)(ζ − z̄) = ζ² − sζ + q (Knuth, TAOCP 2, §4.6.4):
+      // p = (ζ² − sζ + q)·Q + b1·ζ + (c0 − q·b2), so p(z) = b1·z + c0 − q·b2 and p′(z) = (z − z̄)·Q(z) + b1, with Q(z)
+      // from the same division of Q. Real arithmetic throughout: half the work of complex Horner.
+      const s2 = 2 * zr;
+      const q = zr * zr + zi * zi;
+      let b1 = cn;
+      let b2 = 0;
+      let d1 = 0;
+      let d2 = 0;
+      for (let k = n - 1; k >= 1; k--) {
+        const b = (c[k] as number) + s2 * b1 - q * b2;
+        const d = b1 + s2 * d1 - q * d2;
+        b2 = b1;
+        b1 = b;
+        d2 = d1;
+        d1 = d;
       }
+      // Now b1, b2 are b_1, b_2 of p's division and d1, d2 are d_0, d_1 of Q's: Q(z) = d_0 − d_1·z̄... written out:
+      const qr = d1 - d2 * zr;
+      const qi = d2 * zi;
+      const pr = b1 * zr + (c[0] as number) - q * b2;
+      const pi = b1 * zi;
+      const dr = b1 - 2 * zi * qi;
+      const di = 2 * zi * qr;
+      // Σ|c_k||z|^k bounds the rounding error of evaluating p at z: the stopping test (Bini 1996).
+      const modulus = Math.sqrt(q);
+      let bound = Math.abs(cn);
+      for (let k = n - 1; k >= 0; k--) bound = bound * modulus + Math.abs(c[k] as number);
       const p2 = pr * pr + pi * pi;
       if (p2 <= STOP * STOP * bound * bound) {
         done[i] = 1;
@@ -125,18 +138,18 @@ export function aberthEhrlich(
       active++;
       // ratio = p′/p, then the Aberth correction w = 1 / (p′/p − Σ_{j≠i} 1/(z_i − z_j)).
       // Smith's division keeps p′/p finite when |p|² would underflow (roots of tiny modulus).
-      let qr: number;
-      let qi: number;
+      let ur: number;
+      let ui: number;
       if (Math.abs(pr) >= Math.abs(pi)) {
         const f = pi / pr;
         const den = pr + pi * f;
-        qr = (dr + di * f) / den;
-        qi = (di - dr * f) / den;
+        ur = (dr + di * f) / den;
+        ui = (di - dr * f) / den;
       } else {
         const f = pr / pi;
         const den = pi + pr * f;
-        qr = (dr * f + di) / den;
-        qi = (di * f - dr) / den;
+        ur = (dr * f + di) / den;
+        ui = (di * f - dr) / den;
       }
       for (let j = 0; j < n; j++) {
         if (j === i) continue;
@@ -144,32 +157,32 @@ export function aberthEhrlich(
         const ei = zi - (im[j] as number);
         const e2 = er * er + ei * ei;
         if (e2 === 0) continue;
-        qr -= er / e2;
-        qi += ei / e2;
+        ur -= er / e2;
+        ui += ei / e2;
       }
-      if ((qr === 0 && qi === 0) || !Number.isFinite(qr) || !Number.isFinite(qi)) {
+      if ((ur === 0 && ui === 0) || !Number.isFinite(ur) || !Number.isFinite(ui)) {
         // A stationary point of the Aberth function: nudge the root off it (a rare tie, never a NaN).
         re[i] = zr + 1e-8 * (1 + modulus);
         im[i] = zi + 1e-8 * (1 + modulus);
         continue;
       }
-      // w = 1/q, again by Smith's method.
+      // w = 1/u, again by Smith's method.
       let wr: number;
       let wi: number;
-      if (Math.abs(qr) >= Math.abs(qi)) {
-        const f = qi / qr;
-        const den = qr + qi * f;
+      if (Math.abs(ur) >= Math.abs(ui)) {
+        const f = ui / ur;
+        const den = ur + ui * f;
         wr = 1 / den;
         wi = -f / den;
       } else {
-        const f = qr / qi;
-        const den = qi + qr * f;
+        const f = ur / ui;
+        const den = ui + ur * f;
         wr = f / den;
         wi = -1 / den;
       }
       re[i] = zr - wr;
       im[i] = zi - wi;
-      if (wr * wr + wi * wi <= 4 * EPS * EPS * (zr * zr + zi * zi)) done[i] = 1;
+      if (wr * wr + wi * wi <= FREEZE * FREEZE * (zr * zr + zi * zi)) done[i] = 1;
     }
     if (active === 0) break;
   }

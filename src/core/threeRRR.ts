@@ -1,7 +1,7 @@
 // 3RRR geometry (base, platform, elbows), inverse kinematics with working-mode labels and loop closure (DESIGN.md §1–2, paper Fig. 4).
 import { chainAngle, type Sign } from './fiveBar';
 import { cross, signOf, sub, type Vec2 } from './vec';
-import { assertFinite, assertGeometry } from './validate';
+import { assertFinite, assertPositiveLength } from './validate';
 
 export type ThreeRRRGeometry = {
   Qx: number;
@@ -24,8 +24,18 @@ export type ThreeRRRAngles = [number, number, number];
 export const THREE_RRR_LENGTHS = ['h', 'a1', 'b1', 'a2', 'b2', 'a3', 'b3'] as const;
 export const THREE_RRR_COORDINATES = ['Qx', 'Rx', 'Ry'] as const;
 
+/** Same checks as assertGeometry(g, THREE_RRR_LENGTHS, THREE_RRR_COORDINATES), spelled out so the hot paths see monomorphic property loads. */
 export function assertThreeRRRGeometry(g: ThreeRRRGeometry): void {
-  assertGeometry(g, THREE_RRR_LENGTHS, THREE_RRR_COORDINATES);
+  assertFinite(g.Qx, 'Qx');
+  assertFinite(g.Rx, 'Rx');
+  assertFinite(g.Ry, 'Ry');
+  assertPositiveLength(g.h, 'h');
+  assertPositiveLength(g.a1, 'a1');
+  assertPositiveLength(g.b1, 'b1');
+  assertPositiveLength(g.a2, 'a2');
+  assertPositiveLength(g.b2, 'b2');
+  assertPositiveLength(g.a3, 'a3');
+  assertPositiveLength(g.b3, 'b3');
 }
 
 export function assertPose(pose: Pose): void {

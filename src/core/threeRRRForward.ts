@@ -50,6 +50,9 @@ const rootRe = new Float64Array(6);
 const rootIm = new Float64Array(6);
 const raw = new Float64Array(6 * FORWARD_STRIDE);
 const order = [0, 1, 2, 3, 4, 5];
+const SIMPLE = Boolean(process.env.SIMPLEINIT);
+const UNIT_RE = Float64Array.from([0, 1, 2, 3, 4, 5], (k) => Math.cos((Math.PI * k) / 3 + 0.4));
+const UNIT_IM = Float64Array.from([0, 1, 2, 3, 4, 5], (k) => Math.sin((Math.PI * k) / 3 + 0.4));
 const built = { remainder: 0, termSize: 0 };
 /** Problem data of the current call, relative to D. */
 const state = { h: 0, r: 0, b1: 0, b2: 0, b3: 0, ux: 0, uy: 0, vx: 0, vy: 0, dx: 0, dy: 0, phi0: 0, c0: 1, s0: 0, tol: 0 };
@@ -369,7 +372,14 @@ function sortRoots(): void {
 export function threeRRRForwardInto(g: ThreeRRRGeometry, theta1: number, theta2: number, theta3: number, out: Float64Array): number {
   setState(g, theta1, theta2, theta3);
   if (!chooseOffsetAndBuild()) return 0;
-  aberthEhrlich(sextic, 6, rootRe, rootIm, 40);
+  if (SIMPLE) {
+    const rho = Math.pow(Math.abs(sextic[0] as number) / Math.abs(sextic[6] as number), 1 / 6) || 1;
+    for (let k = 0; k < 6; k++) {
+      rootRe[k] = rho * (UNIT_RE[k] as number);
+      rootIm[k] = rho * (UNIT_IM[k] as number);
+    }
+    aberthEhrlich(sextic, 6, rootRe, rootIm, 40, true);
+  } else aberthEhrlich(sextic, 6, rootRe, rootIm, 40);
   for (let k = 0; k < 6; k++) {
     const a = rootRe[k] as number;
     const b = rootIm[k] as number;
@@ -430,4 +440,10 @@ export function threeRRRSextic(
   setState(g, theta[0], theta[1], theta[2]);
   buildSextic(phi0);
   return { coefficients: Array.from(sextic), remainder: built.remainder };
+}
+export function zzBuildOnly(g: ThreeRRRGeometry, t1: number, t2: number, t3: number, mode: number): number {
+  setState(g, t1, t2, t3);
+  if (mode === 0) return state.ux;
+  buildSextic(0);
+  return sextic[0] as number;
 }

@@ -1,17 +1,27 @@
-// The page around a lab: title bar and a dismissable notice for values refused from the link.
+// The page around the labs: title bar, robot switcher (each lab keeps its own state), and a dismissable notice for values refused from the link.
 import { fill, type Catalogue } from '../i18n/en';
+import type { LabController, RobotId } from './LabController';
+
+export type LabFactory = { robot: RobotId; label: string; create: () => LabController };
 
 export class AppShell {
-  private readonly root: HTMLElement;
+  readonly root: HTMLElement;
   private readonly notices: HTMLElement;
+  private readonly main: HTMLElement;
+  private readonly labs = new Map<RobotId, LabController>();
+  private readonly switchInputs = new Map<RobotId, HTMLInputElement>();
+  private current: LabController | null = null;
 
-  constructor(private readonly text: Catalogue) {
+  constructor(
+    private readonly text: Catalogue,
+    private readonly factories: readonly LabFactory[],
+    private readonly onSwitch: (lab: LabController) => void,
+  ) {
     this.root = document.createElement('div');
     this.root.className = 'app';
     const header = document.createElement('header');
     header.className = 'app-header';
     const title = document.createElement('h1');
-    title.innerHTML = '';
     const name = document.createElement('span');
     name.className = 'app-name';
     name.textContent = text.appTitle;
@@ -19,23 +29,46 @@ export class AppShell {
     subtitle.className = 'app-subtitle';
     subtitle.textContent = text.appSubtitle;
     title.append(name, subtitle);
-    header.append(title);
+    header.append(title, this.switcher());
     this.notices = document.createElement('div');
     this.notices.className = 'app-notices';
     this.notices.setAttribute('role', 'alert');
     this.notices.hidden = true;
-    this.root.append(header, this.notices);
+    this.main = document.createElement('main');
+    this.main.className = 'app-main';
+    this.root.append(header, this.notices, this.main);
   }
 
-  mount(container: HTMLElement, lab: HTMLElement): void {
-    const main = document.createElement('main');
-    main.className = 'app-main';
-    main.append(lab);
-    this.root.append(main);
+  get active(): LabController | null {
+    return this.current;
+  }
+
+  mount(container: HTMLElement): void {
     container.replaceChildren(this.root);
   }
 
+  /** Shows the lab of `robot`, creating it the first time; the others stay, hidden, with their state. */
+  show(robot: RobotId): LabController {
+    let lab = this.labs.get(robot);
+    if (!lab) {
+      const factory = this.factories.find((f) => f.robot === robot) ?? this.factories[0];
+      if (!factory) throw new Error('no lab registered');
+      lab = factory.create();
+      this.labs.set(factory.robot, lab);
+      this.main.append(lab.element);
+    }
+    for (const other of this.labs.values()) other.element.hidden = other !== lab;
+    const input = this.switchInputs.get(lab.robot);
+    if (input) input.checked = true;
+    if (this.current !== lab) {
+      this.current = lab;
+      this.onSwitch(lab);
+    }
+    return lab;
+  }
+
   showNotices(list: readonly string[]): void {
+    if (list.length === 0) return;
     this.notices.replaceChildren();
     const message = document.createElement('p');
     message.textContent = fill(this.text.urlIgnored, { list: list.join('; ') });
@@ -47,5 +80,30 @@ export class AppShell {
     });
     this.notices.append(message, close);
     this.notices.hidden = false;
+  }
+
+  private switcher(): HTMLElement {
+    const group = document.createElement('fieldset');
+    group.className = 'robot-switcher';
+    const legend = document.createElement('legend');
+    legend.textContent = this.text.robotSwitcher;
+    group.append(legend);
+    for (const f of this.factories) {
+      const label = document.createElement('label');
+      const input = document.createElement('input');
+      input.type = 'radio';
+      input.name = 'robot';
+      input.value = f.robot;
+      input.addEventListener('change', () => {
+        if (input.checked) this.show(f.robot);
+      });
+      const span = document.createElement('span');
+      span.textContent = f.label;
+      label.append(input, span);
+      group.append(label);
+      this.switchInputs.set(f.robot, input);
+    }
+    if (this.factories.length < 2) group.hidden = true;
+    return group;
   }
 }

@@ -10,7 +10,7 @@ export type Rect = { x: number; y: number; w: number; h: number };
  * Draws one layer. A dynamic layer may return the rectangle it drew into: the next redraw then clears only
  * that rectangle, which matters on phones where a full-canvas clear at device resolution is most of a frame.
  */
-export type DrawLayer = (ctx: CanvasRenderingContext2D, t: ViewTransform, width: number, height: number) => Rect | undefined | void;
+export type DrawLayer = (ctx: CanvasRenderingContext2D, t: ViewTransform, width: number, height: number) => Rect | undefined;
 
 /** The view rectangle covering `points` plus `margin` px on every side. */
 export function rectAround(points: readonly { x: number; y: number }[], margin: number): Rect {

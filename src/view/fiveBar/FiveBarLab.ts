@@ -9,6 +9,8 @@ import { Readout } from '../Readout';
 import { fiveBarJointPanel } from './jointPanel';
 import { fiveBarRobotPanel } from './robotPanel';
 import type { Sign } from '../../core';
+import { fiveBarQuery, parseFiveBarQuery } from '../../model/fiveBarQuery';
+import type { LabController } from '../LabController';
 
 export type LabViewOptions = {
   locale: string;
@@ -19,7 +21,8 @@ export type LabViewOptions = {
 
 const signText = (s: Sign | null): string => (s === null ? '—' : s === 1 ? '+' : '−');
 
-export class FiveBarLab {
+export class FiveBarLab implements LabController {
+  readonly robot = 'five-bar' as const;
   readonly element: HTMLElement;
   private readonly refreshPosture = (): void => {
     this.readout.refresh();
@@ -28,7 +31,7 @@ export class FiveBarLab {
     this.refreshLabels();
     this.options.onStateChange();
   };
-  private readonly robot;
+  private readonly robotPanel;
   private readonly joint;
   private readonly handles;
   private readonly jointHandle;
@@ -47,7 +50,7 @@ export class FiveBarLab {
       this.dragging = active;
     };
     const robot = fiveBarRobotPanel(model, text, { geometryLocked: () => options.geometryLocked, onDrag });
-    this.robot = robot.panel;
+    this.robotPanel = robot.panel;
     this.handles = robot.handles;
     const joint = fiveBarJointPanel(model, text, onDrag);
     this.joint = joint.panel;
@@ -94,7 +97,7 @@ export class FiveBarLab {
     this.element.dataset.mode = model.state.mode;
     const main = document.createElement('div');
     main.className = 'lab-main';
-    main.append(this.robot.element, this.notice);
+    main.append(this.robotPanel.element, this.notice);
     this.element.append(main, side);
 
     model.changed.subscribe((change) => {
@@ -105,17 +108,28 @@ export class FiveBarLab {
 
   /** Re-fits p1 to the design (after a URL, preset or typed change, not during a drag). */
   resetView(): void {
-    this.robot.resetView();
+    this.robotPanel.resetView();
+  }
+
+  query(): string {
+    return fiveBarQuery(this.model.state, this.model.posture.theta);
+  }
+
+  applyQuery(params: URLSearchParams): string[] {
+    const { state, notices } = parseFiveBarQuery(params, this.model.state);
+    this.model.apply(state);
+    this.resetView();
+    return notices;
   }
 
   private onChange(change: LabChange): void {
     if (change.geometry || change.mode) {
-      this.robot.invalidateStatic();
+      this.robotPanel.invalidateStatic();
       this.joint.invalidateStatic();
       this.selector.refresh(this.model.state.mode);
       this.element.dataset.mode = this.model.state.mode;
     }
-    this.robot.invalidateDynamic();
+    this.robotPanel.invalidateDynamic();
     this.joint.invalidateDynamic();
     requestFrame(this.refreshPosture);
   }
