@@ -23,16 +23,10 @@ import {
 import { Emitter } from './Emitter';
 import { fiveBarPosture, type FiveBarInputs, type FiveBarPosture } from './fiveBarPosture';
 import type { KinematicsMode, LabChange } from './labTypes';
+import { FIVE_BAR_PRESETS, type Preset } from './fiveBarPresets';
 import { LENGTH_RANGE, OFFSET_RANGE } from './limits';
 
-export const FIVE_BAR_DEFAULT: FiveBarInputs = {
-  mode: 'fk',
-  geometry: { b: 1, L1: 1, L2: 1.4, L3: 1.4, L4: 1 },
-  theta: [(2 * Math.PI) / 3, Math.PI / 3],
-  target: { x: 0.5, y: 0.866 + Math.sqrt(1.96 - 1) },
-  assemblyMode: 1,
-  workingModes: [-1, 1],
-};
+export const FIVE_BAR_DEFAULT: FiveBarInputs = (FIVE_BAR_PRESETS[0] as Preset<FiveBarInputs>).state;
 
 const sign = (v: number): Sign => (v < 0 ? -1 : 1);
 const flip = (s: Sign): Sign => (s === 1 ? -1 : 1);

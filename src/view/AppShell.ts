@@ -1,13 +1,27 @@
-// The page around the labs: title bar, robot switcher (each lab keeps its own state), and a dismissable notice for values refused from the link.
+// The page around the labs: title bar with the robot switcher (each lab keeps its own state), the tools row, and a dismissable notice for refused values.
 import { fill, type Catalogue } from '../i18n/en';
+import { LANGUAGE_NAMES } from '../i18n';
+import { LANGUAGES, type Language } from '../model/pageOptions';
 import type { LabController, RobotId } from './LabController';
 
 export type LabFactory = { robot: RobotId; label: string; create: () => LabController };
 
+export type ShellActions = {
+  copyLink: () => void;
+  reset: () => void;
+  preset: (id: string) => void;
+  share: () => void;
+  language: (lang: Language) => void;
+  switched: (lab: LabController) => void;
+};
+
 export class AppShell {
   readonly root: HTMLElement;
+  /** The tools row, where features add their buttons (e.g. the parameter sheet). */
+  readonly tools: HTMLElement;
   private readonly notices: HTMLElement;
   private readonly main: HTMLElement;
+  private readonly presetSelect: HTMLSelectElement;
   private readonly labs = new Map<RobotId, LabController>();
   private readonly switchInputs = new Map<RobotId, HTMLInputElement>();
   private current: LabController | null = null;
@@ -15,10 +29,12 @@ export class AppShell {
   constructor(
     private readonly text: Catalogue,
     private readonly factories: readonly LabFactory[],
-    private readonly onSwitch: (lab: LabController) => void,
+    private readonly actions: ShellActions,
+    language: Language,
+    embed: boolean,
   ) {
     this.root = document.createElement('div');
-    this.root.className = 'app';
+    this.root.className = embed ? 'app app-embed' : 'app';
     const header = document.createElement('header');
     header.className = 'app-header';
     const title = document.createElement('h1');
@@ -30,13 +46,52 @@ export class AppShell {
     subtitle.textContent = text.appSubtitle;
     title.append(name, subtitle);
     header.append(title, this.switcher());
+
+    this.tools = document.createElement('div');
+    this.tools.className = 'app-tools';
+    this.tools.setAttribute('role', 'toolbar');
+    this.tools.setAttribute('aria-label', text.toolbar);
+    this.presetSelect = document.createElement('select');
+    this.presetSelect.className = 'preset-select';
+    this.presetSelect.setAttribute('aria-label', text.preset);
+    this.presetSelect.addEventListener('change', () => {
+      const id = this.presetSelect.value;
+      this.presetSelect.value = '';
+      if (id) actions.preset(id);
+    });
+    const languageSelect = document.createElement('select');
+    languageSelect.className = 'language-select';
+    languageSelect.setAttribute('aria-label', text.language);
+    for (const lang of LANGUAGES) {
+      const o = document.createElement('option');
+      o.value = lang;
+      o.lang = lang;
+      o.textContent = LANGUAGE_NAMES[lang];
+      languageSelect.append(o);
+    }
+    languageSelect.value = language;
+    languageSelect.addEventListener('change', () => {
+      actions.language(languageSelect.value as Language);
+    });
+    this.tools.append(
+      this.button(text.copyLink, 'copy-link', actions.copyLink),
+      this.button(text.reset, 'reset', actions.reset),
+      this.presetSelect,
+      this.button(text.share, 'share', actions.share),
+      languageSelect,
+    );
+
     this.notices = document.createElement('div');
     this.notices.className = 'app-notices';
     this.notices.setAttribute('role', 'alert');
     this.notices.hidden = true;
     this.main = document.createElement('main');
     this.main.className = 'app-main';
-    this.root.append(header, this.notices, this.main);
+    if (embed) {
+      header.hidden = true;
+      this.tools.hidden = true;
+    }
+    this.root.append(header, this.tools, this.notices, this.main);
   }
 
   get active(): LabController | null {
@@ -62,16 +117,23 @@ export class AppShell {
     if (input) input.checked = true;
     if (this.current !== lab) {
       this.current = lab;
-      this.onSwitch(lab);
+      this.refreshPresets(lab);
+      this.actions.switched(lab);
     }
     return lab;
   }
 
   showNotices(list: readonly string[]): void {
     if (list.length === 0) return;
+    this.showMessage(fill(this.text.urlIgnored, { list: list.join('; ') }));
+  }
+
+  /** A message that stays until dismissed (refused values, a link to copy by hand). */
+  showMessage(text: string, extra?: HTMLElement): void {
     this.notices.replaceChildren();
     const message = document.createElement('p');
-    message.textContent = fill(this.text.urlIgnored, { list: list.join('; ') });
+    message.textContent = text;
+    if (extra) message.append(' ', extra);
     const close = document.createElement('button');
     close.type = 'button';
     close.textContent = this.text.dismiss;
@@ -80,6 +142,46 @@ export class AppShell {
     });
     this.notices.append(message, close);
     this.notices.hidden = false;
+  }
+
+  /** A short confirmation near the tools that fades by itself (the live region says it too). */
+  flash(message: string): void {
+    let toast = this.root.querySelector<HTMLElement>('.toast');
+    if (!toast) {
+      toast = document.createElement('p');
+      toast.className = 'toast';
+      toast.setAttribute('aria-hidden', 'true');
+      this.root.append(toast);
+    }
+    toast.textContent = message;
+    toast.hidden = false;
+    const shown = toast;
+    window.setTimeout(() => {
+      shown.hidden = true;
+    }, 2000);
+  }
+
+  private refreshPresets(lab: LabController): void {
+    const choose = document.createElement('option');
+    choose.value = '';
+    choose.textContent = this.text.presetChoose;
+    const options = lab.presets.map((p) => {
+      const o = document.createElement('option');
+      o.value = p.id;
+      o.textContent = p.label;
+      return o;
+    });
+    this.presetSelect.replaceChildren(choose, ...options);
+    this.presetSelect.value = '';
+  }
+
+  private button(label: string, name: string, onClick: () => void): HTMLButtonElement {
+    const b = document.createElement('button');
+    b.type = 'button';
+    b.className = `tool tool-${name}`;
+    b.textContent = label;
+    b.addEventListener('click', onClick);
+    return b;
   }
 
   private switcher(): HTMLElement {

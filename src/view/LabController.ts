@@ -1,14 +1,37 @@
-// What the page shell needs from a lab: its element, its URL state both ways, and a view reset.
+// What the page shell needs from a lab: its element, its URL state both ways, presets, a plain-language summary, and a view reset.
+import type { KinematicsMode } from '../model/labTypes';
+import type { PanelId } from '../model/pageOptions';
 
 export type RobotId = 'five-bar' | '3rrr';
+
+export type LabViewOptions = {
+  /** BCP 47 tag for number formatting. */
+  locale: string;
+  /** Magenta geometry handles are off (lock=geometry). */
+  geometryLocked: boolean;
+  /** The one mode this lab may use (modes=fk|ik), or null for both. */
+  fixedMode: KinematicsMode | null;
+  /** Panels shown (panels=); p1 is always shown. */
+  panels: ReadonlySet<PanelId>;
+  /** Called once per frame in which the state changed (URL, announcements, embedding). */
+  onStateChange: () => void;
+};
 
 export interface LabController {
   readonly robot: RobotId;
   readonly element: HTMLElement;
+  /** True while a pointer drags one of its handles. */
+  readonly dragging: boolean;
   /** The lab's state as a URL query (no leading "?"). */
   query(): string;
   /** Applies a URL query on top of the current state; returns a notice for every refused value. */
   applyQuery(params: URLSearchParams): string[];
+  /** Named designs, with their display names. */
+  readonly presets: readonly { id: string; label: string }[];
+  /** Loads a named design; false when there is none of that name. */
+  applyPreset(id: string): boolean;
+  /** What the robot is doing, in words, for the live region. */
+  describe(): string;
   /** Fits the robot panel to the design again. */
   resetView(): void;
 }

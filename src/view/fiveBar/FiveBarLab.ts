@@ -10,16 +10,17 @@ import { fiveBarJointPanel } from './jointPanel';
 import { fiveBarRobotPanel } from './robotPanel';
 import type { Sign } from '../../core';
 import { fiveBarQuery, parseFiveBarQuery } from '../../model/fiveBarQuery';
-import type { LabController } from '../LabController';
+import type { LabController, LabViewOptions } from '../LabController';
+import { FIVE_BAR_PRESETS } from '../../model/fiveBarPresets';
+import type { MessageKey } from '../../i18n/en';
 
-export type LabViewOptions = {
-  locale: string;
-  geometryLocked: boolean;
-  /** Called once per frame in which the state changed (URL, announcements, embedding). */
-  onStateChange: () => void;
-};
 
 const signText = (s: Sign | null): string => (s === null ? '—' : s === 1 ? '+' : '−');
+const PRESET_LABELS: Record<string, MessageKey> = {
+  default: 'presetDefault',
+  'wide-workspace': 'presetWideWorkspace',
+  asymmetric: 'presetAsymmetric',
+};
 
 export class FiveBarLab implements LabController {
   readonly robot = 'five-bar' as const;
@@ -100,6 +101,15 @@ export class FiveBarLab implements LabController {
     main.append(this.robotPanel.element, this.notice);
     this.element.append(main, side);
 
+    if (options.fixedMode) {
+      model.setMode(options.fixedMode);
+      this.selector.element.hidden = true;
+    }
+    this.joint.element.hidden = !options.panels.has('p2');
+    if (!options.panels.has('p3')) this.selector.element.hidden = true;
+    this.readout.element.hidden = !options.panels.has('p4');
+    side.hidden = !options.panels.has('p2') && this.selector.element.hidden && !options.panels.has('p4');
+
     model.changed.subscribe((change) => {
       this.onChange(change);
     });
@@ -111,13 +121,44 @@ export class FiveBarLab implements LabController {
     this.robotPanel.resetView();
   }
 
+  get presets(): { id: string; label: string }[] {
+    return FIVE_BAR_PRESETS.map((p) => ({ id: p.id, label: this.text[PRESET_LABELS[p.id] ?? 'presetDefault'] }));
+  }
+
+  applyPreset(id: string): boolean {
+    const preset = FIVE_BAR_PRESETS.find((p) => p.id === id);
+    if (!preset) return false;
+    this.model.apply({ ...preset.state, mode: this.options.fixedMode ?? preset.state.mode });
+    this.resetView();
+    return true;
+  }
+
+  describe(): string {
+    const p = this.model.posture;
+    if (!p.closed) return this.notice.textContent;
+    const f = (v: number, d: number): string => formatFixedLocale(this.options.locale, v, d);
+    const wm = p.workingModes ?? [1, 1];
+    return fill(this.text.announceFiveBar, {
+      t1: f((p.theta[0] * 180) / Math.PI, 1),
+      t2: f((p.theta[1] * 180) / Math.PI, 1),
+      x: f(p.P?.x ?? 0, 2),
+      y: f(p.P?.y ?? 0, 2),
+      asm: signText(p.assemblyMode),
+      wm: `${signText(wm[0])}${signText(wm[1])}`,
+    });
+  }
+
   query(): string {
     return fiveBarQuery(this.model.state, this.model.posture.theta);
   }
 
   applyQuery(params: URLSearchParams): string[] {
     const { state, notices } = parseFiveBarQuery(params, this.model.state);
-    this.model.apply(state);
+    if (this.options.fixedMode && state.mode !== this.options.fixedMode) {
+      if (params.has('mode')) notices.push(`mode=${params.get('mode') ?? ''} is not available here (modes=${this.options.fixedMode})`);
+      this.model.apply({ ...state, mode: this.model.state.mode });
+      this.model.setMode(this.options.fixedMode);
+    } else this.model.apply(state);
     this.resetView();
     return notices;
   }

@@ -1,0 +1,23 @@
+// Chooses the language (lang= or the browser's) and gives its catalogue, falling back to English key by key.
+import type { Language } from '../model/pageOptions';
+import { en, type Catalogue } from './en';
+import { es } from './es';
+
+const catalogues: Record<Language, Partial<Catalogue>> = { en, es };
+
+export function catalogue(lang: Language): Catalogue {
+  return { ...en, ...catalogues[lang] };
+}
+
+/** The explicit choice, else the first browser language we have, else English. */
+export function pickLanguage(explicit: Language | null, browserLanguages: readonly string[]): Language {
+  if (explicit) return explicit;
+  for (const tag of browserLanguages) {
+    const base = tag.toLowerCase().split('-')[0];
+    if (base === 'es' || base === 'en') return base;
+  }
+  return 'en';
+}
+
+/** Short names keep the tools row on one line on a phone; the select itself is labelled "Language". */
+export const LANGUAGE_NAMES: Record<Language, string> = { en: 'EN', es: 'ES' };

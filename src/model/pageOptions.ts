@@ -1,0 +1,98 @@
+// Page-level URL options an instructor sets for embedding: embed, lock, modes, panels, parent, lang, preset; refused values become notices.
+import type { KinematicsMode } from './labTypes';
+
+export type PanelId = 'p1' | 'p2' | 'p3' | 'p4';
+export const PANEL_IDS: readonly PanelId[] = ['p1', 'p2', 'p3', 'p4'];
+export type Language = 'en' | 'es';
+export const LANGUAGES: readonly Language[] = ['en', 'es'];
+
+export type PageOptions = {
+  /** The lab alone, without the page chrome, fitting its frame. */
+  embed: boolean;
+  /** Geometry (magenta) handles are off. */
+  lockGeometry: boolean;
+  /** A fixed kinematics mode (the selector is hidden), or null for both. */
+  fixedMode: KinematicsMode | null;
+  /** Panels shown; p1 (the robot) is always shown. */
+  panels: ReadonlySet<PanelId>;
+  /** Origins trusted to send "set state" messages. */
+  parents: readonly string[];
+  /** Explicit language, or null to follow the browser. */
+  lang: Language | null;
+  /** Named preset to start from, or null. */
+  preset: string | null;
+};
+
+export const DEFAULT_PAGE_OPTIONS: PageOptions = {
+  embed: false,
+  lockGeometry: false,
+  fixedMode: null,
+  panels: new Set(PANEL_IDS),
+  parents: [],
+  lang: null,
+  preset: null,
+};
+
+/** A web origin such as https://course.example.edu (scheme, host, optional port; nothing else). */
+export function isOrigin(text: string): boolean {
+  try {
+    const url = new URL(text);
+    return (url.protocol === 'https:' || url.protocol === 'http:') && url.origin === text;
+  } catch {
+    return false;
+  }
+}
+
+export function parsePageOptions(params: URLSearchParams): { options: PageOptions; notices: string[] } {
+  const notices: string[] = [];
+  const options: PageOptions = { ...DEFAULT_PAGE_OPTIONS };
+  const embed = params.get('embed');
+  if (embed !== null) {
+    if (embed === '1' || embed === '0') options.embed = embed === '1';
+    else notices.push(`embed=${embed} must be 1 or 0`);
+  }
+  const lock = params.get('lock');
+  if (lock !== null) {
+    if (lock === 'geometry' || lock === '') options.lockGeometry = lock === 'geometry';
+    else notices.push(`lock=${lock} must be geometry`);
+  }
+  const modes = params.get('modes');
+  if (modes !== null) {
+    if (modes === 'fk' || modes === 'ik') options.fixedMode = modes;
+    else if (modes !== 'both' && modes !== 'fk,ik') notices.push(`modes=${modes} must be fk, ik or both`);
+  }
+  const panels = params.get('panels');
+  if (panels !== null) {
+    const list = panels.split(',').map((p) => p.trim()).filter((p) => p !== '');
+    const bad = list.filter((p) => !(PANEL_IDS as readonly string[]).includes(p));
+    if (bad.length > 0 || list.length === 0) notices.push(`panels=${panels} must list p1, p2, p3, p4`);
+    else options.panels = new Set(['p1', ...list] as PanelId[]);
+  }
+  const parent = params.get('parent');
+  if (parent !== null) {
+    const list = parent.split(',').map((p) => p.trim()).filter((p) => p !== '');
+    const bad = list.filter((p) => !isOrigin(p));
+    if (bad.length > 0) notices.push(`parent=${bad.join(',')} is not an origin such as https://example.org`);
+    options.parents = list.filter(isOrigin);
+  }
+  const lang = params.get('lang');
+  if (lang !== null) {
+    if ((LANGUAGES as readonly string[]).includes(lang)) options.lang = lang as Language;
+    else notices.push(`lang=${lang} must be en or es`);
+  }
+  const preset = params.get('preset');
+  if (preset !== null) options.preset = preset;
+  return { options, notices };
+}
+
+/** The page options as query entries, only where they differ from the defaults (for shared links). */
+export function pageOptionEntries(o: PageOptions): [string, string][] {
+  const out: [string, string][] = [];
+  if (o.embed) out.push(['embed', '1']);
+  if (o.lockGeometry) out.push(['lock', 'geometry']);
+  if (o.fixedMode) out.push(['modes', o.fixedMode]);
+  if (o.panels.size < PANEL_IDS.length) out.push(['panels', PANEL_IDS.filter((p) => o.panels.has(p)).join(',')]);
+  if (o.parents.length > 0) out.push(['parent', o.parents.join(',')]);
+  if (o.lang) out.push(['lang', o.lang]);
+  return out;
+}

@@ -1,0 +1,137 @@
+// The share/embed dialog: every page-level URL option (embed, lock, modes, panels, parent) as a control, with the link and a copy-ready iframe snippet.
+import type { Catalogue } from '../i18n/en';
+import { isOrigin, PANEL_IDS, type PageOptions, type PanelId } from '../model/pageOptions';
+import { copyText } from './clipboard';
+
+export type ShareChoice = Pick<PageOptions, 'embed' | 'lockGeometry' | 'fixedMode' | 'panels' | 'parents'>;
+
+export class ShareDialog {
+  readonly element: HTMLDialogElement;
+  private readonly link: HTMLInputElement;
+  private readonly snippet: HTMLTextAreaElement;
+  private readonly embed: HTMLInputElement;
+  private readonly lock: HTMLInputElement;
+  private readonly modes: HTMLSelectElement;
+  private readonly panels = new Map<PanelId, HTMLInputElement>();
+  private readonly parent: HTMLInputElement;
+
+  constructor(
+    private readonly text: Catalogue,
+    /** Builds the URL of the current state with these page options. */
+    private readonly urlFor: (choice: ShareChoice) => string,
+  ) {
+    const d = document.createElement('dialog');
+    d.className = 'share-dialog';
+    d.setAttribute('aria-labelledby', 'share-title');
+    const title = document.createElement('h2');
+    title.id = 'share-title';
+    title.textContent = text.shareTitle;
+    const form = document.createElement('form');
+    form.method = 'dialog';
+    this.embed = this.checkbox(form, text.shareEmbedOnly, 'share-embed');
+    this.lock = this.checkbox(form, text.shareLock, 'share-lock');
+    const modesLabel = document.createElement('label');
+    modesLabel.className = 'share-row';
+    modesLabel.textContent = `${text.shareModes} `;
+    this.modes = document.createElement('select');
+    for (const [value, label] of [['both', text.shareModesBoth], ['fk', text.shareModesFk], ['ik', text.shareModesIk]] as const) {
+      const o = document.createElement('option');
+      o.value = value;
+      o.textContent = label;
+      this.modes.append(o);
+    }
+    modesLabel.append(this.modes);
+    form.append(modesLabel);
+    const panels = document.createElement('fieldset');
+    panels.className = 'share-panels';
+    const legend = document.createElement('legend');
+    legend.textContent = text.sharePanels;
+    panels.append(legend);
+    const panelNames: Record<PanelId, string> = { p1: 'p1', p2: text.panelP2, p3: text.panelP3, p4: text.panelP4 };
+    for (const id of PANEL_IDS.filter((p) => p !== 'p1')) {
+      this.panels.set(id, this.checkbox(panels, panelNames[id], `share-${id}`, true));
+    }
+    form.append(panels);
+    const parentLabel = document.createElement('label');
+    parentLabel.className = 'share-row share-column';
+    parentLabel.textContent = text.shareParent;
+    this.parent = document.createElement('input');
+    this.parent.type = 'text';
+    this.parent.placeholder = 'https://course.example.edu';
+    this.parent.autocomplete = 'off';
+    parentLabel.append(this.parent);
+    form.append(parentLabel);
+    this.link = document.createElement('input');
+    this.link.readOnly = true;
+    this.snippet = document.createElement('textarea');
+    this.snippet.readOnly = true;
+    this.snippet.rows = 3;
+    form.append(this.output(text.shareLink, this.link), this.output(text.shareEmbed, this.snippet));
+    const close = document.createElement('button');
+    close.type = 'submit';
+    close.textContent = text.close;
+    close.className = 'share-close';
+    form.append(close);
+    form.addEventListener('input', () => {
+      this.update();
+    });
+    d.append(title, form);
+    this.element = d;
+  }
+
+  open(): void {
+    this.update();
+    if (typeof this.element.showModal === 'function') this.element.showModal();
+    else this.element.setAttribute('open', '');
+  }
+
+  private choice(): ShareChoice {
+    const mode = this.modes.value;
+    return {
+      embed: this.embed.checked,
+      lockGeometry: this.lock.checked,
+      fixedMode: mode === 'fk' || mode === 'ik' ? mode : null,
+      panels: new Set(['p1', ...[...this.panels].filter(([, box]) => box.checked).map(([id]) => id)] as PanelId[]),
+      parents: this.parent.value.split(',').map((s) => s.trim()).filter(isOrigin),
+    };
+  }
+
+  private update(): void {
+    const url = this.urlFor(this.choice());
+    this.link.value = url;
+    this.snippet.value = `<iframe src="${url.replace(/&/g, '&amp;').replace(/"/g, '&quot;')}" title="m-PaRoLa" width="800" height="600" style="border:0;max-width:100%" allow="clipboard-write"></iframe>`;
+  }
+
+  private checkbox(parent: HTMLElement, label: string, id: string, checked = false): HTMLInputElement {
+    const row = document.createElement('label');
+    row.className = 'share-row';
+    const box = document.createElement('input');
+    box.type = 'checkbox';
+    box.id = id;
+    box.checked = checked;
+    row.append(box, document.createTextNode(` ${label}`));
+    parent.append(row);
+    return box;
+  }
+
+  private output(label: string, field: HTMLInputElement | HTMLTextAreaElement): HTMLElement {
+    const wrap = document.createElement('div');
+    wrap.className = 'share-output';
+    const l = document.createElement('label');
+    l.textContent = label;
+    const id = `share-out-${label.replace(/\W+/g, '-').toLowerCase()}`;
+    field.id = id;
+    l.htmlFor = id;
+    const copy = document.createElement('button');
+    copy.type = 'button';
+    copy.textContent = this.text.copy;
+    copy.addEventListener('click', () => {
+      void copyText(field.value).then((ok) => {
+        copy.textContent = ok ? this.text.copied : this.text.copy;
+        if (!ok) field.select();
+      });
+    });
+    wrap.append(l, field, copy);
+    return wrap;
+  }
+}
