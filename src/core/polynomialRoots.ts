@@ -14,9 +14,20 @@ const EPS = 2.220446049250313e-16;
 const STOP = 16 * EPS;
 /** Angular offset of the initial circle points; irrational in π so no guess starts on the real axis (Bini 1996). */
 const OFFSET = 0.4;
-const FREEZE = Number(process.env.FREEZE ?? 1e-9);
+/**
+ * A root whose Aberth correction is below FREEZE·|z| is frozen after that correction: convergence is cubic near a
+ * simple root, so the correction already carried it to rounding level, and re-evaluating it would only confirm that.
+ */
+const FREEZE = 1e-10;
+/** Below NEAR·|z| a root is close enough that the rounding-error stopping test is worth evaluating. */
+const NEAR = 1e-3;
+/** |p|² and |u|² inside (TINY, HUGE) divide directly; outside it Smith's scaled division avoids under/overflow. */
+const TINY = 1e-290;
+const HUGE = 1e290;
 
 let doneBuffer = new Uint8Array(16);
+let nearBuffer = new Uint8Array(16);
+let absBuffer = new Float64Array(17);
 let logBuffer = new Float64Array(17);
 
 /**
@@ -90,10 +101,20 @@ export function aberthEhrlich(
     return 0;
   }
   if (!warmStart) aberthInitialGuesses(c, n, re, im);
-  if (doneBuffer.length < n) doneBuffer = new Uint8Array(n);
+  if (doneBuffer.length < n) {
+    doneBuffer = new Uint8Array(n);
+    nearBuffer = new Uint8Array(n);
+  }
+  const near = nearBuffer;
+  near.fill(0, 0, n);
+  if (absBuffer.length < n + 1) absBuffer = new Float64Array(n + 1);
   const done = doneBuffer;
   done.fill(0, 0, n);
+  const abs = absBuffer;
+  for (let k = 0; k <= n; k++) abs[k] = Math.abs(c[k] as number);
   const cn = c[n] as number;
+  const c0 = c[0] as number;
+  const absCn = Math.abs(cn);
   let sweep = 0;
   while (sweep < maxIterations) {
     sweep++;
@@ -112,8 +133,9 @@ export function aberthEhrlich(
       let d1 = 0;
       let d2 = 0;
       for (let k = n - 1; k >= 1; k--) {
-        const b = (c[k] as number) + s2 * b1 - q * b2;
-        const d = b1 + s2 * d1 - q * d2;
+        // (c_k − q·b2) does not wait for b1: written this way the dependency chain is one multiply-add per step.
+        const b = (c[k] as number) - q * b2 + s2 * b1;
+        const d = b1 - q * d2 + s2 * d1;
         b2 = b1;
         b1 = b;
         d2 = d1;
@@ -122,25 +144,35 @@ export function aberthEhrlich(
       // Now b1, b2 are b_1, b_2 of p's division and d1, d2 are d_0, d_1 of Q's: Q(z) = d_0 − d_1·z̄... written out:
       const qr = d1 - d2 * zr;
       const qi = d2 * zi;
-      const pr = b1 * zr + (c[0] as number) - q * b2;
+      const pr = b1 * zr + c0 - q * b2;
       const pi = b1 * zi;
       const dr = b1 - 2 * zi * qi;
       const di = 2 * zi * qr;
-      // Σ|c_k||z|^k bounds the rounding error of evaluating p at z: the stopping test (Bini 1996).
-      const modulus = Math.sqrt(q);
-      let bound = Math.abs(cn);
-      for (let k = n - 1; k >= 0; k--) bound = bound * modulus + Math.abs(c[k] as number);
       const p2 = pr * pr + pi * pi;
-      if (p2 <= STOP * STOP * bound * bound) {
+      const modulus = Math.sqrt(q);
+      if (p2 === 0) {
         done[i] = 1;
         continue;
       }
+      if (near[i] === 1) {
+        // Σ|c_k||z|^k bounds the rounding error of evaluating p at z: the stopping test (Bini 1996). Only worth
+        // computing once the root is close (its last correction was small).
+        let bound = absCn;
+        for (let k = n - 1; k >= 0; k--) bound = bound * modulus + (abs[k] as number);
+        if (p2 <= STOP * STOP * bound * bound) {
+          done[i] = 1;
+          continue;
+        }
+      }
       active++;
       // ratio = p′/p, then the Aberth correction w = 1 / (p′/p − Σ_{j≠i} 1/(z_i − z_j)).
-      // Smith's division keeps p′/p finite when |p|² would underflow (roots of tiny modulus).
       let ur: number;
       let ui: number;
-      if (Math.abs(pr) >= Math.abs(pi)) {
+      if (p2 > TINY && p2 < HUGE) {
+        ur = (dr * pr + di * pi) / p2;
+        ui = (di * pr - dr * pi) / p2;
+      } else if (Math.abs(pr) >= Math.abs(pi)) {
+        // Smith's division keeps p′/p finite when |p|² would underflow (roots of tiny modulus).
         const f = pi / pr;
         const den = pr + pi * f;
         ur = (dr + di * f) / den;
@@ -166,10 +198,14 @@ export function aberthEhrlich(
         im[i] = zi + 1e-8 * (1 + modulus);
         continue;
       }
-      // w = 1/u, again by Smith's method.
+      // w = 1/u, again directly or by Smith's method.
       let wr: number;
       let wi: number;
-      if (Math.abs(ur) >= Math.abs(ui)) {
+      const u2 = ur * ur + ui * ui;
+      if (u2 > TINY && u2 < HUGE) {
+        wr = ur / u2;
+        wi = -ui / u2;
+      } else if (Math.abs(ur) >= Math.abs(ui)) {
         const f = ui / ur;
         const den = ur + ui * f;
         wr = 1 / den;
@@ -182,7 +218,9 @@ export function aberthEhrlich(
       }
       re[i] = zr - wr;
       im[i] = zi - wi;
-      if (wr * wr + wi * wi <= FREEZE * FREEZE * (zr * zr + zi * zi)) done[i] = 1;
+      const w2 = wr * wr + wi * wi;
+      if (w2 <= FREEZE * FREEZE * q) done[i] = 1;
+      else if (w2 <= NEAR * NEAR * q) near[i] = 1;
     }
     if (active === 0) break;
   }

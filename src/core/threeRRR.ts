@@ -50,6 +50,12 @@ export function assertAngles(theta: readonly [number, number, number]): void {
   assertFinite(theta[2], 'theta3');
 }
 
+// Module-local handle on the shared chain solver: one lookup at load instead of one per call through the module
+// namespace (dev servers and test runners compile imports to namespace property reads).
+const solveChain = chainAngle;
+/** Base joint P, shared (never mutated: chainAngle only reads its points). */
+const ORIGIN: Vec2 = { x: 0, y: 0 };
+
 /** Platform circumradius r = h/√3. */
 export const platformRadius = (g: ThreeRRRGeometry): number => g.h / Math.sqrt(3);
 
@@ -108,23 +114,14 @@ export const THREE_RRR_WORKING_MODES: readonly ThreeRRRWorkingModes[] = [
   [-1, -1, -1],
 ];
 
-/** Each chain's crank angle is one circle–circle intersection (chainAngle), per working mode. */
-function chainAngles(g: ThreeRRRGeometry, A: Vec2, B: Vec2, C: Vec2, mode: Sign): [number | null, number | null, number | null] {
-  return [
-    chainAngle({ x: 0, y: 0 }, g.a1, A, g.b1, mode),
-    chainAngle({ x: g.Qx, y: 0 }, g.a2, B, g.b2, mode),
-    chainAngle({ x: g.Rx, y: g.Ry }, g.a3, C, g.b3, mode),
-  ];
-}
-
 /** Inverse solution for the given working modes, or null when some chain cannot reach its platform vertex. */
 export function threeRRRInverseBranch(g: ThreeRRRGeometry, pose: Pose, workingModes: ThreeRRRWorkingModes): ThreeRRRAngles | null {
   assertThreeRRRGeometry(g);
   assertPose(pose);
   const { A, B, C } = vertices(pose.x, pose.y, Math.cos(pose.phi), Math.sin(pose.phi), platformRadius(g));
-  const t1 = chainAngle({ x: 0, y: 0 }, g.a1, A, g.b1, workingModes[0]);
-  const t2 = chainAngle({ x: g.Qx, y: 0 }, g.a2, B, g.b2, workingModes[1]);
-  const t3 = chainAngle({ x: g.Rx, y: g.Ry }, g.a3, C, g.b3, workingModes[2]);
+  const t1 = solveChain(ORIGIN, g.a1, A, g.b1, workingModes[0]);
+  const t2 = solveChain({ x: g.Qx, y: 0 }, g.a2, B, g.b2, workingModes[1]);
+  const t3 = solveChain({ x: g.Rx, y: g.Ry }, g.a3, C, g.b3, workingModes[2]);
   return t1 === null || t2 === null || t3 === null ? null : [t1, t2, t3];
 }
 
@@ -136,11 +133,19 @@ export function threeRRRInverse(g: ThreeRRRGeometry, pose: Pose): ThreeRRRAngles
   assertThreeRRRGeometry(g);
   assertPose(pose);
   const { A, B, C } = vertices(pose.x, pose.y, Math.cos(pose.phi), Math.sin(pose.phi), platformRadius(g));
-  const plus = chainAngles(g, A, B, C, 1);
-  const minus = chainAngles(g, A, B, C, -1);
-  const [p1, p2, p3] = plus;
-  const [m1, m2, m3] = minus;
-  if (p1 === null || p2 === null || p3 === null || m1 === null || m2 === null || m3 === null) return [];
+  const Q = { x: g.Qx, y: 0 };
+  const R = { x: g.Rx, y: g.Ry };
+  // Each chain's crank angle is one circle–circle intersection (chainAngle), for each working mode; stop at the first miss.
+  const p1 = solveChain(ORIGIN, g.a1, A, g.b1, 1);
+  if (p1 === null) return [];
+  const m1 = solveChain(ORIGIN, g.a1, A, g.b1, -1);
+  const p2 = solveChain(Q, g.a2, B, g.b2, 1);
+  if (m1 === null || p2 === null) return [];
+  const m2 = solveChain(Q, g.a2, B, g.b2, -1);
+  const p3 = solveChain(R, g.a3, C, g.b3, 1);
+  if (m2 === null || p3 === null) return [];
+  const m3 = solveChain(R, g.a3, C, g.b3, -1);
+  if (m3 === null) return [];
   return [
     [p1, p2, p3],
     [p1, p2, m3],

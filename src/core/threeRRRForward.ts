@@ -16,12 +16,17 @@
 //     circles instead (circleIntersection), keeping the candidate that best closes the third loop.
 import { circleIntersection } from './circleIntersection';
 import { aberthEhrlich, type Complex } from './polynomialRoots';
-import { assertAngles, assertThreeRRRGeometry, platformRadius, type Pose, type ThreeRRRGeometry } from './threeRRR';
+import { assertAngles, assertThreeRRRGeometry, type Pose, type ThreeRRRGeometry } from './threeRRR';
 import { wrapAngle, type Vec2 } from './vec';
 
 export type ForwardRoot = { phi: Complex; real: boolean; pose: Pose };
 
 const COS_30 = Math.sqrt(3) / 2;
+const INV_SQRT3 = 1 / Math.sqrt(3);
+// Module-local handles on imported functions: one namespace lookup at load instead of one per call where imports are
+// compiled to namespace property reads (test runners, dev servers); a bundler makes them plain references anyway.
+const solveRoots = aberthEhrlich;
+const wrap = wrapAngle;
 /** Offsets φ0 tried in turn; the first whose sextic has a healthy leading coefficient is used (trap 1). */
 const OFFSETS = [0, 1.9, -1.3] as const;
 /** |s6| / max|s_k| below this means a root with |t| ≳ 1e3, i.e. φ within ~2e-3 of φ0 + π: try another offset. */
@@ -50,7 +55,7 @@ const rootRe = new Float64Array(6);
 const rootIm = new Float64Array(6);
 const raw = new Float64Array(6 * FORWARD_STRIDE);
 const order = [0, 1, 2, 3, 4, 5];
-const SIMPLE = Boolean(process.env.SIMPLEINIT);
+/** Directions of the initial Aberth guesses: e(πk/3 + 0.4), off the real axis so no guess starts on a real root. */
 const UNIT_RE = Float64Array.from([0, 1, 2, 3, 4, 5], (k) => Math.cos((Math.PI * k) / 3 + 0.4));
 const UNIT_IM = Float64Array.from([0, 1, 2, 3, 4, 5], (k) => Math.sin((Math.PI * k) / 3 + 0.4));
 const built = { remainder: 0, termSize: 0 };
@@ -77,14 +82,16 @@ function crossQuadratics(i: number, j: number, k: number, l: number, out: Float6
   out[4] = i2 * j2 - k2 * l2;
 }
 
-/** octic += w·p², p a quartic. */
-function addSquare(p: Float64Array, w: number): void {
+/** octic = X² + Y² − b1²·Δ² (all quartics), one pass over the product terms. */
+function combineOctic(w: number): void {
   for (let m = 0; m <= 8; m++) {
     let sum = 0;
-    const lo = Math.max(0, m - 4);
-    const hi = Math.min(4, m);
-    for (let i = lo; i <= hi; i++) sum += (p[i] as number) * (p[m - i] as number);
-    octic[m] = (octic[m] as number) + w * sum;
+    const hi = m < 4 ? m : 4;
+    for (let i = m > 4 ? m - 4 : 0; i <= hi; i++) {
+      const j = m - i;
+      sum += (detX[i] as number) * (detX[j] as number) + (detY[i] as number) * (detY[j] as number) + w * (det[i] as number) * (det[j] as number);
+    }
+    octic[m] = sum;
   }
 }
 
@@ -101,8 +108,8 @@ function maxAbs(p: Float64Array): number {
  */
 function buildSextic(phi0: number): void {
   const { h, ux, uy, vx, vy, b1, b2, b3 } = state;
-  const c0 = Math.cos(phi0);
-  const s0 = Math.sin(phi0);
+  const c0 = phi0 === 0 ? 1 : Math.cos(phi0);
+  const s0 = phi0 === 0 ? 0 : Math.sin(phi0);
   // φ + π/3 = (φ0 + π/3) + ψ for the third loop.
   const c1 = 0.5 * c0 - COS_30 * s0;
   const s1 = COS_30 * c0 + 0.5 * s0;
@@ -119,10 +126,7 @@ function buildSextic(phi0: number): void {
   crossQuadratics(0, 4, 1, 3, det); // Δ = m21·m32 − m22·m31
   crossQuadratics(2, 4, 1, 5, detX); // X = k2·m32 − m22·k3
   crossQuadratics(0, 5, 2, 3, detY); // Y = m21·k3 − k2·m31
-  octic.fill(0);
-  addSquare(detX, 1);
-  addSquare(detY, 1);
-  addSquare(det, -b1 * b1);
+  combineOctic(-b1 * b1);
   // Exact division by t² + 1 from the top; the two leftover coefficients are the remainder.
   sextic[6] = octic[8] as number;
   sextic[5] = octic[7] as number;
@@ -148,7 +152,7 @@ function setState(g: ThreeRRRGeometry, t1: number, t2: number, t3: number): void
   state.vx = g.Rx + g.a3 * Math.cos(t3) - dx;
   state.vy = g.Ry + g.a3 * Math.sin(t3) - dy;
   state.h = g.h;
-  state.r = platformRadius(g);
+  state.r = g.h * INV_SQRT3; // platform circumradius h/√3
   state.b1 = g.b1;
   state.b2 = g.b2;
   state.b3 = g.b3;
@@ -283,7 +287,7 @@ function writeRealRoot(slot: number, t: number): void {
     residual = residualAt(0, 0, c, s);
   }
   const o = slot * FORWARD_STRIDE;
-  raw[o] = wrapAngle(state.phi0 + 2 * Math.atan(t));
+  raw[o] = wrap(state.phi0 + 2 * Math.atan(t));
   raw[o + 1] = 0;
   raw[o + 2] = residual <= state.tol ? 1 : 0;
   raw[o + 3] = state.dx + ax + state.r * (COS_30 * c - 0.5 * s);
@@ -334,7 +338,7 @@ function writeComplexRoot(slot: number, a: number, b: number): void {
   } else {
     writeRealRoot(slot, a);
   }
-  raw[o] = wrapAngle(state.phi0 + Math.atan2(2 * a, 1 - a * a - b * b));
+  raw[o] = wrap(state.phi0 + Math.atan2(2 * a, 1 - a * a - b * b));
   raw[o + 1] = Number.isFinite(phiIm) ? phiIm : Math.sign(b) * Number.MAX_VALUE;
   raw[o + 2] = 0;
   raw[o + 5] = Infinity;
@@ -372,19 +376,19 @@ function sortRoots(): void {
 export function threeRRRForwardInto(g: ThreeRRRGeometry, theta1: number, theta2: number, theta3: number, out: Float64Array): number {
   setState(g, theta1, theta2, theta3);
   if (!chooseOffsetAndBuild()) return 0;
-  if (SIMPLE) {
-    const rho = Math.pow(Math.abs(sextic[0] as number) / Math.abs(sextic[6] as number), 1 / 6) || 1;
-    for (let k = 0; k < 6; k++) {
-      rootRe[k] = rho * (UNIT_RE[k] as number);
-      rootIm[k] = rho * (UNIT_IM[k] as number);
-    }
-    aberthEhrlich(sextic, 6, rootRe, rootIm, 40, true);
-  } else aberthEhrlich(sextic, 6, rootRe, rootIm, 40);
+  // One circle of radius |s0/s6|^(1/6) (the geometric mean of the |t| roots) with fixed directions: half a sweep more
+  // on average than Bini's Newton-polygon circles, but a dozen fewer logarithms and trig calls per solve.
+  const rho = Math.sqrt(Math.cbrt(Math.abs(sextic[0] as number) / Math.abs(sextic[6] as number))) || 1;
+  for (let k = 0; k < 6; k++) {
+    rootRe[k] = rho * (UNIT_RE[k] as number);
+    rootIm[k] = rho * (UNIT_IM[k] as number);
+  }
+  solveRoots(sextic, 6, rootRe, rootIm, 50, true);
   for (let k = 0; k < 6; k++) {
     const a = rootRe[k] as number;
     const b = rootIm[k] as number;
-    const phiIm = 0.5 * Math.log1p((4 * b) / ((1 - b) * (1 - b) + a * a));
-    if (Math.abs(phiIm) <= REAL_CANDIDATE_IM) {
+    // |Im φ| ≈ 2|b|/(1 + a² + b²) for small b (φ = φ0 + 2·atan t): a cheap test, exact enough for a threshold.
+    if (Math.abs(b) <= 0.5 * REAL_CANDIDATE_IM * (1 + a * a + b * b)) {
       writeRealRoot(k, polish(a));
       if (raw[k * FORWARD_STRIDE + 2] === 0) writeComplexRoot(k, a, b);
     } else {
@@ -440,10 +444,4 @@ export function threeRRRSextic(
   setState(g, theta[0], theta[1], theta[2]);
   buildSextic(phi0);
   return { coefficients: Array.from(sextic), remainder: built.remainder };
-}
-export function zzBuildOnly(g: ThreeRRRGeometry, t1: number, t2: number, t3: number, mode: number): number {
-  setState(g, t1, t2, t3);
-  if (mode === 0) return state.ux;
-  buildSextic(0);
-  return sextic[0] as number;
 }
