@@ -8,6 +8,8 @@ export type HandleRole = 'drag' | 'tap' | 'inactive';
 export type HandleSpec = {
   /** Accessible name, e.g. "θ1" or "B1"; also what tests look the handle up by. */
   name: string;
+  /** Accessible name when it changes with the state (e.g. a root's φ); `name` stays the stable data-handle key. */
+  label?: () => string;
   /** Where the handle sits, in the panel's model coordinates. */
   position: () => Vec2;
   role: () => HandleRole;
@@ -38,7 +40,7 @@ export class Handle {
   private pressStart: Vec2 | null = null;
   private moved = false;
   private activePointer: number | null = null;
-  private readonly shown = { transform: '', role: '', hint: '' };
+  private readonly shown = { transform: '', role: '', hint: '', label: '' };
 
   constructor(
     private readonly panel: CanvasPanel,
@@ -72,6 +74,11 @@ export class Handle {
       this.element.tabIndex = role === 'inactive' ? -1 : 0;
       this.element.setAttribute('aria-disabled', String(role === 'inactive'));
       this.element.setAttribute('aria-roledescription', role === 'drag' ? 'draggable point' : role === 'tap' ? 'toggle' : 'marker');
+    }
+    const label = this.spec.label?.() ?? this.spec.name;
+    if (label !== this.shown.label) {
+      this.shown.label = label;
+      this.element.setAttribute('aria-label', label);
     }
     const hint = this.spec.hint();
     if (hint !== this.shown.hint) {

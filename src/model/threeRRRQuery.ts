@@ -1,0 +1,114 @@
+// The 3RRR lab's URL schema: robot=3rrr, mode, the ten design keys, t1..t3, x, y, phi (degrees), wm; invalid values are refused one by one.
+import { threeRRRForward, threeRRRInverseBranch, type Pose, type Sign, type ThreeRRRGeometry } from '../core';
+import type { QueryResult } from './fiveBarQuery';
+import { LENGTH_RANGE, OFFSET_RANGE, POSITION_RANGE } from './limits';
+import { buildQuery, degrees, formatQueryNumber, formatSigns, parseNumber, parseSigns, radians, type Range } from './queryValues';
+import { phiDistance } from './threeRRRRoots';
+import type { ThreeRRRInputs, Triple } from './threeRRRPosture';
+
+export const THREE_RRR_GEOMETRY_KEYS = ['Qx', 'Rx', 'Ry', 'h', 'a1', 'b1', 'a2', 'b2', 'a3', 'b3'] as const;
+const OFFSET_KEYS: ReadonlySet<string> = new Set(['Qx', 'Rx', 'Ry']);
+const ANGLE_RANGE = { min: -360, max: 360 } as const;
+
+/** Applies the query on top of `base`; every refused value leaves the base value and adds a notice. */
+export function parseThreeRRRQuery(params: URLSearchParams, base: ThreeRRRInputs): QueryResult<ThreeRRRInputs> {
+  const notices: string[] = [];
+  const read = (key: string, range: Range, unit = ''): number | undefined => {
+    const raw = params.get(key);
+    if (raw === null) return undefined;
+    const parsed = parseNumber(key, raw, range, unit);
+    if (!parsed.ok) {
+      notices.push(parsed.message);
+      return undefined;
+    }
+    return parsed.value;
+  };
+
+  const geometry: ThreeRRRGeometry = { ...base.geometry };
+  for (const key of THREE_RRR_GEOMETRY_KEYS) {
+    const v = read(key, OFFSET_KEYS.has(key) ? OFFSET_RANGE : LENGTH_RANGE);
+    if (v !== undefined) geometry[key] = v;
+  }
+
+  let mode = base.mode;
+  const rawMode = params.get('mode');
+  if (rawMode !== null) {
+    if (rawMode === 'fk' || rawMode === 'ik') mode = rawMode;
+    else notices.push(`mode=${rawMode} must be fk or ik`);
+  }
+
+  let workingModes = base.workingModes;
+  const rawWm = params.get('wm');
+  if (rawWm !== null) {
+    const parsed = parseSigns('wm', rawWm, 3);
+    if (parsed.ok) workingModes = [parsed.value[0] ?? 1, parsed.value[1] ?? 1, parsed.value[2] ?? 1];
+    else notices.push(parsed.message);
+  }
+
+  const t = [read('t1', ANGLE_RANGE, '°'), read('t2', ANGLE_RANGE, '°'), read('t3', ANGLE_RANGE, '°')] as const;
+  const x = read('x', POSITION_RANGE);
+  const y = read('y', POSITION_RANGE);
+  const phiDeg = read('phi', ANGLE_RANGE, '°');
+
+  const theta: Triple<number> = [
+    t[0] !== undefined ? radians(t[0]) : base.theta[0],
+    t[1] !== undefined ? radians(t[1]) : base.theta[1],
+    t[2] !== undefined ? radians(t[2]) : base.theta[2],
+  ];
+  const target: Pose = { x: x ?? base.target.x, y: y ?? base.target.y, phi: phiDeg !== undefined ? radians(phiDeg) : base.target.phi };
+  const hasTheta = t.some((v) => v !== undefined);
+  const hasTarget = x !== undefined || y !== undefined || phiDeg !== undefined;
+  const state: ThreeRRRInputs = { mode, geometry, theta: base.theta, target: base.target, rootPhi: base.rootPhi, workingModes };
+
+  // Forward: θ must give at least one real assembly; φ (or the previous one) picks the nearest root, real or complex.
+  const tryTheta = (): boolean => {
+    const roots = threeRRRForward(geometry, theta);
+    if (!roots.some((r) => r.real)) return false;
+    const near = { re: target.phi, im: 0 };
+    let best = roots[0];
+    for (const r of roots) if (best && phiDistance(r.phi, near) < phiDistance(best.phi, near)) best = r;
+    if (!best) return false;
+    state.theta = theta;
+    state.target = best.pose;
+    state.rootPhi = best.phi;
+    return true;
+  };
+  const tryTarget = (wm: Triple<Sign>): boolean => {
+    const solved = threeRRRInverseBranch(geometry, target, wm);
+    if (!solved) return false;
+    state.theta = solved;
+    state.target = target;
+    state.rootPhi = { re: target.phi, im: 0 };
+    return true;
+  };
+  const thetaText = `t1=${params.get('t1') ?? ''}, t2=${params.get('t2') ?? ''}, t3=${params.get('t3') ?? ''}`;
+  const targetText = `x=${params.get('x') ?? ''}, y=${params.get('y') ?? ''}, phi=${params.get('phi') ?? ''}`;
+  const noTheta = `the angles ${thetaText} give no real pose for this design; kept the previous posture`;
+  const noTarget = `the pose ${targetText} is outside the workspace; kept the previous posture`;
+  // The mode's own input wins; the other one is only used when the mode's input is absent.
+  if (mode === 'fk') {
+    if (hasTheta && !tryTheta()) notices.push(noTheta);
+    else if (!hasTheta && hasTarget && !tryTarget(workingModes)) notices.push(noTarget);
+  } else {
+    if (hasTarget && !tryTarget(workingModes)) notices.push(noTarget);
+    else if (!hasTarget && hasTheta && !tryTheta()) notices.push(noTheta);
+  }
+  return { state, notices };
+}
+
+/** The lab state as a query: `theta` are the drawn angles, `pose` the drawn pose (the real parts for a complex root). */
+export function threeRRRQuery(s: ThreeRRRInputs, theta: Triple<number>, pose: Pose, workingModes: Triple<Sign>): string {
+  const g = s.geometry;
+  return buildQuery([
+    ['robot', '3rrr'],
+    ['mode', s.mode],
+    ...THREE_RRR_GEOMETRY_KEYS.map((k) => [k, formatQueryNumber(g[k])] as const),
+    ['t1', formatQueryNumber(degrees(theta[0]))],
+    ['t2', formatQueryNumber(degrees(theta[1]))],
+    ['t3', formatQueryNumber(degrees(theta[2]))],
+    ['x', formatQueryNumber(pose.x)],
+    ['y', formatQueryNumber(pose.y)],
+    ['phi', formatQueryNumber(degrees(pose.phi))],
+    ['wm', formatSigns(workingModes)],
+  ]);
+}

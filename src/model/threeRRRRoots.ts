@@ -1,0 +1,166 @@
+// Follows the six forward roots of the 3RRR by continuity, so the chosen assembly mode never jumps to another by itself (issue 3 §2).
+//
+// Each root keeps a slot (its number and colour). After a change of θ or of the design the new roots are matched to the
+// slots: the chosen slot first, to the root nearest its previous φ in the complex plane, then the others greedily by
+// distance. A large change of θ is taken in steps of at most MAX_STEP so the matching stays local even in a fast drag.
+import { FORWARD_FIELDS, FORWARD_STRIDE, threeRRRForwardInto, wrapAngle, type Complex, type ThreeRRRGeometry } from '../core';
+import type { TrackedRoot, Triple } from './threeRRRPosture';
+
+/** Largest step of any joint angle between two matchings (radians). */
+const MAX_STEP = Math.PI / 180;
+/** Cap on the steps of one change, so a pathological jump costs at most ~0.5 ms. */
+const MAX_STEPS = 240;
+
+/** Distance in the complex φ plane, with Re φ taken modulo 2π (φ = π and φ = −π are the same assembly). */
+export function phiDistance(a: Complex, b: Complex): number {
+  return Math.hypot(wrapAngle(a.re - b.re), a.im - b.im);
+}
+
+export class RootTracker {
+  /** Roots by slot (slot i at index i); empty when the forward problem is degenerate. */
+  roots: TrackedRoot[] = [];
+  /** The chosen slot. */
+  chosen = 0;
+  private readonly buffer = new Float64Array(6 * FORWARD_STRIDE);
+  /** Last known φ of each slot (re, im), kept through degenerate steps. */
+  private readonly slotPhi = new Float64Array(12);
+  private count = 0;
+  /** Whether slotPhi holds a previous solution to match against. */
+  private hasSlots = false;
+  /** order[s] = index in `buffer` of slot s's root. */
+  private readonly order = [0, 1, 2, 3, 4, 5];
+
+  /** Solves afresh: slots in the core's order (real roots by φ first), the chosen one nearest to `near`. */
+  reset(g: ThreeRRRGeometry, theta: Triple<number>, near: Complex): void {
+    this.count = threeRRRForwardInto(g, theta[0], theta[1], theta[2], this.buffer);
+    for (let s = 0; s < 6; s++) this.order[s] = s;
+    this.hasSlots = false;
+    this.publish();
+    this.chosen = this.nearestSlot(near);
+  }
+
+  /** Re-solves after θ moved from `from` to `to` (or only the design changed, when they are equal), following every slot. */
+  follow(g: ThreeRRRGeometry, from: Triple<number>, to: Triple<number>): void {
+    const d0 = wrapAngle(to[0] - from[0]);
+    const d1 = wrapAngle(to[1] - from[1]);
+    const d2 = wrapAngle(to[2] - from[2]);
+    const steps = Math.min(MAX_STEPS, Math.max(1, Math.ceil(Math.max(Math.abs(d0), Math.abs(d1), Math.abs(d2)) / MAX_STEP)));
+    for (let k = 1; k <= steps; k++) {
+      const f = k / steps;
+      const t1 = k === steps ? to[0] : from[0] + d0 * f;
+      const t2 = k === steps ? to[1] : from[1] + d1 * f;
+      const t3 = k === steps ? to[2] : from[2] + d2 * f;
+      this.count = threeRRRForwardInto(g, t1, t2, t3, this.buffer);
+      if (this.count > 0) this.match();
+    }
+    this.publish();
+  }
+
+  /** Makes `slot` the chosen root (a tap in the complex plane). */
+  choose(slot: number): boolean {
+    if (slot < 0 || slot >= this.roots.length || slot === this.chosen) return false;
+    this.chosen = slot;
+    return true;
+  }
+
+  get chosenRoot(): TrackedRoot | null {
+    return this.roots[this.chosen] ?? null;
+  }
+
+  private nearestSlot(near: Complex): number {
+    let best = 0;
+    let bestDistance = Infinity;
+    this.roots.forEach((r, i) => {
+      const d = phiDistance(r.phi, near);
+      if (d < bestDistance) {
+        bestDistance = d;
+        best = i;
+      }
+    });
+    return best;
+  }
+
+  /** Assigns the freshly solved roots in `buffer` to slots, the chosen slot first. */
+  private match(): void {
+    const order = this.order;
+    if (!this.hasSlots) {
+      for (let s = 0; s < 6; s++) order[s] = s;
+      this.recordSlots();
+      return;
+    }
+    for (let s = 0; s < 6; s++) order[s] = -1;
+    const taken = [false, false, false, false, false, false];
+    const assign = (slot: number): void => {
+      let best = -1;
+      let bestDistance = Infinity;
+      for (let j = 0; j < 6; j++) {
+        if (taken[j]) continue;
+        const d = this.distanceTo(slot, j);
+        if (d < bestDistance) {
+          bestDistance = d;
+          best = j;
+        }
+      }
+      order[slot] = best;
+      taken[best] = true;
+    };
+    assign(this.chosen);
+    // Greedy for the rest: repeatedly the closest (slot, root) pair among those left.
+    for (let n = 1; n < 6; n++) {
+      let bestSlot = -1;
+      let bestRoot = -1;
+      let bestDistance = Infinity;
+      for (let s = 0; s < 6; s++) {
+        if (order[s] !== -1) continue;
+        for (let j = 0; j < 6; j++) {
+          if (taken[j]) continue;
+          const d = this.distanceTo(s, j);
+          if (d < bestDistance) {
+            bestDistance = d;
+            bestSlot = s;
+            bestRoot = j;
+          }
+        }
+      }
+      order[bestSlot] = bestRoot;
+      taken[bestRoot] = true;
+    }
+    this.recordSlots();
+  }
+
+  private recordSlots(): void {
+    for (let s = 0; s < 6; s++) {
+      const o = (this.order[s] as number) * FORWARD_STRIDE;
+      this.slotPhi[2 * s] = this.buffer[o + FORWARD_FIELDS.phiRe] as number;
+      this.slotPhi[2 * s + 1] = this.buffer[o + FORWARD_FIELDS.phiIm] as number;
+    }
+    this.hasSlots = true;
+  }
+
+  private distanceTo(slot: number, j: number): number {
+    const o = j * FORWARD_STRIDE;
+    const dRe = wrapAngle((this.buffer[o + FORWARD_FIELDS.phiRe] as number) - (this.slotPhi[2 * slot] as number));
+    return Math.hypot(dRe, (this.buffer[o + FORWARD_FIELDS.phiIm] as number) - (this.slotPhi[2 * slot + 1] as number));
+  }
+
+  /** Builds the slot records from the last solve: slot s is root order[s] of the buffer. */
+  private publish(): void {
+    if (this.count === 0) {
+      this.roots = [];
+      return;
+    }
+    if (!this.hasSlots) this.recordSlots();
+    const roots: TrackedRoot[] = [];
+    for (let s = 0; s < 6; s++) {
+      const o = (this.order[s] as number) * FORWARD_STRIDE;
+      const re = this.buffer[o + FORWARD_FIELDS.phiRe] as number;
+      roots.push({
+        slot: s,
+        phi: { re, im: this.buffer[o + FORWARD_FIELDS.phiIm] as number },
+        real: this.buffer[o + FORWARD_FIELDS.real] === 1,
+        pose: { x: this.buffer[o + FORWARD_FIELDS.x] as number, y: this.buffer[o + FORWARD_FIELDS.y] as number, phi: re },
+      });
+    }
+    this.roots = roots;
+  }
+}

@@ -1,0 +1,241 @@
+// The 3RRR lab (paper §4.2): panels p1–p4, the solution line and the plain-language notice, kept in step with the model.
+import type { Sign } from '../../core';
+import { fill, type Catalogue } from '../../i18n/en';
+import type { KinematicsMode, LabChange } from '../../model/labTypes';
+import { THREE_RRR_DEFAULT, type ThreeRRRModel } from '../../model/ThreeRRRModel';
+import { parseThreeRRRQuery, threeRRRQuery } from '../../model/threeRRRQuery';
+import type { Triple } from '../../model/threeRRRPosture';
+import { formatFixed } from '../formatNumber';
+import { requestFrame } from '../frameScheduler';
+import type { LabController } from '../LabController';
+import { ModeSelector } from '../ModeSelector';
+import { Readout, type ReadoutField } from '../Readout';
+import { complexPlanePanel } from './complexPlanePanel';
+import { threeRRRRobotPanel } from './robotPanel';
+
+/** What the page gives a lab; the embedding options are optional so the lab also works on a bare page. */
+export type ThreeRRRViewOptions = {
+  locale: string;
+  geometryLocked: boolean;
+  onStateChange: () => void;
+  fixedMode?: KinematicsMode | null;
+  panels?: ReadonlySet<string>;
+};
+
+const signText = (s: Sign): string => (s === 1 ? '+' : '−');
+const signCode = (s: Sign): string => (s === 1 ? '+' : '-');
+const signsCode = (wm: Triple<Sign>): string => wm.map(signCode).join('');
+
+export class ThreeRRRLab implements LabController {
+  readonly robot = '3rrr' as const;
+  readonly element: HTMLElement;
+  dragging = false;
+  private readonly robotPanel;
+  private readonly complex;
+  private readonly handles;
+  private readonly rootHandles;
+  private readonly readout: Readout;
+  private readonly selector: ModeSelector;
+  private readonly branchLine: HTMLElement;
+  private readonly notice: HTMLElement;
+  private readonly format: (v: number, digits: number) => string;
+  private readonly refreshPosture = (): void => {
+    this.readout.refresh();
+    for (const h of this.handles) h.refresh();
+    for (const h of this.rootHandles) h.refresh();
+    this.refreshLabels();
+    this.options.onStateChange();
+  };
+
+  constructor(
+    readonly model: ThreeRRRModel,
+    private readonly text: Catalogue,
+    private readonly options: ThreeRRRViewOptions,
+  ) {
+    this.format = (v, digits) => formatFixed(options.locale, v, digits);
+    const onDrag = (active: boolean): void => {
+      this.dragging = active;
+    };
+    const robot = threeRRRRobotPanel(model, text, { geometryLocked: () => options.geometryLocked, onDrag });
+    this.robotPanel = robot.panel;
+    this.handles = robot.handles;
+    const complex = complexPlanePanel(model, text, this.format);
+    this.complex = complex.panel;
+    this.rootHandles = complex.handles;
+
+    this.selector = new ModeSelector('three-rrr-mode', text.kinematics, { fk: text.forward, ik: text.inverse }, (mode) => {
+      model.setMode(mode);
+    });
+    this.readout = new Readout(text.readout, this.fields(), this.format);
+    this.branchLine = document.createElement('p');
+    this.branchLine.className = 'branch-line';
+    const note = document.createElement('p');
+    note.className = 'units-note';
+    note.textContent = text.lengthsNote;
+    this.readout.element.append(this.branchLine, note);
+    this.notice = document.createElement('p');
+    this.notice.className = 'notice';
+    this.notice.setAttribute('role', 'status');
+
+    const side = document.createElement('div');
+    side.className = 'lab-side';
+    const controls = document.createElement('div');
+    controls.className = 'lab-controls';
+    controls.append(this.selector.element, this.readout.element);
+    side.append(this.complex.element, controls);
+    const main = document.createElement('div');
+    main.className = 'lab-main';
+    main.append(this.robotPanel.element, this.notice);
+    this.element = document.createElement('section');
+    this.element.className = 'lab lab-3rrr';
+    this.element.dataset.mode = model.state.mode;
+    this.element.append(main, side);
+
+    const panels = options.panels;
+    if (options.fixedMode) {
+      model.setMode(options.fixedMode);
+      this.selector.element.hidden = true;
+    }
+    if (panels) {
+      this.complex.element.hidden = !panels.has('p2');
+      if (!panels.has('p3')) this.selector.element.hidden = true;
+      this.readout.element.hidden = !panels.has('p4');
+      side.hidden = !panels.has('p2') && this.selector.element.hidden && !panels.has('p4');
+    }
+
+    model.changed.subscribe((change) => {
+      this.onChange(change);
+    });
+    this.onChange({ geometry: true, mode: true, posture: true });
+  }
+
+  get presets(): readonly { id: string; label: string }[] {
+    return [{ id: 'default', label: this.text.threeRRRPresetDefault }];
+  }
+
+  applyPreset(id: string): boolean {
+    if (id !== 'default') return false;
+    this.model.apply({ ...THREE_RRR_DEFAULT, mode: this.options.fixedMode ?? THREE_RRR_DEFAULT.mode });
+    this.resetView();
+    return true;
+  }
+
+  resetView(): void {
+    this.robotPanel.resetView();
+  }
+
+  query(): string {
+    const p = this.model.posture;
+    const s = this.model.state;
+    return threeRRRQuery(s, p.theta, { x: p.G.x, y: p.G.y, phi: p.phi }, p.workingModes ?? s.workingModes);
+  }
+
+  applyQuery(params: URLSearchParams): string[] {
+    const { state, notices } = parseThreeRRRQuery(params, this.model.state);
+    const fixed = this.options.fixedMode;
+    if (fixed && state.mode !== fixed) {
+      if (params.has('mode')) notices.push(`mode=${params.get('mode') ?? ''} is not available here (modes=${fixed})`);
+      this.model.apply({ ...state, mode: this.model.state.mode });
+      this.model.setMode(fixed);
+    } else this.model.apply(state);
+    this.resetView();
+    return notices;
+  }
+
+  describe(): string {
+    const p = this.model.posture;
+    if (!p.pose) return this.notice.textContent;
+    const deg = (r: number): string => this.format((r * 180) / Math.PI, 1);
+    const wm = p.workingModes ?? this.model.state.workingModes;
+    return fill(this.text.announceThreeRRR, {
+      t1: deg(p.theta[0]),
+      t2: deg(p.theta[1]),
+      t3: deg(p.theta[2]),
+      x: this.format(p.pose.x, 2),
+      y: this.format(p.pose.y, 2),
+      phi: deg(p.pose.phi),
+      root: this.model.state.mode === 'fk' ? String(this.model.chosenSlot + 1) : '—',
+      wm: wm.map(signText).join(''),
+    });
+  }
+
+  private fields(): ReadoutField[] {
+    const m = this.model;
+    const g = (): Readonly<ThreeRRRModel['state']['geometry']> => m.state.geometry;
+    const length = (param: keyof ThreeRRRModel['state']['geometry']): ReadoutField => ({
+      param, label: param, kind: 'length', group: 'design', value: () => g()[param],
+    });
+    const theta = (i: 0 | 1 | 2): ReadoutField => ({
+      param: `theta${i + 1}`, label: `θ${i + 1}`, kind: 'angle', group: 'posture',
+      value: () => (m.state.mode === 'fk' || m.posture.chainReaches[i] ? m.posture.theta[i] : null),
+    });
+    // In inverse mode the pose is the input; in forward mode it exists only when the chosen root is real.
+    const pose = (key: 'x' | 'y' | 'phi'): number | null => (m.state.mode === 'ik' ? m.state.target[key] : (m.posture.pose?.[key] ?? null));
+    return [
+      ...(['Qx', 'Rx', 'Ry', 'h', 'a1', 'b1', 'a2', 'b2', 'a3', 'b3'] as const).map(length),
+      theta(0),
+      theta(1),
+      theta(2),
+      { param: 'x', label: 'x', kind: 'position', group: 'posture', value: () => pose('x') },
+      { param: 'y', label: 'y', kind: 'position', group: 'posture', value: () => pose('y') },
+      { param: 'phi', label: 'φ', kind: 'angle', group: 'posture', value: () => pose('phi') },
+    ];
+  }
+
+  private onChange(change: LabChange): void {
+    if (change.geometry || change.mode) {
+      this.robotPanel.invalidateStatic();
+      this.selector.refresh(this.model.state.mode);
+      this.element.dataset.mode = this.model.state.mode;
+    }
+    if (change.mode) this.complex.invalidateStatic();
+    this.robotPanel.invalidateDynamic();
+    this.complex.invalidateDynamic();
+    requestFrame(this.refreshPosture);
+  }
+
+  private refreshLabels(): void {
+    const m = this.model;
+    const p = m.posture;
+    const wm = p.workingModes;
+    const root = m.chosenRoot;
+    const realCount = m.roots.filter((r) => r.real).length;
+    const parts: string[] = [];
+    if (root) {
+      parts.push(fill(this.text.rootLine, {
+        n: String(root.slot + 1),
+        kind: root.real ? this.text.rootKindReal : this.text.rootKindComplex,
+        count: String(realCount),
+      }));
+    }
+    parts.push(`${this.text.workingModes}: ${wm ? wm.map(signText).join('') : '—'}`);
+    const line = parts.join(' · ');
+    if (this.branchLine.textContent !== line) this.branchLine.textContent = line;
+    const data = this.branchLine.dataset;
+    data.workingModes = wm ? signsCode(wm) : '';
+    data.root = root ? String(root.slot + 1) : '';
+    data.rootReal = root ? String(root.real) : '';
+    data.realCount = m.state.mode === 'fk' ? String(realCount) : '';
+
+    let message = '';
+    let info = false;
+    if (p.reason === 'fk-complex') message = this.text.fkComplex;
+    else if (p.reason === 'fk-degenerate') message = this.text.fkDegenerate;
+    else if (p.reason === 'ik-outside-workspace') message = fill(this.text.ikOutside3, { chains: this.unreachable(p.chainReaches) });
+    else if (m.singularityAid) {
+      message = this.text.singularAid;
+      info = true;
+    }
+    if (this.notice.textContent !== message) this.notice.textContent = message;
+    this.notice.hidden = message === '';
+    this.notice.classList.toggle('notice-info', info);
+  }
+
+  /** "Chain 2", "Chain 1 and Chain 3", or "No chain" for the chains that cannot reach. */
+  private unreachable(reaches: Triple<boolean>): string {
+    const names = [this.text.chain1, this.text.chain2, this.text.chain3].filter((_, i) => !reaches[i]);
+    if (names.length === 3) return this.text.allChains;
+    if (names.length === 2) return fill(this.text.chainsAnd, { first: names[0] ?? '', second: names[1] ?? '' });
+    return names[0] ?? '';
+  }
+}

@@ -1,0 +1,152 @@
+// 3RRR panel p2 (forward mode): the complex plane of φ, Re φ over [−π, π] and Im φ, with the six roots as numbered coloured circles and the chosen one in a black square.
+import { wrapAngle, type Vec2 } from '../../core';
+import type { ThreeRRRModel } from '../../model/ThreeRRRModel';
+import type { TrackedRoot } from '../../model/threeRRRPosture';
+import { CanvasPanel } from '../CanvasPanel';
+import { Handle } from '../Handle';
+import { palette } from '../palette';
+import type { Catalogue } from '../../i18n/en';
+import { rootColour, rootName } from './rootStyle';
+
+const PI = Math.PI;
+/** Im φ shown over ±IM; roots beyond are pinned to the border with an arrow. */
+export const IM_RANGE = PI / 2;
+const DEG = PI / 180;
+/** Text on the root discs: black, except on the dark blue one. */
+const NUMBER_INK = ['#000000', '#000000', '#000000', '#ffffff', '#000000', '#000000'] as const;
+
+/** Where a root sits in the panel (model units = radians), and whether it was pinned to the border. */
+export function rootPoint(root: TrackedRoot): Vec2 & { pinned: boolean } {
+  const re = wrapAngle(root.phi.re);
+  const im = Math.max(-IM_RANGE, Math.min(IM_RANGE, root.phi.im));
+  return { x: re, y: im, pinned: im !== root.phi.im };
+}
+
+export function complexPlanePanel(
+  model: ThreeRRRModel,
+  text: Catalogue,
+  format: (v: number, digits: number) => string,
+): { panel: CanvasPanel; handles: Handle[] } {
+  const handles: Handle[] = [];
+  const panel = new CanvasPanel({
+    className: 'panel-complex',
+    label: text.complexPanel,
+    zoomable: false,
+    home: () => ({ xMin: -PI * 1.17, xMax: PI * 1.05, yMin: -IM_RANGE * 1.3, yMax: IM_RANGE * 1.08 }),
+    onViewChange: () => {
+      for (const h of handles) h.refresh();
+    },
+    drawStatic: (ctx, t, w, h) => {
+      ctx.fillStyle = palette.background;
+      ctx.fillRect(0, 0, w, h);
+      const a = t.toView({ x: -PI, y: IM_RANGE });
+      const b = t.toView({ x: PI, y: -IM_RANGE });
+      ctx.fillStyle = '#ffffff';
+      ctx.fillRect(a.x, a.y, b.x - a.x, b.y - a.y);
+      ctx.lineWidth = 1;
+      ctx.strokeStyle = palette.grid;
+      ctx.beginPath();
+      for (const v of [-PI / 2, PI / 2]) {
+        const x = t.toView({ x: v, y: 0 }).x;
+        ctx.moveTo(x, a.y);
+        ctx.lineTo(x, b.y);
+      }
+      for (const v of [-IM_RANGE / 2, IM_RANGE / 2]) {
+        const y = t.toView({ x: 0, y: v }).y;
+        ctx.moveTo(a.x, y);
+        ctx.lineTo(b.x, y);
+      }
+      ctx.stroke();
+      // The real axis carries the real assemblies: drawn darker.
+      ctx.strokeStyle = palette.axis;
+      ctx.strokeRect(a.x, a.y, b.x - a.x, b.y - a.y);
+      const o = t.toView({ x: 0, y: 0 });
+      ctx.beginPath();
+      ctx.moveTo(o.x, a.y);
+      ctx.lineTo(o.x, b.y);
+      ctx.stroke();
+      ctx.strokeStyle = palette.text;
+      ctx.lineWidth = 1.5;
+      ctx.beginPath();
+      ctx.moveTo(a.x, o.y);
+      ctx.lineTo(b.x, o.y);
+      ctx.stroke();
+      ctx.fillStyle = palette.text;
+      ctx.font = '11px system-ui, sans-serif';
+      ctx.textAlign = 'center';
+      ctx.textBaseline = 'top';
+      for (const v of [-180, 0, 180]) ctx.fillText(`${v}°`, t.toView({ x: v * DEG, y: 0 }).x, b.y + 3);
+      ctx.fillText(text.reAxis, t.toView({ x: PI / 2, y: 0 }).x, b.y + 3);
+      ctx.textAlign = 'right';
+      // ±90° sit just inside their gridline ends so the lower one clears the −180° tick below it.
+      for (const [v, baseline] of [[-90, 'bottom'], [0, 'middle'], [90, 'top']] as const) {
+        ctx.textBaseline = baseline;
+        ctx.fillText(`${v}°`, a.x - 3, t.toView({ x: 0, y: v * DEG }).y);
+      }
+      ctx.textBaseline = 'middle';
+      ctx.fillText(text.imAxis, a.x - 3, t.toView({ x: 0, y: IM_RANGE / 2 }).y);
+    },
+    drawDynamic: (ctx, t) => {
+      const roots = model.roots;
+      const chosen = model.chosenSlot;
+      ctx.lineWidth = 1.5;
+      ctx.font = '700 11px system-ui, sans-serif';
+      ctx.textAlign = 'center';
+      ctx.textBaseline = 'middle';
+      for (const root of roots) {
+        const q = rootPoint(root);
+        const v = t.toView(q);
+        if (q.pinned) {
+          // An arrow on the border: this root's Im φ is off the scale in that direction.
+          const dir = root.phi.im > 0 ? -1 : 1;
+          ctx.beginPath();
+          ctx.moveTo(v.x - 6, v.y + dir * 10);
+          ctx.lineTo(v.x + 6, v.y + dir * 10);
+          ctx.lineTo(v.x, v.y + dir * 17);
+          ctx.closePath();
+          ctx.fillStyle = rootColour(root.slot);
+          ctx.fill();
+        }
+        ctx.beginPath();
+        ctx.arc(v.x, v.y, 8.5, 0, 2 * PI);
+        ctx.fillStyle = rootColour(root.slot);
+        ctx.fill();
+        ctx.strokeStyle = palette.bar;
+        ctx.stroke();
+        ctx.fillStyle = NUMBER_INK[root.slot] ?? '#000000';
+        ctx.fillText(String(root.slot + 1), v.x, v.y + 0.5);
+      }
+      const current = roots[chosen];
+      if (current) {
+        const v = t.toView(rootPoint(current));
+        ctx.lineWidth = 2.5;
+        ctx.strokeStyle = '#000000';
+        ctx.strokeRect(v.x - 13, v.y - 13, 26, 26);
+      }
+      return undefined;
+    },
+  });
+  for (let slot = 0; slot < 6; slot++) {
+    const root = (): TrackedRoot | undefined => model.roots[slot];
+    handles.push(
+      new Handle(panel, {
+        name: `root${slot + 1}`,
+        label: () => {
+          const r = root();
+          return r ? rootName(text, r, format) : `root ${slot + 1}`;
+        },
+        position: () => {
+          const r = root();
+          return r ? rootPoint(r) : { x: Number.NaN, y: Number.NaN };
+        },
+        role: () => (model.state.mode === 'fk' && root() ? 'tap' : 'inactive'),
+        hint: () => text.hintTapRoot,
+        tap: () => {
+          model.chooseRoot(slot);
+        },
+      }),
+    );
+  }
+  for (const h of handles) h.element.classList.add('handle-root');
+  return { panel, handles };
+}

@@ -1,0 +1,275 @@
+// 3RRR panel p1: the robot in the XY plane, the blue constant-orientation workspace at the current φ, the singularity aid, and its eleven handles.
+import type { Arc, Vec2 } from '../../core';
+import type { ThreeRRRModel } from '../../model/ThreeRRRModel';
+import { CanvasPanel, rectAround } from '../CanvasPanel';
+import { bar, baseJoint, geometryHandle, grid, inputHandle, joint, openEnd, strokeArcs } from '../draw';
+import { Handle, type HandleSpec } from '../Handle';
+import { BROKEN_DASH, palette } from '../palette';
+import type { Bounds, ViewTransform } from '../ViewTransform';
+import type { Catalogue } from '../../i18n/en';
+
+const DEG = Math.PI / 180;
+const mid = (a: Vec2, b: Vec2): Vec2 => ({ x: (a.x + b.x) / 2, y: (a.y + b.y) / 2 });
+/** Lines of the singularity aid: thin, dashed, violet, so they are not mistaken for red singular curves or blue workspace. */
+const AID_COLOUR = '#6a3d9a';
+const AID_DASH = [6, 4];
+
+export type RobotPanelOptions = { geometryLocked: () => boolean; onDrag: (active: boolean) => void };
+
+/** Points bounding an arc: its ends and the circle's extreme points that lie on it. */
+function arcExtremes(arc: Arc, out: Vec2[]): void {
+  const { center: c, radius: r } = arc;
+  out.push({ x: c.x + r * Math.cos(arc.start), y: c.y + r * Math.sin(arc.start) });
+  out.push({ x: c.x + r * Math.cos(arc.end), y: c.y + r * Math.sin(arc.end) });
+  for (let k = Math.ceil(arc.start / (Math.PI / 2)); k * (Math.PI / 2) <= arc.end; k++) {
+    out.push({ x: c.x + r * Math.cos((k * Math.PI) / 2), y: c.y + r * Math.sin((k * Math.PI) / 2) });
+  }
+}
+
+/** The model rectangle holding the robot and its workspace at the current φ. */
+function home(model: ThreeRRRModel): Bounds {
+  const p = model.posture;
+  const pts: Vec2[] = [p.P, p.Q, p.R, p.D, p.E, p.F, p.A, p.B, p.C, ...p.ends];
+  for (const arc of model.workspace) arcExtremes(arc, pts);
+  const xs = pts.map((q) => q.x);
+  const ys = pts.map((q) => q.y);
+  const pad = 0.15 * Math.max(model.state.geometry.a1, model.state.geometry.a2, model.state.geometry.a3);
+  return { xMin: Math.min(...xs) - pad, xMax: Math.max(...xs) + pad, yMin: Math.min(...ys) - pad, yMax: Math.max(...ys) + pad };
+}
+
+/** A label a little outside the robot, away from `centre`. */
+function label(ctx: CanvasRenderingContext2D, t: ViewTransform, p: Vec2, centre: Vec2, text: string): void {
+  const v = t.toView(p);
+  const c = t.toView(centre);
+  const dx = v.x - c.x;
+  const dy = v.y - c.y;
+  const n = Math.hypot(dx, dy) || 1;
+  ctx.fillText(text, v.x + (15 * dx) / n, v.y + (15 * dy) / n);
+}
+
+export function threeRRRRobotPanel(model: ThreeRRRModel, text: Catalogue, options: RobotPanelOptions): { panel: CanvasPanel; handles: Handle[] } {
+  const handles: Handle[] = [];
+  const extremes: Vec2[] = [];
+  const panel = new CanvasPanel({
+    className: 'panel-robot',
+    label: text.robotPanel,
+    zoomable: true,
+    resetLabel: text.resetView,
+    home: () => home(model),
+    onViewChange: () => {
+      for (const h of handles) h.refresh();
+    },
+    drawStatic: (ctx, t, w, h) => {
+      grid(ctx, t, w, h);
+    },
+    // The workspace depends on φ, which changes on nearly every frame, so it is drawn with the robot (cleared by dirty rect).
+    drawDynamic: (ctx, t, w, h) => {
+      const p = model.posture;
+      const ik = model.state.mode === 'ik';
+      const arcs = model.workspace;
+      ctx.lineWidth = 2.5;
+      ctx.strokeStyle = palette.workspace;
+      ctx.setLineDash([]);
+      strokeArcs(ctx, t, arcs);
+      bar(ctx, t, p.P, p.Q, palette.axis, 2, [4, 4]);
+      bar(ctx, t, p.Q, p.R, palette.axis, 2, [4, 4]);
+      bar(ctx, t, p.R, p.P, palette.axis, 2, [4, 4]);
+
+      const aid = model.singularityAid;
+      if (aid) drawAid(ctx, t, aid.lines, aid.point, w, h);
+
+      const elbows = [p.D, p.E, p.F] as const;
+      const bases = [p.P, p.Q, p.R] as const;
+      for (let i = 0; i < 3; i++) bar(ctx, t, bases[i] as Vec2, elbows[i] as Vec2, palette.bar, 6);
+      for (let i = 0; i < 3; i++) {
+        const reaches = p.chainReaches[i] === true;
+        bar(ctx, t, elbows[i] as Vec2, p.ends[i] as Vec2, reaches ? palette.distal : palette.broken, 5, reaches ? [] : BROKEN_DASH);
+      }
+      drawPlatform(ctx, t, p.A, p.B, p.C, p.closed || ik);
+      for (const b of bases) baseJoint(ctx, t, b);
+      for (const e of elbows) joint(ctx, t, e);
+      for (let i = 0; i < 3; i++) {
+        if (!p.chainReaches[i]) openEnd(ctx, t, p.ends[i] as Vec2);
+      }
+      joint(ctx, t, p.A, 4);
+      joint(ctx, t, p.B, 4);
+      joint(ctx, t, p.C, 4);
+
+      for (let i = 0; i < 3; i++) inputHandle(ctx, t, mid(bases[i] as Vec2, elbows[i] as Vec2), 7);
+      if (ik) {
+        inputHandle(ctx, t, p.G, 9);
+        inputHandle(ctx, t, p.B, 7);
+      } else joint(ctx, t, p.G, 3);
+      if (!options.geometryLocked()) {
+        geometryHandle(ctx, t, p.Q, 8);
+        geometryHandle(ctx, t, p.R, 8);
+        for (const e of elbows) geometryHandle(ctx, t, e);
+        geometryHandle(ctx, t, p.A);
+      }
+
+      ctx.fillStyle = palette.text;
+      ctx.font = '600 12px system-ui, sans-serif';
+      ctx.textAlign = 'center';
+      ctx.textBaseline = 'middle';
+      const baseCentre = { x: (p.P.x + p.Q.x + p.R.x) / 3, y: (p.P.y + p.Q.y + p.R.y) / 3 };
+      label(ctx, t, p.P, baseCentre, 'P');
+      label(ctx, t, p.Q, baseCentre, 'Q');
+      label(ctx, t, p.R, baseCentre, 'R');
+      label(ctx, t, p.D, p.G, 'D');
+      label(ctx, t, p.E, p.G, 'E');
+      label(ctx, t, p.F, p.G, 'F');
+      label(ctx, t, p.A, p.G, 'A');
+      label(ctx, t, p.B, p.G, 'B');
+      label(ctx, t, p.C, p.G, 'C');
+
+      if (aid) return undefined;
+      extremes.length = 0;
+      for (const arc of arcs) arcExtremes(arc, extremes);
+      extremes.push(p.P, p.Q, p.R, p.D, p.E, p.F, p.A, p.B, p.C, p.ends[0], p.ends[1], p.ends[2]);
+      return rectAround(extremes.map((q) => t.toView(q)), 28);
+    },
+  });
+
+  const fk = (): boolean => model.state.mode === 'fk';
+  const geometryRole = (): 'drag' | 'inactive' => (options.geometryLocked() ? 'inactive' : 'drag');
+  const angleStep = (fine: boolean): number => (fine ? 0.1 : 1) * DEG;
+  const pointStep = (fine: boolean): number => (fine ? 0.002 : 0.02);
+  const nudged = (q: Vec2, dx: number, dy: number, fine: boolean): Vec2 => ({ x: q.x + dx * pointStep(fine), y: q.y + dy * pointStep(fine) });
+  const base = (chain: 0 | 1 | 2): Vec2 => [model.posture.P, model.posture.Q, model.posture.R][chain] as Vec2;
+  const elbow = (chain: 0 | 1 | 2): Vec2 => [model.posture.D, model.posture.E, model.posture.F][chain] as Vec2;
+  const withAngle = (chain: 0 | 1 | 2, angle: number): [number, number, number] => {
+    const t: [number, number, number] = [model.state.theta[0], model.state.theta[1], model.state.theta[2]];
+    t[chain] = angle;
+    return t;
+  };
+
+  const crank = (chain: 0 | 1 | 2): HandleSpec => ({
+    name: `θ${chain + 1}`,
+    position: () => mid(base(chain), elbow(chain)),
+    role: () => (fk() ? 'drag' : 'tap'),
+    hint: () => (fk() ? text.hintDragAngle : text.hintFlipWorkingMode),
+    drag: (q) => {
+      const o = base(chain);
+      if (q.x === o.x && q.y === o.y) return;
+      model.setTheta(withAngle(chain, Math.atan2(q.y - o.y, q.x - o.x)));
+    },
+    nudge: (dx, dy, fine) => {
+      model.setTheta(withAngle(chain, model.state.theta[chain] + (dx + dy) * angleStep(fine)));
+    },
+    tap: () => {
+      model.flipWorkingMode(chain);
+    },
+    dragState: options.onDrag,
+  });
+
+  const geometry = (name: string, position: () => Vec2, move: (q: Vec2) => boolean): HandleSpec => ({
+    name,
+    position,
+    role: geometryRole,
+    hint: () => text.hintDragGeometry,
+    drag: (q) => move(q),
+    nudge: (dx, dy, fine) => move(nudged(position(), dx, dy, fine)),
+    dragState: options.onDrag,
+  });
+
+  const specs: HandleSpec[] = [
+    crank(0),
+    crank(1),
+    crank(2),
+    {
+      name: 'G',
+      position: () => model.posture.G,
+      role: () => (fk() ? 'inactive' : 'drag'),
+      hint: () => (fk() ? text.hintInactiveInFk : text.hintDragG),
+      drag: (q) => {
+        model.setTarget({ ...model.state.target, x: q.x, y: q.y });
+      },
+      nudge: (dx, dy, fine) => {
+        const p = model.state.target;
+        model.setTarget({ ...p, ...nudged(p, dx, dy, fine) });
+      },
+      dragState: options.onDrag,
+    },
+    {
+      name: 'B',
+      position: () => model.posture.B,
+      role: () => (fk() ? 'inactive' : 'drag'),
+      hint: () => (fk() ? text.hintInactiveInFk : text.hintDragB),
+      drag: (q) => {
+        model.rotateTowards(q);
+      },
+      nudge: (dx, dy, fine) => {
+        const p = model.state.target;
+        model.setTarget({ ...p, phi: p.phi + (dx + dy) * angleStep(fine) });
+      },
+      dragState: options.onDrag,
+    },
+    geometry('Q', () => model.posture.Q, (q) => model.moveQ(q.x)),
+    geometry('R', () => model.posture.R, (q) => model.moveR(q)),
+    geometry('D', () => model.posture.D, (q) => model.moveElbow(0, q)),
+    geometry('E', () => model.posture.E, (q) => model.moveElbow(1, q)),
+    geometry('F', () => model.posture.F, (q) => model.moveElbow(2, q)),
+    geometry('A', () => model.posture.A, (q) => model.moveA(q)),
+  ];
+  for (const spec of specs) handles.push(new Handle(panel, spec));
+  for (const h of handles) {
+    if (['Q', 'R', 'D', 'E', 'F', 'A'].includes(h.spec.name)) h.element.classList.add('handle-geometry');
+  }
+  return { panel, handles };
+}
+
+function drawPlatform(ctx: CanvasRenderingContext2D, t: ViewTransform, A: Vec2, B: Vec2, C: Vec2, solid: boolean): void {
+  const a = t.toView(A);
+  const b = t.toView(B);
+  const c = t.toView(C);
+  ctx.save();
+  ctx.beginPath();
+  ctx.moveTo(a.x, a.y);
+  ctx.lineTo(b.x, b.y);
+  ctx.lineTo(c.x, c.y);
+  ctx.closePath();
+  ctx.globalAlpha = solid ? 0.3 : 0.12;
+  ctx.fillStyle = palette.platform;
+  ctx.fill();
+  ctx.globalAlpha = 1;
+  ctx.lineWidth = 3;
+  ctx.lineJoin = 'round';
+  ctx.strokeStyle = solid ? palette.platform : palette.broken;
+  ctx.setLineDash(solid ? [] : BROKEN_DASH);
+  ctx.stroke();
+  ctx.restore();
+}
+
+/** Lines DA, EB, FC extended across the panel, and a ring where they (nearly) meet. */
+function drawAid(ctx: CanvasRenderingContext2D, t: ViewTransform, lines: readonly (readonly [Vec2, Vec2])[], point: Vec2 | null, w: number, h: number): void {
+  const reach = 2 * Math.hypot(w, h);
+  ctx.save();
+  ctx.strokeStyle = AID_COLOUR;
+  ctx.lineWidth = 1.5;
+  ctx.setLineDash(AID_DASH);
+  ctx.beginPath();
+  for (const [from, to] of lines) {
+    const a = t.toView(from);
+    const b = t.toView(to);
+    const n = Math.hypot(b.x - a.x, b.y - a.y);
+    if (n === 0) continue;
+    const ux = (b.x - a.x) / n;
+    const uy = (b.y - a.y) / n;
+    ctx.moveTo(a.x - ux * reach, a.y - uy * reach);
+    ctx.lineTo(a.x + ux * reach, a.y + uy * reach);
+  }
+  ctx.stroke();
+  if (point) {
+    const v = t.toView(point);
+    ctx.setLineDash([]);
+    ctx.lineWidth = 2;
+    ctx.beginPath();
+    ctx.arc(v.x, v.y, 7, 0, 2 * Math.PI);
+    ctx.moveTo(v.x - 11, v.y);
+    ctx.lineTo(v.x + 11, v.y);
+    ctx.moveTo(v.x, v.y - 11);
+    ctx.lineTo(v.x, v.y + 11);
+    ctx.stroke();
+  }
+  ctx.restore();
+}
