@@ -1,54 +1,138 @@
-// Entry point: builds the page shell with its labs, restores the state from the URL, and keeps the URL following the user's changes.
+// Entry point: reads the page options and language, builds the shell with its labs, restores the state from the URL, and keeps the URL, the live region and a parent page following the user's changes.
 import './view/styles.css';
-import { en } from './i18n/en';
+import { catalogue, pickLanguage } from './i18n';
+import { fill } from './i18n/en';
 import { FiveBarModel } from './model/FiveBarModel';
 import { ThreeRRRModel } from './model/ThreeRRRModel';
+import { pageOptionEntries, parsePageOptions, type PageOptions } from './model/pageOptions';
+import { buildQuery } from './model/queryValues';
+import { registerServiceWorker } from './registerServiceWorker';
+import { Announcer } from './view/Announcer';
 import { AppShell, type LabFactory } from './view/AppShell';
+import { copyText } from './view/clipboard';
+import { EmbedBridge } from './view/embedBridge';
 import { FiveBarLab } from './view/fiveBar/FiveBarLab';
 import { ThreeRRRLab } from './view/threeRRR/ThreeRRRLab';
 import { onFrameWork } from './view/frameScheduler';
-import type { RobotId } from './view/LabController';
+import type { LabController, LabViewOptions, RobotId } from './view/LabController';
+import { ShareDialog, type ShareChoice } from './view/ShareDialog';
 
-const text = en;
 const params = new URLSearchParams(window.location.search);
-const locale = 'en';
+const page = parsePageOptions(params);
+const options: PageOptions = page.options;
+const language = pickLanguage(options.lang, navigator.languages);
+const text = catalogue(language);
+document.documentElement.lang = language;
+document.title = `${text.appTitle} — ${text.appSubtitle}`;
+if (options.embed) document.documentElement.classList.add('embed');
 
-let urlTimer: number | undefined;
-/** replaceState is throttled: browsers warn when a page rewrites its URL on every frame of a drag. */
-function scheduleUrl(): void {
-  if (urlTimer !== undefined) return;
-  urlTimer = window.setTimeout(() => {
-    urlTimer = undefined;
-    const lab = shell.active;
-    if (!lab) return;
-    const query = `?${lab.query()}`;
+const announcer = new Announcer();
+let bridge: EmbedBridge | null = null;
+let stateTimer: number | undefined;
+
+/** Called whenever a lab's state changed; the URL and the parent page are updated at most every 200 ms (browsers warn about faster replaceState). */
+function stateChanged(): void {
+  const lab = shell.active;
+  if (lab) announcer.changed(() => lab.describe(), lab.dragging);
+  if (stateTimer !== undefined) return;
+  stateTimer = window.setTimeout(() => {
+    stateTimer = undefined;
+    const query = `?${currentQuery()}`;
     if (query !== window.location.search) window.history.replaceState(null, '', `${query}${window.location.hash}`);
+    bridge?.stateChanged();
   }, 200);
 }
 
+/** The active lab's state plus the page options in force (so a copied link reproduces the page as seen). */
+function currentQuery(choice: Partial<ShareChoice> = {}): string {
+  const lab = shell.active;
+  const pageEntries = pageOptionEntries({ ...options, ...choice, lang: options.lang });
+  return [lab?.query() ?? '', buildQuery(pageEntries)].filter((s) => s !== '').join('&');
+}
+
+const baseUrl = (): string => `${window.location.origin}${window.location.pathname}`;
+
+const viewOptions: LabViewOptions = {
+  locale: language,
+  geometryLocked: options.lockGeometry,
+  fixedMode: options.fixedMode,
+  panels: options.panels,
+  onStateChange: stateChanged,
+};
+
 const factories: LabFactory[] = [
-  {
-    robot: 'five-bar',
-    label: text.fiveBar,
-    create: () => new FiveBarLab(new FiveBarModel(), text, { locale, geometryLocked: false, onStateChange: scheduleUrl }),
-  },
-  {
-    robot: '3rrr',
-    label: text.threeRRR,
-    create: () => new ThreeRRRLab(new ThreeRRRModel(), text, { locale, geometryLocked: false, onStateChange: scheduleUrl }),
-  },
+  { robot: 'five-bar', label: text.fiveBar, create: () => new FiveBarLab(new FiveBarModel(), text, viewOptions) },
+  { robot: '3rrr', label: text.threeRRR, create: () => new ThreeRRRLab(new ThreeRRRModel(), text, viewOptions) },
 ];
 
-const shell = new AppShell(text, factories, () => {
-  scheduleUrl();
-});
-shell.mount(document.getElementById('app') ?? document.body);
+const share = new ShareDialog(text, (choice) => `${baseUrl()}?${currentQuery(choice)}`);
 
-const requested = params.get('robot');
-const known = factories.some((f) => f.robot === requested);
-const lab = shell.show(known ? (requested as RobotId) : 'five-bar');
-const notices = requested !== null && !known ? [`robot=${requested} is not a robot of this lab (five-bar${factories.length > 1 ? ', 3rrr' : ''})`] : [];
-shell.showNotices([...notices, ...lab.applyQuery(params)]);
+const shell: AppShell = new AppShell(
+  text,
+  factories,
+  {
+    copyLink: () => {
+      const url = `${baseUrl()}?${currentQuery()}`;
+      void copyText(url).then((ok) => {
+        if (ok) {
+          announcer.say(text.linkCopied);
+          shell.flash(text.linkCopied);
+        } else {
+          const field = document.createElement('input');
+          field.readOnly = true;
+          field.value = url;
+          field.setAttribute('aria-label', text.shareLink);
+          shell.showMessage(text.linkCopyFailed, field);
+          field.select();
+        }
+      });
+    },
+    reset: () => {
+      shell.active?.applyPreset('default');
+      announcer.say(text.resetDone);
+    },
+    preset: (id) => {
+      const lab = shell.active;
+      if (lab?.applyPreset(id)) announcer.say(fill(text.presetApplied, { name: lab.presets.find((p) => p.id === id)?.label ?? id }));
+    },
+    share: () => {
+      share.open();
+    },
+    language: (lang) => {
+      // The whole state is in the URL, so a reload in the new language loses nothing of the lab on screen.
+      const next = new URLSearchParams(currentQuery());
+      next.set('lang', lang);
+      window.location.search = `?${next.toString()}`;
+    },
+    switched: () => {
+      stateChanged();
+    },
+  },
+  language,
+  options.embed,
+);
+shell.mount(document.getElementById('app') ?? document.body);
+shell.root.append(announcer.element, share.element);
+
+/** Applies a whole query (URL on load, or a trusted parent's message): robot, preset, then the lab's own keys. */
+function applyQuery(query: URLSearchParams): string[] {
+  const notices: string[] = [];
+  const requested = query.get('robot');
+  const known = factories.some((f) => f.robot === requested);
+  if (requested !== null && !known) notices.push(`robot=${requested} is not a robot of this lab (${factories.map((f) => f.robot).join(', ')})`);
+  const lab: LabController = known ? shell.show(requested as RobotId) : (shell.active ?? shell.show('five-bar'));
+  const preset = query.get('preset');
+  if (preset !== null && !lab.applyPreset(preset)) {
+    notices.push(fill(text.presetUnknown, { id: preset, list: lab.presets.map((p) => p.id).join(', ') }));
+  }
+  return [...notices, ...lab.applyQuery(query)];
+}
+
+shell.showNotices([...page.notices, ...applyQuery(params)]);
+bridge = new EmbedBridge(options.parents, {
+  current: () => ({ robot: shell.active?.robot ?? '', query: currentQuery() }),
+  apply: applyQuery,
+});
 
 // ?bench collects each frame's main-thread work for `npm run bench:browser`.
 if (params.has('bench')) {
@@ -56,3 +140,5 @@ if (params.has('bench')) {
   (window as unknown as { __frameWork: number[] }).__frameWork = frames;
   onFrameWork((ms) => frames.push(ms));
 }
+
+registerServiceWorker();
