@@ -1,8 +1,11 @@
 // Vite build and Vitest settings: relative base so dist/ works from any static host and any sub-path.
 import { defineConfig } from 'vitest/config';
+import { serviceWorkerPlugin } from './scripts/serviceWorkerPlugin.js';
 
 export default defineConfig({
   base: './',
+  // dist/sw.js precaches the whole build, so the lab works offline after one visit (README: Offline and installing).
+  plugins: [serviceWorkerPlugin()],
   build: {
     target: 'es2022',
     outDir: 'dist',

@@ -1,0 +1,117 @@
+// Installable, offline-capable lab: the service worker precaches the build, the lab works offline after one visit, nothing leaves the origin.
+import { readdirSync, readFileSync } from 'node:fs';
+import { join, relative, sep } from 'node:path';
+import { expect, test, type Page } from '@playwright/test';
+import { drag } from './support/gestures';
+import { angleGap, handleCentre, readValue, watchConsole } from './support/lab';
+
+const DIST = 'dist';
+
+/** Resolves once a service worker controls the page (the worker claims its first client on activate). */
+async function untilControlled(page: Page): Promise<void> {
+  await page.evaluate(async () => {
+    await navigator.serviceWorker.ready;
+    if (navigator.serviceWorker.controller) return;
+    await new Promise<void>((resolve) => {
+      navigator.serviceWorker.addEventListener('controllerchange', () => {
+        resolve();
+      }, { once: true });
+    });
+  });
+}
+
+function precacheList(): string[] {
+  const match = /const PRECACHE = (\[.*?\]);/.exec(readFileSync(join(DIST, 'sw.js'), 'utf8'));
+  expect(match, 'sw.js has a precache list').not.toBeNull();
+  return JSON.parse(match?.[1] ?? '[]') as string[];
+}
+
+let errors: string[] = [];
+test.beforeEach(({ page }) => {
+  errors = watchConsole(page);
+});
+test.afterEach(() => {
+  expect(errors, 'console errors').toEqual([]);
+});
+
+test('after one visit the lab loads and works with the network off', async ({ page, context }) => {
+  await page.goto('./?robot=five-bar');
+  await expect(page.locator('[data-param="theta1"]')).toHaveAttribute('data-value', /\d/);
+  await untilControlled(page);
+
+  await context.setOffline(true);
+  // The worker's own fetches are offline too, so the reload below can only be answered from the cache.
+  const [worker] = context.serviceWorkers();
+  expect(worker, 'a service worker runs').toBeDefined();
+  expect(await worker?.evaluate(() => fetch(`./index.html?probe=${String(Date.now())}`, { cache: 'no-store' }).then(() => 'online', () => 'offline'))).toBe('offline');
+
+  const response = await page.reload();
+  expect(response?.fromServiceWorker(), 'the page came from the service worker').toBe(true);
+  await expect(page.locator('[data-param="theta1"]')).toHaveAttribute('data-value', /\d/);
+  const before = await readValue(page, 'theta1');
+  const at = await handleCentre(page, 'θ1');
+  await drag(page, at, { x: at.x - 40, y: at.y + 30 });
+  expect(angleGap(await readValue(page, 'theta1'), before)).toBeGreaterThan(5);
+
+  // Any query string is answered by the cached page, and the state in it still applies.
+  await page.goto('./?robot=five-bar&t1=100');
+  await expect(page.locator('[data-param="theta1"]')).toHaveAttribute('data-value', /\d/);
+  expect(await readValue(page, 'theta1')).toBeCloseTo(100, 9);
+  await context.setOffline(false);
+});
+
+test('a visit, service worker install included, requests nothing from another origin', async ({ page, context, baseURL }) => {
+  const origin = new URL(baseURL ?? '').origin;
+  const urls: string[] = [];
+  // The context sees the page's and the service worker's requests.
+  context.on('request', (request) => urls.push(request.url()));
+  await page.goto('./?robot=five-bar');
+  await expect(page.locator('[data-param="theta1"]')).toHaveAttribute('data-value', /\d/);
+  await untilControlled(page);
+  const at = await handleCentre(page, 'θ1');
+  await drag(page, at, { x: at.x - 40, y: at.y + 30 });
+  await page.reload();
+  await expect(page.locator('[data-param="theta1"]')).toHaveAttribute('data-value', /\d/);
+  expect(urls.length).toBeGreaterThan(3);
+  expect(urls.filter((url) => !url.startsWith(`${origin}/`))).toEqual([]);
+});
+
+test.describe('build output', () => {
+  test.beforeEach(() => {
+    test.skip(test.info().project.name !== 'desktop', 'reads dist/ from disk: once is enough');
+  });
+
+  test('sw.js precaches every built file (lazy chunks, index.html, manifest, icons) and nothing else', () => {
+    const list = precacheList();
+    const all = readdirSync(DIST, { recursive: true, withFileTypes: true })
+      .filter((entry) => entry.isFile())
+      .map((entry) => relative(DIST, join(entry.parentPath, entry.name)).split(sep).join('/'))
+      .filter((file) => file !== 'sw.js');
+    expect([...list].sort()).toEqual([...all].sort());
+    for (const name of readdirSync(join(DIST, 'assets'))) expect(list).toContain(`assets/${name}`);
+    for (const file of ['index.html', 'manifest.webmanifest', 'icons/icon-192.png', 'icons/icon-512.png', 'icons/maskable-512.png']) {
+      expect(list).toContain(file);
+    }
+    // Relative URLs only: the lab may be served from any sub-path.
+    for (const url of list) expect(url).not.toMatch(/^\/|^[a-z]+:/i);
+  });
+
+  test('Chromium parses the manifest without errors and finds its icons', async ({ page }) => {
+    await page.goto('./?robot=five-bar');
+    const session = await page.context().newCDPSession(page);
+    const manifest = await session.send('Page.getAppManifest');
+    expect(manifest.errors).toEqual([]);
+    expect(manifest.url).toMatch(/\/manifest\.webmanifest$/);
+    const parsed = JSON.parse(manifest.data ?? '{}') as { name?: string; icons?: { src: string; sizes: string; purpose?: string }[] };
+    expect(parsed.name).toBe('m-PaRoLa — planar parallel robot lab');
+    for (const icon of parsed.icons ?? []) {
+      const response = await page.request.get(new URL(icon.src, manifest.url).href);
+      expect(response.status(), icon.src).toBe(200);
+      expect(response.headers()['content-type']).toBe('image/png');
+    }
+    await untilControlled(page);
+    const { installabilityErrors } = await session.send('Page.getInstallabilityErrors');
+    // Every Playwright context is an incognito profile, where Chromium never offers installation; nothing else may be missing.
+    expect(installabilityErrors.filter((e) => e.errorId !== 'in-incognito')).toEqual([]);
+  });
+});
