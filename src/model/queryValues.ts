@@ -22,7 +22,7 @@ export function parseNumber(key: string, raw: string, range: Range, unit = ''): 
 export function parseSigns(key: string, raw: string, count: number): Parsed<Sign[]> {
   const text = raw.replace(/ /g, '+');
   if (text.length !== count || !/^[+-]+$/.test(text)) {
-    return { ok: false, message: `${key}=${raw} must be ${count} sign${count > 1 ? 's' : ''} (+ or -)` };
+    return { ok: false, message: `${key}=${text} must be ${count} sign${count > 1 ? 's' : ''} (+ or -)` };
   }
   return { ok: true, value: Array.from(text, (c) => (c === '-' ? -1 : 1)) };
 }

@@ -1,0 +1,88 @@
+// Five-bar model: rubber drags keep the gripper, branches are kept by sign, mode switches keep the posture, presets close.
+import { describe, expect, test } from 'vitest';
+import { distance, fiveBarForward, fiveBarInverse } from '../../src/core';
+import { FiveBarModel } from '../../src/model/FiveBarModel';
+import { FIVE_BAR_PRESETS } from '../../src/model/fiveBarPresets';
+
+const closedP = (m: FiveBarModel): { x: number; y: number } => {
+  const p = m.posture.P;
+  if (!p) throw new Error('posture is open');
+  return p;
+};
+
+describe('FiveBarModel', () => {
+  test.each([
+    ['B1', (m: FiveBarModel) => m.moveB1({ x: -0.7, y: 1.1 })],
+    ['B2', (m: FiveBarModel) => m.moveB2({ x: 1.8, y: 0.6 })],
+    ['A2', (m: FiveBarModel) => m.moveA2(1.3)],
+  ] as const)('dragging %s stretches the bars and leaves P where it was', (_name, move) => {
+    const m = new FiveBarModel();
+    const before = closedP(m);
+    expect(move(m)).toBe(true);
+    const after = closedP(m);
+    expect(distance(before, after)).toBeLessThan(1e-12);
+    // The stretched posture is a genuine forward solution of the new geometry.
+    const g = m.state.geometry;
+    const solutions = fiveBarForward(g, m.posture.theta[0], m.posture.theta[1]);
+    expect(Math.min(...solutions.map((p) => distance(p, after)))).toBeLessThan(1e-9);
+  });
+
+  test('a stretch that would make a bar shorter than the minimum is refused and changes nothing', () => {
+    const m = new FiveBarModel();
+    const before = m.state.geometry;
+    expect(m.moveB1({ x: 0.001, y: 0.001 })).toBe(false);
+    expect(m.state.geometry).toBe(before);
+  });
+
+  test('the assembly mode is kept by its sign while θ changes, and the loop opens instead of jumping branch', () => {
+    const m = new FiveBarModel();
+    // With θ2 = 0 the elbows are 2.65 apart at θ1 = 120° and 3 apart at 180°, beyond L2 + L3 = 2.8.
+    for (let t = 120; t <= 180; t += 2) {
+      m.setTheta((t * Math.PI) / 180, 0);
+      if (m.posture.closed) expect(m.posture.assemblyMode).toBe(1);
+    }
+    expect(m.posture.closed).toBe(false);
+    expect(m.posture.reason).toBe('fk-unreachable');
+    for (const v of [...m.posture.ends, m.posture.B1, m.posture.B2]) expect(Number.isFinite(v.x + v.y)).toBe(true);
+  });
+
+  test('switching to inverse mode and back keeps the posture and its branches', () => {
+    const m = new FiveBarModel();
+    const p = closedP(m);
+    const theta = m.posture.theta;
+    m.setMode('ik');
+    expect(distance(closedP(m), p)).toBeLessThan(1e-12);
+    expect(m.posture.theta[0]).toBeCloseTo(theta[0], 12);
+    expect(m.posture.theta[1]).toBeCloseTo(theta[1], 12);
+    m.setTarget({ x: 0.4, y: 1.6 });
+    m.setMode('fk');
+    expect(distance(closedP(m), { x: 0.4, y: 1.6 })).toBeLessThan(1e-9);
+  });
+
+  test('in inverse mode flipping a working mode moves only that chain', () => {
+    const m = new FiveBarModel();
+    m.setMode('ik');
+    const [t1, t2] = m.posture.theta;
+    m.flipWorkingMode(0);
+    expect(m.posture.theta[1]).toBeCloseTo(t2, 12);
+    expect(Math.abs(m.posture.theta[0] - t1)).toBeGreaterThan(0.1);
+    const all = fiveBarInverse(m.state.geometry, closedP(m));
+    expect(all.some(([a, b]) => Math.abs(a - m.posture.theta[0]) < 1e-12 && Math.abs(b - m.posture.theta[1]) < 1e-12)).toBe(true);
+  });
+
+  test('outside the workspace the chains that cannot reach keep their angles and nothing is NaN', () => {
+    const m = new FiveBarModel();
+    m.setMode('ik');
+    const [t1, t2] = m.posture.theta;
+    m.setTarget({ x: 0.5, y: 10 });
+    expect(m.posture.closed).toBe(false);
+    expect(m.posture.theta).toEqual([t1, t2]);
+    expect(m.posture.chainReaches).toEqual([false, false]);
+  });
+
+  test.each(FIVE_BAR_PRESETS.map((p) => [p.id, p] as const))('preset %s closes at its stored gripper position', (_id, preset) => {
+    const m = new FiveBarModel(preset.state);
+    expect(m.posture.closed).toBe(true);
+    expect(distance(closedP(m), preset.state.target)).toBeLessThan(1e-12);
+  });
+});

@@ -1,0 +1,47 @@
+// Five-bar URL schema: a state survives a round trip through the query, and every refused value leaves the rest applied.
+import { describe, expect, test } from 'vitest';
+import { FIVE_BAR_DEFAULT, FiveBarModel } from '../../src/model/FiveBarModel';
+import { fiveBarQuery, parseFiveBarQuery } from '../../src/model/fiveBarQuery';
+
+describe('five-bar query', () => {
+  test('round trip of a dragged, stretched inverse-mode state', () => {
+    const m = new FiveBarModel();
+    m.moveB2({ x: 1.7, y: 0.9 });
+    m.setMode('ik');
+    m.flipWorkingMode(1);
+    m.setTarget({ x: 0.61, y: 1.52 });
+    const query = fiveBarQuery(m.state, m.posture.theta);
+    const { state, notices } = parseFiveBarQuery(new URLSearchParams(query), FIVE_BAR_DEFAULT);
+    expect(notices).toEqual([]);
+    const restored = new FiveBarModel(state);
+    expect(restored.state.mode).toBe('ik');
+    expect(restored.state.workingModes).toEqual(m.state.workingModes);
+    for (const k of ['b', 'L1', 'L2', 'L3', 'L4'] as const) expect(restored.state.geometry[k]).toBeCloseTo(m.state.geometry[k], 9);
+    expect(restored.posture.theta[0]).toBeCloseTo(m.posture.theta[0], 8);
+    expect(restored.posture.theta[1]).toBeCloseTo(m.posture.theta[1], 8);
+  });
+
+  test('a literal + in the query (decoded as a space) reads as +', () => {
+    const { state, notices } = parseFiveBarQuery(new URLSearchParams('asm=+&wm=+-'), FIVE_BAR_DEFAULT);
+    expect(notices).toEqual([]);
+    expect(state.assemblyMode).toBe(1);
+    expect(state.workingModes).toEqual([1, -1]);
+  });
+
+  test.each([
+    ['L1=-1', 'L1=-1'],
+    ['L2=abc', 'L2=abc'],
+    ['b=Infinity', 'b=Infinity'],
+    ['mode=xx', 'mode=xx'],
+    ['asm=++', 'asm=++'],
+    ['wm=+', 'wm=+'],
+    ['t1=1e6', 't1=1e6'],
+    ['mode=ik&x=30&y=30', 'outside the workspace'],
+    ['t1=180&t2=0', 'no real position'],
+  ])('%s is refused with a notice naming it, and the rest of the state is kept', (query, mentioned) => {
+    const { state, notices } = parseFiveBarQuery(new URLSearchParams(`${query}&L3=1.3`), FIVE_BAR_DEFAULT);
+    expect(notices.join(' ')).toContain(mentioned);
+    expect(state.geometry.L3).toBe(1.3);
+    expect(Number.isFinite(state.target.x + state.target.y + state.theta[0] + state.theta[1])).toBe(true);
+  });
+});
