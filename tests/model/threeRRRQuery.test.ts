@@ -1,0 +1,110 @@
+// The 3RRR URL schema: serialise → parse round trips in both modes, φ choosing the forward root, and refused values with notices.
+import { describe, expect, test } from 'vitest';
+import { threeRRRForward, wrapAngle } from '../../src/core';
+import { THREE_RRR_DEFAULT, ThreeRRRModel } from '../../src/model/ThreeRRRModel';
+import { parseThreeRRRQuery, threeRRRQuery } from '../../src/model/threeRRRQuery';
+
+const DEG = Math.PI / 180;
+
+/** The lab's own serialisation of the model (ThreeRRRLab.query). */
+function queryOf(m: ThreeRRRModel): string {
+  const p = m.posture;
+  const s = m.state;
+  return threeRRRQuery(s, p.theta, { x: p.G.x, y: p.G.y, phi: p.phi }, p.workingModes ?? s.workingModes);
+}
+
+/** Restores a query into a fresh model, as a page load does. */
+function restore(query: string): { m: ThreeRRRModel; notices: string[] } {
+  const m = new ThreeRRRModel();
+  const { state, notices } = parseThreeRRRQuery(new URLSearchParams(query), m.state);
+  m.apply(state);
+  return { m, notices };
+}
+
+describe('round trip', () => {
+  test('forward mode with the second real root chosen and a stretched design', () => {
+    const m = new ThreeRRRModel();
+    m.moveElbow(0, { x: m.posture.D.x + 0.05, y: m.posture.D.y });
+    const t = m.state.theta;
+    m.setTheta([t[0] + 3 * DEG, t[1] - 2 * DEG, t[2]]);
+    const other = m.roots.find((r) => r.real && r.slot !== m.chosenSlot);
+    if (!other) throw new Error('needs two real roots');
+    m.chooseRoot(other.slot);
+    const { m: back, notices } = restore(queryOf(m));
+    expect(notices).toEqual([]);
+    expect(back.state.mode).toBe('fk');
+    for (const [k, v] of Object.entries(m.state.geometry)) expect(back.state.geometry[k as keyof typeof m.state.geometry]).toBeCloseTo(v, 9);
+    back.posture.theta.forEach((v, i) => { expect(wrapAngle(v - (m.posture.theta[i] ?? 0))).toBeCloseTo(0, 9); });
+    const a = back.posture.pose;
+    const b = m.posture.pose;
+    expect(a && b).toBeTruthy();
+    expect(a?.x).toBeCloseTo(b?.x ?? Number.NaN, 8);
+    expect(a?.y).toBeCloseTo(b?.y ?? Number.NaN, 8);
+    expect(wrapAngle((a?.phi ?? 0) - (b?.phi ?? 9))).toBeCloseTo(0, 8);
+  });
+
+  test('inverse mode with flipped working modes', () => {
+    const m = new ThreeRRRModel();
+    m.setMode('ik');
+    m.flipWorkingMode(1);
+    m.setTarget({ x: 1.02, y: 0.63, phi: 14 * DEG });
+    const { m: back, notices } = restore(queryOf(m));
+    expect(notices).toEqual([]);
+    expect(back.state.mode).toBe('ik');
+    expect(back.state.workingModes).toEqual(m.state.workingModes);
+    expect(back.state.target.x).toBeCloseTo(1.02, 12);
+    expect(back.state.target.phi).toBeCloseTo(14 * DEG, 12);
+    back.posture.theta.forEach((v, i) => { expect(v).toBeCloseTo(m.posture.theta[i] ?? Number.NaN, 9); });
+  });
+});
+
+test('in forward mode phi selects the root nearest to it', () => {
+  const base = THREE_RRR_DEFAULT;
+  const roots = threeRRRForward(base.geometry, base.theta).filter((r) => r.real);
+  const far = roots.reduce((a, b) => (Math.abs(wrapAngle(b.phi.re - base.target.phi)) > Math.abs(wrapAngle(a.phi.re - base.target.phi)) ? b : a));
+  const t = base.theta.map((v) => String(v / DEG));
+  const { m, notices } = restore(`robot=3rrr&mode=fk&t1=${t[0] ?? ''}&t2=${t[1] ?? ''}&t3=${t[2] ?? ''}&phi=${String(far.phi.re / DEG + 1)}`);
+  expect(notices).toEqual([]);
+  expect(m.posture.pose?.phi).toBeCloseTo(far.phi.re, 9);
+});
+
+describe('refused values leave the rest and say why', () => {
+  test.each([
+    ['h=-1', 'h', 'h=-1'],
+    ['a1=abc', 'a1', 'a1=abc'],
+    ['Qx=99', 'Qx', 'Qx=99'],
+    ['b3=0.01', 'b3', 'b3=0.01'],
+  ] as const)('%s', (query, key, notice) => {
+    const { m, notices } = restore(`robot=3rrr&${query}&a2=0.85`);
+    expect(notices.join('; ')).toContain(notice);
+    expect(m.state.geometry[key]).toBe(THREE_RRR_DEFAULT.geometry[key]);
+    expect(m.state.geometry.a2).toBe(0.85);
+  });
+
+  test.each([
+    ['mode=xy', 'mode=xy'],
+    ['wm=+-', 'wm=+-'],
+    ['wm=+x+', 'wm=+x+'],
+    ['t1=1000', 't1=1000'],
+    ['phi=NaN', 'phi=NaN'],
+  ])('%s', (query, notice) => {
+    const { m, notices } = restore(`robot=3rrr&${query}`);
+    expect(notices.join('; ')).toContain(notice);
+    expect(m.state.mode).toBe('fk');
+    expect(m.posture.closed).toBe(true);
+  });
+
+  test('a pose outside the workspace in inverse mode keeps the previous posture', () => {
+    const { m, notices } = restore('robot=3rrr&mode=ik&x=30&y=30&phi=0');
+    expect(notices.join('; ')).toContain('outside the workspace');
+    expect(m.state.target.x).toBeCloseTo(THREE_RRR_DEFAULT.target.x, 12);
+    expect(m.state.target.y).toBeCloseTo(THREE_RRR_DEFAULT.target.y, 12);
+    expect(m.posture.closed).toBe(true);
+  });
+
+  test('angles with no real assembly in forward mode keep the previous posture', () => {
+    const { m, notices } = restore('robot=3rrr&mode=fk&t1=180&t2=0&t3=-90');
+    expect(notices.join('; ')).toContain('no real pose');
+    expect(m.posture.closed).toBe(true);
+  });
+});
