@@ -12,7 +12,7 @@ export default defineConfig({
   reporter: [['list']],
   use: { baseURL: `http://127.0.0.1:${port}/`, launchOptions: chromiumLaunchOptions(), ...devices['Pixel 7'], browserName: 'chromium' },
   webServer: {
-    command: `npx vite build --logLevel warn && node scripts/report-size.mjs && BENCH_ISOLATED=1 npx vite preview --host 127.0.0.1 --port ${port} --strictPort`,
+    command: `npx vite build --logLevel warn && node scripts/report-size.mjs && BENCH_ISOLATED=1 npx vite preview --host 127.0.0.1 --port ${port} --strictPort --bypass-lock`,
     url: `http://127.0.0.1:${port}/`,
     reuseExistingServer: false,
     timeout: 120_000,

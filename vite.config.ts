@@ -1,11 +1,13 @@
 // Vite build and Vitest settings: relative base so dist/ works from any static host and any sub-path.
 import { defineConfig } from 'vitest/config';
+import { inlineEntryPlugin } from './scripts/inlineEntryPlugin.js';
 import { serviceWorkerPlugin } from './scripts/serviceWorkerPlugin.js';
 
 export default defineConfig({
   base: './',
-  // dist/sw.js precaches the whole build, so the lab works offline after one visit (README: Offline and installing).
-  plugins: [serviceWorkerPlugin()],
+  // The entry is inlined into index.html so the lab starts even in a sandboxed iframe (opaque origin); then dist/sw.js
+  // precaches the whole build, so the lab works offline after one visit (README: Offline and installing).
+  plugins: [inlineEntryPlugin(), serviceWorkerPlugin()],
   build: {
     target: 'es2022',
     outDir: 'dist',

@@ -1,22 +1,20 @@
-// Prints the gzip size of the first load (the JS and CSS index.html pulls in) and of every lazily loaded chunk in dist/.
-import { readFileSync, readdirSync } from 'node:fs';
+// Prints the gzip size of the first load (index.html with its inlined entry, plus any JS/CSS it still links) and of every other script in dist/.
+import { existsSync, readFileSync, readdirSync } from 'node:fs';
 import { gzipSync } from 'node:zlib';
 import { join } from 'node:path';
 
 const dist = process.argv[2] ?? 'dist';
 const html = readFileSync(join(dist, 'index.html'), 'utf8');
-const firstLoad = new Set([...html.matchAll(/(?:src|href)="\.?\/?(assets\/[^"]+\.(?:js|css))"/g)].map((m) => m[1]));
+const linked = new Set([...html.matchAll(/(?:src|href)="\.?\/?(assets\/[^"]+\.(?:js|css))"/g)].map((m) => m[1]));
 const gz = (file) => gzipSync(readFileSync(join(dist, file)), { level: 9 }).length;
 const kb = (n) => `${(n / 1024).toFixed(1)} KB`;
-let first = 0;
-const lazy = [];
-for (const name of readdirSync(join(dist, 'assets'))) {
-  if (!/\.(js|css)$/.test(name)) continue;
-  const file = `assets/${name}`;
-  const size = gz(file);
-  if (firstLoad.has(file)) first += size;
-  else lazy.push([file, size]);
+let first = gzipSync(html, { level: 9 }).length;
+const later = [];
+const assets = existsSync(join(dist, 'assets')) ? readdirSync(join(dist, 'assets')).map((n) => `assets/${n}`) : [];
+for (const file of [...assets, 'sw.js']) {
+  if (!/\.(js|css)$/.test(file) || !existsSync(join(dist, file))) continue;
+  if (linked.has(file)) first += gz(file);
+  else later.push([file, gz(file)]);
 }
-first += gzipSync(html, { level: 9 }).length;
-console.log(`first load (index.html + JS + CSS, gzip): ${kb(first)}`);
-for (const [file, size] of lazy) console.log(`  lazy ${file}: ${kb(size)} gzip`);
+console.log(`first load (index.html with inlined JS + CSS, gzip): ${kb(first)}`);
+for (const [file, size] of later) console.log(`  loaded later: ${file} ${kb(size)} gzip`);

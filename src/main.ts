@@ -38,7 +38,11 @@ function stateChanged(): void {
   stateTimer = window.setTimeout(() => {
     stateTimer = undefined;
     const query = `?${currentQuery()}`;
-    if (query !== window.location.search) window.history.replaceState(null, '', `${query}${window.location.hash}`);
+    try {
+      if (query !== window.location.search) window.history.replaceState(null, '', `${query}${window.location.hash}`);
+    } catch {
+      // A sandboxed frame (opaque origin) may not rewrite its URL; the state still reaches the parent by message.
+    }
     bridge?.stateChanged();
   }, 200);
 }

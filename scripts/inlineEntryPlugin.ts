@@ -1,0 +1,39 @@
+// Vite build plugin: inlines the entry script and stylesheet into index.html, so the lab starts in a sandboxed iframe (opaque origin) where module scripts and stylesheets fetched with CORS are refused.
+import type { OutputAsset, OutputChunk } from 'rollup';
+import type { Plugin } from 'vite';
+
+const escapeScript = (code: string): string => code.replace(/<\/script/gi, '<\\/script').replace(/<!--/g, '<\\!--');
+const escapeStyle = (css: string): string => css.replace(/<\/style/gi, '<\\/style');
+
+export function inlineEntryPlugin(): Plugin {
+  return {
+    name: 'm-parola:inline-entry',
+    apply: 'build',
+    generateBundle: {
+      // After Vite has written index.html, and (by plugin order) before the service worker hashes the bundle.
+      order: 'post',
+      handler(_options, bundle) {
+        const html = bundle['index.html'] as OutputAsset | undefined;
+        if (!html || typeof html.source !== 'string') return;
+        let page = html.source;
+        const chunks = Object.values(bundle).filter((o): o is OutputChunk => o.type === 'chunk');
+        for (const entry of chunks.filter((c) => c.isEntry)) {
+          // A lazy chunk importing the entry would evaluate it a second time from the file, so such an entry stays a file.
+          if (chunks.some((c) => c !== entry && c.imports.includes(entry.fileName))) continue;
+          const tag = new RegExp(`<script type="module" crossorigin src="\\./${entry.fileName.replace(/[.]/g, '\\.')}"></script>`);
+          if (!tag.test(page)) continue;
+          page = page.replace(tag, () => `<script type="module">${escapeScript(entry.code)}</script>`);
+          delete bundle[entry.fileName];
+        }
+        for (const asset of Object.values(bundle).filter((o): o is OutputAsset => o.type === 'asset' && o.fileName.endsWith('.css'))) {
+          const tag = new RegExp(`<link rel="stylesheet" crossorigin href="\\./${asset.fileName.replace(/[.]/g, '\\.')}">`);
+          if (!tag.test(page) || typeof asset.source !== 'string') continue;
+          const css = asset.source;
+          page = page.replace(tag, () => `<style>${escapeStyle(css)}</style>`);
+          delete bundle[asset.fileName];
+        }
+        html.source = page;
+      },
+    },
+  };
+}
