@@ -1,6 +1,8 @@
 // Vite build plugin: inlines the entry script and stylesheet into index.html, so the lab starts in a sandboxed iframe (opaque origin) where module scripts and stylesheets fetched with CORS are refused.
-import type { OutputAsset, OutputChunk } from 'rollup';
-import type { Plugin } from 'vite';
+import type { Plugin, Rollup } from 'vite';
+
+type OutputAsset = Rollup.OutputAsset;
+type OutputChunk = Rollup.OutputChunk;
 
 const escapeScript = (code: string): string => code.replace(/<\/script/gi, '<\\/script').replace(/<!--/g, '<\\!--');
 const escapeStyle = (css: string): string => css.replace(/<\/style/gi, '<\\/style');
