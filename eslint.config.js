@@ -6,7 +6,7 @@ import globals from 'globals';
 const domGlobals = Object.keys(globals.browser).filter((name) => !(name in globals.es2021));
 
 export default tseslint.config(
-  { ignores: ['dist/', 'node_modules/', 'test-results/', 'playwright-report/', 'coverage/'] },
+  { ignores: ['dist/', 'node_modules/', 'test-results/', 'playwright-report/', 'coverage/', 'shots/', 'scripts/_*'] },
   js.configs.recommended,
   ...tseslint.configs.strictTypeChecked,
   {

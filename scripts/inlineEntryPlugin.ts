@@ -25,6 +25,8 @@ export function inlineEntryPlugin(): Plugin {
           const tag = new RegExp(`<script type="module" crossorigin src="\\./${entry.fileName.replace(/[.]/g, '\\.')}"></script>`);
           if (!tag.test(page)) continue;
           page = page.replace(tag, () => `<script type="module">${escapeScript(entry.code)}</script>`);
+          // Deleting from the bundle is how a Rollup/Rolldown plugin drops an output file.
+          // eslint-disable-next-line @typescript-eslint/no-dynamic-delete
           delete bundle[entry.fileName];
         }
         for (const asset of Object.values(bundle).filter((o): o is OutputAsset => o.type === 'asset' && o.fileName.endsWith('.css'))) {
@@ -32,6 +34,7 @@ export function inlineEntryPlugin(): Plugin {
           if (!tag.test(page) || typeof asset.source !== 'string') continue;
           const css = asset.source;
           page = page.replace(tag, () => `<style>${escapeStyle(css)}</style>`);
+          // eslint-disable-next-line @typescript-eslint/no-dynamic-delete
           delete bundle[asset.fileName];
         }
         html.source = page;
