@@ -29,8 +29,11 @@ export function fiveBarForward(g: FiveBarGeometry, theta1: number, theta2: numbe
   assertFiveBarGeometry(g);
   assertFinite(theta1, 'theta1');
   assertFinite(theta2, 'theta2');
-  const plus = fiveBarForwardBranch(g, theta1, theta2, 1);
-  const minus = fiveBarForwardBranch(g, theta1, theta2, -1);
+  // B1 and B2 once for both branches: the trigonometry is most of the cost.
+  const b1 = fiveBarB1(g, theta1);
+  const b2 = fiveBarB2(g, theta2);
+  const plus = circleIntersection(b1, g.L2, b2, g.L3, 1);
+  const minus = plus && circleIntersection(b1, g.L2, b2, g.L3, -1);
   return plus && minus ? [plus, minus] : [];
 }
 
@@ -64,13 +67,21 @@ export function fiveBarInverse(g: FiveBarGeometry, p: Vec2): [number, number][] 
   assertFiveBarGeometry(g);
   assertFinite(p.x, 'x');
   assertFinite(p.y, 'y');
-  const solutions: [number, number][] = [];
-  for (const modes of FIVE_BAR_WORKING_MODES) {
-    const s = fiveBarInverseBranch(g, p, modes);
-    if (!s) return [];
-    solutions.push(s);
-  }
-  return solutions;
+  // Each chain's two angles once (not once per combination), in the order of FIVE_BAR_WORKING_MODES.
+  const a1 = fiveBarA1();
+  const a2 = fiveBarA2(g);
+  const theta1Plus = chainAngle(a1, g.L1, p, g.L2, 1);
+  if (theta1Plus === null) return [];
+  const theta2Plus = chainAngle(a2, g.L4, p, g.L3, 1);
+  if (theta2Plus === null) return [];
+  const theta1Minus = chainAngle(a1, g.L1, p, g.L2, -1) ?? theta1Plus;
+  const theta2Minus = chainAngle(a2, g.L4, p, g.L3, -1) ?? theta2Plus;
+  return [
+    [theta1Plus, theta2Plus],
+    [theta1Plus, theta2Minus],
+    [theta1Minus, theta2Plus],
+    [theta1Minus, theta2Minus],
+  ];
 }
 
 /** Assembly mode of a posture: sign of cross(B2 − B1, P − B1). */

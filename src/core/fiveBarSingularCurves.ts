@@ -3,6 +3,7 @@ import { assertFiveBarGeometry, fiveBarA2, type FiveBarGeometry, type WorkingMod
 import {
   bisectBoundary,
   fiveBarSingularLoops,
+  isFoldSigma,
   loopTheta1,
   loopTheta2,
   sampleLoop,
@@ -38,12 +39,31 @@ const clampToSquare = (angle: number): number => Math.min(Math.PI, Math.max(-Mat
 export function fiveBarJointSingularCurves(g: FiveBarGeometry): JointSingularCurve[] {
   assertFiveBarGeometry(g);
   const curves: JointSingularCurve[] = [];
-  for (const kind of KINDS) {
-    for (const loop of fiveBarSingularLoops(g, kind)) {
-      for (const points of squarePolylines(g, loop, sampleLoop(g, loop))) curves.push({ kind, points });
-    }
+  for (const { loop, samples } of sampledLoops(g)) {
+    for (const points of squarePolylines(g, loop, samples)) curves.push({ kind: loop.kind, points });
   }
   return curves;
+}
+
+/** A loop with its samples and (computed on first use) the task-space posture at each sample. */
+type SampledLoop = { loop: FiveBarSingularLoop; samples: LoopSamples; postures: (SingularPosture | null)[] | null };
+
+/**
+ * One-entry memo of the sampled loops: after a geometry change the views ask for the joint-space curves and four
+ * working modes of the same design in a row, and sampling is most of their cost. Results are rebuilt per call
+ * from it, so callers never share arrays or points.
+ */
+let memo: { g: FiveBarGeometry; loops: SampledLoop[] } | null = null;
+
+function sampledLoops(g: FiveBarGeometry): SampledLoop[] {
+  const m = memo;
+  if (m && m.g.b === g.b && m.g.L1 === g.L1 && m.g.L2 === g.L2 && m.g.L3 === g.L3 && m.g.L4 === g.L4) return m.loops;
+  const loops: SampledLoop[] = [];
+  for (const kind of KINDS) {
+    for (const loop of fiveBarSingularLoops(g, kind)) loops.push({ loop, samples: sampleLoop(g, loop), postures: null });
+  }
+  memo = { g: { b: g.b, L1: g.L1, L2: g.L2, L3: g.L3, L4: g.L4 }, loops };
+  return loops;
 }
 
 /** A crossing of one axis's ±π edge inside one sample step. */
@@ -167,68 +187,76 @@ function singularPosture(g: FiveBarGeometry, kind: SingularKind, theta1: number,
 export function fiveBarTaskSingularCurves(g: FiveBarGeometry, workingModes: WorkingModes): TaskSingularCurve[] {
   assertFiveBarGeometry(g);
   const curves: TaskSingularCurve[] = [];
-  for (const kind of KINDS) {
-    for (const loop of fiveBarSingularLoops(g, kind)) {
-      for (const points of taskPolylines(g, loop, sampleLoop(g, loop), workingModes)) curves.push({ kind, points });
-    }
+  for (const sampled of sampledLoops(g)) {
+    for (const points of taskPolylines(g, sampled, workingModes)) curves.push({ kind: sampled.loop.kind, points });
   }
   return curves;
 }
 
-function taskPolylines(g: FiveBarGeometry, loop: FiveBarSingularLoop, samples: LoopSamples, modes: WorkingModes): Vec2[][] {
-  const { sigma, theta1, theta2 } = samples;
-  const n = sigma.length - 1; // sample n is sample 0 again
-  const step = TWO_PI / n;
+/** Postures at samples 0 … n − 1 (sample n is sample 0 again). */
+function posturesOf(g: FiveBarGeometry, sampled: SampledLoop): (SingularPosture | null)[] {
+  if (sampled.postures) return sampled.postures;
+  const { theta1, theta2 } = sampled.samples;
   const postures: (SingularPosture | null)[] = [];
-  const inMode: boolean[] = [];
-  for (let k = 0; k < n; k++) {
-    const posture = singularPosture(g, loop.kind, theta1[k] as number, theta2[k] as number);
-    postures.push(posture);
-    inMode.push(posture !== null && posture.w1 === modes[0] && posture.w2 === modes[1]);
+  for (let k = 0; k < theta1.length - 1; k++) {
+    postures.push(singularPosture(g, sampled.loop.kind, theta1[k] as number, theta2[k] as number));
+  }
+  sampled.postures = postures;
+  return postures;
+}
+
+/**
+ * The pieces of one sampled loop in the requested working modes. Chain 2 changes mode only at a fold of the loop
+ * (B1, B2 and A2 in line, so P is on the line A2B2 too), and folds are samples: a fold sample belongs to both
+ * sides of chain 2 and ends the piece there exactly, since θ2 is only √ε-accurate just off the fold. A change of
+ * chain 1 between samples is found by bisection.
+ */
+function taskPolylines(g: FiveBarGeometry, sampled: SampledLoop, modes: WorkingModes): Vec2[][] {
+  const { loop } = sampled;
+  const { sigma } = sampled.samples;
+  const postures = posturesOf(g, sampled);
+  const n = postures.length; // sample n is sample 0 again
+  const isFold = (k: number): boolean => isFoldSigma(loop, sigma[k] as number);
+  const inMode = postures.map(
+    (posture, k) => posture !== null && posture.w1 === modes[0] && (posture.w2 === modes[1] || isFold(k)),
+  );
+  if (inMode.every(Boolean)) {
+    const closed = postures.map((posture) => ({ ...(posture as SingularPosture).p }));
+    closed.push({ ...(closed[0] as Vec2) });
+    return [closed];
   }
   const postureAt = (s: number): SingularPosture | null => singularPosture(g, loop.kind, loopTheta1(loop, s), loopTheta2(g, loop, s));
   const insideAt = (s: number): boolean => {
     const posture = postureAt(s);
     return posture !== null && posture.w1 === modes[0] && posture.w2 === modes[1];
   };
-  if (inMode.every(Boolean)) {
-    const closed = postures.map((posture) => (posture as SingularPosture).p);
-    closed.push({ ...(closed[0] as Vec2) });
-    return [closed];
-  }
+  /** Where the piece leaves between the inside sample k and the outside sample j (σ of j given unwrapped). */
+  const edgePoint = (k: number, j: number, outsideSigma: number): Vec2 | null => {
+    const outside = postures[j];
+    if (!outside) return null;
+    if (isFold(k) && outside.w1 === modes[0]) return null; // chain 2 turns at the fold sample itself
+    const inside = sigma[k] as number;
+    const boundary = bisectBoundary(insideAt, inside, outsideSigma);
+    return boundary === inside ? null : (postureAt(boundary)?.p ?? null);
+  };
   // Start just after a change so no piece is cut at the loop's own seam.
   const start = inMode.findIndex((inside, k) => inside && !inMode[(k + n - 1) % n]);
   if (start < 0) return [];
   const lines: Vec2[][] = [];
   let current: Vec2[] = [];
-  // The boundary point between a sample inside and one outside; null when it is the inside sample itself
-  // (a fold of the loop, where the chain of B2 is stretched, is such a sample), so no vertex is doubled.
-  const edgePoint = (inside: number, outside: number): Vec2 | null => {
-    const boundary = bisectBoundary(insideAt, inside, outside);
-    if (boundary === inside) return null;
-    // Chain 2 changes mode exactly at a fold (A2, B2, B1 and P in line), where θ2 is only √ε-accurate off the
-    // fold itself: evaluate the fold exactly instead.
-    const fold = Math.PI * Math.round(boundary / Math.PI);
-    if (loop.shape === 'folded' && Math.abs(boundary - fold) < 1e-9) {
-      return singularPosture(g, loop.kind, loopTheta1(loop, fold), loopTheta2(g, loop, fold, true))?.p ?? null;
-    }
-    return postureAt(boundary)?.p ?? null;
-  };
-  for (let j = 0; j < n; j++) {
-    const k = (start + j) % n;
+  for (let step = 0; step < n; step++) {
+    const k = (start + step) % n;
     if (!inMode[k]) continue;
-    const s = sigma[k] as number;
-    const here = (postures[k] as SingularPosture).p;
-    const previous = postures[(k + n - 1) % n];
-    if (!inMode[(k + n - 1) % n] || current.length === 0) {
+    const previous = (k + n - 1) % n;
+    if (!inMode[previous] || current.length === 0) {
       current = [];
-      const entry = previous ? edgePoint(s, s - step) : null;
+      const entry = edgePoint(k, previous, k === 0 ? (sigma[n - 1] as number) - TWO_PI : (sigma[previous] as number));
       if (entry) current.push(entry);
     }
-    current.push(here);
-    const nextIndex = (k + 1) % n;
-    if (!inMode[nextIndex]) {
-      const exit = postures[nextIndex] ? edgePoint(s, s + step) : null;
+    current.push({ ...(postures[k] as SingularPosture).p });
+    const next = (k + 1) % n;
+    if (!inMode[next]) {
+      const exit = edgePoint(k, next, sigma[k + 1] as number);
       if (exit) current.push(exit);
       if (current.length >= 2) lines.push(current);
       current = [];

@@ -90,36 +90,78 @@ export function loopTheta2(g: FiveBarGeometry, loop: FiveBarSingularLoop, sigma:
   if (atFold) ratio = ratio >= 0 ? 1 : -1;
   const spread = Math.acos(Math.min(1, Math.max(-1, ratio)));
   const branch = loop.shape === 'turn' ? loop.branch : Math.sin(sigma) >= 0 ? 1 : -1;
-  return Math.atan2(beta, alpha) + branch * spread;
+  const theta2 = Math.atan2(beta, alpha) + branch * spread;
+  return atFold ? theta2 : polishTheta2(g, loop.distance, g.L1 * c1, g.L1 * s1, theta2);
 }
 
-/** Samples per loop: enough for a smooth curve at phone resolution, few enough for the 0.5 ms budget. */
+
+/**
+ * One Newton step on |B1 − B2(θ2)|² = d², evaluated from the coordinates: γ cancels terms of size L1² + L4² + b²,
+ * which costs relative accuracy in d when d is short. Skipped near a fold, where the derivative vanishes and the
+ * closed form is already accurate in |B1B2| (it is stationary there).
+ */
+function polishTheta2(g: FiveBarGeometry, d: number, b1x: number, b1y: number, theta2: number): number {
+  const c2 = Math.cos(theta2);
+  const s2 = Math.sin(theta2);
+  const dx = g.b + g.L4 * c2 - b1x;
+  const dy = g.L4 * s2 - b1y;
+  const residual = dx * dx + dy * dy - d * d;
+  const slope = 2 * g.L4 * (dy * c2 - dx * s2);
+  if (!(Math.abs(slope) > 1e-3 * g.L4 * d)) return theta2;
+  return theta2 - residual / slope;
+}
+
+/** Even samples per loop (before refinement): enough for a smooth curve at phone resolution, few enough for the 0.5 ms budget. */
 export const LOOP_SAMPLES = 192;
 
-/** Loop samples at σk = 2πk/n, k = 0 … n, with θ2 unwrapped along the loop (NaN where undefined). */
+/** Loop samples σ0 = 0 < σ1 < … < σn = 2π, with θ2 unwrapped along the loop (NaN where undefined). */
 export type LoopSamples = { sigma: Float64Array; theta1: Float64Array; theta2: Float64Array };
 
 const TWO_PI = 2 * Math.PI;
+/** Largest θ2 step between samples: where B1 passes close to A2, θ2 turns fast and even spacing would cut corners. */
+const MAX_THETA2_STEP = 0.12;
+const MAX_REFINEMENT_DEPTH = 8;
 
 /** Moves angle a by a multiple of 2π to within π of ref. */
 export const unwrapNear = (a: number, ref: number): number => a - TWO_PI * Math.round((a - ref) / TWO_PI);
 
+/** True at the parameters where a folded loop's branches meet. */
+export const isFoldSigma = (loop: FiveBarSingularLoop, sigma: number): boolean =>
+  loop.shape === 'folded' && (sigma === 0 || sigma === Math.PI || sigma === TWO_PI);
+
+/**
+ * Samples the loop at n even steps of σ (the folds σ = 0, π among them), halving a step, up to a few times,
+ * wherever θ2 changes by more than MAX_THETA2_STEP across it.
+ */
 export function sampleLoop(g: FiveBarGeometry, loop: FiveBarSingularLoop, n = LOOP_SAMPLES): LoopSamples {
-  const sigma = new Float64Array(n + 1);
-  const theta1 = new Float64Array(n + 1);
-  const theta2 = new Float64Array(n + 1);
-  const half = n / 2;
+  const sigmas: number[] = [];
+  const theta2s: number[] = [];
   let previous = Number.NaN;
-  for (let k = 0; k <= n; k++) {
-    const s = k === n ? TWO_PI : k === half ? Math.PI : (TWO_PI * k) / n;
-    const atFold = loop.shape === 'folded' && (k === 0 || k === n || k === half);
-    const t2 = loopTheta2(g, loop, s, atFold);
-    sigma[k] = s;
-    theta1[k] = loopTheta1(loop, s);
-    theta2[k] = unwrapNear(t2, Number.isNaN(previous) ? 0 : previous);
-    if (!Number.isNaN(t2)) previous = theta2[k] as number;
+  const push = (s: number, t2: number): void => {
+    const unwrapped = unwrapNear(t2, Number.isNaN(previous) ? 0 : previous);
+    sigmas.push(s);
+    theta2s.push(unwrapped);
+    if (!Number.isNaN(unwrapped)) previous = unwrapped;
+  };
+  const theta2At = (s: number): number => loopTheta2(g, loop, s, isFoldSigma(loop, s));
+  // Adds samples strictly between a and b (θ2(a) already pushed), then b.
+  const refine = (a: number, b: number, t2b: number, depth: number): void => {
+    const ta = theta2s[theta2s.length - 1] as number;
+    if (depth < MAX_REFINEMENT_DEPTH && Math.abs(unwrapNear(t2b, ta) - ta) > MAX_THETA2_STEP) {
+      const mid = (a + b) / 2;
+      refine(a, mid, theta2At(mid), depth + 1);
+      refine(mid, b, t2b, depth + 1);
+      return;
+    }
+    push(b, t2b);
+  };
+  push(0, theta2At(0));
+  for (let k = 1; k <= n; k++) {
+    const s = k === n ? TWO_PI : 2 * k === n ? Math.PI : (TWO_PI * k) / n;
+    refine(sigmas[sigmas.length - 1] as number, s, theta2At(s), 0);
   }
-  return { sigma, theta1, theta2 };
+  const sigma = Float64Array.from(sigmas);
+  return { sigma, theta1: sigma.map((s) => loopTheta1(loop, s)), theta2: Float64Array.from(theta2s) };
 }
 
 /**

@@ -3,18 +3,27 @@ import fc from 'fast-check';
 import type { FiveBarGeometry, Vec2 } from '../../src/core';
 import { angleDiff } from '../../src/core';
 
-const length = fc.double({ min: 0.05, max: 3, noNaN: true, noDefaultInfinity: true });
+/**
+ * Numbers in [min, max]: mostly spread evenly (fc.double alone favours the bounds and values near 0, by float
+ * index), and sometimes fc.double's own picks so the edge cases stay in.
+ */
+export function uniformArb(min: number, max: number): fc.Arbitrary<number> {
+  const even = fc.integer({ min: 0, max: 1 << 30 }).map((k) => min + ((max - min) * k) / (1 << 30));
+  return fc.oneof({ arbitrary: even, weight: 4 }, { arbitrary: fc.double({ min, max, noNaN: true, noDefaultInfinity: true }), weight: 1 });
+}
+
+const length = uniformArb(0.05, 3);
 
 /** Random five-bar designs, including a negative base and bars of very different lengths. */
 export const geometryArb: fc.Arbitrary<FiveBarGeometry> = fc.record({
-  b: fc.double({ min: -1.5, max: 3, noNaN: true, noDefaultInfinity: true }),
+  b: uniformArb(-1.5, 3),
   L1: length,
   L2: length,
   L3: length,
   L4: length,
 });
 
-export const angleArb = fc.double({ min: -Math.PI, max: Math.PI, noNaN: true, noDefaultInfinity: true });
+export const angleArb = uniformArb(-Math.PI, Math.PI);
 
 /** Typical size of a design, for relative tolerances. */
 export const scaleOf = (g: FiveBarGeometry): number => Math.max(1, Math.abs(g.b), g.L1, g.L2, g.L3, g.L4);

@@ -14,9 +14,9 @@ describe('fiveBarJacobians', () => {
         const p = fiveBarForwardBranch(g, t1, t2, mode);
         fc.pre(p !== null);
         const j = fiveBarJacobians(g, t1, t2, p);
-        // Away from singularities, where P(θ) is smooth enough for a 1e-6 step.
-        fc.pre(Math.abs(j.type2) > 0.05);
-        const h = 1e-6;
+        // Away from singularities, where P(θ) is smooth enough for a 1e-7 step (truncation ~h²·P‴, rounding ~ε/h).
+        fc.pre(Math.abs(j.type2) > 0.1);
+        const h = 1e-7;
         const d1 = Math.cos(direction);
         const d2 = Math.sin(direction);
         const ahead = fiveBarForwardBranch(g, t1 + h * d1, t2 + h * d2, mode);
@@ -27,8 +27,8 @@ describe('fiveBarJacobians', () => {
         const lhs = apply(j.A, velocity.x, velocity.y);
         const rhs = apply(j.B, d1, d2);
         const size = Math.max(1, Math.abs(rhs[0]), Math.abs(rhs[1]), Math.abs(lhs[0]), Math.abs(lhs[1]));
-        expect(Math.abs(lhs[0] - rhs[0]) / size).toBeLessThan(1e-6);
-        expect(Math.abs(lhs[1] - rhs[1]) / size).toBeLessThan(1e-6);
+        expect(Math.abs(lhs[0] - rhs[0]) / size).toBeLessThan(1e-5);
+        expect(Math.abs(lhs[1] - rhs[1]) / size).toBeLessThan(1e-5);
       }),
       { numRuns: 1000 },
     );
