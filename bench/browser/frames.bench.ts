@@ -9,6 +9,11 @@ const scenarios: Scenario[] = [
   { name: 'five-bar forward: θ1θ2 drag', url: './?robot=five-bar&bench', handle: 'θ1θ2', path: (t) => ({ dx: 60 * Math.sin(2 * Math.PI * t), dy: 60 * Math.cos(2 * Math.PI * t) - 60 }) },
   { name: 'five-bar inverse: P drag', url: './?robot=five-bar&bench', mode: 'Inverse kinematics', handle: 'P', path: (t) => ({ dx: 60 * Math.sin(2 * Math.PI * t), dy: 40 * Math.sin(4 * Math.PI * t) }) },
   { name: 'five-bar geometry: B1 drag', url: './?robot=five-bar&bench', handle: 'B1', path: (t) => ({ dx: 30 * Math.sin(2 * Math.PI * t), dy: 30 * Math.sin(4 * Math.PI * t) }) },
+  // 3RRR (issue 3 §4): every forward frame solves the sextic, follows the roots and redraws p2 and the workspace at the new φ.
+  { name: '3RRR forward: θ1 drag, p2 shown', url: './?robot=3rrr&bench', handle: 'θ1', path: (t) => ({ dx: 30 * Math.sin(2 * Math.PI * t), dy: 25 * Math.sin(4 * Math.PI * t) }) },
+  { name: '3RRR inverse: G drag', url: './?robot=3rrr&bench', mode: 'Inverse kinematics', handle: 'G', path: (t) => ({ dx: 40 * Math.sin(2 * Math.PI * t), dy: 30 * Math.sin(4 * Math.PI * t) }) },
+  { name: '3RRR inverse: B drag', url: './?robot=3rrr&bench', mode: 'Inverse kinematics', handle: 'B', path: (t) => ({ dx: 25 * Math.sin(2 * Math.PI * t), dy: 25 * Math.cos(2 * Math.PI * t) - 25 }) },
+  { name: '3RRR geometry: D drag', url: './?robot=3rrr&bench', handle: 'D', path: (t) => ({ dx: 20 * Math.sin(2 * Math.PI * t), dy: 20 * Math.sin(4 * Math.PI * t) }) },
 ];
 
 const percentile = (sorted: number[], p: number): number => sorted[Math.min(sorted.length - 1, Math.floor(p * sorted.length))] ?? Number.NaN;

@@ -82,7 +82,7 @@ export const en = {
   hintDragG: 'Drag to move the platform; arrow keys move it, Shift for fine steps.',
   hintDragB: 'Drag to turn the platform about G; arrow keys turn it 1°, Shift 0.1°.',
   hintInactiveInFk: 'Moves with the platform (drag it in inverse kinematics).',
-  fkComplex: 'The chosen solution is complex: it met another solution at a singularity and both left the real plane. The lab keeps following it (drawn broken, real parts only); turn the cranks back to make it real again.',
+  fkComplex: 'Complex solution: the chosen assembly met another one at a singularity. Still following it, drawn broken from its real parts; turn the cranks back to make it real.',
   fkDegenerate: 'This design has a continuum of assemblies for these angles; showing the last pose.',
   ikOutside3: 'Outside the workspace for this orientation: no real solution. {chains} cannot reach the platform.',
   chain3: 'Chain 3',

@@ -43,7 +43,7 @@ export const THREE_RRR_DEFAULT: ThreeRRRInputs = {
 };
 
 /** |type2| of the chosen real solution below this draws the lines DA, EB, FC and where they (nearly) meet. */
-export const SINGULARITY_AID_THRESHOLD = 0.15;
+export const SINGULARITY_AID_THRESHOLD = 0.3;
 
 export type SingularityAid = {
   /** D→A, E→B, F→C: the lines along the distal bars. */

@@ -15,7 +15,7 @@ const DEGREE = 180 / Math.PI;
 
 export class Readout {
   readonly element: HTMLElement;
-  private readonly cells: { field: ReadoutField; value: HTMLElement; text: string }[] = [];
+  private readonly cells: { field: ReadoutField; value: HTMLElement; text: string; exact: number | null | undefined }[] = [];
 
   constructor(title: string, fields: readonly ReadoutField[], private readonly format: (v: number, digits: number) => string) {
     this.element = document.createElement('section');
@@ -39,7 +39,7 @@ export class Readout {
         dd.append(value, unit);
         row.append(dt, dd);
         list.append(row);
-        this.cells.push({ field, value, text: '' });
+        this.cells.push({ field, value, text: '', exact: undefined });
       }
       this.element.append(list);
     }
@@ -49,13 +49,16 @@ export class Readout {
     for (const cell of this.cells) {
       const v = cell.field.value();
       const shown = v === null || !Number.isFinite(v) ? null : cell.field.kind === 'angle' ? v * DEGREE : v;
+      if (shown === cell.exact) continue;
+      cell.exact = shown;
+      // The exact value (degrees for angles) lets tests and scripts check the kinematics without rounding; it must follow
+      // every change, even one too small to change the rounded text.
+      if (shown === null) delete cell.value.dataset.value;
+      else cell.value.dataset.value = String(shown);
       const text = shown === null ? '—' : this.format(shown, cell.field.kind === 'angle' ? 1 : 3);
       if (text === cell.text) continue;
       cell.text = text;
       cell.value.textContent = text;
-      // The exact value (degrees for angles) lets tests and scripts check the kinematics without rounding.
-      if (shown === null) delete cell.value.dataset.value;
-      else cell.value.dataset.value = String(shown);
     }
   }
 }
