@@ -13,6 +13,8 @@ export default defineConfig({
     outDir: 'dist',
     assetsInlineLimit: 0,
     sourcemap: false,
+    // The one big chunk is mathjs, loaded lazily by the parameter sheet.
+    chunkSizeWarningLimit: 700,
   },
   // The frame benchmark serves the build cross-origin isolated, which gives performance.now() 5 µs resolution instead of 100 µs.
   preview: process.env.BENCH_ISOLATED

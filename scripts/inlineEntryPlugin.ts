@@ -7,6 +7,21 @@ type OutputChunk = Rollup.OutputChunk;
 const escapeScript = (code: string): string => code.replace(/<\/script/gi, '<\\/script').replace(/<!--/g, '<\\!--');
 const escapeStyle = (css: string): string => css.replace(/<\/style/gi, '<\\/style');
 
+/**
+ * The entry's code with its lazy imports made relative to index.html: Vite writes them relative to the entry's own
+ * folder (assets/), and an inline module resolves them against the page instead.
+ */
+function fromPageRoot(entry: OutputChunk): string {
+  const folder = entry.fileName.includes('/') ? entry.fileName.slice(0, entry.fileName.lastIndexOf('/') + 1) : '';
+  let code = entry.code;
+  for (const target of entry.dynamicImports) {
+    if (!folder || !target.startsWith(folder)) continue;
+    const relative = `./${target.slice(folder.length)}`;
+    code = code.split(`\`${relative}\``).join(`\`./${target}\``).split(`"${relative}"`).join(`"./${target}"`).split(`'${relative}'`).join(`'./${target}'`);
+  }
+  return code;
+}
+
 export function inlineEntryPlugin(): Plugin {
   return {
     name: 'm-parola:inline-entry',
@@ -24,7 +39,7 @@ export function inlineEntryPlugin(): Plugin {
           if (chunks.some((c) => c !== entry && c.imports.includes(entry.fileName))) continue;
           const tag = new RegExp(`<script type="module" crossorigin src="\\./${entry.fileName.replace(/[.]/g, '\\.')}"></script>`);
           if (!tag.test(page)) continue;
-          page = page.replace(tag, () => `<script type="module">${escapeScript(entry.code)}</script>`);
+          page = page.replace(tag, () => `<script type="module">${escapeScript(fromPageRoot(entry))}</script>`);
           // Deleting from the bundle is how a Rollup/Rolldown plugin drops an output file.
           // eslint-disable-next-line @typescript-eslint/no-dynamic-delete
           delete bundle[entry.fileName];

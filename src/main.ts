@@ -15,6 +15,7 @@ import { FiveBarLab } from './view/fiveBar/FiveBarLab';
 import { ThreeRRRLab } from './view/threeRRR/ThreeRRRLab';
 import { onFrameWork } from './view/frameScheduler';
 import type { LabController, LabViewOptions, RobotId } from './view/LabController';
+import { ParameterSheet } from './view/ParameterSheet';
 import { ShareDialog, type ShareChoice } from './view/ShareDialog';
 
 const params = new URLSearchParams(window.location.search);
@@ -34,6 +35,7 @@ let stateTimer: number | undefined;
 function stateChanged(): void {
   const lab = shell.active;
   if (lab) announcer.changed(() => lab.describe(), lab.dragging);
+  if (lab) sheet.refresh(lab);
   if (stateTimer !== undefined) return;
   stateTimer = window.setTimeout(() => {
     stateTimer = undefined;
@@ -69,6 +71,7 @@ const factories: LabFactory[] = [
   { robot: '3rrr', label: text.threeRRR, create: () => new ThreeRRRLab(new ThreeRRRModel(), text, viewOptions) },
 ];
 
+const sheet = new ParameterSheet(text, language);
 const share = new ShareDialog(text, (choice) => `${baseUrl()}?${currentQuery(choice)}`);
 
 const shell: AppShell = new AppShell(
@@ -108,7 +111,8 @@ const shell: AppShell = new AppShell(
       next.set('lang', lang);
       window.location.search = `?${next.toString()}`;
     },
-    switched: () => {
+    switched: (lab) => {
+      if (sheet.isOpen) sheet.open(lab);
       stateChanged();
     },
   },
@@ -116,7 +120,23 @@ const shell: AppShell = new AppShell(
   options.embed,
 );
 shell.mount(document.getElementById('app') ?? document.body);
-shell.root.append(announcer.element, share.element);
+shell.root.append(announcer.element, share.element, sheet.element);
+const sheetButton = document.createElement('button');
+sheetButton.type = 'button';
+sheetButton.className = 'tool tool-values';
+sheetButton.textContent = text.openSheet;
+sheetButton.setAttribute('aria-expanded', 'false');
+sheetButton.addEventListener('click', () => {
+  const lab = shell.active;
+  if (sheet.isOpen) sheet.close();
+  else if (lab) sheet.open(lab);
+  sheetButton.setAttribute('aria-expanded', String(sheet.isOpen));
+});
+sheet.element.addEventListener('sheetclose', () => {
+  sheetButton.setAttribute('aria-expanded', 'false');
+  sheetButton.focus();
+});
+shell.tools.insertBefore(sheetButton, shell.tools.querySelector('.tool-share'));
 
 /** Applies a whole query (URL on load, or a trusted parent's message): robot, preset, then the lab's own keys. */
 function applyQuery(query: URLSearchParams): string[] {

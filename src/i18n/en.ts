@@ -91,6 +91,15 @@ export const en = {
   singularAid: 'Close to a singularity: the dashed lines DA, EB, FC nearly meet at one point (ringed); at the singularity they meet exactly.',
   threeRRRPresetDefault: 'Default',
   announceThreeRRR: 'θ1 {t1}°, θ2 {t2}°, θ3 {t3}°, platform at ({x}, {y}), φ {phi}°, root {root}, working modes {wm}.',
+  openSheet: 'Values',
+  sheetTitle: 'Exact values',
+  sheetHint: 'Type a number or an expression, one value at a time: 1.2, pi/4, sqrt(2)/2, 30 deg. Angles are in degrees unless the expression uses pi or a unit.',
+  sheetSet: 'Set',
+  sheetLoading: 'Loading the expression parser…',
+  sheetLoadFailed: 'The expression parser could not be loaded here; plain numbers (and “30 deg”) still work.',
+  sheetImpossible: 'Impossible: with {key} = {value} the robot cannot close in this posture. Nothing changed.',
+  sheetDone: '{key} set to {value}.',
+  sheetRefused: 'Not applied: {reason}. Nothing changed.',
 } as const;
 
 export type MessageKey = keyof typeof en;

@@ -70,4 +70,13 @@ export const es: Partial<Catalogue> = {
   announceFiveBar: 'θ1 {t1}°, θ2 {t2}°, efector en ({x}; {y}), modo de ensamblaje {asm}, modos de trabajo {wm}.',
   announceFiveBarBroken: '{reason}',
   modeFixed: 'Este laboratorio está fijado en {mode}.',
+  openSheet: 'Valores',
+  sheetTitle: 'Valores exactos',
+  sheetHint: 'Escriba un número o una expresión, un valor cada vez: 1.2, pi/4, sqrt(2)/2, 30 deg. Los ángulos van en grados salvo que la expresión use pi o una unidad.',
+  sheetSet: 'Aplicar',
+  sheetLoading: 'Cargando el intérprete de expresiones…',
+  sheetLoadFailed: 'No se pudo cargar el intérprete de expresiones aquí; los números simples (y «30 deg») siguen funcionando.',
+  sheetImpossible: 'Imposible: con {key} = {value} el robot no puede cerrarse en esta postura. No se cambió nada.',
+  sheetDone: '{key} vale ahora {value}.',
+  sheetRefused: 'No aplicado: {reason}. No se cambió nada.',
 };

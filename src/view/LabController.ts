@@ -1,6 +1,10 @@
 // What the page shell needs from a lab: its element, its URL state both ways, presets, a plain-language summary, and a view reset.
 import type { KinematicsMode } from '../model/labTypes';
 import type { PanelId } from '../model/pageOptions';
+import type { ParameterKind } from '../model/typedValue';
+
+/** One value the parameter sheet can set: its URL key (angles in degrees, as in the URL), label and current value. */
+export type ParameterSpec = { key: string; label: string; kind: ParameterKind; value: () => number | null };
 
 export type RobotId = 'five-bar' | '3rrr';
 
@@ -34,4 +38,8 @@ export interface LabController {
   describe(): string;
   /** Fits the robot panel to the design again. */
   resetView(): void;
+  /** True when the drawn posture is a real, closed solution. */
+  readonly closed: boolean;
+  /** The design parameters and the inputs of the current mode, for the parameter sheet. */
+  readonly parameters: readonly ParameterSpec[];
 }

@@ -10,7 +10,7 @@ import { fiveBarJointPanel } from './jointPanel';
 import { fiveBarRobotPanel } from './robotPanel';
 import type { Sign } from '../../core';
 import { fiveBarQuery, parseFiveBarQuery } from '../../model/fiveBarQuery';
-import type { LabController, LabViewOptions } from '../LabController';
+import type { LabController, LabViewOptions, ParameterSpec } from '../LabController';
 import { FIVE_BAR_PRESETS } from '../../model/fiveBarPresets';
 import type { MessageKey } from '../../i18n/en';
 
@@ -131,6 +131,33 @@ export class FiveBarLab implements LabController {
     this.model.apply({ ...preset.state, mode: this.options.fixedMode ?? preset.state.mode });
     this.resetView();
     return true;
+  }
+
+  get closed(): boolean {
+    return this.model.posture.closed;
+  }
+
+  get parameters(): ParameterSpec[] {
+    const deg = (r: number): number => (r * 180) / Math.PI;
+    const inputs: ParameterSpec[] =
+      this.model.state.mode === 'fk'
+        ? [
+            { key: 't1', label: 'θ1', kind: 'angle', value: () => deg(this.model.posture.theta[0]) },
+            { key: 't2', label: 'θ2', kind: 'angle', value: () => deg(this.model.posture.theta[1]) },
+          ]
+        : [
+            { key: 'x', label: 'x', kind: 'position', value: () => this.model.state.target.x },
+            { key: 'y', label: 'y', kind: 'position', value: () => this.model.state.target.y },
+          ];
+    return [
+      ...(['b', 'L1', 'L2', 'L3', 'L4'] as const).map((key): ParameterSpec => ({
+        key,
+        label: key,
+        kind: key === 'b' ? 'position' : 'length',
+        value: () => this.model.state.geometry[key],
+      })),
+      ...inputs,
+    ];
   }
 
   describe(): string {

@@ -7,7 +7,7 @@ import { parseThreeRRRQuery, threeRRRQuery } from '../../model/threeRRRQuery';
 import type { Triple } from '../../model/threeRRRPosture';
 import { formatFixed } from '../formatNumber';
 import { requestFrame } from '../frameScheduler';
-import type { LabController } from '../LabController';
+import type { LabController, ParameterSpec } from '../LabController';
 import { ModeSelector } from '../ModeSelector';
 import { Readout, type ReadoutField } from '../Readout';
 import { complexPlanePanel } from './complexPlanePanel';
@@ -140,6 +140,33 @@ export class ThreeRRRLab implements LabController {
     } else this.model.apply(state);
     this.resetView();
     return notices;
+  }
+
+  get closed(): boolean {
+    return this.model.posture.closed;
+  }
+
+  get parameters(): ParameterSpec[] {
+    const m = this.model;
+    const deg = (r: number): number => (r * 180) / Math.PI;
+    const inputs: ParameterSpec[] =
+      m.state.mode === 'fk'
+        ? ([0, 1, 2] as const).map((i): ParameterSpec => ({ key: `t${i + 1}`, label: `θ${i + 1}`, kind: 'angle', value: () => deg(m.posture.theta[i]) }))
+        : [
+            { key: 'x', label: 'x', kind: 'position', value: () => m.state.target.x },
+            { key: 'y', label: 'y', kind: 'position', value: () => m.state.target.y },
+            { key: 'phi', label: 'φ', kind: 'angle', value: () => deg(m.state.target.phi) },
+          ];
+    const keys = ['Qx', 'Rx', 'Ry', 'h', 'a1', 'b1', 'a2', 'b2', 'a3', 'b3'] as const;
+    return [
+      ...keys.map((key): ParameterSpec => ({
+        key,
+        label: key,
+        kind: key === 'Qx' || key === 'Rx' || key === 'Ry' ? 'position' : 'length',
+        value: () => m.state.geometry[key],
+      })),
+      ...inputs,
+    ];
   }
 
   describe(): string {

@@ -1,0 +1,41 @@
+// What a typed parameter means: a length or position is a plain number; an angle is degrees, or radians when the expression uses pi or says rad.
+import type { Evaluated } from './mathEvaluator';
+
+export type ParameterKind = 'length' | 'angle' | 'position';
+
+export type TypedResult = { ok: true; value: number } | { ok: false; message: string };
+
+/** Snaps values within 1e-12 of a 9-decimal number, so "30 deg" or "pi/4" land on 30 and 45 despite the degree↔radian round trip. */
+function snap(v: number): number {
+  const r = Math.round(v * 1e9) / 1e9;
+  return Math.abs(r - v) <= 1e-12 * Math.max(1, Math.abs(v)) ? r : v;
+}
+
+/** Mentions of pi or tau (as whole words) mean the student is writing radians. */
+const speaksRadians = (expression: string): boolean => /\b(pi|tau)\b|π/i.test(expression);
+
+/**
+ * Turns an evaluated expression into the number the lab stores (degrees for angles, model units otherwise).
+ * `evaluate` is injected so the caller decides when mathjs is loaded.
+ */
+export function readTypedValue(expression: string, kind: ParameterKind, evaluate: (expression: string) => Evaluated): TypedResult {
+  const text = expression.trim().replace(/π/g, 'pi').replace(/°/g, ' deg').replace(/,(?=\d)/g, '.');
+  if (text === '') return { ok: false, message: 'Type a number or an expression, such as 1.2, pi/4, sqrt(2)/2 or 30 deg.' };
+  let result: Evaluated;
+  try {
+    result = evaluate(text);
+  } catch (e) {
+    return { ok: false, message: `“${expression}” is not an expression the lab understands (${e instanceof Error ? e.message : 'syntax'}).` };
+  }
+  if (result.kind === 'other') return { ok: false, message: `“${expression}” gives ${result.type}, not a real number.` };
+  if (result.kind === 'angle') {
+    if (kind !== 'angle') return { ok: false, message: `“${expression}” is an angle; this value is a length in model units.` };
+    return finite(expression, snap(result.degrees));
+  }
+  if (kind === 'angle') return finite(expression, speaksRadians(text) ? snap((result.value * 180) / Math.PI) : result.value);
+  return finite(expression, result.value);
+}
+
+function finite(expression: string, value: number): TypedResult {
+  return Number.isFinite(value) ? { ok: true, value } : { ok: false, message: `“${expression}” is not a finite number.` };
+}

@@ -1,0 +1,184 @@
+// The parameter sheet: type any design parameter or input of the current mode as a number or an expression; mathjs loads the first time it opens.
+import { fill, type Catalogue } from '../i18n/en';
+import type { Evaluated } from '../model/mathEvaluator';
+import { readTypedValue } from '../model/typedValue';
+import { formatQueryNumber } from '../model/queryValues';
+import type { LabController, ParameterSpec } from './LabController';
+import { formatFixed } from './formatNumber';
+
+type Row = { form: HTMLFormElement; spec: ParameterSpec; input: HTMLInputElement; message: HTMLElement };
+
+/** Without mathjs (it failed to load, e.g. in a sandboxed frame) plain numbers and "N deg" still work. */
+function plainEvaluate(text: string): Evaluated {
+  const deg = /^(-?[\d.]+(?:e-?\d+)?)\s*deg$/i.exec(text);
+  if (deg) return { kind: 'angle', degrees: Number(deg[1]) };
+  const v = Number(text);
+  if (Number.isNaN(v)) throw new Error('only plain numbers without the expression parser');
+  return { kind: 'number', value: v };
+}
+
+export class ParameterSheet {
+  readonly element: HTMLElement;
+  private readonly list: HTMLElement;
+  private readonly status: HTMLElement;
+  private evaluate: ((text: string) => Evaluated) | null = null;
+  private loading: Promise<void> | null = null;
+  private rows: Row[] = [];
+  private lab: LabController | null = null;
+  private rowKeys = '';
+
+  constructor(
+    private readonly text: Catalogue,
+    private readonly locale: string,
+  ) {
+    const el = document.createElement('section');
+    el.className = 'parameter-sheet';
+    el.setAttribute('role', 'region');
+    el.setAttribute('aria-labelledby', 'sheet-title');
+    el.hidden = true;
+    const head = document.createElement('div');
+    head.className = 'sheet-head';
+    const title = document.createElement('h2');
+    title.id = 'sheet-title';
+    title.textContent = text.sheetTitle;
+    const close = document.createElement('button');
+    close.type = 'button';
+    close.className = 'sheet-close';
+    close.textContent = text.close;
+    close.addEventListener('click', () => {
+      this.close();
+    });
+    head.append(title, close);
+    const hint = document.createElement('p');
+    hint.className = 'sheet-hint';
+    hint.textContent = text.sheetHint;
+    this.status = document.createElement('p');
+    this.status.className = 'sheet-status';
+    this.status.setAttribute('role', 'status');
+    this.list = document.createElement('div');
+    this.list.className = 'sheet-rows';
+    el.append(head, hint, this.status, this.list);
+    el.addEventListener('keydown', (e) => {
+      if (e.key === 'Escape') this.close();
+    });
+    this.element = el;
+  }
+
+  get isOpen(): boolean {
+    return !this.element.hidden;
+  }
+
+  open(lab: LabController): void {
+    this.lab = lab;
+    this.element.hidden = false;
+    this.rowKeys = '';
+    this.refresh();
+    this.rows[0]?.input.focus();
+    if (!this.evaluate && !this.loading) {
+      this.status.textContent = this.text.sheetLoading;
+      // The dynamic import puts mathjs in its own chunk, fetched only now.
+      this.loading = import('../model/mathEvaluator')
+        .then((m) => {
+          this.evaluate = m.evaluateTyped;
+          this.status.textContent = '';
+        })
+        .catch(() => {
+          this.evaluate = plainEvaluate;
+          this.status.textContent = this.text.sheetLoadFailed;
+        });
+    }
+  }
+
+  close(): void {
+    this.element.hidden = true;
+    this.element.dispatchEvent(new Event('sheetclose'));
+  }
+
+  /** Follows the lab: rebuilds the rows when the mode's inputs change, and updates values the student is not editing. */
+  refresh(lab: LabController | null = this.lab): void {
+    if (!lab || !this.isOpen) return;
+    this.lab = lab;
+    const specs = lab.parameters;
+    const keys = specs.map((s) => s.key).join(',');
+    if (keys !== this.rowKeys) this.build(specs, keys);
+    for (const row of this.rows) {
+      if (document.activeElement === row.input || row.input.dataset.dirty === 'true') continue;
+      const v = row.spec.value();
+      row.input.value = v === null ? '' : formatQueryNumber(v);
+    }
+  }
+
+  private build(specs: readonly ParameterSpec[], keys: string): void {
+    this.rowKeys = keys;
+    this.rows = specs.map((spec) => {
+      const form = document.createElement('form');
+      form.className = 'sheet-row';
+      const id = `sheet-${spec.key}`;
+      const label = document.createElement('label');
+      label.htmlFor = id;
+      label.textContent = spec.kind === 'angle' ? `${spec.label} (°)` : spec.label;
+      const input = document.createElement('input');
+      input.id = id;
+      input.type = 'text';
+      input.autocomplete = 'off';
+      input.spellcheck = false;
+      input.enterKeyHint = 'done';
+      input.dataset.param = spec.key;
+      const message = document.createElement('p');
+      message.className = 'sheet-message';
+      message.id = `${id}-message`;
+      input.setAttribute('aria-describedby', message.id);
+      const set = document.createElement('button');
+      set.type = 'submit';
+      set.textContent = this.text.sheetSet;
+      set.setAttribute('aria-label', `${this.text.sheetSet} ${spec.label}`);
+      input.addEventListener('input', () => {
+        input.dataset.dirty = 'true';
+      });
+      const row: Row = { form, spec, input, message };
+      form.addEventListener('submit', (e) => {
+        e.preventDefault();
+        void this.apply(row);
+      });
+      form.append(label, input, set, message);
+      return row;
+    });
+    this.list.replaceChildren(...this.rows.map((r) => r.form));
+  }
+
+  private async apply(row: Row): Promise<void> {
+    if (this.loading) await this.loading;
+    const lab = this.lab;
+    if (!lab) return;
+    const result = readTypedValue(row.input.value, row.spec.kind, this.evaluate ?? plainEvaluate);
+    if (!result.ok) {
+      this.report(row, result.message, false);
+      return;
+    }
+    const before = lab.query();
+    // Read through a function: TypeScript would otherwise narrow lab.closed to its first value.
+    const isClosed = (): boolean => lab.closed;
+    const wasClosed = isClosed();
+    // The same validation as a URL: ranges, reachability, and a notice for anything refused.
+    // String() is the shortest exact decimal: a typed sqrt(2)/2 keeps every digit.
+    const notices = lab.applyQuery(new URLSearchParams([[row.spec.key, String(result.value)]]));
+    const shown = formatFixed(this.locale, result.value, row.spec.kind === 'angle' ? 2 : 4);
+    if (notices.length > 0) {
+      this.report(row, fill(this.text.sheetRefused, { reason: notices.join('; ') }), false);
+    } else if (wasClosed && !isClosed()) {
+      lab.applyQuery(new URLSearchParams(before));
+      this.report(row, fill(this.text.sheetImpossible, { key: row.spec.label, value: shown }), false);
+    } else {
+      row.input.dataset.dirty = 'false';
+      this.report(row, fill(this.text.sheetDone, { key: row.spec.label, value: shown }), true);
+      this.refresh();
+    }
+  }
+
+  private report(row: Row, message: string, ok: boolean): void {
+    row.message.textContent = message;
+    row.message.dataset.ok = String(ok);
+    row.input.setAttribute('aria-invalid', String(!ok));
+    this.status.textContent = message;
+  }
+}
