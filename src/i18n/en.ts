@@ -100,6 +100,7 @@ export const en = {
   sheetImpossible: 'Impossible: with {key} = {value} the robot cannot close in this posture. Nothing changed.',
   sheetDone: '{key} set to {value}.',
   sheetRefused: 'Not applied: {reason}. Nothing changed.',
+  threeRRRPresetSixReal: 'Symmetric, six real solutions',
 } as const;
 
 export type MessageKey = keyof typeof en;

@@ -100,4 +100,5 @@ export const es: Partial<Catalogue> = {
   singularAid: 'Cerca de una singularidad: las rectas discontinuas DA, EB, FC casi se cortan en un punto (marcado); en la singularidad se cortan exactamente.',
   threeRRRPresetDefault: 'Por defecto',
   announceThreeRRR: 'θ1 {t1}°, θ2 {t2}°, θ3 {t3}°, plataforma en ({x}; {y}), φ {phi}°, raíz {root}, modos de trabajo {wm}.',
+  threeRRRPresetSixReal: 'Simétrico, seis soluciones reales',
 };

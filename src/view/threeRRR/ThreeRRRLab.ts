@@ -2,12 +2,13 @@
 import type { Sign } from '../../core';
 import { fill, type Catalogue } from '../../i18n/en';
 import type { KinematicsMode, LabChange } from '../../model/labTypes';
-import { THREE_RRR_DEFAULT, type ThreeRRRModel } from '../../model/ThreeRRRModel';
+import type { ThreeRRRModel } from '../../model/ThreeRRRModel';
 import { parseThreeRRRQuery, threeRRRQuery } from '../../model/threeRRRQuery';
 import type { Triple } from '../../model/threeRRRPosture';
 import { formatFixed } from '../formatNumber';
 import { requestFrame } from '../frameScheduler';
 import type { LabController, ParameterSpec } from '../LabController';
+import { THREE_RRR_PRESETS } from '../../model/threeRRRPresets';
 import { ModeSelector } from '../ModeSelector';
 import { Readout, type ReadoutField } from '../Readout';
 import { complexPlanePanel } from './complexPlanePanel';
@@ -110,12 +111,14 @@ export class ThreeRRRLab implements LabController {
   }
 
   get presets(): readonly { id: string; label: string }[] {
-    return [{ id: 'default', label: this.text.threeRRRPresetDefault }];
+    const labels: Record<string, string> = { default: this.text.threeRRRPresetDefault, 'six-real': this.text.threeRRRPresetSixReal };
+    return THREE_RRR_PRESETS.map((p) => ({ id: p.id, label: labels[p.id] ?? p.id }));
   }
 
   applyPreset(id: string): boolean {
-    if (id !== 'default') return false;
-    this.model.apply({ ...THREE_RRR_DEFAULT, mode: this.options.fixedMode ?? THREE_RRR_DEFAULT.mode });
+    const preset = THREE_RRR_PRESETS.find((p) => p.id === id);
+    if (!preset) return false;
+    this.model.apply({ ...preset.state, mode: this.options.fixedMode ?? preset.state.mode });
     this.resetView();
     return true;
   }
