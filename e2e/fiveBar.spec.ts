@@ -1,7 +1,7 @@
 // Five-bar lab driven by real pointer input (mouse on desktop, CDP touch on phone and tablet): every handle, URL state, keyboard, robustness.
 import { expect, test, type Page } from '@playwright/test';
 import { fiveBarForward, fiveBarInverse, type FiveBarGeometry } from '../src/core';
-import { drag, settle, tap } from './support/gestures';
+import { drag, pinch, settle, tap, usesTouch } from './support/gestures';
 import { angleGap, deg, handleCentre, rad, readoutTexts, readValue, readValues, watchConsole } from './support/lab';
 
 const GEOMETRY_KEYS = ['b', 'L1', 'L2', 'L3', 'L4'] as const;
@@ -233,6 +233,32 @@ test('a drag on the canvas pans the view instead of scrolling the page, and rese
   await settle(page);
   const back = await handleCentre(page, 'P');
   expect(back.x).toBeCloseTo(before.x, 0);
+});
+
+test('pinch (touch) or wheel (mouse) zooms p1 about the gesture, and reset view restores the fit', async ({ page }) => {
+  const spread = async (): Promise<number> => {
+    const a = await handleCentre(page, 'A2');
+    const p = await handleCentre(page, 'P');
+    return Math.hypot(a.x - p.x, a.y - p.y);
+  };
+  const before = await spread();
+  const panel = await page.locator('.panel-robot').boundingBox();
+  if (!panel) throw new Error('no panel');
+  // Low in the panel, below the base: the fingers land on the background, not on a handle.
+  const centre = { x: panel.x + panel.width / 2, y: panel.y + panel.height * 0.85 };
+  if (usesTouch()) await pinch(page, centre, 80, 160);
+  else {
+    await page.mouse.move(centre.x, centre.y);
+    await page.mouse.wheel(0, -300);
+    await settle(page);
+  }
+  const zoomed = await spread();
+  expect(zoomed / before).toBeGreaterThan(1.3);
+  // Zooming changes the view only, never the robot.
+  expect(await readValue(page, 'theta1')).toBeCloseTo(120, 9);
+  await page.getByRole('button', { name: 'Reset view' }).click();
+  await settle(page);
+  expect(await spread()).toBeCloseTo(before, 0);
 });
 
 test('500 random drags and taps in both modes leave no console error and no NaN', async ({ page }) => {
