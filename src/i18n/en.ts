@@ -101,6 +101,14 @@ export const en = {
   sheetDone: '{key} set to {value}.',
   sheetRefused: 'Not applied: {reason}. Nothing changed.',
   threeRRRPresetSixReal: 'Symmetric, six real solutions',
+  // Accessibility (issue 4 §5): legend, handle kinds, keyboard pan and zoom.
+  legendTitle: 'Legend',
+  legendBroken: 'broken bar: the loop cannot close',
+  legendAid: 'singularity aid: lines DA, EB, FC',
+  roleDraggable: 'draggable point',
+  roleToggle: 'toggle',
+  roleMarker: 'marker',
+  panelKeys: 'Arrow keys pan, plus and minus zoom, 0 resets the view.',
 } as const;
 
 export type MessageKey = keyof typeof en;

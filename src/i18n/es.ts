@@ -101,4 +101,11 @@ export const es: Partial<Catalogue> = {
   threeRRRPresetDefault: 'Por defecto',
   announceThreeRRR: 'θ1 {t1}°, θ2 {t2}°, θ3 {t3}°, plataforma en ({x}; {y}), φ {phi}°, raíz {root}, modos de trabajo {wm}.',
   threeRRRPresetSixReal: 'Simétrico, seis soluciones reales',
+  legendTitle: 'Leyenda',
+  legendBroken: 'barra rota: el lazo no puede cerrarse',
+  legendAid: 'ayuda de singularidad: rectas DA, EB, FC',
+  roleDraggable: 'punto arrastrable',
+  roleToggle: 'conmutador',
+  roleMarker: 'marcador',
+  panelKeys: 'Las flechas desplazan la vista, más y menos hacen zoom, 0 la restablece.',
 };
