@@ -19,8 +19,9 @@ export default defineConfig({
   },
   projects: [
     { name: 'desktop', use: { ...devices['Desktop Chrome'], viewport: { width: 1280, height: 800 } } },
-    { name: 'phone', use: { ...devices['Pixel 7'], browserName: 'chromium' } },
-    { name: 'tablet', use: { ...devices['Galaxy Tab S4'], browserName: 'chromium' } },
+    // Tests tagged @desktop-only check the build itself, not the device: they run once, in the desktop project.
+    { name: 'phone', grepInvert: /@desktop-only/, use: { ...devices['Pixel 7'], browserName: 'chromium' } },
+    { name: 'tablet', grepInvert: /@desktop-only/, use: { ...devices['Galaxy Tab S4'], browserName: 'chromium' } },
   ],
   webServer: {
     command: `npx vite build --logLevel warn && npx vite preview --host 127.0.0.1 --port ${port} --strictPort --bypass-lock`,

@@ -76,10 +76,8 @@ test('a visit, service worker install included, requests nothing from another or
   expect(urls.filter((url) => !url.startsWith(`${origin}/`))).toEqual([]);
 });
 
-test.describe('build output', () => {
-  test.beforeEach(() => {
-    test.skip(test.info().project.name !== 'desktop', 'reads dist/ from disk: once is enough');
-  });
+// Tagged @desktop-only: these read dist/ from disk, so once is enough (the phone and tablet projects leave them out).
+test.describe('build output @desktop-only', () => {
 
   test('sw.js precaches every built file (lazy chunks, index.html, manifest, icons) and nothing else', () => {
     const list = precacheList();
