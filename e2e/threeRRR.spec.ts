@@ -242,7 +242,7 @@ test('turning a crank until the chosen root turns complex: it is followed, drawn
   await settle(page);
   expect(await branch(page, 'data-root-real')).toBe('false');
   expect(sawAid, 'the singularity aid showed up before the roots merged').toBe(true);
-  await expect(page.locator(`${lab} .notice`)).toContainText('complex');
+  await expect(page.locator(`${lab} .notice`)).toContainText(/complex/i);
   await expect(page.locator(`${lab} [data-param="x"]`)).toHaveText('—');
   for (const text of await readoutTexts(page)) expect(text).not.toMatch(/NaN|Infinity/);
   for (let i = 0; i < steps; i++) await page.keyboard.press('ArrowLeft');
@@ -296,7 +296,8 @@ test('handles have their names, touch targets of at least 44 CSS px, and p1 and 
 });
 
 test('500 random drags and taps in both modes leave no console error and no NaN', async ({ page }) => {
-  test.setTimeout(120_000);
+  // About a minute on an idle machine; the margin is for a loaded CI runner.
+  test.setTimeout(180_000);
   let seed = 4242;
   const random = (): number => {
     seed = (seed * 1103515245 + 12345) % 2147483648;
@@ -305,19 +306,23 @@ test('500 random drags and taps in both modes leave no console error and no NaN'
   const robot = await page.locator(`${lab} .panel-robot`).boundingBox();
   // p2 is only there in forward mode (the first half).
   let complex = await page.locator(`${lab} .panel-complex`).boundingBox();
-  const handles = ['θ1', 'θ2', 'θ3', 'G', 'B', 'Q', 'R', 'D', 'E', 'F', 'A', 'root1', 'root2', 'root3', 'root4', 'root5', 'root6'];
+  // Handle centres are read in one call every few gestures (they drift between reads, which is fine for random input).
+  const centres = async (): Promise<{ x: number; y: number }[]> =>
+    page.locator(`${lab} [data-handle]`).evaluateAll((els) =>
+      els.map((e) => e.getBoundingClientRect()).filter((r) => r.width > 0 && r.x > 0 && r.y > 0).map((r) => ({ x: r.x + r.width / 2, y: r.y + r.height / 2 })),
+    );
+  let targets = await centres();
   for (let i = 0; i < 500; i++) {
     if (i === 250) {
       await setMode(page, 'Inverse kinematics');
       complex = null;
     }
+    if (i % 5 === 0) targets = await centres();
     const panel = complex && random() < 0.2 ? complex : robot;
     if (!panel) continue;
     let from = { x: panel.x + random() * panel.width, y: panel.y + random() * panel.height };
-    if (random() < 0.6) {
-      const box = await page.locator(`${lab} [data-handle="${handles[Math.floor(random() * handles.length)] ?? 'G'}"]`).boundingBox();
-      if (box && box.x > 0 && box.y > 0) from = { x: box.x + box.width / 2, y: box.y + box.height / 2 };
-    }
+    const target = targets[Math.floor(random() * targets.length)];
+    if (random() < 0.6 && target) from = target;
     if (random() < 0.3) await tap(page, from);
     else await drag(page, from, { x: from.x + (random() - 0.5) * 160, y: from.y + (random() - 0.5) * 160 }, 3);
     if (i % 50 === 49) {

@@ -56,11 +56,13 @@ export class ThreeRRRLab implements LabController {
     this.format = (v, digits) => formatFixed(options.locale, v, digits);
     const onDrag = (active: boolean): void => {
       this.dragging = active;
+      // Names held back during the drag (root labels) catch up once it ends.
+      if (!active) requestFrame(this.refreshPosture);
     };
     const robot = threeRRRRobotPanel(model, text, { geometryLocked: () => options.geometryLocked, onDrag });
     this.robotPanel = robot.panel;
     this.handles = robot.handles;
-    const complex = complexPlanePanel(model, text, this.format);
+    const complex = complexPlanePanel(model, text, this.format, () => this.dragging);
     this.complex = complex.panel;
     this.rootHandles = complex.handles;
 

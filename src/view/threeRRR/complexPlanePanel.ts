@@ -22,12 +22,18 @@ export function rootPoint(root: TrackedRoot): Vec2 & { pinned: boolean } {
   return { x: re, y: im, pinned: im !== root.phi.im };
 }
 
+/** While a drag runs, a root's spoken name is rebuilt at most this often (every change of its name costs accessibility work). */
+const LABEL_INTERVAL_MS = 300;
+
 export function complexPlanePanel(
   model: ThreeRRRModel,
   text: Catalogue,
   format: (v: number, digits: number) => string,
+  dragging: () => boolean,
 ): { panel: CanvasPanel; handles: Handle[] } {
   const handles: Handle[] = [];
+  const names = ['', '', '', '', '', ''];
+  const namedAt = [0, 0, 0, 0, 0, 0];
   const panel = new CanvasPanel({
     className: 'panel-complex',
     label: text.complexPanel,
@@ -132,8 +138,13 @@ export function complexPlanePanel(
       new Handle(panel, {
         name: `root${slot + 1}`,
         label: () => {
+          const now = performance.now();
+          if (dragging() && names[slot] !== '' && now - (namedAt[slot] ?? 0) < LABEL_INTERVAL_MS) return names[slot] ?? '';
           const r = root();
-          return r ? rootName(text, r, format) : `root ${slot + 1}`;
+          const name = r ? rootName(text, r, format) : `root ${slot + 1}`;
+          names[slot] = name;
+          namedAt[slot] = now;
+          return name;
         },
         position: () => {
           const r = root();

@@ -2,7 +2,7 @@
 import type { Arc, Vec2 } from '../../core';
 import type { ThreeRRRModel } from '../../model/ThreeRRRModel';
 import { CanvasPanel, rectAround } from '../CanvasPanel';
-import { bar, baseJoint, geometryHandle, grid, inputHandle, joint, openEnd, strokeArcs } from '../draw';
+import { baseJoint, geometryHandle, grid, inputHandle, joint, openEnd, strokeArcs } from '../draw';
 import { Handle, type HandleSpec } from '../Handle';
 import { BROKEN_DASH, palette } from '../palette';
 import type { Bounds, ViewTransform } from '../ViewTransform';
@@ -37,6 +37,35 @@ function home(model: ThreeRRRModel): Bounds {
   return { xMin: Math.min(...xs) - pad, xMax: Math.max(...xs) + pad, yMin: Math.min(...ys) - pad, yMax: Math.max(...ys) + pad };
 }
 
+function labelStyle(ctx: CanvasRenderingContext2D): void {
+  ctx.fillStyle = palette.text;
+  ctx.font = '600 12px system-ui, sans-serif';
+  ctx.textAlign = 'center';
+  ctx.textBaseline = 'middle';
+}
+
+/** Segments of one style as one path (one stroke). */
+function strokeSegments(
+  ctx: CanvasRenderingContext2D,
+  t: ViewTransform,
+  segments: readonly (readonly [Vec2, Vec2])[],
+  colour: string,
+  width: number,
+  dash: readonly number[],
+): void {
+  ctx.strokeStyle = colour;
+  ctx.lineWidth = width;
+  ctx.setLineDash(dash);
+  ctx.beginPath();
+  for (const [a, b] of segments) {
+    const va = t.toView(a);
+    const vb = t.toView(b);
+    ctx.moveTo(va.x, va.y);
+    ctx.lineTo(vb.x, vb.y);
+  }
+  ctx.stroke();
+}
+
 /** A label a little outside the robot, away from `centre`. */
 function label(ctx: CanvasRenderingContext2D, t: ViewTransform, p: Vec2, centre: Vec2, text: string): void {
   const v = t.toView(p);
@@ -59,8 +88,17 @@ export function threeRRRRobotPanel(model: ThreeRRRModel, text: Catalogue, option
     onViewChange: () => {
       for (const h of handles) h.refresh();
     },
+    // The base (triangle PQR and its labels) only moves with the design, so it lives on the static layer.
     drawStatic: (ctx, t, w, h) => {
       grid(ctx, t, w, h);
+      const p = model.posture;
+      strokeSegments(ctx, t, [[p.P, p.Q], [p.Q, p.R], [p.R, p.P]], palette.axis, 2, [4, 4]);
+      ctx.setLineDash([]);
+      labelStyle(ctx);
+      const centre = { x: (p.P.x + p.Q.x + p.R.x) / 3, y: (p.P.y + p.Q.y + p.R.y) / 3 };
+      label(ctx, t, p.P, centre, 'P');
+      label(ctx, t, p.Q, centre, 'Q');
+      label(ctx, t, p.R, centre, 'R');
     },
     // The workspace depends on φ, which changes on nearly every frame, so it is drawn with the robot (cleared by dirty rect).
     drawDynamic: (ctx, t, w, h) => {
@@ -71,20 +109,21 @@ export function threeRRRRobotPanel(model: ThreeRRRModel, text: Catalogue, option
       ctx.strokeStyle = palette.workspace;
       ctx.setLineDash([]);
       strokeArcs(ctx, t, arcs);
-      bar(ctx, t, p.P, p.Q, palette.axis, 2, [4, 4]);
-      bar(ctx, t, p.Q, p.R, palette.axis, 2, [4, 4]);
-      bar(ctx, t, p.R, p.P, palette.axis, 2, [4, 4]);
 
       const aid = model.singularityAid;
       if (aid) drawAid(ctx, t, aid.lines, aid.point, w, h);
 
       const elbows = [p.D, p.E, p.F] as const;
       const bases = [p.P, p.Q, p.R] as const;
-      for (let i = 0; i < 3; i++) bar(ctx, t, bases[i] as Vec2, elbows[i] as Vec2, palette.bar, 6);
-      for (let i = 0; i < 3; i++) {
-        const reaches = p.chainReaches[i] === true;
-        bar(ctx, t, elbows[i] as Vec2, p.ends[i] as Vec2, reaches ? palette.distal : palette.broken, 5, reaches ? [] : BROKEN_DASH);
-      }
+      // Bars of one style go into one path: a stroke per style instead of per bar is a large share of a phone's frame.
+      ctx.lineCap = 'round';
+      strokeSegments(ctx, t, [[p.P, p.D], [p.Q, p.E], [p.R, p.F]], palette.bar, 6, []);
+      const reaching: [Vec2, Vec2][] = [];
+      const broken: [Vec2, Vec2][] = [];
+      for (let i = 0; i < 3; i++) (p.chainReaches[i] ? reaching : broken).push([elbows[i] as Vec2, p.ends[i] as Vec2]);
+      if (reaching.length > 0) strokeSegments(ctx, t, reaching, palette.distal, 5, []);
+      if (broken.length > 0) strokeSegments(ctx, t, broken, palette.broken, 5, BROKEN_DASH);
+      ctx.setLineDash([]);
       drawPlatform(ctx, t, p.A, p.B, p.C, p.closed || ik);
       for (const b of bases) baseJoint(ctx, t, b);
       for (const e of elbows) joint(ctx, t, e);
@@ -107,14 +146,7 @@ export function threeRRRRobotPanel(model: ThreeRRRModel, text: Catalogue, option
         geometryHandle(ctx, t, p.A);
       }
 
-      ctx.fillStyle = palette.text;
-      ctx.font = '600 12px system-ui, sans-serif';
-      ctx.textAlign = 'center';
-      ctx.textBaseline = 'middle';
-      const baseCentre = { x: (p.P.x + p.Q.x + p.R.x) / 3, y: (p.P.y + p.Q.y + p.R.y) / 3 };
-      label(ctx, t, p.P, baseCentre, 'P');
-      label(ctx, t, p.Q, baseCentre, 'Q');
-      label(ctx, t, p.R, baseCentre, 'R');
+      labelStyle(ctx);
       label(ctx, t, p.D, p.G, 'D');
       label(ctx, t, p.E, p.G, 'E');
       label(ctx, t, p.F, p.G, 'F');
