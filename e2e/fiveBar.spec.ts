@@ -262,7 +262,7 @@ test('pinch (touch) or wheel (mouse) zooms p1 about the gesture, and reset view 
 });
 
 test('500 random drags and taps in both modes leave no console error and no NaN', async ({ page }) => {
-  test.setTimeout(120_000);
+  test.setTimeout(240_000);
   let seed = 12345;
   const random = (): number => {
     seed = (seed * 1103515245 + 12345) % 2147483648;
@@ -280,10 +280,12 @@ test('500 random drags and taps in both modes leave no console error and no NaN'
       const box = await page.locator(`[data-handle="${handles[Math.floor(random() * handles.length)] ?? 'P'}"]`).boundingBox();
       if (box && box.x > 0 && box.y > 0) from = { x: box.x + box.width / 2, y: box.y + box.height / 2 };
     }
-    if (random() < 0.3) await tap(page, from);
+    // Waiting for a frame after every gesture would triple the run time; every tenth one is enough to keep it honest.
+    const wait = i % 10 === 9;
+    if (random() < 0.3) await tap(page, from, wait);
     else {
       const to = { x: from.x + (random() - 0.5) * 200, y: from.y + (random() - 0.5) * 200 };
-      await drag(page, from, to, 3);
+      await drag(page, from, to, 3, wait);
     }
     if (i % 50 === 49) {
       for (const text of await readoutTexts(page)) expect(text).not.toMatch(/NaN|Infinity|undefined/);

@@ -33,7 +33,8 @@ export async function settle(page: Page): Promise<void> {
   );
 }
 
-export async function drag(page: Page, from: Point, to: Point, steps = 10): Promise<void> {
+/** A drag from `from` to `to` in `steps` moves; `wait: false` skips waiting for the lab to draw (for long random sequences). */
+export async function drag(page: Page, from: Point, to: Point, steps = 10, wait = true): Promise<void> {
   const path = Array.from({ length: steps }, (_, i) => ({
     x: from.x + ((to.x - from.x) * (i + 1)) / steps,
     y: from.y + ((to.y - from.y) * (i + 1)) / steps,
@@ -49,10 +50,10 @@ export async function drag(page: Page, from: Point, to: Point, steps = 10): Prom
     for (const p of path) await page.mouse.move(p.x, p.y);
     await page.mouse.up();
   }
-  await settle(page);
+  if (wait) await settle(page);
 }
 
-export async function tap(page: Page, at: Point): Promise<void> {
+export async function tap(page: Page, at: Point, wait = true): Promise<void> {
   if (usesTouch()) {
     const session = await cdp(page);
     await session.send('Input.dispatchTouchEvent', { type: 'touchStart', touchPoints: [{ x: at.x, y: at.y, id: 1 }] });
@@ -60,7 +61,7 @@ export async function tap(page: Page, at: Point): Promise<void> {
   } else {
     await page.mouse.click(at.x, at.y);
   }
-  await settle(page);
+  if (wait) await settle(page);
 }
 
 /** Two-finger pinch around `centre`, from `startGap` to `endGap` px between the fingers (touch projects only). */
