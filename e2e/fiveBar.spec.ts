@@ -270,16 +270,23 @@ test('500 random drags and taps in both modes leave no console error and no NaN'
   };
   const panels = [await page.locator('.panel-robot').boundingBox(), await page.locator('.panel-joint').boundingBox()];
   const handles = ['θ1', 'θ2', 'P', 'A2', 'B1', 'B2', 'θ1θ2'];
+  /** Every handle's centre in one round trip (handles move, so this is refreshed every ten gestures). */
+  const readCentres = (): Promise<{ x: number; y: number }[]> =>
+    page.evaluate((names) => names.flatMap((name) => {
+      const el = document.querySelector(`.lab:not([hidden]) [data-handle="${name}"]`);
+      const r = el?.getBoundingClientRect();
+      return r && r.x > 0 && r.y > 0 ? [{ x: r.x + r.width / 2, y: r.y + r.height / 2 }] : [];
+    }), handles);
+  let centres = await readCentres();
   for (let i = 0; i < 500; i++) {
     if (i === 250) await setMode(page, 'Inverse kinematics');
+    if (i % 10 === 0) centres = await readCentres();
     const panel = panels[random() < 0.75 ? 0 : 1];
     if (!panel) continue;
     const onHandle = random() < 0.6;
     let from = { x: panel.x + random() * panel.width, y: panel.y + random() * panel.height };
-    if (onHandle) {
-      const box = await page.locator(`[data-handle="${handles[Math.floor(random() * handles.length)] ?? 'P'}"]`).boundingBox();
-      if (box && box.x > 0 && box.y > 0) from = { x: box.x + box.width / 2, y: box.y + box.height / 2 };
-    }
+    const centre = centres[Math.floor(random() * centres.length)];
+    if (onHandle && centre) from = centre;
     // Waiting for a frame after every gesture would triple the run time; every tenth one is enough to keep it honest.
     const wait = i % 10 === 9;
     if (random() < 0.3) await tap(page, from, wait);
