@@ -1,7 +1,8 @@
 // Entry point: reads the page options and language, builds the shell with its labs, restores the state from the URL, and keeps the URL, the live region and a parent page following the user's changes.
 import './view/styles.css';
-import { catalogue, pickLanguage } from './i18n';
+import { catalogue, formatNotice, pickLanguage } from './i18n';
 import { fill } from './i18n/en';
+import { notice, type Notice } from './model/notice';
 import { FiveBarModel } from './model/FiveBarModel';
 import { ThreeRRRModel } from './model/ThreeRRRModel';
 import { pageOptionEntries, parsePageOptions, type PageOptions } from './model/pageOptions';
@@ -139,23 +140,23 @@ sheet.element.addEventListener('sheetclose', () => {
 shell.tools.insertBefore(sheetButton, shell.tools.querySelector('.tool-share'));
 
 /** Applies a whole query (URL on load, or a trusted parent's message): robot, preset, then the lab's own keys. */
-function applyQuery(query: URLSearchParams): string[] {
-  const notices: string[] = [];
+function applyQuery(query: URLSearchParams): Notice[] {
+  const notices: Notice[] = [];
   const requested = query.get('robot');
   const known = factories.some((f) => f.robot === requested);
-  if (requested !== null && !known) notices.push(`robot=${requested} is not a robot of this lab (${factories.map((f) => f.robot).join(', ')})`);
+  if (requested !== null && !known) notices.push(notice('noticeUnknownRobot', { raw: requested, choices: factories.map((f) => f.robot).join(', ') }));
   const lab: LabController = known ? shell.show(requested as RobotId) : (shell.active ?? shell.show('five-bar'));
   const preset = query.get('preset');
   if (preset !== null && !lab.applyPreset(preset)) {
-    notices.push(fill(text.presetUnknown, { id: preset, list: lab.presets.map((p) => p.id).join(', ') }));
+    notices.push(notice('noticeUnknownPreset', { raw: preset, choices: lab.presets.map((p) => p.id).join(', ') }));
   }
   return [...notices, ...lab.applyQuery(query)];
 }
 
-shell.showNotices([...page.notices, ...applyQuery(params)]);
+shell.showNotices([...page.notices, ...applyQuery(params)].map((n) => formatNotice(text, n)));
 bridge = new EmbedBridge(options.parents, {
   current: () => ({ robot: shell.active?.robot ?? '', query: currentQuery() }),
-  apply: applyQuery,
+  apply: (query) => applyQuery(query).map((n) => formatNotice(text, n)),
 });
 
 // ?bench collects each frame's main-thread work for `npm run bench:browser`.

@@ -1,6 +1,7 @@
 // Chooses the language (lang= or the browser's) and gives its catalogue, falling back to English key by key.
 import type { Language } from '../model/pageOptions';
-import { en, type Catalogue } from './en';
+import type { Notice } from '../model/notice';
+import { en, fill, type Catalogue } from './en';
 import { es } from './es';
 
 const catalogues: Record<Language, Partial<Catalogue>> = { en, es };
@@ -20,4 +21,7 @@ export function pickLanguage(explicit: Language | null, browserLanguages: readon
 }
 
 /** Short names keep the tools row on one line on a phone; the select itself is labelled "Language". */
+/** A refused value in words of the catalogue. */
+export const formatNotice = (text: Catalogue, n: Notice): string => fill(text[n.id], n.values);
+
 export const LANGUAGE_NAMES: Record<Language, string> = { en: 'EN', es: 'ES' };

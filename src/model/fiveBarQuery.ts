@@ -6,6 +6,7 @@ import {
   type Sign,
 } from '../core';
 import type { FiveBarInputs } from './fiveBarPosture';
+import { notice, type Notice } from './notice';
 import { LENGTH_RANGE, OFFSET_RANGE, POSITION_RANGE } from './limits';
 import {
   buildQuery,
@@ -20,17 +21,17 @@ import {
 const GEOMETRY_KEYS = ['b', 'L1', 'L2', 'L3', 'L4'] as const;
 const ANGLE_RANGE = { min: -360, max: 360 } as const;
 
-export type QueryResult<T> = { state: T; notices: string[] };
+export type QueryResult<T> = { state: T; notices: Notice[] };
 
 /** Applies the query on top of `base`; every refused value leaves the base value and adds a notice. */
 export function parseFiveBarQuery(params: URLSearchParams, base: FiveBarInputs): QueryResult<FiveBarInputs> {
-  const notices: string[] = [];
+  const notices: Notice[] = [];
   const read = (key: string, range: { min: number; max: number }, unit = ''): number | undefined => {
     const raw = params.get(key);
     if (raw === null) return undefined;
     const parsed = parseNumber(key, raw, range, unit);
     if (!parsed.ok) {
-      notices.push(parsed.message);
+      notices.push(parsed.notice);
       return undefined;
     }
     return parsed.value;
@@ -46,7 +47,7 @@ export function parseFiveBarQuery(params: URLSearchParams, base: FiveBarInputs):
   const rawMode = params.get('mode');
   if (rawMode !== null) {
     if (rawMode === 'fk' || rawMode === 'ik') mode = rawMode;
-    else notices.push(`mode=${rawMode} must be fk or ik`);
+    else notices.push(notice('noticeChoice', { key: 'mode', raw: rawMode, choices: 'fk, ik' }));
   }
 
   let assemblyMode = base.assemblyMode;
@@ -54,14 +55,14 @@ export function parseFiveBarQuery(params: URLSearchParams, base: FiveBarInputs):
   if (rawAsm !== null) {
     const parsed = parseSigns('asm', rawAsm, 1);
     if (parsed.ok) assemblyMode = parsed.value[0] ?? assemblyMode;
-    else notices.push(parsed.message);
+    else notices.push(parsed.notice);
   }
   let workingModes = base.workingModes;
   const rawWm = params.get('wm');
   if (rawWm !== null) {
     const parsed = parseSigns('wm', rawWm, 2);
     if (parsed.ok) workingModes = [parsed.value[0] ?? 1, parsed.value[1] ?? 1];
-    else notices.push(parsed.message);
+    else notices.push(parsed.notice);
   }
 
   const t1 = read('t1', ANGLE_RANGE, '°');
@@ -92,12 +93,14 @@ export function parseFiveBarQuery(params: URLSearchParams, base: FiveBarInputs):
   };
   const thetaText = `t1=${params.get('t1') ?? ''}, t2=${params.get('t2') ?? ''}`;
   const targetText = `x=${params.get('x') ?? ''}, y=${params.get('y') ?? ''}`;
+  const noTheta = notice('noticeNoRealPosture', { angles: thetaText });
+  const noTarget = notice('noticeOutsideWorkspace', { position: targetText });
   if (mode === 'fk') {
-    if (hasTheta && !tryTheta()) notices.push(`the angles ${thetaText} give no real position for this design; kept the previous posture`);
-    else if (!hasTheta && hasTarget && !tryTarget(workingModes)) notices.push(`the position ${targetText} is outside the workspace; kept the previous posture`);
+    if (hasTheta && !tryTheta()) notices.push(noTheta);
+    else if (!hasTheta && hasTarget && !tryTarget(workingModes)) notices.push(noTarget);
   } else {
-    if (hasTarget && !tryTarget(workingModes)) notices.push(`the position ${targetText} is outside the workspace; kept the previous posture`);
-    else if (!hasTarget && hasTheta && !tryTheta()) notices.push(`the angles ${thetaText} give no real position for this design; kept the previous posture`);
+    if (hasTarget && !tryTarget(workingModes)) notices.push(noTarget);
+    else if (!hasTarget && hasTheta && !tryTheta()) notices.push(noTheta);
   }
   return { state, notices };
 }

@@ -10,7 +10,8 @@ const refuse = (): never => {
 // As mathjs's security notes advise: a typed value may compute, not redefine the evaluator.
 math.import({ import: refuse, createUnit: refuse, evaluate: refuse, parse: refuse, simplify: refuse, derivative: refuse, resolve: refuse, reviver: refuse }, { override: true });
 
-export type Evaluated = { kind: 'number'; value: number } | { kind: 'angle'; degrees: number } | { kind: 'other'; type: string };
+/** `other` says what came out instead, for the message: a complex number, a quantity with a non-angle unit, or anything else. */
+export type Evaluated = { kind: 'number'; value: number } | { kind: 'angle'; degrees: number } | { kind: 'other'; type: 'complex' | 'unit' | 'other' };
 
 /** Evaluates one typed expression into a plain number, an angle (a value with an angle unit), or something else. */
 export function evaluateTyped(expression: string): Evaluated {
@@ -20,9 +21,7 @@ export function evaluateTyped(expression: string): Evaluated {
   if (type === 'Unit') {
     const unit = result as { equalBase: (u: unknown) => boolean; toNumber: (name: string) => number };
     if (unit.equalBase(math.unit('rad'))) return { kind: 'angle', degrees: unit.toNumber('deg') };
-    return { kind: 'other', type: 'a quantity with a unit' };
+    return { kind: 'other', type: 'unit' };
   }
-  if (type === 'boolean') return { kind: 'other', type: 'true/false' };
-  if (type === 'Complex') return { kind: 'other', type: 'a complex number' };
-  return { kind: 'other', type: type.toLowerCase() };
+  return { kind: 'other', type: type === 'Complex' ? 'complex' : 'other' };
 }

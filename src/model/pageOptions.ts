@@ -1,5 +1,6 @@
 // Page-level URL options an instructor sets for embedding: embed, lock, modes, panels, parent, lang, preset; refused values become notices.
 import type { KinematicsMode } from './labTypes';
+import { notice, type Notice } from './notice';
 
 export type PanelId = 'p1' | 'p2' | 'p3' | 'p4';
 export const PANEL_IDS: readonly PanelId[] = ['p1', 'p2', 'p3', 'p4'];
@@ -43,42 +44,42 @@ export function isOrigin(text: string): boolean {
   }
 }
 
-export function parsePageOptions(params: URLSearchParams): { options: PageOptions; notices: string[] } {
-  const notices: string[] = [];
+export function parsePageOptions(params: URLSearchParams): { options: PageOptions; notices: Notice[] } {
+  const notices: Notice[] = [];
   const options: PageOptions = { ...DEFAULT_PAGE_OPTIONS };
   const embed = params.get('embed');
   if (embed !== null) {
     if (embed === '1' || embed === '0') options.embed = embed === '1';
-    else notices.push(`embed=${embed} must be 1 or 0`);
+    else notices.push(notice('noticeChoice', { key: 'embed', raw: embed, choices: '1, 0' }));
   }
   const lock = params.get('lock');
   if (lock !== null) {
     if (lock === 'geometry' || lock === '') options.lockGeometry = lock === 'geometry';
-    else notices.push(`lock=${lock} must be geometry`);
+    else notices.push(notice('noticeChoice', { key: 'lock', raw: lock, choices: 'geometry' }));
   }
   const modes = params.get('modes');
   if (modes !== null) {
     if (modes === 'fk' || modes === 'ik') options.fixedMode = modes;
-    else if (modes !== 'both' && modes !== 'fk,ik') notices.push(`modes=${modes} must be fk, ik or both`);
+    else if (modes !== 'both' && modes !== 'fk,ik') notices.push(notice('noticeChoice', { key: 'modes', raw: modes, choices: 'fk, ik, both' }));
   }
   const panels = params.get('panels');
   if (panels !== null) {
     const list = panels.split(',').map((p) => p.trim()).filter((p) => p !== '');
     const bad = list.filter((p) => !(PANEL_IDS as readonly string[]).includes(p));
-    if (bad.length > 0 || list.length === 0) notices.push(`panels=${panels} must list p1, p2, p3, p4`);
+    if (bad.length > 0 || list.length === 0) notices.push(notice('noticeChoice', { key: 'panels', raw: panels, choices: 'p1, p2, p3, p4' }));
     else options.panels = new Set(['p1', ...list] as PanelId[]);
   }
   const parent = params.get('parent');
   if (parent !== null) {
     const list = parent.split(',').map((p) => p.trim()).filter((p) => p !== '');
     const bad = list.filter((p) => !isOrigin(p));
-    if (bad.length > 0) notices.push(`parent=${bad.join(',')} is not an origin such as https://example.org`);
+    if (bad.length > 0) notices.push(notice('noticeNotOrigin', { raw: bad.join(',') }));
     options.parents = list.filter(isOrigin);
   }
   const lang = params.get('lang');
   if (lang !== null) {
     if ((LANGUAGES as readonly string[]).includes(lang)) options.lang = lang as Language;
-    else notices.push(`lang=${lang} must be en or es`);
+    else notices.push(notice('noticeChoice', { key: 'lang', raw: lang, choices: 'en, es' }));
   }
   const preset = params.get('preset');
   if (preset !== null) options.preset = preset;

@@ -1,17 +1,18 @@
 // Reading and writing lab state in a URL query: number parsing with ranges, branch signs, and compact formatting.
 import type { Sign } from '../core';
+import { notice, type Notice } from './notice';
 
 export type Range = { readonly min: number; readonly max: number };
 
 /** A parsed value, or the reason it was refused (shown to the user as a notice). */
-export type Parsed<T> = { ok: true; value: T } | { ok: false; message: string };
+export type Parsed<T> = { ok: true; value: T } | { ok: false; notice: Notice };
 
 export function parseNumber(key: string, raw: string, range: Range, unit = ''): Parsed<number> {
   const text = raw.trim();
   const value = text === '' ? Number.NaN : Number(text);
-  if (!Number.isFinite(value)) return { ok: false, message: `${key}=${raw} is not a number` };
+  if (!Number.isFinite(value)) return { ok: false, notice: notice('noticeNotNumber', { key, raw }) };
   if (value < range.min || value > range.max) {
-    return { ok: false, message: `${key}=${raw} is outside ${range.min}…${range.max}${unit}` };
+    return { ok: false, notice: notice('noticeOutOfRange', { key, raw, min: String(range.min), max: String(range.max), unit }) };
   }
   return { ok: true, value };
 }
@@ -22,7 +23,7 @@ export function parseNumber(key: string, raw: string, range: Range, unit = ''): 
 export function parseSigns(key: string, raw: string, count: number): Parsed<Sign[]> {
   const text = raw.replace(/ /g, '+');
   if (text.length !== count || !/^[+-]+$/.test(text)) {
-    return { ok: false, message: `${key}=${text} must be ${count} sign${count > 1 ? 's' : ''} (+ or -)` };
+    return { ok: false, notice: notice('noticeSigns', { key, raw: text, count: String(count) }) };
   }
   return { ok: true, value: Array.from(text, (c) => (c === '-' ? -1 : 1)) };
 }

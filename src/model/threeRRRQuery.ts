@@ -2,6 +2,7 @@
 import { threeRRRForward, threeRRRInverseBranch, type Pose, type Sign, type ThreeRRRGeometry } from '../core';
 import type { QueryResult } from './fiveBarQuery';
 import { LENGTH_RANGE, OFFSET_RANGE, POSITION_RANGE } from './limits';
+import { notice, type Notice } from './notice';
 import { buildQuery, degrees, formatQueryNumber, formatSigns, parseNumber, parseSigns, radians, type Range } from './queryValues';
 import { phiDistance } from './threeRRRRoots';
 import type { ThreeRRRInputs, Triple } from './threeRRRPosture';
@@ -12,13 +13,13 @@ const ANGLE_RANGE = { min: -360, max: 360 } as const;
 
 /** Applies the query on top of `base`; every refused value leaves the base value and adds a notice. */
 export function parseThreeRRRQuery(params: URLSearchParams, base: ThreeRRRInputs): QueryResult<ThreeRRRInputs> {
-  const notices: string[] = [];
+  const notices: Notice[] = [];
   const read = (key: string, range: Range, unit = ''): number | undefined => {
     const raw = params.get(key);
     if (raw === null) return undefined;
     const parsed = parseNumber(key, raw, range, unit);
     if (!parsed.ok) {
-      notices.push(parsed.message);
+      notices.push(parsed.notice);
       return undefined;
     }
     return parsed.value;
@@ -34,7 +35,7 @@ export function parseThreeRRRQuery(params: URLSearchParams, base: ThreeRRRInputs
   const rawMode = params.get('mode');
   if (rawMode !== null) {
     if (rawMode === 'fk' || rawMode === 'ik') mode = rawMode;
-    else notices.push(`mode=${rawMode} must be fk or ik`);
+    else notices.push(notice('noticeChoice', { key: 'mode', raw: rawMode, choices: 'fk, ik' }));
   }
 
   let workingModes = base.workingModes;
@@ -42,7 +43,7 @@ export function parseThreeRRRQuery(params: URLSearchParams, base: ThreeRRRInputs
   if (rawWm !== null) {
     const parsed = parseSigns('wm', rawWm, 3);
     if (parsed.ok) workingModes = [parsed.value[0] ?? 1, parsed.value[1] ?? 1, parsed.value[2] ?? 1];
-    else notices.push(parsed.message);
+    else notices.push(parsed.notice);
   }
 
   const t = [read('t1', ANGLE_RANGE, '°'), read('t2', ANGLE_RANGE, '°'), read('t3', ANGLE_RANGE, '°')] as const;
@@ -83,8 +84,8 @@ export function parseThreeRRRQuery(params: URLSearchParams, base: ThreeRRRInputs
   };
   const thetaText = `t1=${params.get('t1') ?? ''}, t2=${params.get('t2') ?? ''}, t3=${params.get('t3') ?? ''}`;
   const targetText = `x=${params.get('x') ?? ''}, y=${params.get('y') ?? ''}, phi=${params.get('phi') ?? ''}`;
-  const noTheta = `the angles ${thetaText} give no real pose for this design; kept the previous posture`;
-  const noTarget = `the pose ${targetText} is outside the workspace; kept the previous posture`;
+  const noTheta = notice('noticeNoRealPosture', { angles: thetaText });
+  const noTarget = notice('noticeOutsideWorkspace', { position: targetText });
   // The mode's own input wins; the other one is only used when the mode's input is absent.
   if (mode === 'fk') {
     if (hasTheta && !tryTheta()) notices.push(noTheta);

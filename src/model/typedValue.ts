@@ -1,9 +1,10 @@
 // What a typed parameter means: a length or position is a plain number; an angle is degrees, or radians when the expression uses pi or says rad.
 import type { Evaluated } from './mathEvaluator';
+import { notice, type Notice } from './notice';
 
 export type ParameterKind = 'length' | 'angle' | 'position';
 
-export type TypedResult = { ok: true; value: number } | { ok: false; message: string };
+export type TypedResult = { ok: true; value: number } | { ok: false; notice: Notice };
 
 /** Snaps values within 1e-12 of a 9-decimal number, so "30 deg" or "pi/4" land on 30 and 45 despite the degree↔radian round trip. */
 function snap(v: number): number {
@@ -20,16 +21,19 @@ const speaksRadians = (expression: string): boolean => /\b(pi|tau)\b|π/i.test(e
  */
 export function readTypedValue(expression: string, kind: ParameterKind, evaluate: (expression: string) => Evaluated): TypedResult {
   const text = expression.trim().replace(/π/g, 'pi').replace(/°/g, ' deg').replace(/,(?=\d)/g, '.');
-  if (text === '') return { ok: false, message: 'Type a number or an expression, such as 1.2, pi/4, sqrt(2)/2 or 30 deg.' };
+  if (text === '') return { ok: false, notice: notice('noticeTypeSomething') };
   let result: Evaluated;
   try {
     result = evaluate(text);
-  } catch (e) {
-    return { ok: false, message: `“${expression}” is not an expression the lab understands (${e instanceof Error ? e.message : 'syntax'}).` };
+  } catch {
+    return { ok: false, notice: notice('noticeNotExpression', { expression }) };
   }
-  if (result.kind === 'other') return { ok: false, message: `“${expression}” gives ${result.type}, not a real number.` };
+  if (result.kind === 'other') {
+    const id = result.type === 'complex' ? 'noticeComplex' : result.type === 'unit' ? 'noticeWithUnit' : 'noticeNotReal';
+    return { ok: false, notice: notice(id, { expression }) };
+  }
   if (result.kind === 'angle') {
-    if (kind !== 'angle') return { ok: false, message: `“${expression}” is an angle; this value is a length in model units.` };
+    if (kind !== 'angle') return { ok: false, notice: notice('noticeAngleForLength', { expression }) };
     return finite(expression, snap(result.degrees));
   }
   if (kind === 'angle') return finite(expression, speaksRadians(text) ? snap((result.value * 180) / Math.PI) : result.value);
@@ -37,5 +41,5 @@ export function readTypedValue(expression: string, kind: ParameterKind, evaluate
 }
 
 function finite(expression: string, value: number): TypedResult {
-  return Number.isFinite(value) ? { ok: true, value } : { ok: false, message: `“${expression}” is not a finite number.` };
+  return Number.isFinite(value) ? { ok: true, value } : { ok: false, notice: notice('noticeNotFinite', { expression }) };
 }

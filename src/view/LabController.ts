@@ -1,5 +1,6 @@
 // What the page shell needs from a lab: its element, its URL state both ways, presets, a plain-language summary, and a view reset.
 import type { KinematicsMode } from '../model/labTypes';
+import type { Notice } from '../model/notice';
 import type { PanelId } from '../model/pageOptions';
 import type { ParameterKind } from '../model/typedValue';
 
@@ -29,7 +30,7 @@ export interface LabController {
   /** The lab's state as a URL query (no leading "?"). */
   query(): string;
   /** Applies a URL query on top of the current state; returns a notice for every refused value. */
-  applyQuery(params: URLSearchParams): string[];
+  applyQuery(params: URLSearchParams): Notice[];
   /** Named designs, with their display names. */
   readonly presets: readonly { id: string; label: string }[];
   /** Loads a named design; false when there is none of that name. */

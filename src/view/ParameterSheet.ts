@@ -1,5 +1,6 @@
 // The parameter sheet: type any design parameter or input of the current mode as a number or an expression; mathjs loads the first time it opens.
 import { fill, type Catalogue } from '../i18n/en';
+import { formatNotice } from '../i18n';
 import type { Evaluated } from '../model/mathEvaluator';
 import { readTypedValue } from '../model/typedValue';
 import { formatQueryNumber } from '../model/queryValues';
@@ -152,7 +153,7 @@ export class ParameterSheet {
     if (!lab) return;
     const result = readTypedValue(row.input.value, row.spec.kind, this.evaluate ?? plainEvaluate);
     if (!result.ok) {
-      this.report(row, result.message, false);
+      this.report(row, formatNotice(this.text, result.notice), false);
       return;
     }
     const before = lab.query();
@@ -164,7 +165,7 @@ export class ParameterSheet {
     const notices = lab.applyQuery(new URLSearchParams([[row.spec.key, String(result.value)]]));
     const shown = formatFixed(this.locale, result.value, row.spec.kind === 'angle' ? 2 : 4);
     if (notices.length > 0) {
-      this.report(row, fill(this.text.sheetRefused, { reason: notices.join('; ') }), false);
+      this.report(row, fill(this.text.sheetRefused, { reason: notices.map((n) => formatNotice(this.text, n)).join('; ') }), false);
     } else if (wasClosed && !isClosed()) {
       lab.applyQuery(new URLSearchParams(before));
       this.report(row, fill(this.text.sheetImpossible, { key: row.spec.label, value: shown }), false);

@@ -1,5 +1,7 @@
 // Five-bar URL schema: a state survives a round trip through the query, and every refused value leaves the rest applied.
 import { describe, expect, test } from 'vitest';
+import { formatNotice } from '../../src/i18n';
+import { en } from '../../src/i18n/en';
 import { FIVE_BAR_DEFAULT, FiveBarModel } from '../../src/model/FiveBarModel';
 import { fiveBarQuery, parseFiveBarQuery } from '../../src/model/fiveBarQuery';
 
@@ -37,10 +39,10 @@ describe('five-bar query', () => {
     ['wm=+', 'wm=+'],
     ['t1=1e6', 't1=1e6'],
     ['mode=ik&x=30&y=30', 'outside the workspace'],
-    ['t1=180&t2=0', 'no real position'],
+    ['t1=180&t2=0', 'no real posture'],
   ])('%s is refused with a notice naming it, and the rest of the state is kept', (query, mentioned) => {
     const { state, notices } = parseFiveBarQuery(new URLSearchParams(`${query}&L3=1.3`), FIVE_BAR_DEFAULT);
-    expect(notices.join(' ')).toContain(mentioned);
+    expect(notices.map((n) => formatNotice(en, n)).join(' ')).toContain(mentioned);
     expect(state.geometry.L3).toBe(1.3);
     expect(Number.isFinite(state.target.x + state.target.y + state.theta[0] + state.theta[1])).toBe(true);
   });

@@ -1,4 +1,6 @@
 // The 3RRR URL schema: serialise → parse round trips in both modes, φ choosing the forward root, and refused values with notices.
+import { formatNotice } from '../../src/i18n';
+import { en } from '../../src/i18n/en';
 import { describe, expect, test } from 'vitest';
 import { threeRRRForward, wrapAngle } from '../../src/core';
 import { THREE_RRR_DEFAULT, ThreeRRRModel } from '../../src/model/ThreeRRRModel';
@@ -16,7 +18,8 @@ function queryOf(m: ThreeRRRModel): string {
 /** Restores a query into a fresh model, as a page load does. */
 function restore(query: string): { m: ThreeRRRModel; notices: string[] } {
   const m = new ThreeRRRModel();
-  const { state, notices } = parseThreeRRRQuery(new URLSearchParams(query), m.state);
+  const { state, notices: refused } = parseThreeRRRQuery(new URLSearchParams(query), m.state);
+  const notices = refused.map((n) => formatNotice(en, n));
   m.apply(state);
   return { m, notices };
 }
@@ -104,7 +107,7 @@ describe('refused values leave the rest and say why', () => {
 
   test('angles with no real assembly in forward mode keep the previous posture', () => {
     const { m, notices } = restore('robot=3rrr&mode=fk&t1=180&t2=0&t3=-90');
-    expect(notices.join('; ')).toContain('no real pose');
+    expect(notices.join('; ')).toContain('no real posture');
     expect(m.posture.closed).toBe(true);
   });
 });

@@ -1,5 +1,7 @@
 // Typed values through the real mathjs evaluator: numbers, expressions, angle units and radians, and every refusal.
 import { describe, expect, test } from 'vitest';
+import { formatNotice } from '../../src/i18n';
+import { en } from '../../src/i18n/en';
 import { evaluateTyped } from '../../src/model/mathEvaluator';
 import { readTypedValue } from '../../src/model/typedValue';
 
@@ -37,6 +39,6 @@ describe('readTypedValue', () => {
   ] as const)('%s as a %s is refused (%s)', (expression, kind, message) => {
     const r = readTypedValue(expression, kind, evaluateTyped);
     expect(r.ok).toBe(false);
-    if (!r.ok) expect(r.message).toContain(message);
+    if (!r.ok) expect(formatNotice(en, r.notice)).toContain(message);
   });
 });

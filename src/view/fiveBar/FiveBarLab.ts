@@ -9,6 +9,7 @@ import { Readout } from '../Readout';
 import { fiveBarJointPanel } from './jointPanel';
 import { fiveBarRobotPanel } from './robotPanel';
 import type { Sign } from '../../core';
+import { notice, type Notice } from '../../model/notice';
 import { fiveBarQuery, parseFiveBarQuery } from '../../model/fiveBarQuery';
 import type { LabController, LabViewOptions, ParameterSpec } from '../LabController';
 import { FIVE_BAR_PRESETS } from '../../model/fiveBarPresets';
@@ -179,10 +180,10 @@ export class FiveBarLab implements LabController {
     return fiveBarQuery(this.model.state, this.model.posture.theta);
   }
 
-  applyQuery(params: URLSearchParams): string[] {
+  applyQuery(params: URLSearchParams): Notice[] {
     const { state, notices } = parseFiveBarQuery(params, this.model.state);
     if (this.options.fixedMode && state.mode !== this.options.fixedMode) {
-      if (params.has('mode')) notices.push(`mode=${params.get('mode') ?? ''} is not available here (modes=${this.options.fixedMode})`);
+      if (params.has('mode')) notices.push(notice('noticeModeFixed', { raw: params.get('mode') ?? '', mode: this.options.fixedMode }));
       this.model.apply({ ...state, mode: this.model.state.mode });
       this.model.setMode(this.options.fixedMode);
     } else this.model.apply(state);

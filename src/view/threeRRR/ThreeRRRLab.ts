@@ -8,6 +8,7 @@ import type { Triple } from '../../model/threeRRRPosture';
 import { formatFixed } from '../formatNumber';
 import { requestFrame } from '../frameScheduler';
 import type { LabController, ParameterSpec } from '../LabController';
+import { notice, type Notice } from '../../model/notice';
 import { THREE_RRR_PRESETS } from '../../model/threeRRRPresets';
 import { ModeSelector } from '../ModeSelector';
 import { Readout, type ReadoutField } from '../Readout';
@@ -135,11 +136,11 @@ export class ThreeRRRLab implements LabController {
     return threeRRRQuery(s, p.theta, { x: p.G.x, y: p.G.y, phi: p.phi }, p.workingModes ?? s.workingModes);
   }
 
-  applyQuery(params: URLSearchParams): string[] {
+  applyQuery(params: URLSearchParams): Notice[] {
     const { state, notices } = parseThreeRRRQuery(params, this.model.state);
     const fixed = this.options.fixedMode;
     if (fixed && state.mode !== fixed) {
-      if (params.has('mode')) notices.push(`mode=${params.get('mode') ?? ''} is not available here (modes=${fixed})`);
+      if (params.has('mode')) notices.push(notice('noticeModeFixed', { raw: params.get('mode') ?? '', mode: fixed }));
       this.model.apply({ ...state, mode: this.model.state.mode });
       this.model.setMode(fixed);
     } else this.model.apply(state);
