@@ -22,7 +22,8 @@ export default defineConfig({
     : {},
   test: {
     include: ['tests/**/*.test.ts'],
-    benchmark: { include: ['bench/**/*.bench.ts'] },
+    // bench/browser holds the Playwright frame benchmark, not Vitest benches.
+    benchmark: { include: ['bench/*.bench.ts'] },
     environment: 'node',
   },
 });
