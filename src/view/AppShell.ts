@@ -2,6 +2,7 @@
 import { fill, type Catalogue } from '../i18n/en';
 import { LANGUAGE_NAMES } from '../i18n';
 import { LANGUAGES, type Language } from '../model/pageOptions';
+import { setA11yWords } from './a11yWords';
 import type { LabController, RobotId } from './LabController';
 
 export type LabFactory = { robot: RobotId; label: string; create: () => LabController };
@@ -33,6 +34,7 @@ export class AppShell {
     language: Language,
     embed: boolean,
   ) {
+    setA11yWords(text);
     this.root = document.createElement('div');
     this.root.className = embed ? 'app app-embed' : 'app';
     const header = document.createElement('header');
@@ -138,7 +140,10 @@ export class AppShell {
     close.type = 'button';
     close.textContent = this.text.dismiss;
     close.addEventListener('click', () => {
+      // Hiding the focused button would drop keyboard focus to the page start; the tools row is where it came from.
+      const hadFocus = document.activeElement === close;
       this.notices.hidden = true;
+      if (hadFocus) (this.tools.hidden ? this.main : this.tools).querySelector<HTMLElement>('button, select, [tabindex="0"]')?.focus();
     });
     this.notices.append(message, close);
     this.notices.hidden = false;

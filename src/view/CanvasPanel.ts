@@ -1,5 +1,6 @@
 // A HiDPI canvas panel with a static and a dynamic layer, a handle overlay, and pan/pinch/wheel zoom.
 import type { Vec2 } from '../core';
+import { a11yWords } from './a11yWords';
 import { requestFrame } from './frameScheduler';
 import { ViewTransform, type Bounds } from './ViewTransform';
 
@@ -26,6 +27,14 @@ export function rectAround(points: readonly { x: number; y: number }[], margin: 
   }
   return { x: xMin - margin, y: yMin - margin, w: xMax - xMin + 2 * margin, h: yMax - yMin + 2 * margin };
 }
+
+/** Arrow keys move the view (the camera), so the drawing moves the other way. */
+const PAN_KEYS: Record<string, [number, number]> = {
+  ArrowLeft: [-1, 0],
+  ArrowRight: [1, 0],
+  ArrowUp: [0, -1],
+  ArrowDown: [0, 1],
+};
 
 export type PanelOptions = {
   className: string;
@@ -72,7 +81,10 @@ export class CanvasPanel {
     this.handleLayer = document.createElement('div');
     this.handleLayer.className = 'handle-layer';
     this.element.append(this.staticCanvas, this.dynamicCanvas, this.handleLayer);
-    if (options.zoomable) this.addResetButton(options.resetLabel ?? 'Reset view');
+    if (options.zoomable) {
+      this.addResetButton(options.resetLabel ?? 'Reset view');
+      this.listenKeys();
+    }
     this.listen();
     new ResizeObserver(() => {
       this.resize();
@@ -172,13 +184,38 @@ export class CanvasPanel {
     const button = document.createElement('button');
     button.type = 'button';
     button.className = 'reset-view';
-    button.textContent = '⤢';
+    // An icon, not a text glyph: the name is only the aria-label, so the visible text cannot disagree with it (WCAG 2.5.3).
+    button.innerHTML =
+      '<svg width="18" height="18" viewBox="0 0 16 16" aria-hidden="true" focusable="false" fill="none" stroke="currentColor" stroke-width="1.6" stroke-linecap="round" stroke-linejoin="round"><path d="M3 13 13 3M8.5 3H13v4.5M7.5 13H3V8.5"/></svg>';
     button.setAttribute('aria-label', label);
     button.title = label;
     button.addEventListener('click', () => {
       this.resetView();
     });
     this.element.append(button);
+  }
+
+  /** Pan and zoom without a pointer: the panel itself is a tab stop (keys on its handles belong to the handles). */
+  private listenKeys(): void {
+    const el = this.element;
+    el.tabIndex = 0;
+    el.setAttribute('aria-description', a11yWords.panelKeys);
+    el.addEventListener('keydown', (e) => {
+      if (e.target !== el || e.altKey || e.ctrlKey || e.metaKey) return;
+      const step = e.shiftKey ? 10 : 40;
+      const pan = PAN_KEYS[e.key];
+      if (pan) this.transform.pan(-pan[0] * step, -pan[1] * step);
+      else if (e.key === '+' || e.key === '=') this.transform.zoomAt(this.width / 2, this.height / 2, 1.25);
+      else if (e.key === '-' || e.key === '_') this.transform.zoomAt(this.width / 2, this.height / 2, 1 / 1.25);
+      else if (e.key === '0' || e.key === 'Home') {
+        e.preventDefault();
+        this.resetView();
+        return;
+      } else return;
+      e.preventDefault();
+      this.viewTouched = true;
+      this.viewChanged();
+    });
   }
 
   private local(e: MouseEvent): Vec2 {

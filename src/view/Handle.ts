@@ -1,6 +1,7 @@
 // One interactive handle: an invisible, focusable 44+ px target over its drawn point, whose role (drag or tap) comes from the mode.
 import type { Vec2 } from '../core';
 import type { CanvasPanel } from './CanvasPanel';
+import { a11yWords } from './a11yWords';
 import { timedInput } from './frameScheduler';
 
 export type HandleRole = 'drag' | 'tap' | 'inactive';
@@ -40,7 +41,7 @@ export class Handle {
   private pressStart: Vec2 | null = null;
   private moved = false;
   private activePointer: number | null = null;
-  private readonly shown = { transform: '', role: '', hint: '', label: '' };
+  private readonly shown = { transform: '', role: '', hint: '', label: '', tabbable: null as boolean | null };
 
   constructor(
     private readonly panel: CanvasPanel,
@@ -71,9 +72,16 @@ export class Handle {
     if (role !== this.shown.role) {
       this.shown.role = role;
       this.element.dataset.role = role;
-      this.element.tabIndex = role === 'inactive' ? -1 : 0;
       this.element.setAttribute('aria-disabled', String(role === 'inactive'));
-      this.element.setAttribute('aria-roledescription', role === 'drag' ? 'draggable point' : role === 'tap' ? 'toggle' : 'marker');
+      this.element.setAttribute('aria-roledescription', a11yWords[role]);
+    }
+    // A handle whose point is off the panel (zoomed or panned away) leaves the tab order: Tab should not land on
+    // something the student cannot see. Reset view brings it back. Focus already on it stays, so arrows keep working.
+    const onPanel = inside && v.x >= 0 && v.y >= 0 && v.x <= this.panel.width && v.y <= this.panel.height;
+    const tabbable = role !== 'inactive' && onPanel;
+    if (tabbable !== this.shown.tabbable) {
+      this.shown.tabbable = tabbable;
+      this.element.tabIndex = tabbable ? 0 : -1;
     }
     const label = this.spec.label?.() ?? this.spec.name;
     if (label !== this.shown.label) {

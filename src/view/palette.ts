@@ -16,9 +16,13 @@ export const palette = {
   geometry: '#c2185b',
   geometryEdge: '#5e0b2c',
   platform: '#5b8c3a',
+  /** 3RRR singularity aid lines (violet, so they are not taken for the red singular curves or the blue workspace). */
+  singularAid: '#6a3d9a',
 } as const;
 
 /** Singular curves are dashed so they differ from the solid workspace boundary without colour. */
 export const SINGULAR_DASH = [7, 5];
 /** Bars of a loop that cannot close are dotted. */
 export const BROKEN_DASH = [3, 4];
+/** 3RRR singularity aid lines are dashed finer than singular curves. */
+export const AID_DASH = [6, 4];

@@ -4,6 +4,7 @@ import type { FiveBarModel } from '../../model/FiveBarModel';
 import { CanvasPanel, rectAround } from '../CanvasPanel';
 import { bar, baseJoint, geometryHandle, grid, inputHandle, joint, openEnd, strokeArcs, strokePolylines } from '../draw';
 import { Handle, type HandleSpec } from '../Handle';
+import { addLegend } from '../Legend';
 import { BROKEN_DASH, palette, SINGULAR_DASH } from '../palette';
 import type { Bounds } from '../ViewTransform';
 import type { Catalogue } from '../../i18n/en';
@@ -174,5 +175,12 @@ export function fiveBarRobotPanel(model: FiveBarModel, text: Catalogue, options:
   for (const h of handles) {
     if (['A2', 'B1', 'B2'].includes(h.spec.name)) h.element.classList.add('handle-geometry');
   }
+  addLegend(panel, text, [
+    { kind: 'workspace' },
+    { kind: 'singular', only: 'ik' },
+    { kind: 'input' },
+    ...(options.geometryLocked() ? [] : [{ kind: 'geometry' } as const]),
+    { kind: 'broken' },
+  ]);
   return { panel, handles };
 }

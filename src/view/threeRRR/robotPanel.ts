@@ -4,6 +4,7 @@ import type { ThreeRRRModel } from '../../model/ThreeRRRModel';
 import { CanvasPanel, rectAround } from '../CanvasPanel';
 import { baseJoint, geometryHandle, grid, inputHandle, joint, openEnd, strokeArcs } from '../draw';
 import { Handle, type HandleSpec } from '../Handle';
+import { addLegend } from '../Legend';
 import { BROKEN_DASH, palette } from '../palette';
 import type { Bounds, ViewTransform } from '../ViewTransform';
 import type { Catalogue } from '../../i18n/en';
@@ -247,6 +248,7 @@ export function threeRRRRobotPanel(model: ThreeRRRModel, text: Catalogue, option
   for (const h of handles) {
     if (['Q', 'R', 'D', 'E', 'F', 'A'].includes(h.spec.name)) h.element.classList.add('handle-geometry');
   }
+  addLegend(panel, text, [{ kind: 'workspace' }, { kind: 'input' }, ...(options.geometryLocked() ? [] : [{ kind: 'geometry' } as const]), { kind: 'broken' }, { kind: 'aid' }]);
   return { panel, handles };
 }
 
