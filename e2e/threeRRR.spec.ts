@@ -237,6 +237,9 @@ test('turning a crank until the chosen root turns complex: it is followed, drawn
   while ((await branch(page, 'data-root-real')) === 'true' && steps < 150) {
     await page.keyboard.press('ArrowRight');
     steps++;
+    // The notice is drawn on the next frame: wait for it, or a busy machine could fold several steps into one frame
+    // and never render the few steps where the aid shows.
+    await settle(page);
     if (await page.locator(`${lab} .notice.notice-info`).isVisible()) sawAid = true;
   }
   await settle(page);

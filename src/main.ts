@@ -32,22 +32,36 @@ const announcer = new Announcer();
 let bridge: EmbedBridge | null = null;
 let stateTimer: number | undefined;
 
-/** Called whenever a lab's state changed; the URL and the parent page are updated at most every 200 ms (browsers warn about faster replaceState). */
+/**
+ * Called whenever a lab's state changed; the parent page hears of it at most every 200 ms and the URL follows when a
+ * drag ends (browsers warn about faster replaceState, and on a slow phone one replaceState costs more than a frame).
+ */
 function stateChanged(): void {
   const lab = shell.active;
   if (lab) announcer.changed(() => lab.describe(), lab.dragging);
   if (lab) sheet.refresh(lab);
-  if (stateTimer !== undefined) return;
-  stateTimer = window.setTimeout(() => {
-    stateTimer = undefined;
-    const query = `?${currentQuery()}`;
-    try {
-      if (query !== window.location.search) window.history.replaceState(null, '', `${query}${window.location.hash}`);
-    } catch {
-      // A sandboxed frame (opaque origin) may not rewrite its URL; the state still reaches the parent by message.
-    }
+  if (stateTimer === undefined) stateTimer = window.setTimeout(publishState, 200);
+}
+
+let publishedQuery = '';
+
+function publishState(): void {
+  stateTimer = undefined;
+  const query = `?${currentQuery()}`;
+  if (query !== publishedQuery) {
+    publishedQuery = query;
     bridge?.stateChanged();
-  }, 200);
+  }
+  if (shell.active?.dragging) {
+    // Look again shortly: the URL is written once the finger lifts.
+    stateTimer = window.setTimeout(publishState, 200);
+    return;
+  }
+  try {
+    if (query !== window.location.search) window.history.replaceState(null, '', `${query}${window.location.hash}`);
+  } catch {
+    // A sandboxed frame (opaque origin) may not rewrite its URL; the state still reaches the parent by message.
+  }
 }
 
 /** The active lab's state plus the page options in force (so a copied link reproduces the page as seen). */

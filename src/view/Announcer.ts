@@ -7,6 +7,7 @@ export class Announcer {
   readonly element: HTMLElement;
   private lastSpoken = 0;
   private timer: number | undefined;
+  private settleAt = 0;
   private pending: () => string = () => '';
 
   constructor() {
@@ -25,15 +26,26 @@ export class Announcer {
       this.speak();
       return;
     }
-    window.clearTimeout(this.timer);
-    this.timer = window.setTimeout(() => {
-      this.speak();
-    }, SETTLE_MS);
+    // Debounced by a deadline rather than by re-arming a timer on every change: one timer per SETTLE_MS during a
+    // drag instead of a clearTimeout and a setTimeout per frame.
+    this.settleAt = now + SETTLE_MS;
+    if (this.timer === undefined) this.timer = window.setTimeout(this.settle, SETTLE_MS);
   }
+
+  private readonly settle = (): void => {
+    const wait = this.settleAt - performance.now();
+    if (wait > 1) {
+      this.timer = window.setTimeout(this.settle, wait);
+      return;
+    }
+    this.timer = undefined;
+    this.speak();
+  };
 
   /** Says something right away (e.g. "Link copied"). */
   say(message: string): void {
     window.clearTimeout(this.timer);
+    this.timer = undefined;
     this.element.textContent = message;
     this.lastSpoken = performance.now();
   }

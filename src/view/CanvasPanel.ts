@@ -87,6 +87,7 @@ export class CanvasPanel {
     }
     this.listen();
     new ResizeObserver(() => {
+      this.cachedRect = null;
       this.resize();
     }).observe(this.element);
   }
@@ -115,13 +116,27 @@ export class CanvasPanel {
     return this.transform.toModel({ x: clientX - r.left, y: clientY - r.top });
   }
 
+  private readonly forgetRect = (): void => {
+    if (this.rectHolds === 0) this.cachedRect = null;
+  };
+  /** Handle gestures in progress: while one lasts the rectangle is kept (the panels do not move under a finger). */
+  private rectHolds = 0;
+
+  /**
+   * Keeps the panel rectangle from one pointer event to the next for the length of a handle drag: re-reading it each
+   * move would force a layout of the page (just changed by the last frame's readout) inside every input handler.
+   */
+  holdRect(hold: boolean): void {
+    this.rectHolds = Math.max(0, this.rectHolds + (hold ? 1 : -1));
+    if (!hold) this.forgetRect();
+  }
+
   /** The panel's page rectangle, read at most once per frame: reading it mid-drag would force a layout on every move. */
   private rect(): DOMRect {
     if (!this.cachedRect) {
       this.cachedRect = this.element.getBoundingClientRect();
-      requestAnimationFrame(() => {
-        this.cachedRect = null;
-      });
+      // Forgotten at the page's next frame (sharing its one requestAnimationFrame), when layout may have moved.
+      requestFrame(this.forgetRect);
     }
     return this.cachedRect;
   }

@@ -40,6 +40,7 @@ export class Handle {
   private grabOffset: Vec2 = { x: 0, y: 0 };
   private pressStart: Vec2 | null = null;
   private moved = false;
+  private dragStarted = false;
   private activePointer: number | null = null;
   private readonly shown = { transform: '', role: '', hint: '', label: '', tabbable: null as boolean | null };
 
@@ -107,10 +108,12 @@ export class Handle {
       this.activePointer = e.pointerId;
       this.pressStart = { x: e.clientX, y: e.clientY };
       this.moved = false;
+      this.panel.holdRect(true);
       const at = this.panel.modelAt(e.clientX, e.clientY);
       const p = this.spec.position();
       this.grabOffset = { x: p.x - at.x, y: p.y - at.y };
-      if (role === 'drag') this.spec.dragState?.(true);
+      this.dragStarted = role === 'drag';
+      if (this.dragStarted) this.spec.dragState?.(true);
       el.classList.add('active');
     });
     el.addEventListener('pointermove', (e) => {
@@ -125,10 +128,13 @@ export class Handle {
     const finish = (e: PointerEvent, cancelled: boolean): void => {
       if (e.pointerId !== this.activePointer) return;
       this.activePointer = null;
+      this.panel.holdRect(false);
       el.classList.remove('active');
       const role = this.spec.role();
-      if (role === 'drag') this.spec.dragState?.(false);
+      // Ends the drag that started, even if the role changed meanwhile: the lab must never stay "dragging".
+      if (this.dragStarted) this.spec.dragState?.(false);
       else if (role === 'tap' && !cancelled && !this.moved) this.spec.tap?.();
+      this.dragStarted = false;
       this.pressStart = null;
     };
     el.addEventListener('pointerup', (e) => {

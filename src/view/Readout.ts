@@ -15,7 +15,7 @@ const DEGREE = 180 / Math.PI;
 
 export class Readout {
   readonly element: HTMLElement;
-  private readonly cells: { field: ReadoutField; value: HTMLElement; text: string; exact: number | null | undefined }[] = [];
+  private readonly cells: { field: ReadoutField; value: HTMLElement; textNode: Text; text: string; exact: number | null | undefined }[] = [];
 
   constructor(title: string, fields: readonly ReadoutField[], private readonly format: (v: number, digits: number) => string) {
     this.element = document.createElement('section');
@@ -33,13 +33,16 @@ export class Readout {
         const value = document.createElement('span');
         value.className = 'value';
         value.dataset.param = field.param;
+        // One text node, rewritten in place: cheaper per frame than textContent, which replaces the node.
+        const textNode = document.createTextNode('');
+        value.append(textNode);
         const unit = document.createElement('span');
         unit.className = 'unit';
         unit.textContent = field.kind === 'angle' ? '°' : '';
         dd.append(value, unit);
         row.append(dt, dd);
         list.append(row);
-        this.cells.push({ field, value, text: '', exact: undefined });
+        this.cells.push({ field, value, textNode, text: '', exact: undefined });
       }
       this.element.append(list);
     }
@@ -53,12 +56,12 @@ export class Readout {
       cell.exact = shown;
       // The exact value (degrees for angles) lets tests and scripts check the kinematics without rounding; it must follow
       // every change, even one too small to change the rounded text.
-      if (shown === null) delete cell.value.dataset.value;
-      else cell.value.dataset.value = String(shown);
+      if (shown === null) cell.value.removeAttribute('data-value');
+      else cell.value.setAttribute('data-value', String(shown));
       const text = shown === null ? '—' : this.format(shown, cell.field.kind === 'angle' ? 1 : 3);
       if (text === cell.text) continue;
       cell.text = text;
-      cell.value.textContent = text;
+      cell.textNode.data = text;
     }
   }
 }
