@@ -240,7 +240,12 @@ test('turning a crank until the chosen root turns complex: it is followed, drawn
     // The notice is drawn on the next frame: wait for it, or a busy machine could fold several steps into one frame
     // and never render the few steps where the aid shows.
     await settle(page);
-    if (await page.locator(`${lab} .notice.notice-info`).isVisible()) sawAid = true;
+    if (!sawAid && (await page.locator(`${lab} .notice.notice-info`).isVisible())) {
+      sawAid = true;
+      // The live region says it too, once the steps settle (the visible notice is not a second live region).
+      await expect(page.locator('[data-testid="announcer"]')).toContainText('Close to a singularity');
+      await expect(page.locator(`${lab} .notice`)).not.toHaveAttribute('role', 'status');
+    }
   }
   await settle(page);
   expect(await branch(page, 'data-root-real')).toBe('false');

@@ -86,7 +86,8 @@ export class FiveBarLab implements LabController {
     this.readout.element.append(this.branchLine, note);
     this.notice = document.createElement('p');
     this.notice.className = 'notice';
-    this.notice.setAttribute('role', 'status');
+    // Not a live region of its own: the page's announcer already says it (describe()), and two live regions would
+    // make a screen reader say it twice.
 
     const side = document.createElement('div');
     side.className = 'lab-side';

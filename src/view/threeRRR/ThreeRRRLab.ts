@@ -79,7 +79,8 @@ export class ThreeRRRLab implements LabController {
     this.readout.element.append(this.branchLine, note);
     this.notice = document.createElement('p');
     this.notice.className = 'notice';
-    this.notice.setAttribute('role', 'status');
+    // Not a live region of its own: the page's announcer already says it (describe()), and two live regions would
+    // make a screen reader say it twice.
 
     const side = document.createElement('div');
     side.className = 'lab-side';
@@ -180,6 +181,8 @@ export class ThreeRRRLab implements LabController {
     if (!p.pose) return this.notice.textContent;
     const deg = (r: number): string => this.format((r * 180) / Math.PI, 1);
     const wm = p.workingModes ?? this.model.state.workingModes;
+    // The singularity aid's notice is said after the posture, so the student hears that the lines are drawn.
+    const aid = this.model.singularityAid ? ` ${this.text.singularAid}` : '';
     return fill(this.text.announceThreeRRR, {
       t1: deg(p.theta[0]),
       t2: deg(p.theta[1]),
@@ -189,7 +192,7 @@ export class ThreeRRRLab implements LabController {
       phi: deg(p.pose.phi),
       root: this.model.state.mode === 'fk' ? String(this.model.chosenSlot + 1) : '—',
       wm: wm.map(signText).join(''),
-    });
+    }) + aid;
   }
 
   private fields(): ReadoutField[] {
