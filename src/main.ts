@@ -8,6 +8,8 @@ import { ThreeRRRModel } from './model/ThreeRRRModel';
 import { pageOptionEntries, parsePageOptions, type PageOptions } from './model/pageOptions';
 import { buildQuery } from './model/queryValues';
 import { registerServiceWorker } from './registerServiceWorker';
+import { warmUpSteps } from './model/warmUp';
+import { runWhenIdle } from './view/runWhenIdle';
 import { Announcer } from './view/Announcer';
 import { AppShell, type LabFactory } from './view/AppShell';
 import { copyText } from './view/clipboard';
@@ -181,3 +183,5 @@ if (params.has('bench')) {
 }
 
 registerServiceWorker();
+// Compile the drag paths in idle time, so a student's first drag is as fluid as the rest (src/model/warmUp.ts).
+runWhenIdle(warmUpSteps());

@@ -1,0 +1,29 @@
+// Runs a list of small jobs in the browser's idle time, a few per idle period, never delaying a frame or an input.
+
+type IdleDeadline = { timeRemaining: () => number };
+type IdleWindow = { requestIdleCallback?: (cb: (deadline: IdleDeadline) => void, options?: { timeout: number }) => number };
+
+export function runWhenIdle(jobs: readonly (() => unknown)[]): void {
+  let next = 0;
+  const idle = (window as unknown as IdleWindow).requestIdleCallback?.bind(window);
+  const schedule = (): void => {
+    // Safari has no requestIdleCallback: a short timeout between single jobs is the polite substitute.
+    if (idle) idle(run, { timeout: 2000 });
+    else window.setTimeout(() => {
+      run({ timeRemaining: () => 0 });
+    }, 50);
+  };
+  const run = (deadline: IdleDeadline): void => {
+    do {
+      const job = jobs[next++];
+      if (!job) return;
+      try {
+        job();
+      } catch {
+        // A warm-up job is optional work: a failure must never reach the page (the real paths report their own).
+      }
+    } while (deadline.timeRemaining() > 4);
+    schedule();
+  };
+  schedule();
+}
