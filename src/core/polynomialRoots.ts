@@ -19,6 +19,8 @@ const OFFSET = 0.4;
  * simple root, so the correction already carried it to rounding level, and re-evaluating it would only confirm that.
  */
 const FREEZE = 1e-10;
+/** The Newton step |p/p′| must also be below NEWTON_FREEZE·|z| for a small correction to freeze a root. */
+const NEWTON_FREEZE = 1e-6;
 /** Below NEAR·|z| a root is close enough that the rounding-error stopping test is worth evaluating. */
 const NEAR = 1e-3;
 /** |p|² and |u|² inside (TINY, HUGE) divide directly; outside it Smith's scaled division avoids under/overflow. */
@@ -56,27 +58,44 @@ export function aberthInitialGuesses(c: ArrayLike<number>, n: number, re: Float6
         best = j;
       }
     }
-    placeOnCircle(re, im, placed, best - i, Math.exp(-bestSlope), OFFSET + (2 * Math.PI * i) / n);
+    placeOnCircle(re, im, placed, best - i, Math.exp(-bestSlope), n, i);
     placed += best - i;
     i = best;
   }
   const inner = 1e-3 * (placed > 0 ? Math.min(1, Math.hypot(re[0] as number, im[0] as number)) : 1);
-  placeOnCircle(re, im, placed, zeros, inner, OFFSET);
+  placeOnCircle(re, im, placed, zeros, inner, n, 0);
 }
 
-/** count points radius·e(start + 2πk/count), by rotating one unit vector (two trig calls per circle). */
-function placeOnCircle(re: Float64Array, im: Float64Array, from: number, count: number, radius: number, start: number): void {
+/**
+ * Unit directions e(OFFSET + 2πi/n + 2πk/count), k < count, computed once per (n, i, count): trig calls cost a tenth
+ * of a sextic solve. Degrees up to 31 are cached; higher ones are computed each time.
+ */
+const directionCache: (Float64Array | undefined)[] = [];
+
+function directions(n: number, i: number, count: number): Float64Array {
+  const cacheable = n < 32;
+  const key = (n * 32 + i) * 32 + count;
+  let d = cacheable ? directionCache[key] : undefined;
+  if (!d) {
+    d = new Float64Array(2 * count);
+    const start = OFFSET + (2 * Math.PI * i) / n;
+    for (let k = 0; k < count; k++) {
+      const angle = start + (2 * Math.PI * k) / count;
+      d[2 * k] = Math.cos(angle);
+      d[2 * k + 1] = Math.sin(angle);
+    }
+    if (cacheable) directionCache[key] = d;
+  }
+  return d;
+}
+
+/** count points radius·e(OFFSET + 2πi/n + 2πk/count) into re/im from index `from`. */
+function placeOnCircle(re: Float64Array, im: Float64Array, from: number, count: number, radius: number, n: number, i: number): void {
   if (count === 0) return;
-  const stepC = Math.cos((2 * Math.PI) / count);
-  const stepS = Math.sin((2 * Math.PI) / count);
-  let x = radius * Math.cos(start);
-  let y = radius * Math.sin(start);
+  const d = directions(n, i, count);
   for (let k = 0; k < count; k++) {
-    re[from + k] = x;
-    im[from + k] = y;
-    const nx = x * stepC - y * stepS;
-    y = x * stepS + y * stepC;
-    x = nx;
+    re[from + k] = radius * (d[2 * k] as number);
+    im[from + k] = radius * (d[2 * k + 1] as number);
   }
 }
 
@@ -169,8 +188,9 @@ export function aberthEhrlich(
       let ur: number;
       let ui: number;
       if (p2 > TINY && p2 < HUGE) {
-        ur = (dr * pr + di * pi) / p2;
-        ui = (di * pr - dr * pi) / p2;
+        const inv = 1 / p2;
+        ur = (dr * pr + di * pi) * inv;
+        ui = (di * pr - dr * pi) * inv;
       } else if (Math.abs(pr) >= Math.abs(pi)) {
         // Smith's division keeps p′/p finite when |p|² would underflow (roots of tiny modulus).
         const f = pi / pr;
@@ -183,14 +203,24 @@ export function aberthEhrlich(
         ur = (dr * f + di) / den;
         ui = (di * f - dr) / den;
       }
+      // |p′/p|²: the Newton step is its inverse square root (used by the freeze test below).
+      const newton2 = ur * ur + ui * ui;
       for (let j = 0; j < n; j++) {
         if (j === i) continue;
         const er = zr - (re[j] as number);
         const ei = zi - (im[j] as number);
         const e2 = er * er + ei * ei;
         if (e2 === 0) continue;
-        ur -= er / e2;
-        ui += ei / e2;
+        if (e2 > TINY) {
+          // One division per pair, not two: divisions are the slowest step of the sweep.
+          const inv = 1 / e2;
+          ur -= er * inv;
+          ui += ei * inv;
+        } else {
+          // Roots a denormal distance apart: 1/e2 would overflow where er/e2 does not.
+          ur -= er / e2;
+          ui += ei / e2;
+        }
       }
       if ((ur === 0 && ui === 0) || !Number.isFinite(ur) || !Number.isFinite(ui)) {
         // A stationary point of the Aberth function: nudge the root off it (a rare tie, never a NaN).
@@ -203,8 +233,9 @@ export function aberthEhrlich(
       let wi: number;
       const u2 = ur * ur + ui * ui;
       if (u2 > TINY && u2 < HUGE) {
-        wr = ur / u2;
-        wi = -ui / u2;
+        const inv = 1 / u2;
+        wr = ur * inv;
+        wi = -ui * inv;
       } else if (Math.abs(ur) >= Math.abs(ui)) {
         const f = ui / ur;
         const den = ur + ui * f;
@@ -219,7 +250,9 @@ export function aberthEhrlich(
       re[i] = zr - wr;
       im[i] = zi - wi;
       const w2 = wr * wr + wi * wi;
-      if (w2 <= FREEZE * FREEZE * q) done[i] = 1;
+      // A tiny correction means convergence only if the Newton step is small too: two estimates that collided away
+      // from any root also get a tiny correction (the repulsion 1/(z_i − z_j) dominates), and must not freeze there.
+      if (w2 <= FREEZE * FREEZE * q && newton2 * NEWTON_FREEZE * NEWTON_FREEZE * q >= 1) done[i] = 1;
       else if (w2 <= NEAR * NEAR * q) near[i] = 1;
     }
     if (active === 0) break;

@@ -389,7 +389,10 @@ export function threeRRRForwardInto(g: ThreeRRRGeometry, theta1: number, theta2:
     const b = rootIm[k] as number;
     // |Im φ| ≈ 2|b|/(1 + a² + b²) for small b (φ = φ0 + 2·atan t): a cheap test, exact enough for a threshold.
     if (Math.abs(b) <= 0.5 * REAL_CANDIDATE_IM * (1 + a * a + b * b)) {
-      writeRealRoot(k, polish(a));
+      // Start at a + b, not a: a conjugate pair this close to the axis is usually a pair of nearby real roots that
+      // rounding pushed off it (an ill-conditioned root, e.g. where the Cramer determinant nearly vanishes), and
+      // a ± |b| puts one Newton start near each of them (a itself is the critical point between them).
+      writeRealRoot(k, polish(a + b));
       if (raw[k * FORWARD_STRIDE + 2] === 0) writeComplexRoot(k, a, b);
     } else {
       writeComplexRoot(k, a, b);

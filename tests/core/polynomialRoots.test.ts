@@ -102,11 +102,18 @@ describe('polynomialRoots (Aberth–Ehrlich)', () => {
     );
   });
 
-  test('well-separated random roots are recovered to 1e-9', () => {
+  test('distinct random roots are recovered to their condition number: error ≤ 64·ε·κ (at most ~1e-8 here, mostly far below 1e-9)', () => {
+    // κ = Σ|c_k||r|^k / |p′(r)| is the root's condition number: no double-precision method does better than ~ε·κ.
+    // Roots 0.1 apart among six in [−4, 4] can reach ε·κ ≈ 1.3e-10 (found: −2.8, −3.4, −3.7, −3.8, −1.4, −1.7).
     fc.assert(
       fc.property(fc.uniqueArray(fc.integer({ min: -40, max: 40 }), { minLength: 2, maxLength: 6 }), (ints) => {
-        const roots = real(...ints.map((k) => k / 10));
-        expect(unmatched(roots, polynomialRoots(fromRoots(roots)), dist, 1e-9)).toEqual([]);
+        const roots = ints.map((k) => k / 10);
+        const found = polynomialRoots(fromRoots(real(...roots)));
+        for (const r of roots) {
+          const kappa = roots.reduce((m, q) => m * (Math.abs(r) + Math.abs(q)), 1) / Math.abs(roots.reduce((m, q) => (q === r ? m : m * (r - q)), 1));
+          const tol = Math.max(1e-13, 64 * Number.EPSILON * kappa);
+          expect(Math.min(...found.map((z) => dist(z, { re: r, im: 0 })))).toBeLessThanOrEqual(tol);
+        }
       }),
       { numRuns: 300 },
     );
@@ -121,4 +128,11 @@ describe('polynomialRoots (Aberth–Ehrlich)', () => {
     expect(cold).toBeLessThan(30);
     expect(aberthEhrlich(c, 6, re, im, 60, true)).toBeLessThanOrEqual(2);
   });
+});
+
+test('a root a denormal distance from 0 next to ordinary ones (found by the property test above)', () => {
+  const c = fromRoots([...real(2.9999999990430632, 5e-324), ...pair(0, 2.9999999990430624)]);
+  const found = polynomialRoots(c);
+  const scale = c.reduce((s, v) => s + Math.abs(v), 0) * Math.max(1, ...found.map((z) => Math.hypot(z.re, z.im))) ** c.length;
+  for (const z of found) expect(Math.hypot(evaluatePolynomial(c, z).re, evaluatePolynomial(c, z).im)).toBeLessThan(1e-12 * scale);
 });

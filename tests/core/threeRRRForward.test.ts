@@ -28,6 +28,14 @@ const wellConditioned = (g: ThreeRRRGeometry, theta: ThreeRRRAngles, pose: Pose)
   return Math.abs(type2) > 1e-6 && Math.min(...type1.map(Math.abs)) > 1e-6;
 };
 
+/**
+ * How well double precision can place a real root: 1e-9 away from type-2 singularities, and ~1e-13/|det A| closer
+ * in, where two real roots are near each other and a root's condition number grows like 1/|det A| (found by the
+ * property test: det A = −4.5e-6, two roots 3e-6 apart in φ, pose error 1.0e-9).
+ */
+const poseTolerance = (g: ThreeRRRGeometry, theta: ThreeRRRAngles, pose: Pose): number =>
+  Math.max(1e-9, 1e-13 / Math.abs(threeRRRJacobians(g, theta, pose).type2));
+
 type RefRoot = ForwardCase['roots'][number];
 const refDistance = (ref: RefRoot, r: ForwardRoot): number =>
   r.real !== ref.real
@@ -93,7 +101,7 @@ describe('threeRRRForward: reference cases', () => {
 });
 
 describe('threeRRRForward: round trips with inverse kinematics (random geometries)', () => {
-  test('FK(IK(pose)) contains the pose to 1e-9 for every IK branch', () => {
+  test('FK(IK(pose)) contains the pose to 1e-9 for every IK branch (looser only within |det A| < 1e-4, see poseTolerance)', () => {
     let checked = 0;
     fc.assert(
       fc.property(reachableGeometryAndPose(), ({ g, pose }) => {
@@ -102,7 +110,7 @@ describe('threeRRRForward: round trips with inverse kinematics (random geometrie
           checked++;
           const roots = threeRRRForward(g, theta);
           expect(roots).toHaveLength(6);
-          expect(containsPose(roots, pose, 1e-9)).toBe(true);
+          expect(containsPose(roots, pose, poseTolerance(g, theta, pose))).toBe(true);
         }
       }),
       { numRuns: 1500 },
@@ -141,7 +149,7 @@ describe('threeRRRForward: round trips with inverse kinematics (random geometrie
           if (!wellConditioned(g, theta, pose)) continue;
           const roots = threeRRRForward(g, theta);
           expect(roots).toHaveLength(6);
-          expect(containsPose(roots, pose, 1e-9)).toBe(true);
+          expect(containsPose(roots, pose, poseTolerance(g, theta, pose))).toBe(true);
           for (const r of roots) expect(r.phi.re > -Math.PI && r.phi.re <= Math.PI).toBe(true);
         }
       }),
@@ -235,6 +243,24 @@ describe('threeRRRForward near type-2 singularities (merging real roots)', () =>
       expect(complexPair).toHaveLength(2);
     },
   );
+});
+
+describe('threeRRRForward where the Cramer determinant nearly vanishes at a real root (found by the φ = 0 property test)', () => {
+  // Δ = −6.9e-5 at the pose (relative 2.4e-4) makes N′ tiny there: the sextic's rounding turned two real roots
+  // 2e-6 apart into a complex pair with Im φ = 4e-7, and the pose built by IK was lost. Each member of such a pair is
+  // now polished from Re ± |Im| on the real axis, and kept as real only if its pose closes all three loops.
+  const g = { Qx: 0.7775709445926089, Rx: 0, Ry: 1.0770676163549848, h: 0.49820203175763644, a1: 0.24271914940691305, a2: 0.3712414471323951, a3: 0.2, b1: 0.12358905211775412, b2: 0.4950874589681619, b3: 0.5897827738468784 };
+  const pose = { x: 0.4140272428977804, y: 0.2398524650246235, phi: 0 };
+  test('the pose comes back, and both nearby roots are real assemblies that close every loop', () => {
+    const theta = threeRRRInverse(g, pose)[7];
+    if (!theta) throw new Error('reachable by construction');
+    const roots = threeRRRForward(g, theta);
+    expect(roots).toHaveLength(6);
+    expect(containsPose(roots, pose, 1e-9)).toBe(true);
+    const nearZero = roots.filter((r) => Math.abs(r.phi.re) < 1e-5);
+    expect(nearZero.map((r) => r.real)).toEqual([true, true]);
+    for (const r of nearZero) expect(threeRRRLoopResidual(g, theta, r.pose)).toBeLessThan(1e-9);
+  });
 });
 
 describe('threeRRRForward: no assembly and degenerate problems', () => {
