@@ -1,5 +1,5 @@
 // 3RRR geometry (base, platform, elbows), inverse kinematics with working-mode labels and loop closure (DESIGN.md §1–2, paper Fig. 4).
-import { chainAngle, type Sign } from './fiveBar';
+import type { Sign } from './fiveBar';
 import { cross, signOf, sub, type Vec2 } from './vec';
 import { assertFinite, assertPositiveLength } from './validate';
 
@@ -49,12 +49,6 @@ export function assertAngles(theta: readonly [number, number, number]): void {
   assertFinite(theta[1], 'theta2');
   assertFinite(theta[2], 'theta3');
 }
-
-// Module-local handle on the shared chain solver: one lookup at load instead of one per call through the module
-// namespace (dev servers and test runners compile imports to namespace property reads).
-const solveChain = chainAngle;
-/** Base joint P, shared (never mutated: chainAngle only reads its points). */
-const ORIGIN: Vec2 = { x: 0, y: 0 };
 
 /** Platform circumradius r = h/√3. */
 export const platformRadius = (g: ThreeRRRGeometry): number => g.h / Math.sqrt(3);
@@ -119,10 +113,12 @@ export function threeRRRInverseBranch(g: ThreeRRRGeometry, pose: Pose, workingMo
   assertThreeRRRGeometry(g);
   assertPose(pose);
   const { A, B, C } = vertices(pose.x, pose.y, Math.cos(pose.phi), Math.sin(pose.phi), platformRadius(g));
-  const t1 = solveChain(ORIGIN, g.a1, A, g.b1, workingModes[0]);
-  const t2 = solveChain({ x: g.Qx, y: 0 }, g.a2, B, g.b2, workingModes[1]);
-  const t3 = solveChain({ x: g.Rx, y: g.Ry }, g.a3, C, g.b3, workingModes[2]);
-  return t1 === null || t2 === null || t3 === null ? null : [t1, t2, t3];
+  // The same arithmetic as threeRRRInverse, so a branch is bit-for-bit that entry of the eight.
+  if (!chainAngles(0, 0, g.a1, A.x, A.y, g.b1, 0)) return null;
+  if (!chainAngles(g.Qx, 0, g.a2, B.x, B.y, g.b2, 2)) return null;
+  if (!chainAngles(g.Rx, g.Ry, g.a3, C.x, C.y, g.b3, 4)) return null;
+  const pick = (chain: number, mode: Sign): number => chainPair[2 * chain + (mode === 1 ? 0 : 1)] as number;
+  return [pick(0, workingModes[0]), pick(1, workingModes[1]), pick(2, workingModes[2])];
 }
 
 /**
@@ -133,19 +129,13 @@ export function threeRRRInverse(g: ThreeRRRGeometry, pose: Pose): ThreeRRRAngles
   assertThreeRRRGeometry(g);
   assertPose(pose);
   const { A, B, C } = vertices(pose.x, pose.y, Math.cos(pose.phi), Math.sin(pose.phi), platformRadius(g));
-  const Q = { x: g.Qx, y: 0 };
-  const R = { x: g.Rx, y: g.Ry };
-  // Each chain's crank angle is one circle–circle intersection (chainAngle), for each working mode; stop at the first miss.
-  const p1 = solveChain(ORIGIN, g.a1, A, g.b1, 1);
-  if (p1 === null) return [];
-  const m1 = solveChain(ORIGIN, g.a1, A, g.b1, -1);
-  const p2 = solveChain(Q, g.a2, B, g.b2, 1);
-  if (m1 === null || p2 === null) return [];
-  const m2 = solveChain(Q, g.a2, B, g.b2, -1);
-  const p3 = solveChain(R, g.a3, C, g.b3, 1);
-  if (m2 === null || p3 === null) return [];
-  const m3 = solveChain(R, g.a3, C, g.b3, -1);
-  if (m3 === null) return [];
+  // Both working modes of a chain from one circle–circle intersection; stop at the first chain that cannot reach.
+  if (!chainAngles(0, 0, g.a1, A.x, A.y, g.b1, 0)) return [];
+  if (!chainAngles(g.Qx, 0, g.a2, B.x, B.y, g.b2, 2)) return [];
+  if (!chainAngles(g.Rx, g.Ry, g.a3, C.x, C.y, g.b3, 4)) return [];
+  const p1 = chainPair[0] as number, m1 = chainPair[1] as number;
+  const p2 = chainPair[2] as number, m2 = chainPair[3] as number;
+  const p3 = chainPair[4] as number, m3 = chainPair[5] as number;
   return [
     [p1, p2, p3],
     [p1, p2, m3],
@@ -156,6 +146,35 @@ export function threeRRRInverse(g: ThreeRRRGeometry, pose: Pose): ThreeRRRAngles
     [m1, m2, p3],
     [m1, m2, m3],
   ];
+}
+
+/** Crank angles (working mode +, then −) of the three chains, written by chainAngles. */
+const chainPair = new Float64Array(6);
+
+/**
+ * Both crank angles of one chain, base (ax, ay), crank length `crank`, platform vertex (px, py), distal length
+ * `distal`, into chainPair[at] (mode +) and chainPair[at + 1] (mode −); false when the vertex is out of reach.
+ * The same intersection and tangency rule as chainAngle (circleIntersection), with the shared work done once:
+ * one division, one square root and two atan2 for the pair instead of two of each per mode.
+ */
+function chainAngles(ax: number, ay: number, crank: number, px: number, py: number, distal: number, at: number): boolean {
+  const dx = px - ax;
+  const dy = py - ay;
+  const d2 = dx * dx + dy * dy;
+  if (d2 === 0) return false;
+  const r2 = crank * crank;
+  // Along the base→vertex line the chord sits at k·(dx, dy); the half-chord is m·(dx, dy) turned a quarter.
+  const k = (d2 + r2 - distal * distal) / (2 * d2);
+  let h2 = r2 - k * k * d2;
+  if (h2 < 0) {
+    if (h2 < -1e-12 * Math.max(r2, 1e-300)) return false;
+    h2 = 0;
+  }
+  const m = Math.sqrt(h2 / d2);
+  // Mode + is the elbow on the right of base→vertex (cross(D − O, V − D) > 0), mode − the one on the left.
+  chainPair[at] = Math.atan2(k * dy - m * dx, k * dx + m * dy);
+  chainPair[at + 1] = Math.atan2(k * dy + m * dx, k * dx - m * dy);
+  return true;
 }
 
 /** Working modes of a posture: sign of cross(Di − Oi, Vi − Di) for each chain (0 counts as +). */
