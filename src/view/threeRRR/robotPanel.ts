@@ -4,6 +4,7 @@ import type { ThreeRRRModel } from '../../model/ThreeRRRModel';
 import { CanvasPanel, rectAround } from '../CanvasPanel';
 import { baseJoint, geometryHandle, grid, inputHandle, joint, openEnd, strokeArcs } from '../draw';
 import { Handle, type HandleSpec } from '../Handle';
+import { drawText, type TextStyle } from '../textSprites';
 import { addLegend } from '../Legend';
 import { BROKEN_DASH, palette } from '../palette';
 import type { Bounds, ViewTransform } from '../ViewTransform';
@@ -38,13 +39,6 @@ function home(model: ThreeRRRModel): Bounds {
   return { xMin: Math.min(...xs) - pad, xMax: Math.max(...xs) + pad, yMin: Math.min(...ys) - pad, yMax: Math.max(...ys) + pad };
 }
 
-function labelStyle(ctx: CanvasRenderingContext2D): void {
-  ctx.fillStyle = palette.text;
-  ctx.font = '600 12px system-ui, sans-serif';
-  ctx.textAlign = 'center';
-  ctx.textBaseline = 'middle';
-}
-
 /** Segments of one style as one path (one stroke). */
 function strokeSegments(
   ctx: CanvasRenderingContext2D,
@@ -67,14 +61,16 @@ function strokeSegments(
   ctx.stroke();
 }
 
-/** A label a little outside the robot, away from `centre`. */
-function label(ctx: CanvasRenderingContext2D, t: ViewTransform, p: Vec2, centre: Vec2, text: string): void {
+const LABEL: TextStyle = { font: '600 12px system-ui, sans-serif', size: 12, colour: palette.text };
+
+/** A label a little outside the robot, away from `centre` (a sprite: the moving labels are redrawn every frame). */
+function label(ctx: CanvasRenderingContext2D, t: ViewTransform, p: Vec2, centre: Vec2, text: string, width: number): void {
   const v = t.toView(p);
   const c = t.toView(centre);
   const dx = v.x - c.x;
   const dy = v.y - c.y;
   const n = Math.hypot(dx, dy) || 1;
-  ctx.fillText(text, v.x + (15 * dx) / n, v.y + (15 * dy) / n);
+  drawText(ctx, text, v.x + (15 * dx) / n, v.y + (15 * dy) / n, LABEL, ctx.canvas.width / width);
 }
 
 export function threeRRRRobotPanel(model: ThreeRRRModel, text: Catalogue, options: RobotPanelOptions): { panel: CanvasPanel; handles: Handle[] } {
@@ -95,11 +91,10 @@ export function threeRRRRobotPanel(model: ThreeRRRModel, text: Catalogue, option
       const p = model.posture;
       strokeSegments(ctx, t, [[p.P, p.Q], [p.Q, p.R], [p.R, p.P]], palette.axis, 2, [4, 4]);
       ctx.setLineDash([]);
-      labelStyle(ctx);
       const centre = { x: (p.P.x + p.Q.x + p.R.x) / 3, y: (p.P.y + p.Q.y + p.R.y) / 3 };
-      label(ctx, t, p.P, centre, 'P');
-      label(ctx, t, p.Q, centre, 'Q');
-      label(ctx, t, p.R, centre, 'R');
+      label(ctx, t, p.P, centre, 'P', w);
+      label(ctx, t, p.Q, centre, 'Q', w);
+      label(ctx, t, p.R, centre, 'R', w);
     },
     // The workspace depends on φ, which changes on nearly every frame, so it is drawn with the robot (cleared by dirty rect).
     drawDynamic: (ctx, t, w, h) => {
@@ -147,13 +142,12 @@ export function threeRRRRobotPanel(model: ThreeRRRModel, text: Catalogue, option
         geometryHandle(ctx, t, p.A);
       }
 
-      labelStyle(ctx);
-      label(ctx, t, p.D, p.G, 'D');
-      label(ctx, t, p.E, p.G, 'E');
-      label(ctx, t, p.F, p.G, 'F');
-      label(ctx, t, p.A, p.G, 'A');
-      label(ctx, t, p.B, p.G, 'B');
-      label(ctx, t, p.C, p.G, 'C');
+      label(ctx, t, p.D, p.G, 'D', w);
+      label(ctx, t, p.E, p.G, 'E', w);
+      label(ctx, t, p.F, p.G, 'F', w);
+      label(ctx, t, p.A, p.G, 'A', w);
+      label(ctx, t, p.B, p.G, 'B', w);
+      label(ctx, t, p.C, p.G, 'C', w);
 
       if (aid) return undefined;
       extremes.length = 0;
