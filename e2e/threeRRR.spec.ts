@@ -104,6 +104,20 @@ test('each root in p2 is a focusable control named by its φ', async ({ page }) 
   expect(await branch(page, 'data-root')).toBe('2');
 });
 
+test('all six roots stay visible and tappable: nearly coinciding roots are fanned out side by side', async ({ page }) => {
+  // The default design has a near-double complex pair (roots 3 and 5, 4 and 6, about 0.1° apart).
+  const centres = await page.locator(`${lab} .panel-complex [data-handle^="root"]`).evaluateAll((els) =>
+    els.map((e) => {
+      const r = e.getBoundingClientRect();
+      return { x: r.x + r.width / 2, y: r.y + r.height / 2 };
+    }),
+  );
+  expect(centres).toHaveLength(6);
+  for (const [i, a] of centres.entries()) {
+    for (const b of centres.slice(i + 1)) expect(Math.hypot(a.x - b.x, a.y - b.y)).toBeGreaterThanOrEqual(17);
+  }
+});
+
 test('inverse mode: dragging G translates the platform (φ unchanged) and the angles match threeRRRInverse', async ({ page }) => {
   await setMode(page, 'Inverse kinematics');
   const before = await readValues(page, POSE_KEYS);

@@ -26,6 +26,40 @@ export function rootPoint(root: TrackedRoot): Vec2 & { pinned: boolean } {
   return { x: re, y: im, pinned: im !== root.phi.im };
 }
 
+/** Discs closer than this (CSS px) would hide each other: they are fanned out sideways, each with a leader to its true place. */
+const DISC_GAP_PX = 19;
+
+type ShownRoot = Vec2 & { pinned: boolean; at: Vec2; moved: boolean };
+
+/**
+ * Where each root's disc is drawn (model units), by slot: at its point, except that roots nearer than a disc to each
+ * other (a near-double complex pair, as in the default design) are spread side by side so all six stay visible.
+ */
+function shownRoots(roots: readonly TrackedRoot[], scale: number): ShownRoot[] {
+  const shown = roots.map((r): ShownRoot => {
+    const p = rootPoint(r);
+    return { x: p.x, y: p.y, pinned: p.pinned, at: { x: p.x, y: p.y }, moved: false };
+  });
+  const gap = DISC_GAP_PX / scale;
+  const grouped = shown.map(() => false);
+  shown.forEach((first, i) => {
+    if (grouped[i]) return;
+    const group = shown.flatMap((q, j) => (j >= i && !grouped[j] && Math.abs(q.at.x - first.at.x) < gap && Math.abs(q.at.y - first.at.y) < gap ? [j] : []));
+    for (const j of group) grouped[j] = true;
+    if (group.length < 2) return;
+    const cx = group.reduce((sum, j) => sum + (shown[j]?.at.x ?? 0), 0) / group.length;
+    const cy = group.reduce((sum, j) => sum + (shown[j]?.at.y ?? 0), 0) / group.length;
+    group.forEach((j, n) => {
+      const q = shown[j];
+      if (!q) return;
+      q.x = cx + (n - (group.length - 1) / 2) * gap;
+      q.y = cy;
+      q.moved = true;
+    });
+  });
+  return shown;
+}
+
 /** While a drag runs, a root's spoken name is rebuilt at most this often (every change of its name costs accessibility work). */
 const LABEL_INTERVAL_MS = 300;
 
@@ -36,6 +70,13 @@ export function complexPlanePanel(
   dragging: () => boolean,
 ): { panel: CanvasPanel; handles: Handle[] } {
   const handles: Handle[] = [];
+  // The shown places, recomputed when the roots or the zoom change (the six handles and the drawing share them).
+  let shownCache: { roots: readonly TrackedRoot[] | null; scale: number; shown: ShownRoot[] } = { roots: null, scale: 0, shown: [] };
+  const shown = (scale: number): ShownRoot[] => {
+    const roots = model.roots;
+    if (shownCache.roots !== roots || shownCache.scale !== scale) shownCache = { roots, scale, shown: shownRoots(roots, scale) };
+    return shownCache.shown;
+  };
   const names = ['', '', '', '', '', ''];
   const namedAt = [0, 0, 0, 0, 0, 0];
   const panel = new CanvasPanel({
@@ -100,9 +141,23 @@ export function complexPlanePanel(
       const roots = model.roots;
       const chosen = model.chosenSlot;
       ctx.lineWidth = 1.5;
+      const places = shown(t.scale);
       for (const root of roots) {
-        const q = rootPoint(root);
+        const q: ShownRoot = places[root.slot] ?? { ...rootPoint(root), at: rootPoint(root), moved: false };
         const v = t.toView(q);
+        if (q.moved) {
+          // Fanned out: a dot at the root's true place and a leader from the disc to it.
+          const at = t.toView(q.at);
+          ctx.strokeStyle = palette.bar;
+          ctx.beginPath();
+          ctx.moveTo(v.x, v.y);
+          ctx.lineTo(at.x, at.y);
+          ctx.stroke();
+          ctx.beginPath();
+          ctx.arc(at.x, at.y, 2, 0, 2 * PI);
+          ctx.fillStyle = palette.bar;
+          ctx.fill();
+        }
         if (q.pinned) {
           // An arrow on the border: this root's Im φ is off the scale in that direction.
           const dir = root.phi.im > 0 ? -1 : 1;
@@ -124,7 +179,7 @@ export function complexPlanePanel(
       }
       const current = roots[chosen];
       if (current) {
-        const v = t.toView(rootPoint(current));
+        const v = t.toView(places[current.slot] ?? rootPoint(current));
         ctx.lineWidth = 2.5;
         ctx.strokeStyle = '#000000';
         ctx.strokeRect(v.x - 13, v.y - 13, 26, 26);
@@ -148,7 +203,7 @@ export function complexPlanePanel(
         },
         position: () => {
           const r = root();
-          return r ? rootPoint(r) : { x: Number.NaN, y: Number.NaN };
+          return r ? (shown(panel.transform.scale)[r.slot] ?? rootPoint(r)) : { x: Number.NaN, y: Number.NaN };
         },
         role: () => (model.state.mode === 'fk' && root() ? 'tap' : 'inactive'),
         hint: () => text.hintTapRoot,
