@@ -90,6 +90,14 @@ export class CanvasPanel {
       this.cachedRect = null;
       this.resize();
     }).observe(this.element);
+    // A page scroll moves the panel even during a held drag (a mouse wheel over another part of the page).
+    window.addEventListener(
+      'scroll',
+      () => {
+        this.cachedRect = null;
+      },
+      { passive: true, capture: true },
+    );
   }
 
   invalidateStatic(): void {
