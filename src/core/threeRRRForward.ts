@@ -13,11 +13,10 @@
 //     Newton on N(t) evaluated from the unexpanded loop entries, and is `real` only when its pose closes all three
 //     loops to 1e-9 (relative to the largest bar), never because |Im φ| is small.
 //  3. Δ = 0 at a root (rows of the loop differences parallel): the pose is recovered from pairs of the original loop
-//     circles instead (circleIntersection), keeping the candidate that best closes the third loop.
-import { circleIntersection } from './circleIntersection';
+//     circles instead (the circleIntersection rule), keeping the candidate that best closes all three loops.
 import { aberthEhrlich, type Complex } from './polynomialRoots';
 import { assertAngles, assertThreeRRRGeometry, type Pose, type ThreeRRRGeometry } from './threeRRR';
-import { wrapAngle, type Vec2 } from './vec';
+import { wrapAngle } from './vec';
 
 export type ForwardRoot = { phi: Complex; real: boolean; pose: Pose };
 
@@ -231,30 +230,55 @@ function residualAt(ax: number, ay: number, c: number, s: number): number {
   );
 }
 
+/** The best candidate of circlePairs: a = (x, y) and its loop residual. */
+const pairBest = { x: 0, y: 0, residual: Infinity };
+
+/**
+ * One pair of loop circles (centre (x1, y1), radius r1) and ((x2, y2), r2) in the a-frame: both intersections (the same
+ * rule as circleIntersection, tangency within rounding included) are tried against all three loops, the better kept.
+ */
+function tryCirclePair(x1: number, y1: number, r1: number, x2: number, y2: number, r2: number, c: number, s: number): void {
+  const dx = x2 - x1;
+  const dy = y2 - y1;
+  const d2 = dx * dx + dy * dy;
+  if (d2 === 0) return;
+  const d = Math.sqrt(d2);
+  const along = (d2 + r1 * r1 - r2 * r2) / (2 * d);
+  let h2 = r1 * r1 - along * along;
+  if (h2 < 0) {
+    if (h2 < -1e-12 * Math.max(r1 * r1, 1e-300)) return;
+    h2 = 0;
+  }
+  const h = Math.sqrt(h2);
+  const ux = dx / d;
+  const uy = dy / d;
+  for (let side = 1; side >= -1; side -= 2) {
+    const x = x1 + along * ux - side * h * uy;
+    const y = y1 + along * uy + side * h * ux;
+    const res = residualAt(x, y, c, s);
+    if (res < pairBest.residual) {
+      pairBest.x = x;
+      pairBest.y = y;
+      pairBest.residual = res;
+    }
+  }
+}
+
 /**
  * Trap 3: a from pairs of the original loop circles (centres 0, u − h·e(φ), v − h·e(φ + π/3) in the a-frame), the
- * candidate that best closes the remaining loop. Null when no pair of circles meets.
+ * candidate that best closes all three loops, into pairBest (residual Infinity when no pair of circles meets).
+ * Allocation-free: it runs for every real root whose Cramer solve is poor, e.g. all along a φ = 0 drag.
  */
-function circlePairs(c: number, s: number): Vec2 | null {
+function circlePairs(c: number, s: number): void {
   const { h, ux, uy, vx, vy, b1, b2, b3 } = state;
   const c3 = 0.5 * c - COS_30 * s;
   const s3 = COS_30 * c + 0.5 * s;
-  const centres: Vec2[] = [{ x: 0, y: 0 }, { x: ux - h * c, y: uy - h * s }, { x: vx - h * c3, y: vy - h * s3 }];
-  const radii = [b1, b2, b3];
-  let best: Vec2 | null = null;
-  let bestResidual = Infinity;
-  for (const [i, j] of [[0, 1], [0, 2], [1, 2]] as const) {
-    for (const side of [1, -1] as const) {
-      const a = circleIntersection(centres[i] as Vec2, radii[i] as number, centres[j] as Vec2, radii[j] as number, side);
-      if (!a) continue;
-      const res = residualAt(a.x, a.y, c, s);
-      if (res < bestResidual) {
-        bestResidual = res;
-        best = a;
-      }
-    }
-  }
-  return best;
+  const x2 = ux - h * c, y2 = uy - h * s;
+  const x3 = vx - h * c3, y3 = vy - h * s3;
+  pairBest.residual = Infinity;
+  tryCirclePair(0, 0, b1, x2, y2, b2, c, s);
+  tryCirclePair(0, 0, b1, x3, y3, b3, c, s);
+  tryCirclePair(x2, y2, b2, x3, y3, b3, c, s);
 }
 
 /** Writes root `slot` for a real t: φ, G and the loop residual, recovering a by Cramer or (trap 3) by circle pairs. */
@@ -272,12 +296,11 @@ function writeRealRoot(slot: number, t: number): void {
   let ay = (m21 * k3 - k2 * m31) / D;
   let residual = Number.isFinite(ax) && Number.isFinite(ay) ? residualAt(ax, ay, c, s) : Infinity;
   if (Math.abs(D) < 1e-6 * (Math.abs(m21 * m32) + Math.abs(m22 * m31)) || !(residual <= state.tol)) {
-    const a = circlePairs(c, s);
-    const res = a ? residualAt(a.x, a.y, c, s) : Infinity;
-    if (a && !(res >= residual)) {
-      ax = a.x;
-      ay = a.y;
-      residual = res;
+    circlePairs(c, s);
+    if (!(pairBest.residual >= residual)) {
+      ax = pairBest.x;
+      ay = pairBest.y;
+      residual = pairBest.residual;
     }
   }
   if (!Number.isFinite(ax) || !Number.isFinite(ay)) {
@@ -376,14 +399,21 @@ function sortRoots(): void {
 export function threeRRRForwardInto(g: ThreeRRRGeometry, theta1: number, theta2: number, theta3: number, out: Float64Array): number {
   setState(g, theta1, theta2, theta3);
   if (!chooseOffsetAndBuild()) return 0;
-  // One circle of radius |s0/s6|^(1/6) (the geometric mean of the |t| roots) with fixed directions: half a sweep more
-  // on average than Bini's Newton-polygon circles, but a dozen fewer logarithms and trig calls per solve.
-  const rho = Math.sqrt(Math.cbrt(Math.abs(sextic[0] as number) / Math.abs(sextic[6] as number))) || 1;
-  for (let k = 0; k < 6; k++) {
-    rootRe[k] = rho * (UNIT_RE[k] as number);
-    rootIm[k] = rho * (UNIT_IM[k] as number);
+  // One circle of radius |s0/s6|^(1/6) (the geometric mean of the |t| roots) with fixed directions: a dozen fewer
+  // logarithms and trig calls than Bini's Newton-polygon circles, and as few sweeps while the root moduli are alike.
+  // When the smallest or the largest root is far from that mean (|s0/s1| or |s5/s6|, a lone root's modulus, is off by
+  // 10×: e.g. a root at φ ≈ φ0, t ≈ 0), one circle costs twice the sweeps and Bini's starts pay for themselves.
+  const s0 = Math.abs(sextic[0] as number), s1 = Math.abs(sextic[1] as number);
+  const s5 = Math.abs(sextic[5] as number), s6 = Math.abs(sextic[6] as number);
+  const rho = Math.sqrt(Math.cbrt(s0 / s6)) || 1;
+  const spread = s0 < 0.1 * rho * s1 || s5 > 10 * rho * s6;
+  if (!spread) {
+    for (let k = 0; k < 6; k++) {
+      rootRe[k] = rho * (UNIT_RE[k] as number);
+      rootIm[k] = rho * (UNIT_IM[k] as number);
+    }
   }
-  solveRoots(sextic, 6, rootRe, rootIm, 50, true);
+  solveRoots(sextic, 6, rootRe, rootIm, 50, !spread);
   for (let k = 0; k < 6; k++) {
     const a = rootRe[k] as number;
     const b = rootIm[k] as number;
