@@ -174,6 +174,8 @@ bridge = new EmbedBridge(options.parents, {
   current: () => ({ robot: shell.active?.robot ?? '', query: currentQuery() }),
   apply: (query) => applyQuery(query).map((n) => formatNotice(text, n)),
 });
+// The bridge has just posted "ready" with this query: a first "state" would only repeat it.
+publishedQuery = `?${currentQuery()}`;
 
 // ?bench collects each frame's main-thread work for `npm run bench:browser`.
 if (params.has('bench')) {

@@ -15,6 +15,12 @@ export type Arc = {
 };
 
 const TWO_PI = 2 * Math.PI;
+/**
+ * How far outside another annulus a piece's midpoint may be and still count as on it: rounding level (a midpoint
+ * lies strictly inside its piece, so only coincident circles come this close). A looser 1e-9 kept a concentric inner
+ * circle 3e-9 inside the other annulus's hole (b = 0, L2 − L1 and L3 − L4 3e-9 apart), a boundary that is not one.
+ */
+const PIECE_TOLERANCE = 1e-12;
 
 /** Angles (in [0, 2π)) on circle (c, r) where it meets circle (c2, r2); none when they are disjoint, nested or coincident. */
 function crossingAngles(c: Vec2, r: number, c2: Vec2, r2: number, out: number[]): void {
@@ -71,7 +77,7 @@ export function annulusIntersectionBoundary(annuli: readonly Annulus[]): Arc[] {
     for (const [start, end] of pieces) {
       const mid = (start + end) / 2;
       const p = { x: circle.center.x + circle.radius * Math.cos(mid), y: circle.center.y + circle.radius * Math.sin(mid) };
-      if (annuli.every((a, k) => k === circle.annulus || inAnnulus(p, a))) {
+      if (annuli.every((a, k) => k === circle.annulus || inAnnulus(p, a, PIECE_TOLERANCE))) {
         arcs.push({ center: circle.center, radius: circle.radius, start, end, annulus: circle.annulus, kind: circle.kind });
       }
     }

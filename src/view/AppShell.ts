@@ -3,6 +3,7 @@ import { fill, type Catalogue } from '../i18n/en';
 import { LANGUAGE_NAMES } from '../i18n';
 import { LANGUAGES, type Language } from '../model/pageOptions';
 import { setA11yWords } from './a11yWords';
+import { forgetPanelRects } from './CanvasPanel';
 import type { LabController, RobotId } from './LabController';
 
 export type LabFactory = { robot: RobotId; label: string; create: () => LabController };
@@ -87,6 +88,8 @@ export class AppShell {
     this.notices.className = 'app-notices';
     this.notices.setAttribute('role', 'alert');
     this.notices.hidden = true;
+    // The notices sit above the panels: when they appear, grow or go, the panels move (even under a finger).
+    new ResizeObserver(forgetPanelRects).observe(this.notices);
     this.main = document.createElement('main');
     this.main.className = 'app-main';
     if (embed) {

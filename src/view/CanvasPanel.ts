@@ -52,6 +52,14 @@ export type PanelOptions = {
   resetLabel?: string;
 };
 
+/** Every panel, so a layout change elsewhere on the page (a notice above the panels) can drop their cached rects. */
+const panels = new Set<CanvasPanel>();
+
+/** Forgets every panel's cached page rectangle: call when something above or beside the panels changed size. */
+export function forgetPanelRects(): void {
+  for (const panel of panels) panel.forgetCachedRect();
+}
+
 export class CanvasPanel {
   readonly element: HTMLDivElement;
   readonly handleLayer: HTMLDivElement;
@@ -86,6 +94,7 @@ export class CanvasPanel {
       this.listenKeys();
     }
     this.listen();
+    panels.add(this);
     new ResizeObserver(() => {
       this.cachedRect = null;
       this.resize();
@@ -122,6 +131,11 @@ export class CanvasPanel {
   modelAt(clientX: number, clientY: number): Vec2 {
     const r = this.rect();
     return this.transform.toModel({ x: clientX - r.left, y: clientY - r.top });
+  }
+
+  /** Drops the cached rectangle even during a held drag: the panel has moved (see forgetPanelRects). */
+  forgetCachedRect(): void {
+    this.cachedRect = null;
   }
 
   private readonly forgetRect = (): void => {

@@ -1,14 +1,15 @@
 // Runs a list of small jobs in the browser's idle time, a few per idle period, never delaying a frame or an input.
 
 type IdleDeadline = { timeRemaining: () => number };
-type IdleWindow = { requestIdleCallback?: (cb: (deadline: IdleDeadline) => void, options?: { timeout: number }) => number };
+type IdleWindow = { requestIdleCallback?: (cb: (deadline: IdleDeadline) => void) => number };
 
 export function runWhenIdle(jobs: readonly (() => unknown)[]): void {
   let next = 0;
   const idle = (window as unknown as IdleWindow).requestIdleCallback?.bind(window);
   const schedule = (): void => {
     // Safari has no requestIdleCallback: a short timeout between single jobs is the polite substitute.
-    if (idle) idle(run, { timeout: 2000 });
+    // No timeout: a job must never be forced into a busy moment (a drag); if the page is never idle, it waits.
+    if (idle) idle(run);
     else window.setTimeout(() => {
       run({ timeRemaining: () => 0 });
     }, 50);

@@ -100,6 +100,19 @@ describe('fiveBarWorkspace', () => {
     expect(unreachable).toBeGreaterThan(150);
   });
 
+  test('concentric annuli whose inner circles are 3e-9 apart: only the larger inner circle bounds the workspace (found by the property test above)', () => {
+    const g = { b: 0, L1: 0.05, L2: 2.999995142291386, L3: 2.9999951453413813, L4: 0.05 };
+    const arcs = fiveBarWorkspace(g);
+    expect(arcs.map((a) => [a.kind, a.radius])).toEqual([
+      ['outer', g.L1 + g.L2],
+      ['inner', g.L3 - g.L4],
+    ]);
+    // A point in the thin ring between the two inner circles is in the hole of the second annulus: unreachable, outside.
+    const p = { x: 0, y: -2.9499951437 };
+    expect(fiveBarInverse(g, p)).toEqual([]);
+    expect(rayCrossings(arcs, p) % 2).toBe(0);
+  });
+
   test('disjoint annuli give no arcs', () => {
     expect(fiveBarWorkspace({ b: 10, L1: 1, L2: 1, L3: 1, L4: 1 })).toEqual([]);
   });

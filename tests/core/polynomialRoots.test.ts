@@ -102,7 +102,7 @@ describe('polynomialRoots (Aberth–Ehrlich)', () => {
     );
   });
 
-  test('distinct random roots are recovered to their condition number: error ≤ 64·ε·κ (at most ~1e-8 here, mostly far below 1e-9)', () => {
+  test('distinct random roots are recovered to their condition number: error ≤ 64·ε·κ (mostly far below 1e-9; clustered sextics reach ~1e-5)', () => {
     // κ = Σ|c_k||r|^k / |p′(r)| is the root's condition number: no double-precision method does better than ~ε·κ.
     // Roots 0.1 apart among six in [−4, 4] can reach ε·κ ≈ 1.3e-10 (found: −2.8, −3.4, −3.7, −3.8, −1.4, −1.7).
     fc.assert(

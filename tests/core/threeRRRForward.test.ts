@@ -31,10 +31,11 @@ const wellConditioned = (g: ThreeRRRGeometry, theta: ThreeRRRAngles, pose: Pose)
 /**
  * How well double precision can place a real root: 1e-9 away from type-2 singularities, and ~1e-13/|det A| closer
  * in, where two real roots are near each other and a root's condition number grows like 1/|det A| (found by the
- * property test: det A = −4.5e-6, two roots 3e-6 apart in φ, pose error 1.0e-9).
+ * property test: det A = −4.5e-6, two roots 3e-6 apart in φ, pose error 1.0e-9); never above 1e-7 (wellConditioned
+ * keeps |det A| > 1e-6).
  */
 const poseTolerance = (g: ThreeRRRGeometry, theta: ThreeRRRAngles, pose: Pose): number =>
-  Math.max(1e-9, 1e-13 / Math.abs(threeRRRJacobians(g, theta, pose).type2));
+  Math.min(1e-7, Math.max(1e-9, 1e-13 / Math.abs(threeRRRJacobians(g, theta, pose).type2)));
 
 type RefRoot = ForwardCase['roots'][number];
 const refDistance = (ref: RefRoot, r: ForwardRoot): number =>

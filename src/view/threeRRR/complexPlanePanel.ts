@@ -41,11 +41,23 @@ function shownRoots(roots: readonly TrackedRoot[], scale: number): ShownRoot[] {
     return { x: p.x, y: p.y, pinned: p.pinned, at: { x: p.x, y: p.y }, moved: false };
   });
   const gap = DISC_GAP_PX / scale;
+  const near = (a: ShownRoot, b: ShownRoot): boolean => Math.abs(a.at.x - b.at.x) < gap && Math.abs(a.at.y - b.at.y) < gap;
   const grouped = shown.map(() => false);
-  shown.forEach((first, i) => {
+  shown.forEach((_first, i) => {
     if (grouped[i]) return;
-    const group = shown.flatMap((q, j) => (j >= i && !grouped[j] && Math.abs(q.at.x - first.at.x) < gap && Math.abs(q.at.y - first.at.y) < gap ? [j] : []));
-    for (const j of group) grouped[j] = true;
+    // A chain of neighbours is one group (three roots each a little under a disc apart overlap as a whole).
+    const group = [i];
+    grouped[i] = true;
+    for (let g = 0; g < group.length; g++) {
+      const member = shown[group[g] ?? i];
+      shown.forEach((q, j) => {
+        if (!grouped[j] && member && near(member, q)) {
+          grouped[j] = true;
+          group.push(j);
+        }
+      });
+    }
+    group.sort((a, b) => a - b);
     if (group.length < 2) return;
     const cx = group.reduce((sum, j) => sum + (shown[j]?.at.x ?? 0), 0) / group.length;
     const cy = group.reduce((sum, j) => sum + (shown[j]?.at.y ?? 0), 0) / group.length;
