@@ -1,6 +1,6 @@
 // Five-bar forward and inverse kinematics with branch labels (DESIGN.md §1–2, paper §3).
-import { circleIntersection } from './circleIntersection';
-import { angleOf, cross, polar, sub, type Vec2 } from './vec';
+import { circleIntersection, circleIntersectionPoints, intersectionPoints } from './circleIntersection';
+import { angleFrom, angleOf, cross, polar, sub, type Vec2 } from './vec';
 import { assertFinite, assertGeometry } from './validate';
 
 export type FiveBarGeometry = { b: number; L1: number; L2: number; L3: number; L4: number };
@@ -9,6 +9,12 @@ export type Sign = 1 | -1;
 export type WorkingModes = readonly [Sign, Sign];
 
 export const FIVE_BAR_LENGTHS = ['L1', 'L2', 'L3', 'L4'] as const;
+
+// Module-local handles on the shared intersection: one lookup at load instead of one per use where imports compile to
+// namespace property reads (test runners, dev servers); a bundler makes them plain references anyway.
+const intersect = circleIntersectionPoints;
+const points = intersectionPoints;
+const direction = angleFrom;
 
 export function assertFiveBarGeometry(g: FiveBarGeometry): void {
   assertGeometry(g, FIVE_BAR_LENGTHS, ['b']);
@@ -32,9 +38,12 @@ export function fiveBarForward(g: FiveBarGeometry, theta1: number, theta2: numbe
   // B1 and B2 once for both branches: the trigonometry is most of the cost.
   const b1 = fiveBarB1(g, theta1);
   const b2 = fiveBarB2(g, theta2);
-  const plus = circleIntersection(b1, g.L2, b2, g.L3, 1);
-  const minus = plus && circleIntersection(b1, g.L2, b2, g.L3, -1);
-  return plus && minus ? [plus, minus] : [];
+  // Both assembly modes from one intersection (the same numbers circleIntersection gives for each side).
+  if (!intersect(b1.x, b1.y, g.L2, b2.x, b2.y, g.L3)) return [];
+  return [
+    { x: points[0] as number, y: points[1] as number },
+    { x: points[2] as number, y: points[3] as number },
+  ];
 }
 
 /**
@@ -70,12 +79,13 @@ export function fiveBarInverse(g: FiveBarGeometry, p: Vec2): [number, number][] 
   // Each chain's two angles once (not once per combination), in the order of FIVE_BAR_WORKING_MODES.
   const a1 = fiveBarA1();
   const a2 = fiveBarA2(g);
-  const theta1Plus = chainAngle(a1, g.L1, p, g.L2, 1);
-  if (theta1Plus === null) return [];
-  const theta2Plus = chainAngle(a2, g.L4, p, g.L3, 1);
-  if (theta2Plus === null) return [];
-  const theta1Minus = chainAngle(a1, g.L1, p, g.L2, -1) ?? theta1Plus;
-  const theta2Minus = chainAngle(a2, g.L4, p, g.L3, -1) ?? theta2Plus;
+  // Both modes of a chain from one intersection; mode + is the side −1 elbow (see chainAngle), the same numbers.
+  if (!intersect(a1.x, a1.y, g.L1, p.x, p.y, g.L2)) return [];
+  const theta1Plus = direction(a1.x, a1.y, points[2] as number, points[3] as number);
+  const theta1Minus = direction(a1.x, a1.y, points[0] as number, points[1] as number);
+  if (!intersect(a2.x, a2.y, g.L4, p.x, p.y, g.L3)) return [];
+  const theta2Plus = direction(a2.x, a2.y, points[2] as number, points[3] as number);
+  const theta2Minus = direction(a2.x, a2.y, points[0] as number, points[1] as number);
   return [
     [theta1Plus, theta2Plus],
     [theta1Plus, theta2Minus],

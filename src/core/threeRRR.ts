@@ -1,6 +1,7 @@
 // 3RRR geometry (base, platform, elbows), inverse kinematics with working-mode labels and loop closure (DESIGN.md §1–2, paper Fig. 4).
+import { circleIntersectionPoints, intersectionPoints } from './circleIntersection';
 import type { Sign } from './fiveBar';
-import { cross, signOf, sub, type Vec2 } from './vec';
+import { angleFrom, cross, signOf, sub, type Vec2 } from './vec';
 import { assertFinite, assertPositiveLength } from './validate';
 
 export type ThreeRRRGeometry = {
@@ -148,32 +149,25 @@ export function threeRRRInverse(g: ThreeRRRGeometry, pose: Pose): ThreeRRRAngles
   ];
 }
 
+// Module-local handles on the shared intersection: one lookup at load instead of one per use where imports compile to
+// namespace property reads (test runners, dev servers); a bundler makes them plain references anyway.
+const intersect = circleIntersectionPoints;
+const points = intersectionPoints;
+const direction = angleFrom;
+
 /** Crank angles (working mode +, then −) of the three chains, written by chainAngles. */
 const chainPair = new Float64Array(6);
 
 /**
  * Both crank angles of one chain, base (ax, ay), crank length `crank`, platform vertex (px, py), distal length
  * `distal`, into chainPair[at] (mode +) and chainPair[at + 1] (mode −); false when the vertex is out of reach.
- * The same intersection and tangency rule as chainAngle (circleIntersection), with the shared work done once:
- * one division, one square root and two atan2 for the pair instead of two of each per mode.
+ * One intersection for both modes. Mode + (cross(D − O, V − D) > 0) is the elbow on the right of base→vertex, the
+ * side −1 point, as in chainAngle.
  */
 function chainAngles(ax: number, ay: number, crank: number, px: number, py: number, distal: number, at: number): boolean {
-  const dx = px - ax;
-  const dy = py - ay;
-  const d2 = dx * dx + dy * dy;
-  if (d2 === 0) return false;
-  const r2 = crank * crank;
-  // Along the base→vertex line the chord sits at k·(dx, dy); the half-chord is m·(dx, dy) turned a quarter.
-  const k = (d2 + r2 - distal * distal) / (2 * d2);
-  let h2 = r2 - k * k * d2;
-  if (h2 < 0) {
-    if (h2 < -1e-12 * Math.max(r2, 1e-300)) return false;
-    h2 = 0;
-  }
-  const m = Math.sqrt(h2 / d2);
-  // Mode + is the elbow on the right of base→vertex (cross(D − O, V − D) > 0), mode − the one on the left.
-  chainPair[at] = Math.atan2(k * dy - m * dx, k * dx + m * dy);
-  chainPair[at + 1] = Math.atan2(k * dy + m * dx, k * dx - m * dy);
+  if (!intersect(ax, ay, crank, px, py, distal)) return false;
+  chainPair[at] = direction(ax, ay, points[2] as number, points[3] as number);
+  chainPair[at + 1] = direction(ax, ay, points[0] as number, points[1] as number);
   return true;
 }
 

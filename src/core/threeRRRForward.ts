@@ -14,6 +14,7 @@
 //     loops to 1e-9 (relative to the largest bar), never because |Im φ| is small.
 //  3. Δ = 0 at a root (rows of the loop differences parallel): the pose is recovered from pairs of the original loop
 //     circles instead (the circleIntersection rule), keeping the candidate that best closes all three loops.
+import { circleIntersectionPoints, intersectionPoints } from './circleIntersection';
 import { aberthEhrlich, type Complex } from './polynomialRoots';
 import { assertAngles, assertThreeRRRGeometry, type Pose, type ThreeRRRGeometry } from './threeRRR';
 import { wrapAngle } from './vec';
@@ -230,31 +231,20 @@ function residualAt(ax: number, ay: number, c: number, s: number): number {
   );
 }
 
+// Module-local handles on the shared intersection: one lookup at load instead of one per use where imports compile to
+// namespace property reads (test runners, dev servers); a bundler makes them plain references anyway.
+const intersect = circleIntersectionPoints;
+const points = intersectionPoints;
+
 /** The best candidate of circlePairs: a = (x, y) and its loop residual. */
 const pairBest = { x: 0, y: 0, residual: Infinity };
 
-/**
- * One pair of loop circles (centre (x1, y1), radius r1) and ((x2, y2), r2) in the a-frame: both intersections (the same
- * rule as circleIntersection, tangency within rounding included) are tried against all three loops, the better kept.
- */
+/** One pair of loop circles in the a-frame: both intersections are tried against all three loops, the better kept. */
 function tryCirclePair(x1: number, y1: number, r1: number, x2: number, y2: number, r2: number, c: number, s: number): void {
-  const dx = x2 - x1;
-  const dy = y2 - y1;
-  const d2 = dx * dx + dy * dy;
-  if (d2 === 0) return;
-  const d = Math.sqrt(d2);
-  const along = (d2 + r1 * r1 - r2 * r2) / (2 * d);
-  let h2 = r1 * r1 - along * along;
-  if (h2 < 0) {
-    if (h2 < -1e-12 * Math.max(r1 * r1, 1e-300)) return;
-    h2 = 0;
-  }
-  const h = Math.sqrt(h2);
-  const ux = dx / d;
-  const uy = dy / d;
-  for (let side = 1; side >= -1; side -= 2) {
-    const x = x1 + along * ux - side * h * uy;
-    const y = y1 + along * uy + side * h * ux;
+  if (!intersect(x1, y1, r1, x2, y2, r2)) return;
+  for (let o = 0; o < 4; o += 2) {
+    const x = points[o] as number;
+    const y = points[o + 1] as number;
     const res = residualAt(x, y, c, s);
     if (res < pairBest.residual) {
       pairBest.x = x;

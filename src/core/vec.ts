@@ -19,7 +19,9 @@ export const polar = (p: Vec2, r: number, alpha: number): Vec2 => ({
   y: p.y + r * Math.sin(alpha),
 });
 /** Direction of the vector from a to b, in (−π, π]. */
-export const angleOf = (from: Vec2, to: Vec2): number => wrapAngle(Math.atan2(to.y - from.y, to.x - from.x));
+export const angleOf = (from: Vec2, to: Vec2): number => angleFrom(from.x, from.y, to.x, to.y);
+/** angleOf on plain numbers, for the allocation-free solvers: the direction of (tx, ty) − (fx, fy), in (−π, π]. */
+export const angleFrom = (fx: number, fy: number, tx: number, ty: number): number => wrapAngle(Math.atan2(ty - fy, tx - fx));
 
 /** Wraps any finite angle into (−π, π], the range every returned angle of the core lies in. */
 export function wrapAngle(alpha: number): number {
