@@ -42,7 +42,7 @@ export class Handle {
   private moved = false;
   private dragStarted = false;
   private activePointer: number | null = null;
-  private readonly shown = { transform: '', role: '', hint: '', label: '', tabbable: null as boolean | null };
+  private readonly shown = { x: Number.NaN, y: Number.NaN, role: '', hint: '', label: '', tabbable: null as boolean | null };
 
   constructor(
     private readonly panel: CanvasPanel,
@@ -63,11 +63,14 @@ export class Handle {
   refresh(): void {
     const v = this.panel.transform.toView(this.spec.position());
     const inside = Number.isFinite(v.x) && Number.isFinite(v.y) && v.x > -40 && v.y > -40 && v.x < this.panel.width + 40 && v.y < this.panel.height + 40;
-    const transform = `translate(${(inside ? v.x : -1000).toFixed(1)}px, ${(inside ? v.y : -1000).toFixed(1)}px)`;
+    // Tenths of a pixel, compared as numbers first: most handles stand still in a drag, and building the string costs.
+    const x = Math.round((inside ? v.x : -1000) * 10);
+    const y = Math.round((inside ? v.y : -1000) * 10);
     // Writes only what changed: this runs every frame of a drag, and every DOM write costs style work.
-    if (transform !== this.shown.transform) {
-      this.shown.transform = transform;
-      this.element.style.transform = transform;
+    if (x !== this.shown.x || y !== this.shown.y) {
+      this.shown.x = x;
+      this.shown.y = y;
+      this.element.style.transform = `translate(${(x / 10).toFixed(1)}px, ${(y / 10).toFixed(1)}px)`;
     }
     const role = this.spec.role();
     if (role !== this.shown.role) {

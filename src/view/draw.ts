@@ -5,6 +5,12 @@ import type { ViewTransform } from './ViewTransform';
 
 type Ctx = CanvasRenderingContext2D;
 
+const NO_DASH: readonly number[] = [];
+const TAU = 2 * Math.PI;
+/** Model → view without allocating a point (these run for every vertex of every frame). */
+const viewX = (t: ViewTransform, p: Vec2): number => t.originX + p.x * t.scale;
+const viewY = (t: ViewTransform, p: Vec2): number => t.originY - p.y * t.scale;
+
 export function strokeArcs(ctx: Ctx, t: ViewTransform, arcs: readonly Arc[]): void {
   ctx.beginPath();
   for (const arc of arcs) {
@@ -19,34 +25,56 @@ export function strokeArcs(ctx: Ctx, t: ViewTransform, arcs: readonly Arc[]): vo
 export function strokePolylines(ctx: Ctx, t: ViewTransform, lines: readonly (readonly Vec2[])[]): void {
   ctx.beginPath();
   for (const line of lines) {
-    line.forEach((p, i) => {
-      const v = t.toView(p);
-      if (i === 0) ctx.moveTo(v.x, v.y);
-      else ctx.lineTo(v.x, v.y);
-    });
+    const first = line[0];
+    if (!first) continue;
+    ctx.moveTo(viewX(t, first), viewY(t, first));
+    for (let i = 1; i < line.length; i++) {
+      const p = line[i] as Vec2;
+      ctx.lineTo(viewX(t, p), viewY(t, p));
+    }
   }
   ctx.stroke();
 }
 
-export function bar(ctx: Ctx, t: ViewTransform, a: Vec2, b: Vec2, colour: string, width: number, dash: readonly number[] = []): void {
-  const va = t.toView(a);
-  const vb = t.toView(b);
-  ctx.save();
+/**
+ * Straight segments of one style as one path: one stroke per style instead of one per bar. Style changes are the dear
+ * part of a frame (a colour string is parsed each time it differs from the last one set), so callers group by style.
+ */
+export function strokeSegments(
+  ctx: Ctx,
+  t: ViewTransform,
+  segments: readonly (readonly [Vec2, Vec2])[],
+  colour: string,
+  width: number,
+  dash: readonly number[] = NO_DASH,
+): void {
+  if (segments.length === 0) return;
   ctx.strokeStyle = colour;
   ctx.lineWidth = width;
-  ctx.lineCap = 'round';
   ctx.setLineDash(dash);
   ctx.beginPath();
-  ctx.moveTo(va.x, va.y);
-  ctx.lineTo(vb.x, vb.y);
+  for (const [a, b] of segments) {
+    ctx.moveTo(viewX(t, a), viewY(t, a));
+    ctx.lineTo(viewX(t, b), viewY(t, b));
+  }
   ctx.stroke();
-  ctx.restore();
 }
 
-export function joint(ctx: Ctx, t: ViewTransform, p: Vec2, radius = 4.5): void {
-  const v = t.toView(p);
+/** Adds a circle of `radius` CSS px around each point to the current path. */
+function circles(ctx: Ctx, t: ViewTransform, points: readonly Vec2[], radius: number): void {
+  for (const p of points) {
+    const x = viewX(t, p);
+    const y = viewY(t, p);
+    ctx.moveTo(x + radius, y);
+    ctx.arc(x, y, radius, 0, TAU);
+  }
+}
+
+/** Moving joints: white discs with a dark rim, all in one path. */
+export function joints(ctx: Ctx, t: ViewTransform, points: readonly Vec2[], radius = 4.5): void {
+  ctx.setLineDash(NO_DASH);
   ctx.beginPath();
-  ctx.arc(v.x, v.y, radius, 0, 2 * Math.PI);
+  circles(ctx, t, points, radius);
   ctx.fillStyle = palette.joint;
   ctx.fill();
   ctx.lineWidth = 2;
@@ -54,31 +82,38 @@ export function joint(ctx: Ctx, t: ViewTransform, p: Vec2, radius = 4.5): void {
   ctx.stroke();
 }
 
-/** A fixed base joint: a small grounded triangle under the pivot. */
-export function baseJoint(ctx: Ctx, t: ViewTransform, p: Vec2): void {
-  const v = t.toView(p);
+/** Fixed base joints: a small grounded triangle under each pivot, then the pivot. */
+export function baseJoints(ctx: Ctx, t: ViewTransform, points: readonly Vec2[]): void {
+  ctx.setLineDash(NO_DASH);
   ctx.beginPath();
-  ctx.moveTo(v.x, v.y);
-  ctx.lineTo(v.x - 9, v.y + 14);
-  ctx.lineTo(v.x + 9, v.y + 14);
-  ctx.closePath();
+  for (const p of points) {
+    const x = viewX(t, p);
+    const y = viewY(t, p);
+    ctx.moveTo(x, y);
+    ctx.lineTo(x - 9, y + 14);
+    ctx.lineTo(x + 9, y + 14);
+    ctx.closePath();
+  }
   ctx.fillStyle = '#d5d9e2';
   ctx.fill();
+  // The ground lines go into the same stroke as the triangles' outlines.
+  for (const p of points) {
+    const x = viewX(t, p);
+    const y = viewY(t, p);
+    ctx.moveTo(x - 13, y + 14);
+    ctx.lineTo(x + 13, y + 14);
+  }
   ctx.lineWidth = 1.5;
   ctx.strokeStyle = palette.bar;
   ctx.stroke();
-  ctx.beginPath();
-  ctx.moveTo(v.x - 13, v.y + 14);
-  ctx.lineTo(v.x + 13, v.y + 14);
-  ctx.stroke();
-  joint(ctx, t, p, 4);
+  joints(ctx, t, points, 4);
 }
 
-/** Input handle: a yellow disc with a dark rim (round = input). */
-export function inputHandle(ctx: Ctx, t: ViewTransform, p: Vec2, radius = 8): void {
-  const v = t.toView(p);
+/** Input handles: yellow discs with a dark rim (round = input). */
+export function inputHandles(ctx: Ctx, t: ViewTransform, points: readonly Vec2[], radius = 8): void {
+  ctx.setLineDash(NO_DASH);
   ctx.beginPath();
-  ctx.arc(v.x, v.y, radius, 0, 2 * Math.PI);
+  circles(ctx, t, points, radius);
   ctx.fillStyle = palette.input;
   ctx.fill();
   ctx.lineWidth = 2;
@@ -86,15 +121,19 @@ export function inputHandle(ctx: Ctx, t: ViewTransform, p: Vec2, radius = 8): vo
   ctx.stroke();
 }
 
-/** Geometry handle: a magenta diamond (square = geometry), so the two roles differ by shape too. */
-export function geometryHandle(ctx: Ctx, t: ViewTransform, p: Vec2, half = 7): void {
-  const v = t.toView(p);
+/** Geometry handles: magenta diamonds (square = geometry), so the two roles differ by shape too. */
+export function geometryHandles(ctx: Ctx, t: ViewTransform, points: readonly Vec2[], half = 7): void {
+  ctx.setLineDash(NO_DASH);
   ctx.beginPath();
-  ctx.moveTo(v.x, v.y - half);
-  ctx.lineTo(v.x + half, v.y);
-  ctx.lineTo(v.x, v.y + half);
-  ctx.lineTo(v.x - half, v.y);
-  ctx.closePath();
+  for (const p of points) {
+    const x = viewX(t, p);
+    const y = viewY(t, p);
+    ctx.moveTo(x, y - half);
+    ctx.lineTo(x + half, y);
+    ctx.lineTo(x, y + half);
+    ctx.lineTo(x - half, y);
+    ctx.closePath();
+  }
   ctx.fillStyle = palette.geometry;
   ctx.fill();
   ctx.lineWidth = 1.5;
@@ -102,15 +141,16 @@ export function geometryHandle(ctx: Ctx, t: ViewTransform, p: Vec2, half = 7): v
   ctx.stroke();
 }
 
-/** An open end where a bar of a broken loop stops. */
-export function openEnd(ctx: Ctx, t: ViewTransform, p: Vec2): void {
-  const v = t.toView(p);
+/** Open ends where the bars of a broken loop stop. */
+export function openEnds(ctx: Ctx, t: ViewTransform, points: readonly Vec2[]): void {
+  if (points.length === 0) return;
+  ctx.setLineDash(NO_DASH);
   ctx.beginPath();
-  ctx.arc(v.x, v.y, 4, 0, 2 * Math.PI);
-  ctx.lineWidth = 2;
-  ctx.strokeStyle = palette.broken;
+  circles(ctx, t, points, 4);
   ctx.fillStyle = palette.background;
   ctx.fill();
+  ctx.lineWidth = 2;
+  ctx.strokeStyle = palette.broken;
   ctx.stroke();
 }
 

@@ -2,7 +2,7 @@
 import { wrapAngle, type Vec2 } from '../../core';
 import type { FiveBarModel } from '../../model/FiveBarModel';
 import { CanvasPanel, rectAround } from '../CanvasPanel';
-import { inputHandle, strokePolylines } from '../draw';
+import { inputHandles, strokePolylines } from '../draw';
 import { Handle } from '../Handle';
 import { palette, SINGULAR_DASH } from '../palette';
 import type { Catalogue } from '../../i18n/en';
@@ -32,7 +32,7 @@ export function fiveBarJointPanel(model: FiveBarModel, text: Catalogue, onDrag: 
       setFromPointer(q);
       if (phase === 'end') onDrag(false);
     },
-    drawStatic: (ctx, t, w, h) => {
+    drawBackground: (ctx, t, w, h) => {
       ctx.fillStyle = palette.background;
       ctx.fillRect(0, 0, w, h);
       const a = t.toView({ x: -PI, y: PI });
@@ -66,6 +66,11 @@ export function fiveBarJointPanel(model: FiveBarModel, text: Catalogue, onDrag: 
       ctx.textAlign = 'right';
       ctx.textBaseline = 'middle';
       ctx.fillText('θ2', a.x - 3, t.toView({ x: 0, y: PI / 2 }).y);
+      return undefined;
+    },
+    drawStatic: (ctx, t) => {
+      const a = t.toView({ x: -PI, y: PI });
+      const b = t.toView({ x: PI, y: -PI });
       ctx.save();
       ctx.beginPath();
       ctx.rect(a.x, a.y, b.x - a.x, b.y - a.y);
@@ -88,7 +93,7 @@ export function fiveBarJointPanel(model: FiveBarModel, text: Catalogue, onDrag: 
           ctx.stroke();
         }
       }
-      inputHandle(ctx, t, point(), 8);
+      inputHandles(ctx, t, [point()], 8);
       const shown = [point(), ...(model.state.mode === 'ik' ? model.inverseSolutions.map(([a, b]) => ({ x: a, y: b })) : [])];
       return rectAround(shown.map((q) => t.toView(q)), 14);
     },

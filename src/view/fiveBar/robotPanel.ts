@@ -2,7 +2,7 @@
 import { fiveBarA2, type Vec2 } from '../../core';
 import type { FiveBarModel } from '../../model/FiveBarModel';
 import { CanvasPanel, rectAround } from '../CanvasPanel';
-import { bar, baseJoint, geometryHandle, grid, inputHandle, joint, openEnd, strokeArcs, strokePolylines } from '../draw';
+import { baseJoints, geometryHandles, grid, inputHandles, joints, openEnds, strokeArcs, strokePolylines, strokeSegments } from '../draw';
 import { Handle, type HandleSpec } from '../Handle';
 import { addLegend } from '../Legend';
 import { BROKEN_DASH, palette, SINGULAR_DASH } from '../palette';
@@ -11,6 +11,8 @@ import type { Catalogue } from '../../i18n/en';
 
 const DEG = Math.PI / 180;
 const mid = (a: Vec2, b: Vec2): Vec2 => ({ x: (a.x + b.x) / 2, y: (a.y + b.y) / 2 });
+/** The base line A1A2 is dashed: it is the frame, not a bar. */
+const BASE_DASH = [4, 4];
 
 export type RobotPanelOptions = { geometryLocked: () => boolean; onDrag: (active: boolean) => void };
 
@@ -37,8 +39,11 @@ export function fiveBarRobotPanel(model: FiveBarModel, text: Catalogue, options:
     onViewChange: () => {
       for (const h of handles) h.refresh();
     },
-    drawStatic: (ctx, t, w, h) => {
+    drawBackground: (ctx, t, w, h) => {
       grid(ctx, t, w, h);
+      return undefined;
+    },
+    drawStatic: (ctx, t) => {
       ctx.lineWidth = 2.5;
       ctx.strokeStyle = palette.workspace;
       ctx.setLineDash([]);
@@ -54,29 +59,30 @@ export function fiveBarRobotPanel(model: FiveBarModel, text: Catalogue, options:
     drawDynamic: (ctx, t) => {
       const p = model.posture;
       const ik = model.state.mode === 'ik';
-      bar(ctx, t, p.A1, p.A2, palette.axis, 2, [4, 4]);
-      bar(ctx, t, p.A1, p.B1, palette.bar, 6);
-      bar(ctx, t, p.A2, p.B2, palette.bar, 6);
       const [end1, end2] = p.ends;
-      bar(ctx, t, p.B1, end1, p.closed || (ik && p.chainReaches[0]) ? palette.distal : palette.broken, 5, p.closed ? [] : BROKEN_DASH);
-      bar(ctx, t, p.B2, end2, p.closed || (ik && p.chainReaches[1]) ? palette.distal : palette.broken, 5, p.closed ? [] : BROKEN_DASH);
-      baseJoint(ctx, t, p.A1);
-      baseJoint(ctx, t, p.A2);
-      joint(ctx, t, p.B1);
-      joint(ctx, t, p.B2);
-      if (!p.closed) {
-        openEnd(ctx, t, end1);
-        openEnd(ctx, t, end2);
+      const grip = gripper();
+      // Grouped by style, each group one path: style changes and strokes are most of a phone's frame.
+      ctx.lineCap = 'round';
+      strokeSegments(ctx, t, [[p.A1, p.A2]], palette.axis, 2, BASE_DASH);
+      strokeSegments(ctx, t, [[p.A1, p.B1], [p.A2, p.B2]], palette.bar, 6);
+      if (p.closed) strokeSegments(ctx, t, [[p.B1, end1], [p.B2, end2]], palette.distal, 5);
+      else {
+        // An open loop: in inverse mode a chain that reaches P is drawn whole, the others (and every chain in forward mode) broken.
+        const reaches = (chain: 0 | 1): boolean => ik && p.chainReaches[chain];
+        const distal: [Vec2, Vec2][] = [[p.B1, end1], [p.B2, end2]];
+        strokeSegments(ctx, t, distal.filter((_, i) => reaches(i as 0 | 1)), palette.distal, 5, BROKEN_DASH);
+        strokeSegments(ctx, t, distal.filter((_, i) => !reaches(i as 0 | 1)), palette.broken, 5, BROKEN_DASH);
       }
-      inputHandle(ctx, t, mid(p.A1, p.B1), 7);
-      inputHandle(ctx, t, mid(p.A2, p.B2), 7);
-      inputHandle(ctx, t, gripper(), 9);
+      baseJoints(ctx, t, [p.A1, p.A2]);
+      joints(ctx, t, [p.B1, p.B2]);
+      if (!p.closed) openEnds(ctx, t, [end1, end2]);
+      inputHandles(ctx, t, [mid(p.A1, p.B1), mid(p.A2, p.B2)], 7);
+      inputHandles(ctx, t, [grip], 9);
       if (!options.geometryLocked()) {
-        geometryHandle(ctx, t, p.A2, 8);
-        geometryHandle(ctx, t, p.B1);
-        geometryHandle(ctx, t, p.B2);
+        geometryHandles(ctx, t, [p.A2], 8);
+        geometryHandles(ctx, t, [p.B1, p.B2]);
       }
-      return rectAround([p.A1, p.A2, p.B1, p.B2, end1, end2, gripper()].map((q) => t.toView(q)), 24);
+      return rectAround([p.A1, p.A2, p.B1, p.B2, end1, end2, grip].map((q) => t.toView(q)), 24);
     },
   });
 

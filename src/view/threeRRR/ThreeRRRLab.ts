@@ -41,6 +41,8 @@ export class ThreeRRRLab implements LabController {
   private readonly branchLine: HTMLElement;
   private readonly notice: HTMLElement;
   private readonly format: (v: number, digits: number) => string;
+  /** Qx, Rx, Ry of the base drawn on p1's static layer. */
+  private drawnBase: readonly [number, number, number] = [Number.NaN, Number.NaN, Number.NaN];
   private readonly refreshPosture = (): void => {
     this.readout.refresh();
     for (const h of this.handles) h.refresh();
@@ -219,12 +221,19 @@ export class ThreeRRRLab implements LabController {
   }
 
   private onChange(change: LabChange): void {
+    if (change.geometry) {
+      // p1's static layer is the base triangle PQR: redrawn only when Q or R moved, not on every drag of D, E, F or A.
+      const { Qx, Rx, Ry } = this.model.state.geometry;
+      const base = this.drawnBase;
+      if (base[0] !== Qx || base[1] !== Rx || base[2] !== Ry) {
+        this.drawnBase = [Qx, Rx, Ry];
+        this.robotPanel.invalidateStatic();
+      }
+    }
     if (change.geometry || change.mode) {
-      this.robotPanel.invalidateStatic();
       this.selector.refresh(this.model.state.mode);
       this.element.dataset.mode = this.model.state.mode;
     }
-    if (change.mode) this.complex.invalidateStatic();
     this.robotPanel.invalidateDynamic();
     this.complex.invalidateDynamic();
     requestFrame(this.refreshPosture);

@@ -2,7 +2,7 @@
 import type { Arc, Vec2 } from '../../core';
 import type { ThreeRRRModel } from '../../model/ThreeRRRModel';
 import { CanvasPanel, rectAround } from '../CanvasPanel';
-import { baseJoint, geometryHandle, grid, inputHandle, joint, openEnd, strokeArcs } from '../draw';
+import { baseJoints, geometryHandles, grid, inputHandles, joints, openEnds, strokeArcs, strokeSegments } from '../draw';
 import { Handle, type HandleSpec } from '../Handle';
 import { drawText, type TextStyle } from '../textSprites';
 import { addLegend } from '../Legend';
@@ -15,6 +15,7 @@ const mid = (a: Vec2, b: Vec2): Vec2 => ({ x: (a.x + b.x) / 2, y: (a.y + b.y) / 
 /** Lines of the singularity aid: thin, dashed, violet, so they are not mistaken for red singular curves or blue workspace. */
 const AID_COLOUR = '#6a3d9a';
 const AID_DASH = [6, 4];
+const NO_DASH: readonly number[] = [];
 
 export type RobotPanelOptions = { geometryLocked: () => boolean; onDrag: (active: boolean) => void };
 
@@ -37,28 +38,6 @@ function home(model: ThreeRRRModel): Bounds {
   const ys = pts.map((q) => q.y);
   const pad = 0.15 * Math.max(model.state.geometry.a1, model.state.geometry.a2, model.state.geometry.a3);
   return { xMin: Math.min(...xs) - pad, xMax: Math.max(...xs) + pad, yMin: Math.min(...ys) - pad, yMax: Math.max(...ys) + pad };
-}
-
-/** Segments of one style as one path (one stroke). */
-function strokeSegments(
-  ctx: CanvasRenderingContext2D,
-  t: ViewTransform,
-  segments: readonly (readonly [Vec2, Vec2])[],
-  colour: string,
-  width: number,
-  dash: readonly number[],
-): void {
-  ctx.strokeStyle = colour;
-  ctx.lineWidth = width;
-  ctx.setLineDash(dash);
-  ctx.beginPath();
-  for (const [a, b] of segments) {
-    const va = t.toView(a);
-    const vb = t.toView(b);
-    ctx.moveTo(va.x, va.y);
-    ctx.lineTo(vb.x, vb.y);
-  }
-  ctx.stroke();
 }
 
 const LABEL: TextStyle = { font: '600 12px system-ui, sans-serif', size: 12, colour: palette.text };
@@ -86,8 +65,11 @@ export function threeRRRRobotPanel(model: ThreeRRRModel, text: Catalogue, option
       for (const h of handles) h.refresh();
     },
     // The base (triangle PQR and its labels) only moves with the design, so it lives on the static layer.
-    drawStatic: (ctx, t, w, h) => {
+    drawBackground: (ctx, t, w, h) => {
       grid(ctx, t, w, h);
+      return undefined;
+    },
+    drawStatic: (ctx, t, w) => {
       const p = model.posture;
       strokeSegments(ctx, t, [[p.P, p.Q], [p.Q, p.R], [p.R, p.P]], palette.axis, 2, [4, 4]);
       ctx.setLineDash([]);
@@ -111,35 +93,29 @@ export function threeRRRRobotPanel(model: ThreeRRRModel, text: Catalogue, option
 
       const elbows = [p.D, p.E, p.F] as const;
       const bases = [p.P, p.Q, p.R] as const;
-      // Bars of one style go into one path: a stroke per style instead of per bar is a large share of a phone's frame.
+      // Grouped by style, each group one path: style changes and strokes are most of a phone's frame.
       ctx.lineCap = 'round';
-      strokeSegments(ctx, t, [[p.P, p.D], [p.Q, p.E], [p.R, p.F]], palette.bar, 6, []);
+      strokeSegments(ctx, t, [[p.P, p.D], [p.Q, p.E], [p.R, p.F]], palette.bar, 6);
       const reaching: [Vec2, Vec2][] = [];
       const broken: [Vec2, Vec2][] = [];
       for (let i = 0; i < 3; i++) (p.chainReaches[i] ? reaching : broken).push([elbows[i] as Vec2, p.ends[i] as Vec2]);
-      if (reaching.length > 0) strokeSegments(ctx, t, reaching, palette.distal, 5, []);
-      if (broken.length > 0) strokeSegments(ctx, t, broken, palette.broken, 5, BROKEN_DASH);
-      ctx.setLineDash([]);
+      strokeSegments(ctx, t, reaching, palette.distal, 5);
+      strokeSegments(ctx, t, broken, palette.broken, 5, BROKEN_DASH);
       drawPlatform(ctx, t, p.A, p.B, p.C, p.closed || ik);
-      for (const b of bases) baseJoint(ctx, t, b);
-      for (const e of elbows) joint(ctx, t, e);
-      for (let i = 0; i < 3; i++) {
-        if (!p.chainReaches[i]) openEnd(ctx, t, p.ends[i] as Vec2);
-      }
-      joint(ctx, t, p.A, 4);
-      joint(ctx, t, p.B, 4);
-      joint(ctx, t, p.C, 4);
+      baseJoints(ctx, t, bases);
+      joints(ctx, t, elbows);
+      openEnds(ctx, t, p.ends.filter((_, i) => !p.chainReaches[i]));
+      joints(ctx, t, [p.A, p.B, p.C], 4);
+      if (!ik) joints(ctx, t, [p.G], 3);
 
-      for (let i = 0; i < 3; i++) inputHandle(ctx, t, mid(bases[i] as Vec2, elbows[i] as Vec2), 7);
+      inputHandles(ctx, t, [mid(p.P, p.D), mid(p.Q, p.E), mid(p.R, p.F)], 7);
       if (ik) {
-        inputHandle(ctx, t, p.G, 9);
-        inputHandle(ctx, t, p.B, 7);
-      } else joint(ctx, t, p.G, 3);
+        inputHandles(ctx, t, [p.G], 9);
+        inputHandles(ctx, t, [p.B], 7);
+      }
       if (!options.geometryLocked()) {
-        geometryHandle(ctx, t, p.Q, 8);
-        geometryHandle(ctx, t, p.R, 8);
-        for (const e of elbows) geometryHandle(ctx, t, e);
-        geometryHandle(ctx, t, p.A);
+        geometryHandles(ctx, t, [p.Q, p.R], 8);
+        geometryHandles(ctx, t, [p.D, p.E, p.F, p.A]);
       }
 
       label(ctx, t, p.D, p.G, 'D', w);
@@ -250,7 +226,6 @@ function drawPlatform(ctx: CanvasRenderingContext2D, t: ViewTransform, A: Vec2, 
   const a = t.toView(A);
   const b = t.toView(B);
   const c = t.toView(C);
-  ctx.save();
   ctx.beginPath();
   ctx.moveTo(a.x, a.y);
   ctx.lineTo(b.x, b.y);
@@ -263,9 +238,9 @@ function drawPlatform(ctx: CanvasRenderingContext2D, t: ViewTransform, A: Vec2, 
   ctx.lineWidth = 3;
   ctx.lineJoin = 'round';
   ctx.strokeStyle = solid ? palette.platform : palette.broken;
-  ctx.setLineDash(solid ? [] : BROKEN_DASH);
+  ctx.setLineDash(solid ? NO_DASH : BROKEN_DASH);
   ctx.stroke();
-  ctx.restore();
+  ctx.lineJoin = 'miter';
 }
 
 /** Lines DA, EB, FC extended across the panel, and a ring where they (nearly) meet. */
