@@ -112,13 +112,20 @@ function squarePolylines(g: FiveBarGeometry, loop: FiveBarSingularLoop, samples:
       current.push(point(t1, t2));
       continue;
     }
+    const target1 = cellOf(t1);
+    const target2 = cellOf(t2);
+    if (target1 === cells[0] && target2 === cells[1]) {
+      // Nearly every step stays in its copy of the square: no closures or arrays for it.
+      current.push(point(t1, t2));
+      continue;
+    }
     const a = sigma[k - 1] as number;
     const b = sigma[k] as number;
     const t2a = theta2[k - 1] as number;
     const theta2Near = (s: number): number => unwrapNear(loopTheta2(g, loop, s), t2a);
     const theta1At = (s: number): number => loopTheta1(loop, s);
     const crossings: EdgeCrossing[] = [];
-    const target = [cellOf(t1), cellOf(t2)];
+    const target = [target1, target2];
     for (const axis of [0, 1] as const) {
       const from = cells[axis] as number;
       const to = target[axis] as number;

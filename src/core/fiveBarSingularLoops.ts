@@ -84,7 +84,8 @@ export function loopTheta2(g: FiveBarGeometry, loop: FiveBarSingularLoop, sigma:
   const alpha = 2 * g.L4 * (g.b - g.L1 * c1);
   const beta = -2 * g.L1 * g.L4 * s1;
   const gamma = loop.distance * loop.distance - g.L1 * g.L1 - g.L4 * g.L4 - g.b * g.b + 2 * g.b * g.L1 * c1;
-  const r = Math.hypot(alpha, beta);
+  // √(α² + β²), not Math.hypot: its overflow care costs more than the rest of a sample, and α, β are ~L1·L4.
+  const r = Math.sqrt(alpha * alpha + beta * beta);
   if (r === 0) return Number.NaN;
   let ratio = gamma / r;
   if (atFold) ratio = ratio >= 0 ? 1 : -1;
