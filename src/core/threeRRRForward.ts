@@ -16,6 +16,7 @@
 //     circles instead (the circleIntersection rule), keeping the candidate that best closes all three loops.
 import { circleIntersectionPoints, intersectionPoints } from './circleIntersection';
 import { aberthEhrlich, type Complex } from './polynomialRoots';
+import { sexticStarts } from './sexticStarts';
 import { assertAngles, assertThreeRRRGeometry, type Pose, type ThreeRRRGeometry } from './threeRRR';
 import { wrapAngle } from './vec';
 
@@ -27,6 +28,7 @@ const INV_SQRT3 = 1 / Math.sqrt(3);
 // compiled to namespace property reads (test runners, dev servers); a bundler makes them plain references anyway.
 const solveRoots = aberthEhrlich;
 const wrap = wrapAngle;
+const starts = sexticStarts;
 /** Offsets φ0 tried in turn; the first whose sextic has a healthy leading coefficient is used (trap 1). */
 const OFFSETS = [0, 1.9, -1.3] as const;
 /** |s6| / max|s_k| below this means a root with |t| ≳ 1e3, i.e. φ within ~2e-3 of φ0 + π: try another offset. */
@@ -381,6 +383,28 @@ function sortRoots(): void {
 }
 
 /**
+ * Aberth starting points into rootRe/rootIm; false when Aberth should place its own (Bini's circles).
+ * Next to every root when the sextic has a real root to bracket (sexticStarts: about one correction per root instead
+ * of ~7 sweeps). Otherwise one circle of radius |s0/s6|^(1/6) (the geometric mean of the |t| roots) with fixed
+ * directions: a dozen fewer logarithms and trig calls than Bini's Newton-polygon circles, and as few sweeps while the
+ * root moduli are alike. When the smallest or the largest root is far from that mean (|s0/s1| or |s5/s6|, a lone
+ * root's modulus, is off by 10×: e.g. a root at φ ≈ φ0, t ≈ 0), one circle costs twice the sweeps and Bini's starts
+ * pay for themselves.
+ */
+function placeStarts(): boolean {
+  if (starts(sextic, rootRe, rootIm)) return true;
+  const s0 = Math.abs(sextic[0] as number), s1 = Math.abs(sextic[1] as number);
+  const s5 = Math.abs(sextic[5] as number), s6 = Math.abs(sextic[6] as number);
+  const rho = Math.sqrt(Math.cbrt(s0 / s6)) || 1;
+  if (s0 < 0.1 * rho * s1 || s5 > 10 * rho * s6) return false;
+  for (let k = 0; k < 6; k++) {
+    rootRe[k] = rho * (UNIT_RE[k] as number);
+    rootIm[k] = rho * (UNIT_IM[k] as number);
+  }
+  return true;
+}
+
+/**
  * Raw forward kinematics, allocation-free: writes the six roots (sorted: real by φ, then complex) into `out`
  * (length ≥ 36, stride FORWARD_STRIDE, fields FORWARD_FIELDS) and returns 6, or 0 when the problem is degenerate
  * (the sextic vanishes identically: a continuum of assemblies, e.g. D = E = F with all bi = h/√3). Inputs are not
@@ -389,21 +413,7 @@ function sortRoots(): void {
 export function threeRRRForwardInto(g: ThreeRRRGeometry, theta1: number, theta2: number, theta3: number, out: Float64Array): number {
   setState(g, theta1, theta2, theta3);
   if (!chooseOffsetAndBuild()) return 0;
-  // One circle of radius |s0/s6|^(1/6) (the geometric mean of the |t| roots) with fixed directions: a dozen fewer
-  // logarithms and trig calls than Bini's Newton-polygon circles, and as few sweeps while the root moduli are alike.
-  // When the smallest or the largest root is far from that mean (|s0/s1| or |s5/s6|, a lone root's modulus, is off by
-  // 10×: e.g. a root at φ ≈ φ0, t ≈ 0), one circle costs twice the sweeps and Bini's starts pay for themselves.
-  const s0 = Math.abs(sextic[0] as number), s1 = Math.abs(sextic[1] as number);
-  const s5 = Math.abs(sextic[5] as number), s6 = Math.abs(sextic[6] as number);
-  const rho = Math.sqrt(Math.cbrt(s0 / s6)) || 1;
-  const spread = s0 < 0.1 * rho * s1 || s5 > 10 * rho * s6;
-  if (!spread) {
-    for (let k = 0; k < 6; k++) {
-      rootRe[k] = rho * (UNIT_RE[k] as number);
-      rootIm[k] = rho * (UNIT_IM[k] as number);
-    }
-  }
-  solveRoots(sextic, 6, rootRe, rootIm, 50, !spread);
+  solveRoots(sextic, 6, rootRe, rootIm, 50, placeStarts());
   for (let k = 0; k < 6; k++) {
     const a = rootRe[k] as number;
     const b = rootIm[k] as number;
