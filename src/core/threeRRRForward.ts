@@ -359,18 +359,28 @@ function writeComplexRoot(slot: number, a: number, b: number): void {
   raw[o + 5] = Infinity;
 }
 
-const field = (k: number, f: number): number => raw[k * FORWARD_STRIDE + f] as number;
-/** Root p sorts before root q: real ones first, then by Re φ, then by Im φ. */
+/** Sort keys of root k: real ones first (0, else 1), then by Re φ, then by Im φ. */
+const keyClass = new Float64Array(6);
+const keyRe = new Float64Array(6);
+const keyIm = new Float64Array(6);
+
+/** Root p sorts before root q. */
 function before(p: number, q: number): boolean {
-  const rp = field(p, 2), rq = field(q, 2);
-  if (rp !== rq) return rp > rq;
-  if (field(p, 0) !== field(q, 0)) return field(p, 0) < field(q, 0);
-  return field(p, 1) < field(q, 1);
+  const cp = keyClass[p] as number, cq = keyClass[q] as number;
+  if (cp !== cq) return cp < cq;
+  const rp = keyRe[p] as number, rq = keyRe[q] as number;
+  return rp !== rq ? rp < rq : (keyIm[p] as number) < (keyIm[q] as number);
 }
 
 /** Insertion sort of the six root indices into `order`. */
 function sortRoots(): void {
-  for (let i = 0; i < 6; i++) order[i] = i;
+  for (let k = 0; k < 6; k++) {
+    const o = k * FORWARD_STRIDE;
+    keyClass[k] = raw[o + 2] === 1 ? 0 : 1;
+    keyRe[k] = raw[o] as number;
+    keyIm[k] = raw[o + 1] as number;
+    order[k] = k;
+  }
   for (let i = 1; i < 6; i++) {
     const v = order[i] as number;
     let j = i - 1;
@@ -380,6 +390,29 @@ function sortRoots(): void {
     }
     order[j + 1] = v;
   }
+}
+
+/**
+ * Copies the roots into `out` in sorted order; false when a field is NaN (a defect upstream: never returned).
+ * Six stores per row written out, not a loop over fields: a 6-trip inner loop costs twice the copy itself in V8.
+ */
+function copySorted(out: Float64Array): boolean {
+  let sum = 0;
+  for (let i = 0; i < 6; i++) {
+    const from = (order[i] as number) * FORWARD_STRIDE;
+    const to = i * FORWARD_STRIDE;
+    const phiRe = raw[from] as number, phiIm = raw[from + 1] as number, real = raw[from + 2] as number;
+    const x = raw[from + 3] as number, y = raw[from + 4] as number, residual = raw[from + 5] as number;
+    out[to] = phiRe;
+    out[to + 1] = phiIm;
+    out[to + 2] = real;
+    out[to + 3] = x;
+    out[to + 4] = y;
+    out[to + 5] = residual;
+    // No field is −∞ (Im φ is clamped to ±MAX_VALUE, the residual is ≥ 0 or +∞), so the sum is NaN only through a NaN.
+    sum += phiRe + phiIm + real + x + y + residual;
+  }
+  return sum === sum;
 }
 
 /**
@@ -429,12 +462,7 @@ export function threeRRRForwardInto(g: ThreeRRRGeometry, theta1: number, theta2:
     }
   }
   sortRoots();
-  for (let i = 0; i < 6; i++) {
-    const from = (order[i] as number) * FORWARD_STRIDE;
-    for (let f = 0; f < FORWARD_STRIDE; f++) out[i * FORWARD_STRIDE + f] = raw[from + f] as number;
-  }
-  for (let i = 0; i < 6 * FORWARD_STRIDE; i++) if (Number.isNaN(out[i])) return 0;
-  return 6;
+  return copySorted(out) ? 6 : 0;
 }
 
 const scratch = new Float64Array(6 * FORWARD_STRIDE);
