@@ -186,4 +186,8 @@ if (params.has('bench')) {
 
 registerServiceWorker();
 // Compile the drag paths in idle time, so a student's first drag is as fluid as the rest (src/model/warmUp.ts).
-runWhenIdle(warmUpSteps());
+// (Warming the drawing code too, by redrawing the panels in idle time, was measured and made drags slower.)
+runWhenIdle(warmUpSteps(), () => {
+  // ?bench: the browser benchmark starts its drags once this idle work is done, as a student's first drag comes after load.
+  if (params.has('bench')) (window as unknown as { __idleWorkDone: boolean }).__idleWorkDone = true;
+});

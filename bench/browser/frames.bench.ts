@@ -33,6 +33,9 @@ for (const s of scenarios) {
   test(s.name, async ({ page }) => {
     await page.goto(s.url);
     if (s.mode) await page.getByRole('radio', { name: s.mode }).check();
+    // Drags start once the page has done its idle-time work (the JIT warm-up), as a student's first drag comes a moment
+    // after load; the frames of the drag itself are all measured, the first ones included.
+    await page.waitForFunction(() => (window as unknown as { __idleWorkDone?: boolean }).__idleWorkDone === true);
     const session = await page.context().newCDPSession(page);
     await session.send('Emulation.setCPUThrottlingRate', { rate: 4 });
     const box = await page.locator(`[data-handle="${s.handle}"]`).boundingBox();

@@ -1,4 +1,4 @@
-// A HiDPI canvas panel with background, static and dynamic layers, a handle overlay, and pan/pinch/wheel zoom.
+// A HiDPI canvas panel with a static and a dynamic layer, a handle overlay, and pan/pinch/wheel zoom.
 import type { Vec2 } from '../core';
 import { a11yWords } from './a11yWords';
 import { requestFrame } from './frameScheduler';
@@ -43,11 +43,6 @@ export type PanelOptions = {
   zoomable: boolean;
   /** The model rectangle shown by default and after "reset view". */
   home: () => Bounds;
-  /**
-   * What only the view transform changes (grid, axes, tick labels): redrawn on pan, zoom and resize, never because the
-   * design changed, so a geometry drag redraws only the curves of the static layer above it.
-   */
-  drawBackground?: DrawLayer;
   drawStatic: DrawLayer;
   drawDynamic: DrawLayer;
   /** Called after the view transform or size changed (handles reposition). */
@@ -71,7 +66,6 @@ export class CanvasPanel {
   readonly transform = new ViewTransform();
   width = 0;
   height = 0;
-  private readonly backgroundCanvas: HTMLCanvasElement | null;
   private readonly staticCanvas: HTMLCanvasElement;
   private readonly dynamicCanvas: HTMLCanvasElement;
   private readonly pointers = new Map<number, Vec2>();
@@ -81,10 +75,6 @@ export class CanvasPanel {
   private readonly contexts = new Map<HTMLCanvasElement, CanvasRenderingContext2D>();
   /** What each layer last drew into, so the next redraw clears just that. */
   private readonly drawn = new Map<HTMLCanvasElement, Rect>();
-  private readonly redrawBackground = (): void => {
-    const layer = this.options.drawBackground;
-    if (this.backgroundCanvas && layer) this.draw(this.backgroundCanvas, layer);
-  };
   private readonly redrawStatic = (): void => { this.draw(this.staticCanvas, this.options.drawStatic); };
   private readonly redrawDynamic = (): void => { this.draw(this.dynamicCanvas, this.options.drawDynamic); };
   private readonly notifyView = (): void => { this.options.onViewChange(); };
@@ -94,12 +84,10 @@ export class CanvasPanel {
     this.element.className = `panel ${options.className}`;
     this.element.setAttribute('role', 'group');
     this.element.setAttribute('aria-label', options.label);
-    this.backgroundCanvas = options.drawBackground ? this.makeCanvas() : null;
     this.staticCanvas = this.makeCanvas();
     this.dynamicCanvas = this.makeCanvas();
     this.handleLayer = document.createElement('div');
     this.handleLayer.className = 'handle-layer';
-    if (this.backgroundCanvas) this.element.append(this.backgroundCanvas);
     this.element.append(this.staticCanvas, this.dynamicCanvas, this.handleLayer);
     if (options.zoomable) {
       this.addResetButton(options.resetLabel ?? 'Reset view');
@@ -182,7 +170,6 @@ export class CanvasPanel {
   }
 
   private viewChanged(): void {
-    if (this.backgroundCanvas) requestFrame(this.redrawBackground);
     this.invalidateStatic();
     this.invalidateDynamic();
     requestFrame(this.notifyView);
@@ -208,8 +195,7 @@ export class CanvasPanel {
     this.height = h;
     const dpr = window.devicePixelRatio || 1;
     this.drawn.clear();
-    for (const c of [this.backgroundCanvas, this.staticCanvas, this.dynamicCanvas]) {
-      if (!c) continue;
+    for (const c of [this.staticCanvas, this.dynamicCanvas]) {
       c.width = Math.max(1, Math.round(w * dpr));
       c.height = Math.max(1, Math.round(h * dpr));
     }

@@ -3,7 +3,8 @@
 type IdleDeadline = { timeRemaining: () => number };
 type IdleWindow = { requestIdleCallback?: (cb: (deadline: IdleDeadline) => void) => number };
 
-export function runWhenIdle(jobs: readonly (() => unknown)[]): void {
+/** `onDone` runs after the last job (the browser benchmark waits for it: a student's first drag comes after load). */
+export function runWhenIdle(jobs: readonly (() => unknown)[], onDone?: () => void): void {
   let next = 0;
   const idle = (window as unknown as IdleWindow).requestIdleCallback?.bind(window);
   const schedule = (): void => {
@@ -17,7 +18,10 @@ export function runWhenIdle(jobs: readonly (() => unknown)[]): void {
   const run = (deadline: IdleDeadline): void => {
     do {
       const job = jobs[next++];
-      if (!job) return;
+      if (!job) {
+        onDone?.();
+        return;
+      }
       try {
         job();
       } catch {

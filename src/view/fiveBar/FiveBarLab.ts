@@ -2,6 +2,7 @@
 import type { FiveBarModel } from '../../model/FiveBarModel';
 import type { LabChange } from '../../model/labTypes';
 import { fill, type Catalogue } from '../../i18n/en';
+import { setData, setHidden } from '../domWrites';
 import { formatFixed as formatFixedLocale } from '../formatNumber';
 import { requestFrame } from '../frameScheduler';
 import { ModeSelector } from '../ModeSelector';
@@ -209,8 +210,8 @@ export class FiveBarLab implements LabController {
     const wm = p.workingModes;
     const line = `${this.text.assemblyMode}: ${signText(p.assemblyMode)} · ${this.text.workingModes}: ${wm ? `${signText(wm[0])}${signText(wm[1])}` : '—'}`;
     if (this.branchLine.textContent !== line) this.branchLine.textContent = line;
-    this.branchLine.dataset.assemblyMode = p.assemblyMode === null ? '' : p.assemblyMode === 1 ? '+' : '-';
-    this.branchLine.dataset.workingModes = wm ? `${wm[0] === 1 ? '+' : '-'}${wm[1] === 1 ? '+' : '-'}` : '';
+    setData(this.branchLine, 'assemblyMode', p.assemblyMode === null ? '' : p.assemblyMode === 1 ? '+' : '-');
+    setData(this.branchLine, 'workingModes', wm ? `${wm[0] === 1 ? '+' : '-'}${wm[1] === 1 ? '+' : '-'}` : '');
     let message = '';
     if (p.reason === 'fk-unreachable') message = this.text.fkNoSolution;
     else if (p.reason === 'ik-outside-workspace') {
@@ -218,6 +219,6 @@ export class FiveBarLab implements LabController {
       message = fill(this.text.ikOutside, { chains });
     }
     if (this.notice.textContent !== message) this.notice.textContent = message;
-    this.notice.hidden = message === '';
+    setHidden(this.notice, message === '');
   }
 }

@@ -32,7 +32,7 @@ export function fiveBarJointPanel(model: FiveBarModel, text: Catalogue, onDrag: 
       setFromPointer(q);
       if (phase === 'end') onDrag(false);
     },
-    drawBackground: (ctx, t, w, h) => {
+    drawStatic: (ctx, t, w, h) => {
       ctx.fillStyle = palette.background;
       ctx.fillRect(0, 0, w, h);
       const a = t.toView({ x: -PI, y: PI });
@@ -66,11 +66,6 @@ export function fiveBarJointPanel(model: FiveBarModel, text: Catalogue, onDrag: 
       ctx.textAlign = 'right';
       ctx.textBaseline = 'middle';
       ctx.fillText('θ2', a.x - 3, t.toView({ x: 0, y: PI / 2 }).y);
-      return undefined;
-    },
-    drawStatic: (ctx, t) => {
-      const a = t.toView({ x: -PI, y: PI });
-      const b = t.toView({ x: PI, y: -PI });
       ctx.save();
       ctx.beginPath();
       ctx.rect(a.x, a.y, b.x - a.x, b.y - a.y);

@@ -39,11 +39,8 @@ export function fiveBarRobotPanel(model: FiveBarModel, text: Catalogue, options:
     onViewChange: () => {
       for (const h of handles) h.refresh();
     },
-    drawBackground: (ctx, t, w, h) => {
+    drawStatic: (ctx, t, w, h) => {
       grid(ctx, t, w, h);
-      return undefined;
-    },
-    drawStatic: (ctx, t) => {
       ctx.lineWidth = 2.5;
       ctx.strokeStyle = palette.workspace;
       ctx.setLineDash([]);

@@ -5,6 +5,7 @@ import type { KinematicsMode, LabChange } from '../../model/labTypes';
 import type { ThreeRRRModel } from '../../model/ThreeRRRModel';
 import { parseThreeRRRQuery, threeRRRQuery } from '../../model/threeRRRQuery';
 import type { Triple } from '../../model/threeRRRPosture';
+import { setData, setHidden } from '../domWrites';
 import { formatFixed } from '../formatNumber';
 import { requestFrame } from '../frameScheduler';
 import type { LabController, ParameterSpec } from '../LabController';
@@ -256,11 +257,11 @@ export class ThreeRRRLab implements LabController {
     parts.push(`${this.text.workingModes}: ${wm ? wm.map(signText).join('') : '—'}`);
     const line = parts.join(' · ');
     if (this.branchLine.textContent !== line) this.branchLine.textContent = line;
-    const data = this.branchLine.dataset;
-    data.workingModes = wm ? signsCode(wm) : '';
-    data.root = root ? String(root.slot + 1) : '';
-    data.rootReal = root ? String(root.real) : '';
-    data.realCount = m.state.mode === 'fk' ? String(realCount) : '';
+    const branch = this.branchLine;
+    setData(branch, 'workingModes', wm ? signsCode(wm) : '');
+    setData(branch, 'root', root ? String(root.slot + 1) : '');
+    setData(branch, 'rootReal', root ? String(root.real) : '');
+    setData(branch, 'realCount', m.state.mode === 'fk' ? String(realCount) : '');
 
     let message = '';
     let info = false;
@@ -272,7 +273,7 @@ export class ThreeRRRLab implements LabController {
       info = true;
     }
     if (this.notice.textContent !== message) this.notice.textContent = message;
-    this.notice.hidden = message === '';
+    setHidden(this.notice, message === '');
     this.notice.classList.toggle('notice-info', info);
   }
 

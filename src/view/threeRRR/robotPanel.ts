@@ -65,11 +65,8 @@ export function threeRRRRobotPanel(model: ThreeRRRModel, text: Catalogue, option
       for (const h of handles) h.refresh();
     },
     // The base (triangle PQR and its labels) only moves with the design, so it lives on the static layer.
-    drawBackground: (ctx, t, w, h) => {
+    drawStatic: (ctx, t, w, h) => {
       grid(ctx, t, w, h);
-      return undefined;
-    },
-    drawStatic: (ctx, t, w) => {
       const p = model.posture;
       strokeSegments(ctx, t, [[p.P, p.Q], [p.Q, p.R], [p.R, p.P]], palette.axis, 2, [4, 4]);
       ctx.setLineDash([]);
