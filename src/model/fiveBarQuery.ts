@@ -13,6 +13,7 @@ import {
   degrees,
   formatQueryNumber,
   formatSigns,
+  givenValues,
   parseNumber,
   parseSigns,
   radians,
@@ -91,8 +92,8 @@ export function parseFiveBarQuery(params: URLSearchParams, base: FiveBarInputs):
     state.target = target;
     return true;
   };
-  const thetaText = `t1=${params.get('t1') ?? ''}, t2=${params.get('t2') ?? ''}`;
-  const targetText = `x=${params.get('x') ?? ''}, y=${params.get('y') ?? ''}`;
+  const thetaText = givenValues(params, ['t1', 't2']);
+  const targetText = givenValues(params, ['x', 'y']);
   const noTheta = notice('noticeNoRealPosture', { angles: thetaText });
   const noTarget = notice('noticeOutsideWorkspace', { position: targetText });
   if (mode === 'fk') {

@@ -40,6 +40,14 @@ export function formatQueryNumber(v: number): string {
   return String(v);
 }
 
+/** "x=1.5, y=1.9": the given values of `keys` as the link wrote them, for a notice (absent keys are left out). */
+export function givenValues(params: URLSearchParams, keys: readonly string[]): string {
+  return keys.flatMap((k) => {
+    const raw = params.get(k);
+    return raw === null ? [] : [`${k}=${raw}`];
+  }).join(', ');
+}
+
 export const degrees = (radians: number): number => (radians * 180) / Math.PI;
 export const radians = (deg: number): number => (deg * Math.PI) / 180;
 

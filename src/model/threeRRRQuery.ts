@@ -3,7 +3,7 @@ import { threeRRRForward, threeRRRInverseBranch, type Pose, type Sign, type Thre
 import type { QueryResult } from './fiveBarQuery';
 import { LENGTH_RANGE, OFFSET_RANGE, POSITION_RANGE } from './limits';
 import { notice, type Notice } from './notice';
-import { buildQuery, degrees, formatQueryNumber, formatSigns, parseNumber, parseSigns, radians, type Range } from './queryValues';
+import { buildQuery, degrees, formatQueryNumber, formatSigns, givenValues, parseNumber, parseSigns, radians, type Range } from './queryValues';
 import { phiDistance } from './threeRRRRoots';
 import type { ThreeRRRInputs, Triple } from './threeRRRPosture';
 
@@ -82,8 +82,8 @@ export function parseThreeRRRQuery(params: URLSearchParams, base: ThreeRRRInputs
     state.rootPhi = { re: target.phi, im: 0 };
     return true;
   };
-  const thetaText = `t1=${params.get('t1') ?? ''}, t2=${params.get('t2') ?? ''}, t3=${params.get('t3') ?? ''}`;
-  const targetText = `x=${params.get('x') ?? ''}, y=${params.get('y') ?? ''}, phi=${params.get('phi') ?? ''}`;
+  const thetaText = givenValues(params, ['t1', 't2', 't3']);
+  const targetText = givenValues(params, ['x', 'y', 'phi']);
   const noTheta = notice('noticeNoRealPosture', { angles: thetaText });
   const noTarget = notice('noticeOutsideWorkspace', { position: targetText });
   // The mode's own input wins; the other one is only used when the mode's input is absent.

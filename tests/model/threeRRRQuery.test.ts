@@ -111,3 +111,19 @@ describe('refused values leave the rest and say why', () => {
     expect(m.posture.closed).toBe(true);
   });
 });
+
+describe('notices name only the values the link gave', () => {
+  test('a refused pose without phi says x and y only, not an empty "phi="', () => {
+    const { notices } = restore('robot=3rrr&mode=ik&x=30&y=30');
+    const text = notices.join('; ');
+    expect(text).toContain('x=30, y=30');
+    expect(text).not.toContain('phi=');
+  });
+
+  test('refused angles list the ones given', () => {
+    const { notices } = restore('robot=3rrr&mode=fk&t1=180&t3=-90');
+    const text = notices.join('; ');
+    expect(text).toContain('t1=180, t3=-90');
+    expect(text).not.toContain('t2=');
+  });
+});
