@@ -477,18 +477,20 @@ const scratch = new Float64Array(6 * FORWARD_STRIDE);
 export function threeRRRForward(g: ThreeRRRGeometry, theta: readonly [number, number, number]): ForwardRoot[] {
   assertThreeRRRGeometry(g);
   assertAngles(theta);
-  const count = threeRRRForwardInto(g, theta[0], theta[1], theta[2], scratch);
-  const roots: ForwardRoot[] = [];
-  for (let i = 0; i < count; i++) {
-    const o = i * FORWARD_STRIDE;
-    const re = scratch[o] as number;
-    roots.push({
-      phi: { re, im: scratch[o + 1] as number },
-      real: scratch[o + 2] === 1,
-      pose: { x: scratch[o + 3] as number, y: scratch[o + 4] as number, phi: re },
-    });
-  }
-  return roots;
+  if (threeRRRForwardInto(g, theta[0], theta[1], theta[2], scratch) === 0) return [];
+  // One array literal of the exact length: pushing would grow the backing store twice.
+  return [rootAt(0), rootAt(1), rootAt(2), rootAt(3), rootAt(4), rootAt(5)];
+}
+
+/** Root i of `scratch` as a ForwardRoot, every one built by this one literal so all share their hidden classes. */
+function rootAt(i: number): ForwardRoot {
+  const o = i * FORWARD_STRIDE;
+  const re = scratch[o] as number;
+  return {
+    phi: { re, im: scratch[o + 1] as number },
+    real: scratch[o + 2] === 1,
+    pose: { x: scratch[o + 3] as number, y: scratch[o + 4] as number, phi: re },
+  };
 }
 
 /**
