@@ -1,4 +1,4 @@
-// Aberth starting points next to every root of the 3RRR sextic in t = tan(ψ/2): real roots bracketed on a ψ grid and refined, the others from what is left once those are divided out.
+// Aberth starting points next to every root of the 3RRR sextic in t = tan(ψ/2): real roots bracketed on a ψ grid and refined, the others from what is left once those are divided out (or from Bairstow's quadratic factor).
 //
 // Why: from points on a circle Aberth–Ehrlich spends ~7 sweeps (~39 corrections per call on the reference cases)
 // finding its way to the roots; started next to every root it needs about one correction each, and these starts
@@ -9,7 +9,9 @@
 //  2. Each bracket is narrowed by Halley's method, safeguarded by bisection (it never leaves its cell).
 //  3. The other roots (complex ones, and real pairs that shared a cell) are those of what is left: with four real
 //     roots, a quadratic whose sum and product of roots Vieta gives; with two, the deflated quartic (Ferrari).
-// With no real root bracketed there is nothing to divide out, and the caller starts from circles instead.
+//  4. With no real root bracketed, the deepest minimum of |P| on the grid marks the pair nearest the real axis:
+//     Bairstow's method refines that quadratic factor, and its quartic quotient gives the other four.
+// Should any of this fail (Bairstow not converging, a non-finite start), the caller starts from circles instead.
 
 /** Cells of the ψ grid: 15° each, so two real roots share a cell only when they are closer than that. */
 const GRID = 24;
@@ -19,6 +21,13 @@ const GRID_T = Float64Array.from({ length: GRID }, (_, k) => Math.tan((-Math.PI 
 const REFINE_STEPS = 8;
 /** A step below this (relative to |t|) leaves the root accurate to ~(1e-4)³ (cubic convergence): Aberth does the rest. */
 const REFINE_DONE = 1e-4;
+
+/** cos⁶(ψ_k/2) = 1/(1 + t_k²)³: P(ψ_k) = p(t_k)·GRID_W[k] is continuous in ψ, so neighbouring values compare. */
+const GRID_W = Float64Array.from(GRID_T, (t) => 1 / (1 + t * t) ** 3);
+/** Bairstow iterations at most; from the grid's parabola they converge in about five. */
+const BAIRSTOW_STEPS = 12;
+/** A Bairstow correction below this (relative to the factor's coefficients) has converged. */
+const BAIRSTOW_DONE = 1e-10;
 
 const values = new Float64Array(GRID);
 /** The sextic with the real roots found so far divided out (ascending). */
@@ -154,9 +163,107 @@ function monicQuarticRoots(b: number, c: number, d: number, e: number, re: Float
   for (let k = at; k < at + 4; k++) re[k] = (re[k] as number) + shift;
 }
 
+/** The quadratic factor t² − r·t − s found by bairstow, and the quartic quotient q0 + q1·t + … + q4·t⁴. */
+const factor = { r: 0, s: 0, q0: 0, q1: 0, q2: 0, q3: 0, q4: 0 };
+
+/**
+ * Bairstow's method: Newton's method on (r, s) for the remainder of a (degree 6) divided by t² − r·t − s, from
+ * (r, s), into `factor`. False when it does not converge: the caller then starts from circles.
+ */
+function bairstow(a: Float64Array, r: number, s: number): boolean {
+  const a0 = a[0] as number, a1 = a[1] as number, a2 = a[2] as number, a3 = a[3] as number;
+  const a4 = a[4] as number, a5 = a[5] as number, a6 = a[6] as number;
+  for (let k = 0; k < BAIRSTOW_STEPS; k++) {
+    // a = (t² − r·t − s)·(b6·t⁴ + … + b2) + b1·(t − r) + b0, and c_k = ∂b_{k−1}/∂r = ∂b_{k−2}/∂s.
+    const b6 = a6;
+    const b5 = a5 + r * b6;
+    const b4 = a4 + r * b5 + s * b6;
+    const b3 = a3 + r * b4 + s * b5;
+    const b2 = a2 + r * b3 + s * b4;
+    const b1 = a1 + r * b2 + s * b3;
+    const b0 = a0 + r * b1 + s * b2;
+    const c5 = b5 + r * b6;
+    const c4 = b4 + r * c5 + s * b6;
+    const c3 = b3 + r * c4 + s * c5;
+    const c2 = b2 + r * c3 + s * c4;
+    const c1 = b1 + r * c2 + s * c3;
+    const det = c2 * c2 - c1 * c3;
+    const dr = (b0 * c3 - b1 * c2) / det;
+    const ds = (b1 * c1 - b0 * c2) / det;
+    if (!Number.isFinite(dr) || !Number.isFinite(ds)) return false;
+    r += dr;
+    s += ds;
+    if (Math.abs(dr) + Math.abs(ds) <= BAIRSTOW_DONE * (Math.abs(r) + Math.abs(s))) {
+      // The quotient at the converged (r, s).
+      factor.r = r;
+      factor.s = s;
+      factor.q4 = a6;
+      factor.q3 = a5 + r * a6;
+      factor.q2 = a4 + r * factor.q3 + s * a6;
+      factor.q1 = a3 + r * factor.q2 + s * factor.q3;
+      factor.q0 = a2 + r * factor.q1 + s * factor.q2;
+      return true;
+    }
+  }
+  return false;
+}
+
+/**
+ * Starts when no real root is bracketed (all roots complex, or real ones only in pairs sharing a cell): the deepest
+ * minimum of |P| on the grid marks the pair of roots nearest the real axis. A parabola through it and its neighbours
+ * places that pair (ψ* ± i·γ, or ψ* ± γ when the parabola dips through zero between grid points), Bairstow refines
+ * the quadratic factor, and the quartic quotient gives the other four roots. Works in u = 1/t when the pair lies
+ * beyond ψ = ±π/2, where t is large.
+ */
+function pairStarts(c: Float64Array, re: Float64Array, im: Float64Array): boolean {
+  let kMin = 0;
+  let yMin = Infinity;
+  for (let k = 0; k < GRID; k++) {
+    const y = Math.abs((values[k] as number) * (GRID_W[k] as number));
+    if (y < yMin) {
+      yMin = y;
+      kMin = k;
+    }
+  }
+  const yBefore = Math.abs((values[(kMin + GRID - 1) % GRID] as number) * (GRID_W[(kMin + GRID - 1) % GRID] as number));
+  const yAfter = Math.abs((values[(kMin + 1) % GRID] as number) * (GRID_W[(kMin + 1) % GRID] as number));
+  // y ≈ y0 + slope·x + curve·x² with x = ψ − ψ_kMin, in units of the grid step h.
+  const curve = 0.5 * (yAfter + yBefore) - yMin;
+  if (!(curve > 0)) return false;
+  const slope = 0.5 * (yAfter - yBefore);
+  const h = (2 * Math.PI) / GRID;
+  const psi = -Math.PI + (kMin + 0.5) * h - (h * slope) / (2 * curve);
+  const bottom = yMin - (slope * slope) / (4 * curve);
+  const halfWidth = h * Math.sqrt(Math.abs(bottom) / curve);
+  const flip = Math.abs(psi) > 0.5 * Math.PI;
+  // In u = 1/t = tan((π − ψ)/2) the pair lies at |ψ′| < π/2, where the parametrisation is tame.
+  const centre = Math.tan(0.5 * (flip ? (psi > 0 ? Math.PI : -Math.PI) - psi : psi));
+  const spread = 0.5 * halfWidth * (1 + centre * centre);
+  const product = bottom > 0 ? centre * centre + spread * spread : centre * centre - spread * spread;
+  let a = c;
+  if (flip) {
+    for (let j = 0; j <= 6; j++) reversed[j] = c[6 - j] as number;
+    a = reversed;
+  }
+  if (!bairstow(a, 2 * centre, -product)) return false;
+  monicQuadraticRoots(-factor.r, -factor.s, re, im, 0);
+  const inv4 = 1 / factor.q4;
+  monicQuarticRoots(factor.q3 * inv4, factor.q2 * inv4, factor.q1 * inv4, factor.q0 * inv4, re, im, 2);
+  if (flip) {
+    for (let k = 0; k < 6; k++) {
+      const x = re[k] as number;
+      const y = im[k] as number;
+      const m2 = x * x + y * y;
+      re[k] = x / m2;
+      im[k] = -y / m2;
+    }
+  }
+  return true;
+}
+
 /**
  * Starting points for all six roots of the sextic c (ascending in t, c[6] ≠ 0) into re/im. Returns false, writing
- * nothing usable, when no real root is bracketed or the closed forms fail; the caller then starts from circles.
+ * nothing usable, in the rare case that no start could be computed; the caller then starts from circles.
  */
 export function sexticStarts(c: Float64Array, re: Float64Array, im: Float64Array): boolean {
   // The grid is symmetric (t_{GRID−1−k} = −t_k), so p(±t) = E(t²) ± t·O(t²) from its even and odd parts: half the work.
@@ -190,7 +297,8 @@ export function sexticStarts(c: Float64Array, re: Float64Array, im: Float64Array
     found++;
   }
   // A trigonometric polynomial of degree 3 in ψ changes sign an even number of times, at most 6.
-  if (found === 0 || found % 2 === 1) return false;
+  if (found % 2 === 1) return false;
+  if (found === 0 && !pairStarts(c, re, im)) return false;
   const inv6 = 1 / c6;
   if (found === 2) {
     for (let k = 0; k <= 6; k++) rest[k] = c[k] as number;

@@ -1,4 +1,4 @@
-// Aberth starting points for the 3RRR sextic: next to every root whenever a real root is bracketed, and Aberth then needs about one sweep.
+// Aberth starting points for the 3RRR sextic: next to every root (bracketed real roots, the deflated rest, or Bairstow's pair), so Aberth needs about one sweep.
 import { describe, expect, test } from 'vitest';
 import { aberthEhrlich, type Complex } from '../../src/core';
 import { sexticStarts } from '../../src/core/sexticStarts';
@@ -19,6 +19,9 @@ describe('sexticStarts', () => {
     ['a real root beyond ψ = ±172.5° (the cell through t = ∞)', [...real(30, 0.2), ...pair(0.1, 0.7), ...pair(-1, 0.5)]],
     ['a tiny and a large real root', [...real(1e-3, 12), ...pair(0.1, 0.7), ...pair(-1, 0.5)]],
     ['two real roots sharing a cell come from the quartic', [...real(0.3, 0.31, -1, 2), ...pair(0.2, 0.9)]],
+    ['no real root: three conjugate pairs (Bairstow from the deepest minimum of |P|)', [...pair(0.5, 0.8), ...pair(-0.4, 1.5), ...pair(2, 0.3)]],
+    ['only a real pair sharing a cell (1e-4 apart) and two conjugate pairs', [...real(0.3, 0.3001), ...pair(0.5, 0.8), ...pair(-0.4, 1.5)]],
+    ['a conjugate pair near ψ = π (Bairstow in u = 1/t)', [...pair(-40, 3), ...pair(0.5, 0.8), ...pair(-0.4, 1.5)]],
   ])('%s', (_name, roots) => {
     const c = new Float64Array(fromRoots(roots, -2.3));
     const starts = startsOf(c);
@@ -27,9 +30,5 @@ describe('sexticStarts', () => {
     const re = Float64Array.from(starts ?? [], (s) => s.re);
     const im = Float64Array.from(starts ?? [], (s) => s.im);
     expect(aberthEhrlich(c, 6, re, im, 60, true)).toBeLessThanOrEqual(2);
-  });
-
-  test('no real root to bracket: false, and the caller starts from circles', () => {
-    expect(startsOf(new Float64Array(fromRoots([...pair(0.5, 0.8), ...pair(-0.4, 1.5), ...pair(2, 0.3)])))).toBeUndefined();
   });
 });
