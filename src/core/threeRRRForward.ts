@@ -392,27 +392,31 @@ function sortRoots(): void {
   }
 }
 
-/**
- * Copies the roots into `out` in sorted order; false when a field is NaN (a defect upstream: never returned).
- * Six stores per row written out, not a loop over fields: a 6-trip inner loop costs twice the copy itself in V8.
- */
-function copySorted(out: Float64Array): boolean {
+/** True when some field of some root is NaN (a defect upstream, never returned: the caller reports no solution). */
+function anyNaN(): boolean {
   let sum = 0;
+  for (let k = 0; k < 6 * FORWARD_STRIDE; k += FORWARD_STRIDE) {
+    // No field is −∞ (Im φ is clamped to ±MAX_VALUE, the residual is ≥ 0 or +∞), so the sum is NaN only through a NaN.
+    sum += (raw[k] as number) + (raw[k + 1] as number) + (raw[k + 2] as number) + (raw[k + 3] as number) + (raw[k + 4] as number) + (raw[k + 5] as number);
+  }
+  return sum !== sum;
+}
+
+/**
+ * Copies the roots into `out` in sorted order. Six stores per row written out, not a loop over fields: a 6-trip
+ * inner loop costs twice the copy itself in V8.
+ */
+function copySorted(out: Float64Array): void {
   for (let i = 0; i < 6; i++) {
     const from = (order[i] as number) * FORWARD_STRIDE;
     const to = i * FORWARD_STRIDE;
-    const phiRe = raw[from] as number, phiIm = raw[from + 1] as number, real = raw[from + 2] as number;
-    const x = raw[from + 3] as number, y = raw[from + 4] as number, residual = raw[from + 5] as number;
-    out[to] = phiRe;
-    out[to + 1] = phiIm;
-    out[to + 2] = real;
-    out[to + 3] = x;
-    out[to + 4] = y;
-    out[to + 5] = residual;
-    // No field is −∞ (Im φ is clamped to ±MAX_VALUE, the residual is ≥ 0 or +∞), so the sum is NaN only through a NaN.
-    sum += phiRe + phiIm + real + x + y + residual;
+    out[to] = raw[from] as number;
+    out[to + 1] = raw[from + 1] as number;
+    out[to + 2] = raw[from + 2] as number;
+    out[to + 3] = raw[from + 3] as number;
+    out[to + 4] = raw[from + 4] as number;
+    out[to + 5] = raw[from + 5] as number;
   }
-  return sum === sum;
 }
 
 /**
@@ -436,15 +440,10 @@ function placeStarts(): boolean {
   return true;
 }
 
-/**
- * Raw forward kinematics, allocation-free: writes the six roots (sorted: real by φ, then complex) into `out`
- * (length ≥ 36, stride FORWARD_STRIDE, fields FORWARD_FIELDS) and returns 6, or 0 when the problem is degenerate
- * (the sextic vanishes identically: a continuum of assemblies, e.g. D = E = F with all bi = h/√3). Inputs are not
- * validated here; threeRRRForward does that.
- */
-export function threeRRRForwardInto(g: ThreeRRRGeometry, theta1: number, theta2: number, theta3: number, out: Float64Array): number {
+/** Solves the current problem into raw (rows in Aberth's order) and order (the sorted row indices); false when degenerate. */
+function solveForward(g: ThreeRRRGeometry, theta1: number, theta2: number, theta3: number): boolean {
   setState(g, theta1, theta2, theta3);
-  if (!chooseOffsetAndBuild()) return 0;
+  if (!chooseOffsetAndBuild()) return false;
   solveRoots(sextic, 6, rootRe, rootIm, 50, placeStarts());
   for (let k = 0; k < 6; k++) {
     const a = rootRe[k] as number;
@@ -460,11 +459,22 @@ export function threeRRRForwardInto(g: ThreeRRRGeometry, theta1: number, theta2:
       writeComplexRoot(k, a, b);
     }
   }
+  if (anyNaN()) return false;
   sortRoots();
-  return copySorted(out) ? 6 : 0;
+  return true;
 }
 
-const scratch = new Float64Array(6 * FORWARD_STRIDE);
+/**
+ * Raw forward kinematics, allocation-free: writes the six roots (sorted: real by φ, then complex) into `out`
+ * (length ≥ 36, stride FORWARD_STRIDE, fields FORWARD_FIELDS) and returns 6, or 0 when the problem is degenerate
+ * (the sextic vanishes identically: a continuum of assemblies, e.g. D = E = F with all bi = h/√3). Inputs are not
+ * validated here; threeRRRForward does that.
+ */
+export function threeRRRForwardInto(g: ThreeRRRGeometry, theta1: number, theta2: number, theta3: number, out: Float64Array): number {
+  if (!solveForward(g, theta1, theta2, theta3)) return 0;
+  copySorted(out);
+  return 6;
+}
 
 /**
  * All six roots of the forward sextic, with multiplicity, φ = π included: real assemblies first (sorted by φ), then the
@@ -476,19 +486,19 @@ const scratch = new Float64Array(6 * FORWARD_STRIDE);
 export function threeRRRForward(g: ThreeRRRGeometry, theta: readonly [number, number, number]): ForwardRoot[] {
   assertThreeRRRGeometry(g);
   assertAngles(theta);
-  if (threeRRRForwardInto(g, theta[0], theta[1], theta[2], scratch) === 0) return [];
+  if (!solveForward(g, theta[0], theta[1], theta[2])) return [];
   // One array literal of the exact length: pushing would grow the backing store twice.
   return [rootAt(0), rootAt(1), rootAt(2), rootAt(3), rootAt(4), rootAt(5)];
 }
 
-/** Root i of `scratch` as a ForwardRoot, every one built by this one literal so all share their hidden classes. */
-function rootAt(i: number): ForwardRoot {
-  const o = i * FORWARD_STRIDE;
-  const re = scratch[o] as number;
+/** The root of the given rank as a ForwardRoot, every one built by this one literal so all share their hidden classes. */
+function rootAt(rank: number): ForwardRoot {
+  const o = (order[rank] as number) * FORWARD_STRIDE;
+  const re = raw[o] as number;
   return {
-    phi: { re, im: scratch[o + 1] as number },
-    real: scratch[o + 2] === 1,
-    pose: { x: scratch[o + 3] as number, y: scratch[o + 4] as number, phi: re },
+    phi: { re, im: raw[o + 1] as number },
+    real: raw[o + 2] === 1,
+    pose: { x: raw[o + 3] as number, y: raw[o + 4] as number, phi: re },
   };
 }
 
