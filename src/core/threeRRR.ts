@@ -25,30 +25,35 @@ export type ThreeRRRAngles = [number, number, number];
 export const THREE_RRR_LENGTHS = ['h', 'a1', 'b1', 'a2', 'b2', 'a3', 'b3'] as const;
 export const THREE_RRR_COORDINATES = ['Qx', 'Rx', 'Ry'] as const;
 
+// Module-local handles on the checks: one lookup at load instead of one per field where imports are compiled to
+// namespace property reads (test runners, dev servers: there the FK benchmark paid ~13 lookups per call for them).
+const finite = assertFinite;
+const positiveLength = assertPositiveLength;
+
 /** Same checks as assertGeometry(g, THREE_RRR_LENGTHS, THREE_RRR_COORDINATES), spelled out so the hot paths see monomorphic property loads. */
 export function assertThreeRRRGeometry(g: ThreeRRRGeometry): void {
-  assertFinite(g.Qx, 'Qx');
-  assertFinite(g.Rx, 'Rx');
-  assertFinite(g.Ry, 'Ry');
-  assertPositiveLength(g.h, 'h');
-  assertPositiveLength(g.a1, 'a1');
-  assertPositiveLength(g.b1, 'b1');
-  assertPositiveLength(g.a2, 'a2');
-  assertPositiveLength(g.b2, 'b2');
-  assertPositiveLength(g.a3, 'a3');
-  assertPositiveLength(g.b3, 'b3');
+  finite(g.Qx, 'Qx');
+  finite(g.Rx, 'Rx');
+  finite(g.Ry, 'Ry');
+  positiveLength(g.h, 'h');
+  positiveLength(g.a1, 'a1');
+  positiveLength(g.b1, 'b1');
+  positiveLength(g.a2, 'a2');
+  positiveLength(g.b2, 'b2');
+  positiveLength(g.a3, 'a3');
+  positiveLength(g.b3, 'b3');
 }
 
 export function assertPose(pose: Pose): void {
-  assertFinite(pose.x, 'x');
-  assertFinite(pose.y, 'y');
-  assertFinite(pose.phi, 'phi');
+  finite(pose.x, 'x');
+  finite(pose.y, 'y');
+  finite(pose.phi, 'phi');
 }
 
 export function assertAngles(theta: readonly [number, number, number]): void {
-  assertFinite(theta[0], 'theta1');
-  assertFinite(theta[1], 'theta2');
-  assertFinite(theta[2], 'theta3');
+  finite(theta[0], 'theta1');
+  finite(theta[1], 'theta2');
+  finite(theta[2], 'theta3');
 }
 
 /** Platform circumradius r = h/√3. */

@@ -29,6 +29,8 @@ const INV_SQRT3 = 1 / Math.sqrt(3);
 const solveRoots = aberthEhrlich;
 const wrap = wrapAngle;
 const starts = sexticStarts;
+const assertGeometry = assertThreeRRRGeometry;
+const assertTheta = assertAngles;
 /** Offsets φ0 tried in turn; the first whose sextic has a healthy leading coefficient is used (trap 1). */
 const OFFSETS = [0, 1.9, -1.3] as const;
 /** |s6| / max|s_k| below this means a root with |t| ≳ 1e3, i.e. φ within ~2e-3 of φ0 + π: try another offset. */
@@ -484,8 +486,8 @@ export function threeRRRForwardInto(g: ThreeRRRGeometry, theta1: number, theta2:
  * vanishes identically (a continuum of assemblies); never NaN.
  */
 export function threeRRRForward(g: ThreeRRRGeometry, theta: readonly [number, number, number]): ForwardRoot[] {
-  assertThreeRRRGeometry(g);
-  assertAngles(theta);
+  assertGeometry(g);
+  assertTheta(theta);
   if (!solveForward(g, theta[0], theta[1], theta[2])) return [];
   // One array literal of the exact length: pushing would grow the backing store twice.
   return [rootAt(0), rootAt(1), rootAt(2), rootAt(3), rootAt(4), rootAt(5)];
