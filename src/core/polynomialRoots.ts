@@ -125,12 +125,16 @@ export function aberthEhrlich(
     nearBuffer = new Uint8Array(n);
   }
   const near = nearBuffer;
-  near.fill(0, 0, n);
   if (absBuffer.length < n + 1) absBuffer = new Float64Array(n + 1);
   const done = doneBuffer;
-  done.fill(0, 0, n);
   const abs = absBuffer;
-  for (let k = 0; k <= n; k++) abs[k] = Math.abs(c[k] as number);
+  // One loop for the flags and |c_k|: TypedArray.fill is a builtin call, dearer than six stores.
+  for (let k = 0; k < n; k++) {
+    near[k] = 0;
+    done[k] = 0;
+    abs[k] = Math.abs(c[k] as number);
+  }
+  abs[n] = Math.abs(c[n] as number);
   const cn = c[n] as number;
   const c0 = c[0] as number;
   const absCn = Math.abs(cn);
