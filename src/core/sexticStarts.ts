@@ -24,8 +24,8 @@ const REFINE_DONE = 1e-4;
 
 /** cos⁶(ψ_k/2) = 1/(1 + t_k²)³: P(ψ_k) = p(t_k)·GRID_W[k] is continuous in ψ, so neighbouring values compare. */
 const GRID_W = Float64Array.from(GRID_T, (t) => 1 / (1 + t * t) ** 3);
-/** Bairstow iterations at most; from the grid's parabola they converge in about five. */
-const BAIRSTOW_STEPS = 12;
+/** Bairstow iterations at most: from the grid's parabola four in five calls converge within six, all but ~0.5% within twenty. */
+const BAIRSTOW_STEPS = 20;
 /** A Bairstow correction below this (relative to the factor's coefficients) has converged. */
 const BAIRSTOW_DONE = 1e-10;
 
