@@ -1,4 +1,4 @@
-// Aberth starting points next to every root of the 3RRR sextic in t = tan(ψ/2): real roots bracketed on a ψ grid and refined, the others from what is left once those are divided out (or from Bairstow's quadratic factor).
+// Aberth starting points next to every root of the 3RRR sextic in t = tan(ψ/2), so that Aberth needs about one correction per root.
 //
 // Why: from points on a circle Aberth–Ehrlich spends ~7 sweeps (~39 corrections per call on the reference cases)
 // finding its way to the roots; started next to every root it needs about one correction each, and these starts

@@ -425,9 +425,9 @@ function copySorted(out: Float64Array): void {
  * Aberth starting points into rootRe/rootIm; false when Aberth should place its own (Bini's circles).
  * Next to every root from sexticStarts (one correction per root instead of ~7 sweeps). Should that fail, one circle
  * of radius |s0/s6|^(1/6) (the geometric mean of the |t| roots) with fixed directions: a dozen fewer logarithms and
- * trig calls than Bini's Newton-polygon circles, and as few sweeps while the root moduli are alike. When the smallest or the largest root is far from that mean (|s0/s1| or |s5/s6|, a lone
- * root's modulus, is off by 10×: e.g. a root at φ ≈ φ0, t ≈ 0), one circle costs twice the sweeps and Bini's starts
- * pay for themselves.
+ * trig calls than Bini's Newton-polygon circles, and as few sweeps while the root moduli are alike. When the smallest
+ * or the largest root is far from that mean (|s0/s1| or |s5/s6|, a lone root's modulus, is off by 10×: e.g. a root
+ * at φ ≈ φ0, t ≈ 0), one circle costs twice the sweeps and Bini's starts pay for themselves.
  */
 function placeStarts(): boolean {
   if (starts(sextic, rootRe, rootIm)) return true;
