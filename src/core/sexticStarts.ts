@@ -2,8 +2,11 @@
 //
 // Why: from points on a circle Aberth–Ehrlich spends ~7 sweeps (~39 corrections per call on the reference cases)
 // finding its way to the roots; started next to every root it needs about one correction each, and these starts
-// cost less than two sweeps. Only speed depends on them: Aberth still refines all six roots together against the
-// sextic itself, so its stopping test and its keeping of near-double roots apart (DESIGN.md §3, trap 2) are unchanged.
+// cost less than two sweeps. Aberth still refines all six roots together against the sextic itself, so its stopping
+// test and its keeping of near-double roots apart (DESIGN.md §3, trap 2) are unchanged. But a misplaced start is not
+// harmless: a complex pair given two real starts (a Halley stall beside a local extremum of p, or a pair a few 1e-6
+// off the axis just past a singularity) stays on the real axis, where Aberth cannot settle. threeRRRForward therefore
+// caps the sweeps from these starts and solves again from cold starts when the cap is reached.
 //  1. The sign of the sextic on GRID points ψ_k brackets every real root alone in its cell. P(ψ) = p(t)/(1 + t²)³ has
 //     the sign of p and is continuous through ψ = π, so the cell across t = ±∞ is searched too, in u = 1/t.
 //  2. Each bracket is narrowed by Halley's method, safeguarded by bisection (it never leaves its cell).

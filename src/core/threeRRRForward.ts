@@ -41,6 +41,11 @@ const REAL_CANDIDATE_IM = 1e-6;
 const LOOP_TOLERANCE = 1e-9;
 /** The sextic is "identically zero" (a continuum of assemblies, e.g. D = E = F) below this fraction of its terms' size. */
 const DEGENERATE_RATIO = 1e-12;
+/**
+ * Sweeps allowed from sexticStarts' starts (two suffice when every start is next to its root, up to ~8 on clustered
+ * roots); a solve that needs more was started wrong and is redone from cold starts.
+ */
+const WARM_SWEEPS = 16;
 
 /** Stride of one root in the raw output of threeRRRForwardInto. */
 export const FORWARD_STRIDE = 6;
@@ -422,15 +427,13 @@ function copySorted(out: Float64Array): void {
 }
 
 /**
- * Aberth starting points into rootRe/rootIm; false when Aberth should place its own (Bini's circles).
- * Next to every root from sexticStarts (one correction per root instead of ~7 sweeps). Should that fail, one circle
- * of radius |s0/s6|^(1/6) (the geometric mean of the |t| roots) with fixed directions: a dozen fewer logarithms and
- * trig calls than Bini's Newton-polygon circles, and as few sweeps while the root moduli are alike. When the smallest
- * or the largest root is far from that mean (|s0/s1| or |s5/s6|, a lone root's modulus, is off by 10×: e.g. a root
- * at φ ≈ φ0, t ≈ 0), one circle costs twice the sweeps and Bini's starts pay for themselves.
+ * Cold Aberth starting points into rootRe/rootIm, for when sexticStarts has none or its solve did not settle; false
+ * when Aberth should place its own (Bini's circles). One circle of radius |s0/s6|^(1/6) (the geometric mean of the |t|
+ * roots) with fixed directions: a dozen fewer logarithms and trig calls than Bini's Newton-polygon circles, and as few
+ * sweeps while the root moduli are alike. When the smallest or the largest root is far from that mean (|s0/s1| or
+ * |s5/s6|, a lone root's modulus, is off by 10×: e.g. a root at φ ≈ φ0, t ≈ 0), Bini's starts pay for themselves.
  */
-function placeStarts(): boolean {
-  if (starts(sextic, rootRe, rootIm)) return true;
+function coldStarts(): boolean {
   const s0 = Math.abs(sextic[0] as number), s1 = Math.abs(sextic[1] as number);
   const s5 = Math.abs(sextic[5] as number), s6 = Math.abs(sextic[6] as number);
   const rho = Math.sqrt(Math.cbrt(s0 / s6)) || 1;
@@ -446,7 +449,12 @@ function placeStarts(): boolean {
 function solveForward(g: ThreeRRRGeometry, theta1: number, theta2: number, theta3: number): boolean {
   setState(g, theta1, theta2, theta3);
   if (!chooseOffsetAndBuild()) return false;
-  solveRoots(sextic, 6, rootRe, rootIm, 50, placeStarts());
+  if (starts(sextic, rootRe, rootIm)) {
+    // Starts next to every root make Aberth converge in two sweeps. A start set that misplaced a root (all six real
+    // while a complex pair is there: a real-axis iteration cannot leave the axis) shows as a solve that never
+    // settles; the cold starts then solve it afresh, off the axis.
+    if (solveRoots(sextic, 6, rootRe, rootIm, WARM_SWEEPS, true) >= WARM_SWEEPS) solveRoots(sextic, 6, rootRe, rootIm, 50, coldStarts());
+  } else solveRoots(sextic, 6, rootRe, rootIm, 50, coldStarts());
   for (let k = 0; k < 6; k++) {
     const a = rootRe[k] as number;
     const b = rootIm[k] as number;
