@@ -64,7 +64,7 @@ export function fiveBarRobotPanel(model: FiveBarModel, text: Catalogue, options:
       strokeSegments(ctx, t, [[p.A1, p.B1], [p.A2, p.B2]], palette.bar, 6);
       if (p.closed) strokeSegments(ctx, t, [[p.B1, end1], [p.B2, end2]], palette.distal, 5);
       else {
-        // An open loop: in inverse mode a chain that reaches P is drawn whole, the others (and every chain in forward mode) broken.
+        // An open loop is dotted; in inverse mode a chain that reaches P keeps the bar colour, the others (and every chain in forward mode) are red.
         const reaches = (chain: 0 | 1): boolean => ik && p.chainReaches[chain];
         const distal: [Vec2, Vec2][] = [[p.B1, end1], [p.B2, end2]];
         strokeSegments(ctx, t, distal.filter((_, i) => reaches(i as 0 | 1)), palette.distal, 5, BROKEN_DASH);
