@@ -1,11 +1,10 @@
 // Canvas drawing primitives shared by every panel: arcs, polylines, bars, joints, and the two kinds of handle glyphs.
 import type { Arc, Vec2 } from '../core';
-import { palette } from './palette';
+import { NO_DASH, palette } from './palette';
 import type { ViewTransform } from './ViewTransform';
 
 type Ctx = CanvasRenderingContext2D;
 
-const NO_DASH: readonly number[] = [];
 const TAU = 2 * Math.PI;
 /** Model → view without allocating a point (these run for every vertex of every frame). */
 const viewX = (t: ViewTransform, p: Vec2): number => t.originX + p.x * t.scale;

@@ -20,6 +20,8 @@ export const palette = {
   singularAid: '#6a3d9a',
 } as const;
 
+/** Solid lines (setLineDash takes an array; one shared empty one instead of a new [] per call). */
+export const NO_DASH: readonly number[] = [];
 /** Singular curves are dashed so they differ from the solid workspace boundary without colour. */
 export const SINGULAR_DASH = [7, 5];
 /** Bars of a loop that cannot close are dotted. */

@@ -5,7 +5,7 @@ import { CanvasPanel, rectAround } from '../CanvasPanel';
 import { baseJoints, geometryHandles, grid, inputHandles, joints, openEnds, strokeArcs, strokePolylines, strokeSegments } from '../draw';
 import { Handle, type HandleSpec } from '../Handle';
 import { addLegend } from '../Legend';
-import { BROKEN_DASH, palette, SINGULAR_DASH } from '../palette';
+import { BROKEN_DASH, NO_DASH, palette, SINGULAR_DASH } from '../palette';
 import type { Bounds } from '../ViewTransform';
 import type { Catalogue } from '../../i18n/en';
 
@@ -43,14 +43,14 @@ export function fiveBarRobotPanel(model: FiveBarModel, text: Catalogue, options:
       grid(ctx, t, w, h);
       ctx.lineWidth = 2.5;
       ctx.strokeStyle = palette.workspace;
-      ctx.setLineDash([]);
+      ctx.setLineDash(NO_DASH);
       strokeArcs(ctx, t, model.workspace);
       if (model.state.mode === 'ik') {
         ctx.lineWidth = 2;
         ctx.strokeStyle = palette.singular;
         ctx.setLineDash(SINGULAR_DASH);
         strokePolylines(ctx, t, model.taskSingularCurves.map((c) => c.points));
-        ctx.setLineDash([]);
+        ctx.setLineDash(NO_DASH);
       }
     },
     drawDynamic: (ctx, t) => {

@@ -6,16 +6,12 @@ import { baseJoints, geometryHandles, grid, inputHandles, joints, openEnds, stro
 import { Handle, type HandleSpec } from '../Handle';
 import { drawText, type TextStyle } from '../textSprites';
 import { addLegend } from '../Legend';
-import { BROKEN_DASH, palette } from '../palette';
+import { AID_DASH, BROKEN_DASH, NO_DASH, palette } from '../palette';
 import type { Bounds, ViewTransform } from '../ViewTransform';
 import type { Catalogue } from '../../i18n/en';
 
 const DEG = Math.PI / 180;
 const mid = (a: Vec2, b: Vec2): Vec2 => ({ x: (a.x + b.x) / 2, y: (a.y + b.y) / 2 });
-/** Lines of the singularity aid: thin, dashed, violet, so they are not mistaken for red singular curves or blue workspace. */
-const AID_COLOUR = '#6a3d9a';
-const AID_DASH = [6, 4];
-const NO_DASH: readonly number[] = [];
 
 export type RobotPanelOptions = { geometryLocked: () => boolean; onDrag: (active: boolean) => void };
 
@@ -69,7 +65,7 @@ export function threeRRRRobotPanel(model: ThreeRRRModel, text: Catalogue, option
       grid(ctx, t, w, h);
       const p = model.posture;
       strokeSegments(ctx, t, [[p.P, p.Q], [p.Q, p.R], [p.R, p.P]], palette.axis, 2, [4, 4]);
-      ctx.setLineDash([]);
+      ctx.setLineDash(NO_DASH);
       const centre = { x: (p.P.x + p.Q.x + p.R.x) / 3, y: (p.P.y + p.Q.y + p.R.y) / 3 };
       label(ctx, t, p.P, centre, 'P', w);
       label(ctx, t, p.Q, centre, 'Q', w);
@@ -82,7 +78,7 @@ export function threeRRRRobotPanel(model: ThreeRRRModel, text: Catalogue, option
       const arcs = model.workspace;
       ctx.lineWidth = 2.5;
       ctx.strokeStyle = palette.workspace;
-      ctx.setLineDash([]);
+      ctx.setLineDash(NO_DASH);
       strokeArcs(ctx, t, arcs);
 
       const aid = model.singularityAid;
@@ -244,7 +240,7 @@ function drawPlatform(ctx: CanvasRenderingContext2D, t: ViewTransform, A: Vec2, 
 function drawAid(ctx: CanvasRenderingContext2D, t: ViewTransform, lines: readonly (readonly [Vec2, Vec2])[], point: Vec2 | null, w: number, h: number): void {
   const reach = 2 * Math.hypot(w, h);
   ctx.save();
-  ctx.strokeStyle = AID_COLOUR;
+  ctx.strokeStyle = palette.singularAid;
   ctx.lineWidth = 1.5;
   ctx.setLineDash(AID_DASH);
   ctx.beginPath();
@@ -261,7 +257,7 @@ function drawAid(ctx: CanvasRenderingContext2D, t: ViewTransform, lines: readonl
   ctx.stroke();
   if (point) {
     const v = t.toView(point);
-    ctx.setLineDash([]);
+    ctx.setLineDash(NO_DASH);
     ctx.lineWidth = 2;
     ctx.beginPath();
     ctx.arc(v.x, v.y, 7, 0, 2 * Math.PI);
