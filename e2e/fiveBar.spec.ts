@@ -1,7 +1,7 @@
 // Five-bar lab driven by real pointer input (mouse on desktop, CDP touch on phone and tablet): every handle, URL state, keyboard, robustness.
 import { expect, test, type Page } from '@playwright/test';
 import { fiveBarForward, fiveBarInverse, type FiveBarGeometry } from '../src/core';
-import { drag, pinch, settle, tap, usesTouch } from './support/gestures';
+import { drag, insideAny, pinch, settle, tap, usesTouch } from './support/gestures';
 import { angleGap, deg, handleCentre, rad, readoutTexts, readValue, readValues, watchConsole } from './support/lab';
 
 const GEOMETRY_KEYS = ['b', 'L1', 'L2', 'L3', 'L4'] as const;
@@ -271,12 +271,12 @@ test('500 random drags and taps in both modes leave no console error and no NaN'
   const panels = [await page.locator('.panel-robot').boundingBox(), await page.locator('.panel-joint').boundingBox()];
   const handles = ['θ1', 'θ2', 'P', 'A2', 'B1', 'B2', 'θ1θ2'];
   /** Every handle's centre in one round trip (handles move, so this is refreshed every ten gestures). */
-  const readCentres = (): Promise<{ x: number; y: number }[]> =>
-    page.evaluate((names) => names.flatMap((name) => {
+  const readCentres = async (): Promise<{ x: number; y: number }[]> =>
+    insideAny(await page.evaluate((names) => names.flatMap((name) => {
       const el = document.querySelector(`.lab:not([hidden]) [data-handle="${name}"]`);
       const r = el?.getBoundingClientRect();
       return r && r.x > 0 && r.y > 0 ? [{ x: r.x + r.width / 2, y: r.y + r.height / 2 }] : [];
-    }), handles);
+    }), handles), panels);
   let centres = await readCentres();
   for (let i = 0; i < 500; i++) {
     if (i === 250) await setMode(page, 'Inverse kinematics');

@@ -1,7 +1,7 @@
 // 3RRR lab driven by real pointer input (mouse on desktop, CDP touch on phone and tablet), checked against the core's own FK and IK.
 import { expect, test, type Page } from '@playwright/test';
 import { threeRRRForward, threeRRRInverse, threeRRRInverseBranch, THREE_RRR_WORKING_MODES, type ThreeRRRGeometry } from '../src/core';
-import { drag, settle, tap } from './support/gestures';
+import { drag, insideAny, settle, tap } from './support/gestures';
 import { angleGap, deg, handleCentre, rad, readoutTexts, readValue, readValues, watchConsole } from './support/lab';
 
 const GEOMETRY_KEYS = ['Qx', 'Rx', 'Ry', 'h', 'a1', 'b1', 'a2', 'b2', 'a3', 'b3'] as const;
@@ -330,8 +330,11 @@ test('500 random drags and taps in both modes leave no console error and no NaN'
   let complex = await page.locator(`${lab} .panel-complex`).boundingBox();
   // Handle centres are read in one call every few gestures (they drift between reads, which is fine for random input).
   const centres = async (): Promise<{ x: number; y: number }[]> =>
-    page.locator(`${lab} [data-handle]`).evaluateAll((els) =>
-      els.map((e) => e.getBoundingClientRect()).filter((r) => r.width > 0 && r.x > 0 && r.y > 0).map((r) => ({ x: r.x + r.width / 2, y: r.y + r.height / 2 })),
+    insideAny(
+      await page.locator(`${lab} [data-handle]`).evaluateAll((els) =>
+        els.map((e) => e.getBoundingClientRect()).filter((r) => r.width > 0 && r.x > 0 && r.y > 0).map((r) => ({ x: r.x + r.width / 2, y: r.y + r.height / 2 })),
+      ),
+      [robot, complex],
     );
   let targets = await centres();
   for (let i = 0; i < 500; i++) {

@@ -78,3 +78,13 @@ export async function pinch(page: Page, centre: Point, startGap: number, endGap:
   await session.send('Input.dispatchTouchEvent', { type: 'touchEnd', touchPoints: [] });
   await settle(page);
 }
+
+type Box = { x: number; y: number; width: number; height: number };
+
+/**
+ * The points that lie inside one of `boxes`. A handle may sit up to 40 px outside its panel, clipped: a tap at its
+ * centre then lands on whatever is beneath (the tools row's Share button, say) instead of on the lab.
+ */
+export function insideAny<P extends { x: number; y: number }>(points: readonly P[], boxes: readonly (Box | null)[]): P[] {
+  return points.filter((p) => boxes.some((b) => b !== null && p.x >= b.x && p.x <= b.x + b.width && p.y >= b.y && p.y <= b.y + b.height));
+}
