@@ -1,10 +1,17 @@
 // Frame-work benchmark: scripted ~300-frame drags on a throttled phone; prints p50, p95 and frames over 16.7 ms per scenario.
+import { readFileSync } from 'node:fs';
 import { test, type CDPSession, type Page } from '@playwright/test';
 
 type Scenario = { name: string; url: string; mode?: 'Inverse kinematics'; handle: string; path: (t: number) => { dx: number; dy: number } };
 
 const FRAMES = 300;
+/**
+ * The control page (floor.html) does the least a drag frame can: one canvas line, one moved element, one text. Its
+ * figures are this machine's floor under the same throttling, so the lab's figures can be read against it.
+ */
+const CONTROL_URL = './bench-control.html';
 const scenarios: Scenario[] = [
+  { name: 'control: 1 line, 1 move, 1 text', url: CONTROL_URL, handle: 'control', path: (t) => ({ dx: 40 * Math.sin(2 * Math.PI * t), dy: 30 * Math.sin(4 * Math.PI * t) }) },
   { name: 'five-bar forward: θ1 drag', url: './?robot=five-bar&bench', handle: 'θ1', path: (t) => ({ dx: 40 * Math.sin(2 * Math.PI * t), dy: 30 * Math.sin(4 * Math.PI * t) }) },
   { name: 'five-bar forward: θ1θ2 drag', url: './?robot=five-bar&bench', handle: 'θ1θ2', path: (t) => ({ dx: 60 * Math.sin(2 * Math.PI * t), dy: 60 * Math.cos(2 * Math.PI * t) - 60 }) },
   { name: 'five-bar inverse: P drag', url: './?robot=five-bar&bench', mode: 'Inverse kinematics', handle: 'P', path: (t) => ({ dx: 60 * Math.sin(2 * Math.PI * t), dy: 40 * Math.sin(4 * Math.PI * t) }) },
@@ -31,6 +38,13 @@ async function touchDrag(session: CDPSession, page: Page, x: number, y: number, 
 
 for (const s of scenarios) {
   test(s.name, async ({ page }) => {
+    if (s.url === CONTROL_URL) {
+      const body = readFileSync(new URL('floor.html', import.meta.url), 'utf8');
+      // Served like the lab (cross-origin isolated, so performance.now() has the same 5 µs resolution).
+      await page.route('**/bench-control.html', (route) =>
+        route.fulfill({ body, headers: { 'Content-Type': 'text/html', 'Cross-Origin-Opener-Policy': 'same-origin', 'Cross-Origin-Embedder-Policy': 'require-corp' } }),
+      );
+    }
     await page.goto(s.url);
     if (s.mode) await page.getByRole('radio', { name: s.mode }).check();
     // Drags start once the page has done its idle-time work (the JIT warm-up), as a student's first drag comes a moment
