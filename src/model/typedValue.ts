@@ -12,6 +12,27 @@ function snap(v: number): number {
   return Math.abs(r - v) <= 1e-12 * Math.max(1, Math.abs(v)) ? r : v;
 }
 
+/** What a message repeats of the typed text: enough to recognise it, never a wall of digits. */
+const SHOWN_LENGTH = 40;
+const shortened = (typed: string): string => (typed.length > SHOWN_LENGTH ? `${typed.slice(0, SHOWN_LENGTH - 1)}…` : typed);
+
+/**
+ * A comma between digits is a decimal comma ("1,5") outside brackets only: inside them it separates arguments, so
+ * max(1,2) stays the larger of 1 and 2 in every language.
+ */
+export function decimalCommas(text: string): string {
+  let depth = 0;
+  let out = '';
+  for (let i = 0; i < text.length; i++) {
+    const c = text[i] as string;
+    if (c === '(' || c === '[' || c === '{') depth++;
+    else if (c === ')' || c === ']' || c === '}') depth = Math.max(0, depth - 1);
+    const decimal = c === ',' && depth === 0 && /\d/.test(text[i - 1] ?? '') && /\d/.test(text[i + 1] ?? '');
+    out += decimal ? '.' : c;
+  }
+  return out;
+}
+
 /** Mentions of pi or tau (as whole words) mean the student is writing radians. */
 const speaksRadians = (expression: string): boolean => /\b(pi|tau)\b|π/i.test(expression);
 
@@ -19,9 +40,10 @@ const speaksRadians = (expression: string): boolean => /\b(pi|tau)\b|π/i.test(e
  * Turns an evaluated expression into the number the lab stores (degrees for angles, model units otherwise).
  * `evaluate` is injected so the caller decides when mathjs is loaded.
  */
-export function readTypedValue(expression: string, kind: ParameterKind, evaluate: (expression: string) => Evaluated): TypedResult {
-  const text = expression.trim().replace(/π/g, 'pi').replace(/°/g, ' deg').replace(/,(?=\d)/g, '.');
+export function readTypedValue(typed: string, kind: ParameterKind, evaluate: (expression: string) => Evaluated): TypedResult {
+  const text = decimalCommas(typed.trim().replace(/π/g, 'pi').replace(/°/g, ' deg').replace(/\u2212/g, '-').replace(/×/g, '*').replace(/÷/g, '/'));
   if (text === '') return { ok: false, notice: notice('noticeTypeSomething') };
+  const expression = shortened(typed.trim());
   let result: Evaluated;
   try {
     result = evaluate(text);

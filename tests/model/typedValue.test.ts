@@ -3,7 +3,7 @@ import { describe, expect, test } from 'vitest';
 import { formatNotice } from '../../src/i18n';
 import { en } from '../../src/i18n/en';
 import { evaluateTyped } from '../../src/model/mathEvaluator';
-import { readTypedValue } from '../../src/model/typedValue';
+import { decimalCommas, readTypedValue } from '../../src/model/typedValue';
 
 describe('readTypedValue', () => {
   test.each([
@@ -20,6 +20,15 @@ describe('readTypedValue', () => {
     ['0.5 rad', 'angle', (0.5 * 180) / Math.PI],
     ['-3*pi/4', 'angle', -135],
     ['atan2(1, 1)', 'angle', Math.atan2(1, 1)],
+    // A comma inside brackets separates arguments; only one between digits outside them is a decimal comma.
+    ['atan2(1,1)', 'angle', Math.atan2(1, 1)],
+    ['max(1,2)', 'length', 2],
+    ['hypot(0.6,0.8)', 'length', 1],
+    ['30,5 deg', 'angle', 30.5],
+    ['\u22121.5', 'position', -1.5],
+    ['2×0.25', 'length', 0.5],
+    ['3 ÷ 4', 'length', 0.75],
+    ['pi rad to deg', 'angle', 180],
   ] as const)('%s as a %s is %f', (expression, kind, expected) => {
     const r = readTypedValue(expression, kind, evaluateTyped);
     expect(r.ok).toBe(true);
@@ -36,9 +45,58 @@ describe('readTypedValue', () => {
     ['1/0', 'length', 'not a finite number'],
     ['import({}, {})', 'length', 'not an expression'],
     ['evaluate("1")', 'length', 'not an expression'],
+    // Only whitelisted scalar functions and constants: nothing that reconfigures mathjs or builds a huge structure.
+    ['config({number: "BigNumber"})', 'length', 'not an expression'],
+    ['zeros(10000, 10000)', 'length', 'not an expression'],
+    ['1:100000000', 'length', 'not a real number'],
+    ['"1.5"', 'length', 'not a real number'],
+    ['1 < 2', 'length', 'not a real number'],
+    ['1 ? 2 : 3', 'length', 'not a real number'],
+    ['x = 5', 'length', 'not an expression'],
+    ['f(x) = x', 'length', 'not an expression'],
+    ['phi', 'angle', 'not an expression'],
+    ['NaN', 'length', 'not a finite number'],
+    ['Infinity', 'length', 'not a finite number'],
+    ['1; 2', 'length', 'not an expression'],
+    ['max(1,2)[1]', 'length', 'not an expression'],
+    ['pi.name', 'length', 'not an expression'],
   ] as const)('%s as a %s is refused (%s)', (expression, kind, message) => {
     const r = readTypedValue(expression, kind, evaluateTyped);
     expect(r.ok).toBe(false);
     if (!r.ok) expect(formatNotice(en, r.notice)).toContain(message);
+  });
+});
+
+describe('typed values that once broke the evaluator', () => {
+  test('config(...) is refused and leaves numbers working', () => {
+    expect(readTypedValue('config({number: "BigNumber"})', 'length', evaluateTyped).ok).toBe(false);
+    expect(readTypedValue('config({number: "Fraction"})', 'length', evaluateTyped).ok).toBe(false);
+    expect(readTypedValue('1.2', 'length', evaluateTyped)).toEqual({ ok: true, value: 1.2 });
+    expect(readTypedValue('pi/4', 'angle', evaluateTyped)).toEqual({ ok: true, value: 45 });
+  });
+
+  test('a very long input is refused, and the message repeats only its start', () => {
+    const typed = '1'.repeat(400);
+    const r = readTypedValue(typed, 'length', evaluateTyped);
+    expect(r.ok).toBe(false);
+    if (r.ok) return;
+    const message = formatNotice(en, r.notice);
+    expect(message).toContain('not an expression');
+    expect(message).toContain(`${'1'.repeat(39)}…`);
+    expect(message.length).toBeLessThan(200);
+  });
+});
+
+describe('decimalCommas', () => {
+  test.each([
+    ['1,5', '1.5'],
+    ['-0,25', '-0.25'],
+    ['30,5 deg', '30.5 deg'],
+    ['max(1,2)', 'max(1,2)'],
+    ['max(1,5, 2)', 'max(1,5, 2)'],
+    ['2*(1,5)', '2*(1,5)'],
+    ['1, 5', '1, 5'],
+  ])('%s → %s', (typed, expected) => {
+    expect(decimalCommas(typed)).toBe(expected);
   });
 });

@@ -277,7 +277,7 @@ export class ThreeRRRLab implements LabController {
     this.notice.classList.toggle('notice-info', info);
   }
 
-  /** "Chain 2", "Chain 1 and Chain 3", or "No chain" for the chains that cannot reach. */
+  /** "Chain 2", "Chain 1 and Chain 3", or "All three chains": the chains that cannot reach. */
   private unreachable(reaches: Triple<boolean>): string {
     const names = [this.text.chain1, this.text.chain2, this.text.chain3].filter((_, i) => !reaches[i]);
     if (names.length === 3) return this.text.allChains;
