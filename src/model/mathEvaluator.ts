@@ -30,7 +30,8 @@ class NotAReal extends Error {}
 
 /** Throws for anything outside the whitelist, before a single thing is evaluated. */
 function check(root: MathNode): void {
-  root.traverse((node, path, parent) => {
+  // The root's parent is null at run time, whatever the type says.
+  root.traverse((node, path, parent: MathNode | null) => {
     switch (node.type) {
       case 'ParenthesisNode':
         return;
@@ -46,7 +47,7 @@ function check(root: MathNode): void {
         return;
       case 'SymbolNode': {
         const name = (node as unknown as { name: string }).name;
-        if (parent.type === 'FunctionNode' && path === 'fn') {
+        if (parent?.type === 'FunctionNode' && path === 'fn') {
           if (!FUNCTIONS.has(name)) throw new Error(`unknown function ${name}`);
         } else if (!CONSTANTS.has(name) && !math.Unit.isValuelessUnit(name)) throw new Error(`unknown symbol ${name}`);
         return;

@@ -29,6 +29,11 @@ describe('readTypedValue', () => {
     ['2×0.25', 'length', 0.5],
     ['3 ÷ 4', 'length', 0.75],
     ['pi rad to deg', 'angle', 180],
+    // A lone constant or unit is the whole tree (the root has no parent).
+    ['pi', 'angle', 180],
+    ['tau/8', 'angle', 45],
+    ['e', 'length', Math.E],
+    ['deg', 'angle', 1],
   ] as const)('%s as a %s is %f', (expression, kind, expected) => {
     const r = readTypedValue(expression, kind, evaluateTyped);
     expect(r.ok).toBe(true);
