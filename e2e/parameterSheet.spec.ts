@@ -61,6 +61,17 @@ test('bad and impossible values show an inline message and change nothing', asyn
   expect(await readValues(page, ['b', 'L1', 'L2', 'L3', 'L4', 'theta1', 'theta2', 'x', 'y'])).toEqual(before);
 });
 
+test('an impossible value is undone exactly, not through the rounded URL (near the workspace boundary)', async ({ page }) => {
+  await page.getByRole('radio', { name: 'Inverse kinematics' }).check();
+  await page.getByRole('button', { name: 'Values' }).click();
+  expect(await typeValue(page, 'x', '2.4*cos(1.2)')).toContain('set to');
+  expect(await typeValue(page, 'y', '2.4*sin(1.2)')).toContain('set to');
+  const keys = ['b', 'L1', 'L2', 'L3', 'L4', 'theta1', 'theta2', 'x', 'y'] as const;
+  const before = await readValues(page, keys);
+  expect(await typeValue(page, 'L1', '0.05')).toContain('Impossible');
+  expect(await readValues(page, keys)).toEqual(before);
+});
+
 test('in inverse mode the sheet sets the gripper position; the sheet leaves the robot visible on a phone', async ({ page }) => {
   await page.getByRole('radio', { name: 'Inverse kinematics' }).check();
   await page.getByRole('button', { name: 'Values' }).click();

@@ -150,6 +150,14 @@ export class FiveBarModel {
   }
 
   /** Replaces inputs wholesale (URL, typed values, presets); the caller has validated them. */
+  /** A way back to exactly this state (the parameter sheet undoes an impossible typed value with it, unrounded). */
+  checkpoint(): () => void {
+    const inputs = this.inputs;
+    return () => {
+      this.apply(inputs);
+    };
+  }
+
   apply(patch: Partial<FiveBarInputs>): void {
     this.update(patch, 'all');
   }

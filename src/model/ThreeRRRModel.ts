@@ -226,6 +226,20 @@ export class ThreeRRRModel {
   }
 
   /** Replaces inputs wholesale (URL, typed values, presets); the caller has validated them. */
+  /**
+   * A way back to exactly this state, the tracked roots included (the parameter sheet undoes an impossible typed value
+   * with it: going back through the URL would round every number and could renumber the roots).
+   */
+  checkpoint(): () => void {
+    const inputs = this.inputs;
+    const restoreRoots = this.tracker.snapshot();
+    return () => {
+      this.inputs = inputs;
+      restoreRoots();
+      this.update({}, 'all', true);
+    };
+  }
+
   apply(patch: Partial<ThreeRRRInputs>): void {
     this.inputs = { ...this.inputs, ...patch };
     this.resetRoots();

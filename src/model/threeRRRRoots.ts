@@ -56,6 +56,26 @@ export class RootTracker {
     this.publish();
   }
 
+  /** A way back to exactly this tracking state: the same roots in the same slots, the same one chosen. */
+  snapshot(): () => void {
+    const buffer = this.buffer.slice();
+    const slotPhi = this.slotPhi.slice();
+    const order = [...this.order];
+    const { count, hasSlots, chosen, roots } = this;
+    return () => {
+      this.buffer.set(buffer);
+      this.slotPhi.set(slotPhi);
+      order.forEach((o, s) => {
+        this.order[s] = o;
+      });
+      this.count = count;
+      this.hasSlots = hasSlots;
+      this.chosen = chosen;
+      // publish() always builds a new array, so the one kept here is never changed in place.
+      this.roots = roots;
+    };
+  }
+
   /** Makes `slot` the chosen root (a tap in the complex plane). */
   choose(slot: number): boolean {
     if (slot < 0 || slot >= this.roots.length || slot === this.chosen) return false;

@@ -29,6 +29,8 @@ export interface LabController {
   readonly dragging: boolean;
   /** The lab's state as a URL query (no leading "?"). */
   query(): string;
+  /** Returns a function that puts the lab back exactly as it is now (no rounding, the same branches and roots). */
+  checkpoint(): () => void;
   /** Applies a URL query on top of the current state; returns a notice for every refused value. */
   applyQuery(params: URLSearchParams): Notice[];
   /** Named designs, with their display names. */

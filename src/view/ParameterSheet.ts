@@ -156,7 +156,7 @@ export class ParameterSheet {
       this.report(row, formatNotice(this.text, result.notice), false);
       return;
     }
-    const before = lab.query();
+    const restore = lab.checkpoint();
     // Read through a function: TypeScript would otherwise narrow lab.closed to its first value.
     const isClosed = (): boolean => lab.closed;
     const wasClosed = isClosed();
@@ -165,9 +165,12 @@ export class ParameterSheet {
     const notices = lab.applyQuery(new URLSearchParams([[row.spec.key, String(result.value)]]));
     const shown = formatFixed(this.locale, result.value, row.spec.kind === 'angle' ? 2 : 4);
     if (notices.length > 0) {
+      // Nothing was taken, but applying the query re-solved the lab (3RRR roots numbered afresh): put it back as it was.
+      restore();
       this.report(row, fill(this.text.sheetRefused, { reason: notices.map((n) => formatNotice(this.text, n)).join('; ') }), false);
     } else if (wasClosed && !isClosed()) {
-      lab.applyQuery(new URLSearchParams(before));
+      restore();
+      lab.resetView();
       this.report(row, fill(this.text.sheetImpossible, { key: row.spec.label, value: shown }), false);
     } else {
       row.input.dataset.dirty = 'false';

@@ -86,3 +86,20 @@ describe('FiveBarModel', () => {
     expect(distance(closedP(m), preset.state.target)).toBeLessThan(1e-12);
   });
 });
+
+describe('FiveBarModel.checkpoint', () => {
+  test('restores the state exactly, unrounded, after a change the lab refuses', () => {
+    const m = new FiveBarModel();
+    m.setMode('ik');
+    // Near the workspace boundary, where a rounded target would move the angles visibly.
+    m.setTarget({ x: 2.4 * Math.cos(1.2), y: 2.4 * Math.sin(1.2) });
+    const state = m.state;
+    const theta = [...m.posture.theta];
+    const restore = m.checkpoint();
+    m.apply({ geometry: { ...m.state.geometry, L1: 0.05 } });
+    expect(m.posture.closed).toBe(false);
+    restore();
+    expect(m.state).toEqual(state);
+    expect([...m.posture.theta]).toEqual(theta);
+  });
+});

@@ -227,3 +227,23 @@ describe('rubber drags keep the pose', () => {
     expect(m.state).toBe(before);
   });
 });
+
+describe('ThreeRRRModel.checkpoint', () => {
+  test('restores the state and every tracked root in its slot, after a change that renumbered them', () => {
+    const m = model('fk');
+    // Follow the roots a while, then pick another real one, so the slots are no longer the solver's fresh order.
+    for (let k = 1; k <= 40; k++) m.setTheta([m.state.theta[0] + DEG, m.state.theta[1], m.state.theta[2]]);
+    const other = m.roots.find((r) => r.real && r.slot !== m.chosenSlot);
+    if (other) m.chooseRoot(other.slot);
+    const state = m.state;
+    const roots = m.roots.map((r) => ({ ...r }));
+    const chosen = m.chosenSlot;
+    const restore = m.checkpoint();
+    m.apply({ geometry: { ...m.state.geometry, a1: 0.3 } });
+    expect(m.roots.map((r) => ({ ...r }))).not.toEqual(roots);
+    restore();
+    expect(m.state).toEqual(state);
+    expect(m.roots.map((r) => ({ ...r }))).toEqual(roots);
+    expect(m.chosenSlot).toBe(chosen);
+  });
+});

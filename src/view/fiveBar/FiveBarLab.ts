@@ -182,6 +182,10 @@ export class FiveBarLab implements LabController {
     return fiveBarQuery(this.model.state, this.model.posture.theta);
   }
 
+  checkpoint(): () => void {
+    return this.model.checkpoint();
+  }
+
   applyQuery(params: URLSearchParams): Notice[] {
     const { state, notices } = parseFiveBarQuery(params, this.model.state);
     if (this.options.fixedMode && state.mode !== this.options.fixedMode) {

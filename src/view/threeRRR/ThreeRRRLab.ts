@@ -140,6 +140,10 @@ export class ThreeRRRLab implements LabController {
     return threeRRRQuery(s, p.theta, { x: p.G.x, y: p.G.y, phi: p.phi }, p.workingModes ?? s.workingModes);
   }
 
+  checkpoint(): () => void {
+    return this.model.checkpoint();
+  }
+
   applyQuery(params: URLSearchParams): Notice[] {
     const { state, notices } = parseThreeRRRQuery(params, this.model.state);
     const fixed = this.options.fixedMode;
