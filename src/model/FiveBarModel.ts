@@ -12,6 +12,7 @@ import {
   fiveBarTaskSingularCurves,
   fiveBarWorkspace,
   sub,
+  wrapAngle,
   type Arc,
   type FiveBarGeometry,
   type FiveBarJacobians,
@@ -24,7 +25,7 @@ import { Emitter } from './Emitter';
 import { fiveBarPosture, type FiveBarInputs, type FiveBarPosture } from './fiveBarPosture';
 import type { KinematicsMode, LabChange } from './labTypes';
 import { FIVE_BAR_PRESETS, type Preset } from './fiveBarPresets';
-import { LENGTH_RANGE, OFFSET_RANGE } from './limits';
+import { LENGTH_RANGE, OFFSET_RANGE, POSITION_RANGE } from './limits';
 
 export const FIVE_BAR_DEFAULT: FiveBarInputs = (FIVE_BAR_PRESETS[0] as Preset<FiveBarInputs>).state;
 
@@ -99,13 +100,16 @@ export class FiveBarModel {
     }
   }
 
+  /** Crank angles, kept in (−π, π] so that keyboard steps past ±180° still give a link that restores them. */
   setTheta(theta1: number, theta2: number): void {
     if (!Number.isFinite(theta1) || !Number.isFinite(theta2)) return;
-    this.update({ theta: [theta1, theta2] }, 'posture');
+    this.update({ theta: [wrapAngle(theta1), wrapAngle(theta2)] }, 'posture');
   }
 
+  /** Inverse input; a point beyond the range a link accepts is not taken (the gripper stops at its edge). */
   setTarget(p: Vec2): void {
     if (!Number.isFinite(p.x) || !Number.isFinite(p.y)) return;
+    if (Math.abs(p.x) > POSITION_RANGE.max || Math.abs(p.y) > POSITION_RANGE.max) return;
     this.update({ target: { x: p.x, y: p.y } }, 'posture');
   }
 

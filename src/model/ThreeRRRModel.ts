@@ -9,6 +9,7 @@ import {
   threeRRRJacobians,
   threeRRRLinesMeet,
   threeRRRWorkspace,
+  wrapAngle,
   type Arc,
   type Pose,
   type Sign,
@@ -141,7 +142,8 @@ export class ThreeRRRModel {
   setTheta(theta: Triple<number>): void {
     if (!theta.every(Number.isFinite)) return;
     const from = this.inputs.theta;
-    this.inputs = { ...this.inputs, theta: [theta[0], theta[1], theta[2]] };
+    // Kept in (−π, π], so keyboard steps past ±180° still give a link that restores them.
+    this.inputs = { ...this.inputs, theta: [wrapAngle(theta[0]), wrapAngle(theta[1]), wrapAngle(theta[2])] };
     if (this.inputs.mode === 'fk') this.tracker.follow(this.inputs.geometry, from, this.inputs.theta);
     this.update({}, 'posture');
   }
@@ -156,7 +158,7 @@ export class ThreeRRRModel {
   setTarget(pose: Pose): void {
     if (!Number.isFinite(pose.x) || !Number.isFinite(pose.y) || !Number.isFinite(pose.phi)) return;
     if (Math.abs(pose.x) > POSITION_RANGE.max || Math.abs(pose.y) > POSITION_RANGE.max) return;
-    this.update({ target: { x: pose.x, y: pose.y, phi: pose.phi } }, 'posture');
+    this.update({ target: { x: pose.x, y: pose.y, phi: wrapAngle(pose.phi) } }, 'posture');
   }
 
   /** Rotates the platform about G so that B points at `q` (the B handle in inverse mode). */

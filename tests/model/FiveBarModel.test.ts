@@ -103,3 +103,24 @@ describe('FiveBarModel.checkpoint', () => {
     expect([...m.posture.theta]).toEqual(theta);
   });
 });
+
+describe('FiveBarModel inputs stay inside what a link restores', () => {
+  test('crank angles are kept in (−180°, 180°]: 520° is 160°', () => {
+    const m = new FiveBarModel();
+    const other = new FiveBarModel();
+    m.setTheta((520 * Math.PI) / 180, (-200 * Math.PI) / 180);
+    other.setTheta((160 * Math.PI) / 180, (160 * Math.PI) / 180);
+    expect(m.state.theta[0]).toBeCloseTo((160 * Math.PI) / 180, 12);
+    expect(m.state.theta[1]).toBeCloseTo((160 * Math.PI) / 180, 12);
+    expect(m.posture.P?.x).toBeCloseTo(other.posture.P?.x ?? Number.NaN, 12);
+    expect(m.posture.P?.y).toBeCloseTo(other.posture.P?.y ?? Number.NaN, 12);
+  });
+
+  test('a gripper target beyond ±50 is not taken', () => {
+    const m = new FiveBarModel();
+    m.setMode('ik');
+    m.setTarget({ x: 0.5, y: 49.9 });
+    m.setTarget({ x: 0.5, y: 50.1 });
+    expect(m.state.target).toEqual({ x: 0.5, y: 49.9 });
+  });
+});

@@ -247,3 +247,16 @@ describe('ThreeRRRModel.checkpoint', () => {
     expect(m.chosenSlot).toBe(chosen);
   });
 });
+
+describe('ThreeRRRModel inputs stay inside what a link restores', () => {
+  test('crank angles and the platform orientation are kept in (−180°, 180°]', () => {
+    const m = model('fk');
+    const [t1, t2, t3] = m.state.theta;
+    m.setTheta([t1 + 2 * Math.PI, t2 - 4 * Math.PI, t3]);
+    expect(m.state.theta[0]).toBeCloseTo(wrapAngle(t1), 12);
+    expect(m.state.theta[1]).toBeCloseTo(wrapAngle(t2), 12);
+    const ik = model('ik');
+    ik.setTarget({ ...ik.state.target, phi: (410 * Math.PI) / 180 });
+    expect(ik.state.target.phi).toBeCloseTo((50 * Math.PI) / 180, 12);
+  });
+});
