@@ -21,7 +21,15 @@ export function pickLanguage(explicit: Language | null, browserLanguages: readon
 }
 
 /** Short names keep the tools row on one line on a phone; the select itself is labelled "Language". */
-/** A refused value in words of the catalogue. */
-export const formatNotice = (text: Catalogue, n: Notice): string => fill(text[n.id], n.values);
+/** What a message repeats of a value it quotes: enough to recognise it, never a wall of digits across a phone. */
+const QUOTED_LENGTH = 80;
+const shortened = (value: string): string => (value.length > QUOTED_LENGTH ? `${value.slice(0, QUOTED_LENGTH - 1)}…` : value);
+
+/** A refused value in words of the catalogue (quoted values shortened: a link or a typed value may be any length). */
+export function formatNotice(text: Catalogue, n: Notice): string {
+  const values: Record<string, string> = {};
+  for (const [key, value] of Object.entries(n.values)) values[key] = shortened(value);
+  return fill(text[n.id], values);
+}
 
 export const LANGUAGE_NAMES: Record<Language, string> = { en: 'EN', es: 'ES' };

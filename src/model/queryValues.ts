@@ -7,9 +7,12 @@ export type Range = { readonly min: number; readonly max: number };
 /** A parsed value, or the reason it was refused (shown to the user as a notice). */
 export type Parsed<T> = { ok: true; value: T } | { ok: false; notice: Notice };
 
+/** A plain decimal such as 1.5, -.25 or 2e-3: Number() alone would also take 0x5, 0b11 and 0o7. */
+const DECIMAL = /^[+-]?(\d+\.?\d*|\.\d+)(e[+-]?\d+)?$/i;
+
 export function parseNumber(key: string, raw: string, range: Range, unit = ''): Parsed<number> {
   const text = raw.trim();
-  const value = text === '' ? Number.NaN : Number(text);
+  const value = DECIMAL.test(text) ? Number(text) : Number.NaN;
   if (!Number.isFinite(value)) return { ok: false, notice: notice('noticeNotNumber', { key, raw }) };
   if (value < range.min || value > range.max) {
     return { ok: false, notice: notice('noticeOutOfRange', { key, raw, min: String(range.min), max: String(range.max), unit }) };

@@ -12,10 +12,6 @@ function snap(v: number): number {
   return Math.abs(r - v) <= 1e-12 * Math.max(1, Math.abs(v)) ? r : v;
 }
 
-/** What a message repeats of the typed text: enough to recognise it, never a wall of digits. */
-const SHOWN_LENGTH = 40;
-const shortened = (typed: string): string => (typed.length > SHOWN_LENGTH ? `${typed.slice(0, SHOWN_LENGTH - 1)}…` : typed);
-
 /**
  * A comma between digits is a decimal comma ("1,5") outside brackets only: inside them it separates arguments, so
  * max(1,2) stays the larger of 1 and 2 in every language.
@@ -43,7 +39,7 @@ const speaksRadians = (expression: string): boolean => /\b(pi|tau)\b|π/i.test(e
 export function readTypedValue(typed: string, kind: ParameterKind, evaluate: (expression: string) => Evaluated): TypedResult {
   const text = decimalCommas(typed.trim().replace(/π/g, 'pi').replace(/°/g, ' deg').replace(/\u2212/g, '-').replace(/×/g, '*').replace(/÷/g, '/'));
   if (text === '') return { ok: false, notice: notice('noticeTypeSomething') };
-  const expression = shortened(typed.trim());
+  const expression = typed.trim();
   let result: Evaluated;
   try {
     result = evaluate(text);

@@ -38,6 +38,12 @@ describe('five-bar query', () => {
     ['asm=++', 'asm=++'],
     ['wm=+', 'wm=+'],
     ['t1=1e6', 't1=1e6'],
+    // Number() would read these as 5, 3 and 7.
+    ['L1=0x5', 'L1=0x5'],
+    ['L1=0b11', 'L1=0b11'],
+    ['t1=0o7', 't1=0o7'],
+    ['L1=1.2.3', 'L1=1.2.3'],
+    ['L1=' + 'A'.repeat(5000), 'L1=AAAA'],
     ['mode=ik&x=30&y=30', 'outside the workspace'],
     ['t1=180&t2=0', 'no real posture'],
   ])('%s is refused with a notice naming it, and the rest of the state is kept', (query, mentioned) => {
@@ -46,4 +52,17 @@ describe('five-bar query', () => {
     expect(state.geometry.L3).toBe(1.3);
     expect(Number.isFinite(state.target.x + state.target.y + state.theta[0] + state.theta[1])).toBe(true);
   });
+});
+
+test('decimal forms a link may use are read: 1.5, .5, 5., -2e-1, +3 (a + in a query is a space)', () => {
+  const { state, notices } = parseFiveBarQuery(new URLSearchParams('L1=1.5&L2=.5&L3=5.&b=-2e-1&L4=+3'), FIVE_BAR_DEFAULT);
+  expect(notices).toEqual([]);
+  expect(state.geometry).toMatchObject({ L1: 1.5, L2: 0.5, L3: 5, b: -0.2, L4: 3 });
+});
+
+test('a notice quotes at most 80 characters of a value, however long the link', () => {
+  const { notices } = parseFiveBarQuery(new URLSearchParams(`L1=${'9'.repeat(400)}`), FIVE_BAR_DEFAULT);
+  const message = notices.map((n) => formatNotice(en, n)).join(' ');
+  expect(message).toContain(`${'9'.repeat(76)}…`);
+  expect(message.length).toBeLessThan(160);
 });

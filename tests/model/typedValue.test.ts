@@ -87,8 +87,8 @@ describe('typed values that once broke the evaluator', () => {
     if (r.ok) return;
     const message = formatNotice(en, r.notice);
     expect(message).toContain('not an expression');
-    expect(message).toContain(`${'1'.repeat(39)}…`);
-    expect(message.length).toBeLessThan(200);
+    expect(message).toContain(`${'1'.repeat(79)}…`);
+    expect(message.length).toBeLessThan(160);
   });
 });
 
