@@ -85,6 +85,17 @@ export function parseFiveBarQuery(params: URLSearchParams, base: FiveBarInputs):
     state.target = p;
     return true;
   };
+  // The mode's own input is taken even when the robot cannot close with it: the lab draws it broken, as after a drag,
+  // with its notice, so a link restores what was on screen. Forward: the angles (the target stays the last closed P).
+  const keepTheta = (): void => {
+    state.theta = theta;
+    if (hasTarget) state.target = target;
+  };
+  // Inverse, outside the workspace: the target, with the link's angles as the ones the chains keep.
+  const keepTarget = (): void => {
+    state.theta = theta;
+    state.target = target;
+  };
   const tryTarget = (wm: readonly [Sign, Sign]): boolean => {
     const t = fiveBarInverseBranch(geometry, target, wm);
     if (!t) return false;
@@ -97,10 +108,10 @@ export function parseFiveBarQuery(params: URLSearchParams, base: FiveBarInputs):
   const noTheta = notice('noticeNoRealPosture', { angles: thetaText });
   const noTarget = notice('noticeOutsideWorkspace', { position: targetText });
   if (mode === 'fk') {
-    if (hasTheta && !tryTheta()) notices.push(noTheta);
+    if (hasTheta && !tryTheta()) keepTheta();
     else if (!hasTheta && hasTarget && !tryTarget(workingModes)) notices.push(noTarget);
   } else {
-    if (hasTarget && !tryTarget(workingModes)) notices.push(noTarget);
+    if (hasTarget && !tryTarget(workingModes)) keepTarget();
     else if (!hasTarget && hasTheta && !tryTheta()) notices.push(noTheta);
   }
   return { state, notices };

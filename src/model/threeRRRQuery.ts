@@ -47,8 +47,11 @@ export function parseThreeRRRQuery(params: URLSearchParams, base: ThreeRRRInputs
   }
 
   const t = [read('t1', ANGLE_RANGE, '°'), read('t2', ANGLE_RANGE, '°'), read('t3', ANGLE_RANGE, '°')] as const;
-  const x = read('x', POSITION_RANGE);
-  const y = read('y', POSITION_RANGE);
+  // In forward mode the angles set the pose: x and y are then only what the lab wrote of the drawn pose, which for a
+  // complex root (drawn from its real parts) may lie beyond the range a typed position has; they are not read.
+  const poseFromAngles = mode === 'fk' && ['t1', 't2', 't3'].some((k) => params.has(k));
+  const x = poseFromAngles ? undefined : read('x', POSITION_RANGE);
+  const y = poseFromAngles ? undefined : read('y', POSITION_RANGE);
   const phiDeg = read('phi', ANGLE_RANGE, '°');
 
   const theta: Triple<number> = [
@@ -61,10 +64,12 @@ export function parseThreeRRRQuery(params: URLSearchParams, base: ThreeRRRInputs
   const hasTarget = x !== undefined || y !== undefined || phiDeg !== undefined;
   const state: ThreeRRRInputs = { mode, geometry, theta: base.theta, target: base.target, rootPhi: base.rootPhi, workingModes };
 
-  // Forward: θ must give at least one real assembly; φ (or the previous one) picks the nearest root, real or complex.
-  const tryTheta = (): boolean => {
+  // Forward: φ (or the previous one) picks the nearest root, real or complex. In forward mode angles with no real
+  // assembly are taken too, drawn broken as the lab draws them after a drag, so a link restores what was on screen;
+  // as the fallback input of inverse mode they must have a real one.
+  const tryTheta = (requireReal: boolean): boolean => {
     const roots = threeRRRForward(geometry, theta);
-    if (!roots.some((r) => r.real)) return false;
+    if (requireReal && !roots.some((r) => r.real)) return false;
     const near = { re: target.phi, im: 0 };
     let best = roots[0];
     for (const r of roots) if (best && phiDistance(r.phi, near) < phiDistance(best.phi, near)) best = r;
@@ -82,17 +87,23 @@ export function parseThreeRRRQuery(params: URLSearchParams, base: ThreeRRRInputs
     state.rootPhi = { re: target.phi, im: 0 };
     return true;
   };
+  /** Inverse mode outside the workspace: the pose is kept and drawn broken, the chains keep the link's angles. */
+  const keepTarget = (): void => {
+    state.theta = theta;
+    state.target = target;
+    state.rootPhi = { re: target.phi, im: 0 };
+  };
   const thetaText = givenValues(params, ['t1', 't2', 't3']);
   const targetText = givenValues(params, ['x', 'y', 'phi']);
   const noTheta = notice('noticeNoRealPosture', { angles: thetaText });
   const noTarget = notice('noticeOutsideWorkspace', { position: targetText });
   // The mode's own input wins; the other one is only used when the mode's input is absent.
   if (mode === 'fk') {
-    if (hasTheta && !tryTheta()) notices.push(noTheta);
+    if (hasTheta && !tryTheta(false)) notices.push(noTheta);
     else if (!hasTheta && hasTarget && !tryTarget(workingModes)) notices.push(noTarget);
   } else {
-    if (hasTarget && !tryTarget(workingModes)) notices.push(noTarget);
-    else if (!hasTarget && hasTheta && !tryTheta()) notices.push(noTheta);
+    if (hasTarget && !tryTarget(workingModes)) keepTarget();
+    else if (!hasTarget && hasTheta && !tryTheta(true)) notices.push(noTheta);
   }
   return { state, notices };
 }

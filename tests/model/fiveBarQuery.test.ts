@@ -44,8 +44,9 @@ describe('five-bar query', () => {
     ['t1=0o7', 't1=0o7'],
     ['L1=1.2.3', 'L1=1.2.3'],
     ['L1=' + 'A'.repeat(5000), 'L1=AAAA'],
-    ['mode=ik&x=30&y=30', 'outside the workspace'],
-    ['t1=180&t2=0', 'no real posture'],
+    // The other mode's input, used only when the mode's own is absent, must close.
+    ['x=30&y=30', 'outside the workspace'],
+    ['mode=ik&t1=180&t2=0', 'no real posture'],
   ])('%s is refused with a notice naming it, and the rest of the state is kept', (query, mentioned) => {
     const { state, notices } = parseFiveBarQuery(new URLSearchParams(`${query}&L3=1.3`), FIVE_BAR_DEFAULT);
     expect(notices.map((n) => formatNotice(en, n)).join(' ')).toContain(mentioned);
@@ -65,4 +66,26 @@ test('a notice quotes at most 80 characters of a value, however long the link', 
   const message = notices.map((n) => formatNotice(en, n)).join(' ');
   expect(message).toContain(`${'9'.repeat(76)}…`);
   expect(message.length).toBeLessThan(160);
+});
+
+describe('a link restores a broken five-bar as it was drawn', () => {
+  test.each([
+    ['forward angles with no real posture', 'mode=fk&t1=180&t2=0', 'fk'],
+    ['an inverse target outside the workspace', 'mode=ik&x=30&y=30&t1=100&t2=45', 'ik'],
+  ] as const)('%s: taken without a notice, drawn broken, the state written back the same', (_name, query, mode) => {
+    const { state, notices } = parseFiveBarQuery(new URLSearchParams(query), FIVE_BAR_DEFAULT);
+    expect(notices).toEqual([]);
+    const m = new FiveBarModel();
+    m.apply(state);
+    expect(m.state.mode).toBe(mode);
+    expect(m.posture.closed).toBe(false);
+    const again = parseFiveBarQuery(new URLSearchParams(fiveBarQuery(m.state, m.posture.theta)), FIVE_BAR_DEFAULT);
+    expect(again.notices).toEqual([]);
+    // The link rounds to ten digits or so.
+    const numbers = (s: typeof m.state): number[] => [s.theta[0], s.theta[1], s.target.x, s.target.y];
+    numbers(again.state).forEach((v, i) => {
+      expect(v).toBeCloseTo(numbers(m.state)[i] ?? Number.NaN, 8);
+    });
+    expect({ ...again.state, theta: null, target: null }).toEqual({ ...m.state, theta: null, target: null });
+  });
 });

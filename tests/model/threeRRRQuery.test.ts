@@ -97,31 +97,58 @@ describe('refused values leave the rest and say why', () => {
     expect(m.posture.closed).toBe(true);
   });
 
-  test('a pose outside the workspace in inverse mode keeps the previous posture', () => {
-    const { m, notices } = restore('robot=3rrr&mode=ik&x=30&y=30&phi=0');
-    expect(notices.join('; ')).toContain('outside the workspace');
-    expect(m.state.target.x).toBeCloseTo(THREE_RRR_DEFAULT.target.x, 12);
-    expect(m.state.target.y).toBeCloseTo(THREE_RRR_DEFAULT.target.y, 12);
-    expect(m.posture.closed).toBe(true);
+  test('the other mode\'s input, used when the mode\'s own is absent, is refused when it cannot close', () => {
+    // Forward mode from a pose alone (no angles): it must be reachable, or the previous posture stays.
+    const fk = restore('robot=3rrr&mode=fk&x=30&y=30&phi=0');
+    expect(fk.notices.join('; ')).toContain('outside the workspace');
+    expect(fk.m.posture.closed).toBe(true);
+    // Inverse mode from angles alone: they must have a real assembly.
+    const ik = restore('robot=3rrr&mode=ik&t1=180&t2=0&t3=-90');
+    expect(ik.notices.join('; ')).toContain('no real posture');
+    expect(ik.m.posture.closed).toBe(true);
+  });
+});
+
+describe('a link restores a broken robot as it was drawn', () => {
+  test('inverse mode outside the workspace: the pose is taken, drawn broken, with the link\'s angles', () => {
+    const { m, notices } = restore('robot=3rrr&mode=ik&x=30&y=30&phi=0&t1=10&t2=20&t3=30');
+    expect(notices).toEqual([]);
+    expect(m.state.target).toEqual({ x: 30, y: 30, phi: 0 });
+    expect(m.posture.closed).toBe(false);
+    expect(Number.isFinite(m.posture.theta[0] + m.posture.theta[1] + m.posture.theta[2])).toBe(true);
   });
 
-  test('angles with no real assembly in forward mode keep the previous posture', () => {
+  test('forward angles with no real assembly: taken, the chosen root complex, drawn from its real parts', () => {
     const { m, notices } = restore('robot=3rrr&mode=fk&t1=180&t2=0&t3=-90');
-    expect(notices.join('; ')).toContain('no real posture');
-    expect(m.posture.closed).toBe(true);
+    expect(notices).toEqual([]);
+    expect(m.state.theta[0]).toBeCloseTo(Math.PI, 12);
+    expect(m.roots.length).toBe(6);
+    expect(m.roots.every((r) => !r.real)).toBe(true);
+    expect(m.posture.closed).toBe(false);
+  });
+
+  test('every state the lab writes loads back without a notice, broken ones included', () => {
+    // A complex chosen root, as after a drag across a singularity; its link loads back the same broken drawing.
+    const { m } = restore('robot=3rrr&mode=fk&t1=180&t2=0&t3=-90');
+    expect(m.chosenRoot?.real).toBe(false);
+    const { m: back, notices } = restore(queryOf(m));
+    expect(notices).toEqual([]);
+    expect(back.chosenRoot?.real).toBe(false);
+    expect(back.posture.G.x).toBeCloseTo(m.posture.G.x, 6);
+    expect(back.posture.G.y).toBeCloseTo(m.posture.G.y, 6);
   });
 });
 
 describe('notices name only the values the link gave', () => {
   test('a refused pose without phi says x and y only, not an empty "phi="', () => {
-    const { notices } = restore('robot=3rrr&mode=ik&x=30&y=30');
+    const { notices } = restore('robot=3rrr&mode=fk&x=30&y=30');
     const text = notices.join('; ');
     expect(text).toContain('x=30, y=30');
     expect(text).not.toContain('phi=');
   });
 
   test('refused angles list the ones given', () => {
-    const { notices } = restore('robot=3rrr&mode=fk&t1=180&t3=-90');
+    const { notices } = restore('robot=3rrr&mode=ik&t1=180&t3=-90');
     const text = notices.join('; ');
     expect(text).toContain('t1=180, t3=-90');
     expect(text).not.toContain('t2=');
