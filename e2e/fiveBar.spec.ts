@@ -155,18 +155,31 @@ test('a URL restores the whole state, and the URL follows changes', async ({ pag
   expect(restored.y).toBeCloseTo(moved.y, 6);
 });
 
-test('invalid or impossible URL values are ignored with a notice and the rest still applies', async ({ page }) => {
-  await page.goto('./?robot=five-bar&L1=-2&L2=1.5&t1=abc&mode=fk&asm=x&L3=1e9');
+test('invalid URL values and unknown keys are named in a notice and the rest still applies', async ({ page }) => {
+  await page.goto('./?robot=five-bar&L1=-2&L2=1.5&t1=abc&mode=fk&asm=x&L3=1e9&foo=1&L2=9');
   await settle(page);
-  await expect(page.locator('.app-notices')).toBeVisible();
-  await expect(page.locator('.app-notices')).toContainText('L1=-2');
-  await expect(page.locator('.app-notices')).toContainText('t1=abc');
+  const notices = page.locator('.app-notices');
+  await expect(notices).toBeVisible();
+  await expect(notices).toContainText('L1=-2');
+  await expect(notices).toContainText('t1=abc');
+  await expect(notices).toContainText('foo is not a key of robot=five-bar');
+  await expect(notices).toContainText('L2 is given 2 times; the first (1.5) was used');
   expect(await readValue(page, 'L2')).toBe(1.5);
   expect(await readValue(page, 'L1')).toBe(1);
+});
+
+test('a link to a broken robot restores it broken, as the lab wrote it', async ({ page }) => {
   await page.goto('./?robot=five-bar&mode=ik&x=40&y=40');
   await settle(page);
-  await expect(page.locator('.app-notices')).toContainText('outside the workspace');
-  expect(await readValue(page, 'x')).toBeCloseTo(0.5, 9);
+  await expect(page.locator('.app-notices')).toBeHidden();
+  await expect(page.locator('.lab:not([hidden]) .notice')).toContainText('Outside the workspace');
+  expect(await readValue(page, 'x')).toBe(40);
+  // The URL the lab writes for it loads back the same, without a notice.
+  await expect.poll(() => new URL(page.url()).searchParams.get('x')).toBe('40');
+  await page.reload();
+  await settle(page);
+  await expect(page.locator('.app-notices')).toBeHidden();
+  expect(await readValue(page, 'x')).toBe(40);
 });
 
 test('keyboard: arrow keys move a drag handle (Shift for fine steps), Enter and Space toggle a tap handle', async ({ page }) => {

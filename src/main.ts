@@ -7,6 +7,7 @@ import { FiveBarModel } from './model/FiveBarModel';
 import { ThreeRRRModel } from './model/ThreeRRRModel';
 import { pageOptionEntries, parsePageOptions, type PageOptions } from './model/pageOptions';
 import { buildQuery } from './model/queryValues';
+import { FIVE_BAR_KEYS, keyNotices, PAGE_KEYS, THREE_RRR_KEYS } from './model/queryKeys';
 import { registerServiceWorker } from './registerServiceWorker';
 import { warmUpSteps } from './model/warmUp';
 import { runWhenIdle } from './view/runWhenIdle';
@@ -155,8 +156,11 @@ sheet.element.addEventListener('sheetclose', () => {
 });
 shell.tools.insertBefore(sheetButton, shell.tools.querySelector('.tool-share'));
 
-/** Applies a whole query (URL on load, or a trusted parent's message): robot, preset, then the lab's own keys. */
-function applyQuery(query: URLSearchParams): Notice[] {
+/**
+ * Applies a whole query (URL on load, or a trusted parent's message): robot, preset, then the lab's own keys; any other
+ * key, and a key given twice, gets a notice. A message may not set page options other than robot and preset.
+ */
+function applyQuery(query: URLSearchParams, fromLink: boolean): Notice[] {
   const notices: Notice[] = [];
   const requested = query.get('robot');
   const known = factories.some((f) => f.robot === requested);
@@ -166,13 +170,15 @@ function applyQuery(query: URLSearchParams): Notice[] {
   if (preset !== null && !lab.applyPreset(preset)) {
     notices.push(notice('noticeUnknownPreset', { raw: preset, choices: lab.presets.map((p) => p.id).join(', ') }));
   }
-  return [...notices, ...lab.applyQuery(query)];
+  const labKeys = lab.robot === '3rrr' ? THREE_RRR_KEYS : FIVE_BAR_KEYS;
+  const keys = keyNotices(query, lab.robot, labKeys, fromLink ? PAGE_KEYS : ['robot', 'preset']);
+  return [...notices, ...keys, ...lab.applyQuery(query)];
 }
 
-shell.showNotices([...page.notices, ...applyQuery(params)].map((n) => formatNotice(text, n)));
+shell.showNotices([...page.notices, ...applyQuery(params, true)].map((n) => formatNotice(text, n)));
 bridge = new EmbedBridge(options.parents, {
   current: () => ({ robot: shell.active?.robot ?? '', query: currentQuery() }),
-  apply: (query) => applyQuery(query).map((n) => formatNotice(text, n)),
+  apply: (query) => applyQuery(query, false).map((n) => formatNotice(text, n)),
 });
 // The bridge has just posted "ready" with this query: a first "state" would only repeat it.
 publishedQuery = `?${currentQuery()}`;
