@@ -20,7 +20,6 @@ export function pickLanguage(explicit: Language | null, browserLanguages: readon
   return 'en';
 }
 
-/** Short names keep the tools row on one line on a phone; the select itself is labelled "Language". */
 /** What a message repeats of a value it quotes: enough to recognise it, never a wall of digits across a phone. */
 const QUOTED_LENGTH = 80;
 const shortened = (value: string): string => (value.length > QUOTED_LENGTH ? `${value.slice(0, QUOTED_LENGTH - 1)}…` : value);
@@ -32,4 +31,5 @@ export function formatNotice(text: Catalogue, n: Notice): string {
   return fill(text[n.id], values);
 }
 
+/** Short names keep the tools row on one line on a phone; the select itself is labelled "Language". */
 export const LANGUAGE_NAMES: Record<Language, string> = { en: 'EN', es: 'ES' };

@@ -153,7 +153,6 @@ export class FiveBarModel {
     return this.rubber({ ...g, L3, L4 }, [this.posture.theta[0], angleOf(A2, q)]);
   }
 
-  /** Replaces inputs wholesale (URL, typed values, presets); the caller has validated them. */
   /** A way back to exactly this state (the parameter sheet undoes an impossible typed value with it, unrounded). */
   checkpoint(): () => void {
     const inputs = this.inputs;
@@ -162,6 +161,7 @@ export class FiveBarModel {
     };
   }
 
+  /** Replaces inputs wholesale (URL, typed values, presets); the caller has validated them. */
   apply(patch: Partial<FiveBarInputs>): void {
     this.update(patch, 'all');
   }

@@ -227,7 +227,6 @@ export class ThreeRRRModel {
     return this.rubber({ ...this.inputs.geometry, h, b1, b2, b3 }, [p.theta[0], p.theta[1], p.theta[2]]);
   }
 
-  /** Replaces inputs wholesale (URL, typed values, presets); the caller has validated them. */
   /**
    * A way back to exactly this state, the tracked roots included (the parameter sheet undoes an impossible typed value
    * with it: going back through the URL would round every number and could renumber the roots).
@@ -242,6 +241,7 @@ export class ThreeRRRModel {
     };
   }
 
+  /** Replaces inputs wholesale (URL, typed values, presets); the caller has validated them. */
   apply(patch: Partial<ThreeRRRInputs>): void {
     this.inputs = { ...this.inputs, ...patch };
     this.resetRoots();

@@ -3,11 +3,9 @@ import { notice, type Notice } from './notice';
 
 /** Page options (README: Page options); `bench` is the frame benchmark's switch. */
 export const PAGE_KEYS = ['robot', 'preset', 'lang', 'embed', 'lock', 'modes', 'panels', 'parent', 'bench'] as const;
-export const FIVE_BAR_KEYS = ['mode', 'b', 'L1', 'L2', 'L3', 'L4', 't1', 't2', 'x', 'y', 'asm', 'wm'] as const;
-export const THREE_RRR_KEYS = ['mode', 'Qx', 'Rx', 'Ry', 'h', 'a1', 'b1', 'a2', 'b2', 'a3', 'b3', 't1', 't2', 't3', 'x', 'y', 'phi', 'wm'] as const;
 
 /**
- * Notices for the keys of `params` that the lab for `robot` does not read (`labKeys`), and for keys given more than
+ * Notices for the keys of `params` that the lab for `robot` does not read (`labKeys`: FIVE_BAR_KEYS or THREE_RRR_KEYS of the query modules), and for keys given more than
  * once (URLSearchParams reads the first). `pageKeys` are the page options this query may set: all of them in a link,
  * none in a message from a parent page.
  */

@@ -3,11 +3,11 @@ import { describe, expect, test } from 'vitest';
 import { formatNotice } from '../../src/i18n';
 import { en } from '../../src/i18n/en';
 import { FIVE_BAR_DEFAULT } from '../../src/model/FiveBarModel';
-import { fiveBarQuery } from '../../src/model/fiveBarQuery';
+import { FIVE_BAR_KEYS, fiveBarQuery } from '../../src/model/fiveBarQuery';
 import { pageOptionEntries, parsePageOptions } from '../../src/model/pageOptions';
-import { FIVE_BAR_KEYS, keyNotices, PAGE_KEYS, THREE_RRR_KEYS } from '../../src/model/queryKeys';
+import { keyNotices, PAGE_KEYS } from '../../src/model/queryKeys';
 import { ThreeRRRModel } from '../../src/model/ThreeRRRModel';
-import { threeRRRQuery } from '../../src/model/threeRRRQuery';
+import { THREE_RRR_KEYS, threeRRRQuery } from '../../src/model/threeRRRQuery';
 
 const say = (query: string, robot = 'five-bar', fromLink = true): string[] =>
   keyNotices(new URLSearchParams(query), robot, robot === '3rrr' ? THREE_RRR_KEYS : FIVE_BAR_KEYS, fromLink ? PAGE_KEYS : ['robot', 'preset']).map((n) =>
