@@ -1,68 +1,176 @@
-// Frame-work benchmark: scripted ~300-frame drags on a throttled phone; prints p50, p95 and frames over 16.7 ms per scenario.
+// Whole-frame benchmark: scripted touch drags on a throttled phone, measured from a Chromium trace as the renderer main thread's top-level task time per move, against the control page in the same run.
 import { readFileSync } from 'node:fs';
-import { test, type CDPSession, type Page } from '@playwright/test';
+import { test, type Browser, type CDPSession, type Page } from '@playwright/test';
+import { mainThreadTaskTime } from './traceTasks';
 
-type Scenario = { name: string; url: string; mode?: 'Inverse kinematics'; handle: string; path: (t: number) => { dx: number; dy: number } };
+type Kind = 'control' | 'input' | 'geometry' | 'tap';
+type Scenario = {
+  name: string;
+  kind: Kind;
+  url: string;
+  mode?: 'Inverse kinematics';
+  /** data-handle of what the finger grabs (or taps). */
+  handle: string;
+  /** Finger offset in CSS px at t ∈ (0, 1]. */
+  path: (t: number) => { dx: number; dy: number };
+};
 
-const FRAMES = 300;
+/** Moves per drag, one per two animation frames (issue 9). */
+const MOVES = 40;
+const TAPS = 10;
+const ROUNDS = Number(process.env.BENCH_ROUNDS ?? 3);
+/** Targets, as a ratio to the control page's figure in the same run (issue 9 §2). */
+const TARGET: Record<Exclude<Kind, 'control'>, number> = { input: 1.25, tap: 1.25, geometry: 1.75 };
+
+const loop = (ax: number, ay: number) => (t: number) => ({ dx: ax * Math.sin(2 * Math.PI * t), dy: ay * Math.sin(4 * Math.PI * t) });
+const circle = (r: number) => (t: number) => ({ dx: r * Math.sin(2 * Math.PI * t), dy: r * Math.cos(2 * Math.PI * t) - r });
+const FIVE = './?robot=five-bar&bench';
+const RRR = './?robot=3rrr&bench';
 /**
- * The control page (floor.html) does the least a drag frame can: one canvas line, one moved element, one text. Its
- * figures are this machine's floor under the same throttling, so the lab's figures can be read against it.
+ * The control page (floor.html) does the least a drag frame can: one canvas line, one moved element, one text. It is
+ * the yardstick: absolute times drift on these shared machines, ratios to it in the same run hold.
  */
 const CONTROL_URL = './bench-control.html';
-const scenarios: Scenario[] = [
-  { name: 'control: 1 line, 1 move, 1 text', url: CONTROL_URL, handle: 'control', path: (t) => ({ dx: 40 * Math.sin(2 * Math.PI * t), dy: 30 * Math.sin(4 * Math.PI * t) }) },
-  { name: 'five-bar forward: θ1 drag', url: './?robot=five-bar&bench', handle: 'θ1', path: (t) => ({ dx: 40 * Math.sin(2 * Math.PI * t), dy: 30 * Math.sin(4 * Math.PI * t) }) },
-  { name: 'five-bar forward: θ1θ2 drag', url: './?robot=five-bar&bench', handle: 'θ1θ2', path: (t) => ({ dx: 60 * Math.sin(2 * Math.PI * t), dy: 60 * Math.cos(2 * Math.PI * t) - 60 }) },
-  { name: 'five-bar inverse: P drag', url: './?robot=five-bar&bench', mode: 'Inverse kinematics', handle: 'P', path: (t) => ({ dx: 60 * Math.sin(2 * Math.PI * t), dy: 40 * Math.sin(4 * Math.PI * t) }) },
-  { name: 'five-bar geometry: B1 drag', url: './?robot=five-bar&bench', handle: 'B1', path: (t) => ({ dx: 30 * Math.sin(2 * Math.PI * t), dy: 30 * Math.sin(4 * Math.PI * t) }) },
-  // 3RRR (issue 3 §4): every forward frame solves the sextic, follows the roots and redraws p2 and the workspace at the new φ.
-  { name: '3RRR forward: θ1 drag, p2 shown', url: './?robot=3rrr&bench', handle: 'θ1', path: (t) => ({ dx: 30 * Math.sin(2 * Math.PI * t), dy: 25 * Math.sin(4 * Math.PI * t) }) },
-  { name: '3RRR inverse: G drag', url: './?robot=3rrr&bench', mode: 'Inverse kinematics', handle: 'G', path: (t) => ({ dx: 40 * Math.sin(2 * Math.PI * t), dy: 30 * Math.sin(4 * Math.PI * t) }) },
-  { name: '3RRR inverse: B drag', url: './?robot=3rrr&bench', mode: 'Inverse kinematics', handle: 'B', path: (t) => ({ dx: 25 * Math.sin(2 * Math.PI * t), dy: 25 * Math.cos(2 * Math.PI * t) - 25 }) },
-  { name: '3RRR geometry: D drag', url: './?robot=3rrr&bench', handle: 'D', path: (t) => ({ dx: 20 * Math.sin(2 * Math.PI * t), dy: 20 * Math.sin(4 * Math.PI * t) }) },
+const allScenarios: Scenario[] = [
+  { name: 'control page', kind: 'control', url: CONTROL_URL, handle: 'control', path: loop(40, 30) },
+  { name: 'five-bar θ1', kind: 'input', url: FIVE, handle: 'θ1', path: loop(40, 30) },
+  { name: 'five-bar θ2', kind: 'input', url: FIVE, handle: 'θ2', path: loop(40, 30) },
+  { name: 'five-bar θ1θ2 (p2)', kind: 'input', url: FIVE, handle: 'θ1θ2', path: circle(60) },
+  { name: 'five-bar P (inverse)', kind: 'input', url: FIVE, mode: 'Inverse kinematics', handle: 'P', path: loop(60, 40) },
+  { name: 'five-bar A2', kind: 'geometry', url: FIVE, handle: 'A2', path: loop(30, 30) },
+  { name: 'five-bar B1', kind: 'geometry', url: FIVE, handle: 'B1', path: loop(30, 30) },
+  { name: 'five-bar B2', kind: 'geometry', url: FIVE, handle: 'B2', path: loop(30, 30) },
+  { name: '3RRR θ1', kind: 'input', url: RRR, handle: 'θ1', path: loop(30, 25) },
+  { name: '3RRR θ2', kind: 'input', url: RRR, handle: 'θ2', path: loop(30, 25) },
+  { name: '3RRR θ3', kind: 'input', url: RRR, handle: 'θ3', path: loop(30, 25) },
+  { name: '3RRR G (inverse)', kind: 'input', url: RRR, mode: 'Inverse kinematics', handle: 'G', path: loop(40, 30) },
+  { name: '3RRR B (inverse)', kind: 'input', url: RRR, mode: 'Inverse kinematics', handle: 'B', path: circle(25) },
+  { name: '3RRR Q', kind: 'geometry', url: RRR, handle: 'Q', path: loop(20, 20) },
+  { name: '3RRR R', kind: 'geometry', url: RRR, handle: 'R', path: loop(20, 20) },
+  { name: '3RRR D', kind: 'geometry', url: RRR, handle: 'D', path: loop(20, 20) },
+  { name: '3RRR E', kind: 'geometry', url: RRR, handle: 'E', path: loop(20, 20) },
+  { name: '3RRR F', kind: 'geometry', url: RRR, handle: 'F', path: loop(20, 20) },
+  { name: '3RRR A', kind: 'geometry', url: RRR, handle: 'A', path: loop(20, 20) },
+  { name: '3RRR root tap', kind: 'tap', url: RRR, handle: 'root', path: () => ({ dx: 0, dy: 0 }) },
 ];
+/** BENCH_ONLY=regex keeps the scenarios whose name matches (the control page always runs): for quick A/B probes. */
+const only = process.env.BENCH_ONLY ? new RegExp(process.env.BENCH_ONLY) : null;
+const scenarios = allScenarios.filter((s) => s.kind === 'control' || !only || only.test(s.name));
 
-const percentile = (sorted: number[], p: number): number => sorted[Math.min(sorted.length - 1, Math.floor(p * sorted.length))] ?? Number.NaN;
+const median = (xs: number[]): number => {
+  const s = [...xs].sort((a, b) => a - b);
+  const m = s.length >> 1;
+  return s.length % 2 ? (s[m] as number) : ((s[m - 1] as number) + (s[m] as number)) / 2;
+};
 
-async function touchDrag(session: CDPSession, page: Page, x: number, y: number, s: Scenario): Promise<void> {
+async function frames(page: Page, n: number): Promise<void> {
+  await page.evaluate(
+    (count) =>
+      new Promise<void>((resolve) => {
+        let left = count;
+        const step = (): void => {
+          if (--left <= 0) resolve();
+          else requestAnimationFrame(step);
+        };
+        requestAnimationFrame(step);
+      }),
+    n,
+  );
+}
+
+/** Waits until the page has nothing left to do: a frame, then an idle period. */
+async function idle(page: Page): Promise<void> {
+  await frames(page, 2);
+  await page.evaluate(() => new Promise<void>((resolve) => requestIdleCallback(() => { resolve(); }, { timeout: 2000 })));
+}
+
+async function centre(page: Page, selector: string): Promise<{ x: number; y: number }> {
+  const box = await page.locator(selector).first().boundingBox();
+  if (!box) throw new Error(`no element ${selector}`);
+  return { x: box.x + box.width / 2, y: box.y + box.height / 2 };
+}
+
+async function drag(session: CDPSession, page: Page, s: Scenario): Promise<number> {
+  const { x, y } = await centre(page, `[data-handle="${s.handle}"]`);
   await session.send('Input.dispatchTouchEvent', { type: 'touchStart', touchPoints: [{ x, y, id: 1 }] });
-  for (let i = 1; i <= FRAMES; i++) {
-    const { dx, dy } = s.path(i / FRAMES);
+  for (let i = 1; i <= MOVES; i++) {
+    const { dx, dy } = s.path(i / MOVES);
     await session.send('Input.dispatchTouchEvent', { type: 'touchMove', touchPoints: [{ x: x + dx, y: y + dy, id: 1 }] });
-    // One move per frame, as a finger on a 60 Hz screen.
-    await page.evaluate(() => new Promise((resolve) => requestAnimationFrame(resolve)));
+    await frames(page, 2);
   }
   await session.send('Input.dispatchTouchEvent', { type: 'touchEnd', touchPoints: [] });
+  await idle(page);
+  return MOVES;
 }
 
-for (const s of scenarios) {
-  test(s.name, async ({ page }) => {
-    if (s.url === CONTROL_URL) {
-      const body = readFileSync(new URL('floor.html', import.meta.url), 'utf8');
-      // Served like the lab (cross-origin isolated, so performance.now() has the same 5 µs resolution).
-      await page.route('**/bench-control.html', (route) =>
-        route.fulfill({ body, headers: { 'Content-Type': 'text/html', 'Cross-Origin-Opener-Policy': 'same-origin', 'Cross-Origin-Embedder-Policy': 'require-corp' } }),
-      );
-    }
-    await page.goto(s.url);
-    if (s.mode) await page.getByRole('radio', { name: s.mode }).check();
-    // Drags start once the page has done its idle-time work (the JIT warm-up), as a student's first drag comes a moment
-    // after load; the frames of the drag itself are all measured, the first ones included.
-    await page.waitForFunction(() => (window as unknown as { __idleWorkDone?: boolean }).__idleWorkDone === true);
-    const session = await page.context().newCDPSession(page);
-    await session.send('Emulation.setCPUThrottlingRate', { rate: 4 });
-    const box = await page.locator(`[data-handle="${s.handle}"]`).boundingBox();
-    if (!box) throw new Error(`no handle ${s.handle}`);
-    await page.evaluate(() => {
-      (window as unknown as { __frameWork: number[] }).__frameWork.length = 0;
-    });
-    await touchDrag(session, page, box.x + box.width / 2, box.y + box.height / 2, s);
-    const frames = await page.evaluate(() => [...(window as unknown as { __frameWork: number[] }).__frameWork]);
-    const sorted = [...frames].sort((a, b) => a - b);
-    const over = frames.filter((ms) => ms > 16.7).length;
-    console.log(
-      `${s.name.padEnd(32)} frames ${String(frames.length).padStart(4)}  p50 ${percentile(sorted, 0.5).toFixed(2)} ms  p95 ${percentile(sorted, 0.95).toFixed(2)} ms  max ${(sorted[sorted.length - 1] ?? 0).toFixed(2)} ms  over 16.7 ms: ${over}`,
-    );
-  });
+/** Taps the root discs in turn (each tap selects another root), waiting until the page is idle after each. */
+async function taps(session: CDPSession, page: Page): Promise<number> {
+  for (let i = 0; i < TAPS; i++) {
+    const { x, y } = await centre(page, `[data-handle="root${(i % 6) + 1}"]`);
+    await session.send('Input.dispatchTouchEvent', { type: 'touchStart', touchPoints: [{ x, y, id: 1 }] });
+    await session.send('Input.dispatchTouchEvent', { type: 'touchEnd', touchPoints: [] });
+    await idle(page);
+  }
+  return TAPS;
 }
+
+type Measured = { wholeMs: number; scriptMs: number };
+
+async function measure(browser: Browser, page: Page, s: Scenario): Promise<Measured> {
+  await page.goto(s.url);
+  if (s.mode) await page.getByRole('radio', { name: s.mode }).check();
+  // Gestures start once the page has done its idle-time work (the JIT warm-up), as a student's first drag comes a
+  // moment after load; every frame of the gesture itself is measured, the first ones included.
+  await page.waitForFunction(() => (window as unknown as { __idleWorkDone?: boolean }).__idleWorkDone === true);
+  const session = await page.context().newCDPSession(page);
+  await session.send('Emulation.setCPUThrottlingRate', { rate: 4 });
+  await idle(page);
+  await page.evaluate(() => {
+    (window as unknown as { __frameWork: number[] }).__frameWork.length = 0;
+  });
+  await browser.startTracing(page, { categories: ['devtools.timeline', 'disabled-by-default-devtools.timeline'] });
+  const count = s.kind === 'tap' ? await taps(session, page) : await drag(session, page, s);
+  const trace = await browser.stopTracing();
+  const script = await page.evaluate(() => (window as unknown as { __frameWork: number[] }).__frameWork.reduce((a, b) => a + b, 0));
+  await session.send('Emulation.setCPUThrottlingRate', { rate: 1 });
+  await session.detach();
+  return { wholeMs: mainThreadTaskTime(JSON.parse(trace.toString('utf8')) as unknown) / count, scriptMs: script / count };
+}
+
+test('whole-frame cost per move, as a ratio to the control page', async ({ page, browser }) => {
+  test.setTimeout(60 * 60_000);
+  const body = readFileSync(new URL('floor.html', import.meta.url), 'utf8');
+  // Served like the lab (cross-origin isolated, so performance.now() has the same resolution).
+  await page.route('**/bench-control.html', (route) =>
+    route.fulfill({ body, headers: { 'Content-Type': 'text/html', 'Cross-Origin-Opener-Policy': 'same-origin', 'Cross-Origin-Embedder-Policy': 'require-corp' } }),
+  );
+  const whole = new Map<string, number[]>(scenarios.map((s) => [s.name, []]));
+  const script = new Map<string, number[]>(scenarios.map((s) => [s.name, []]));
+  for (let round = 0; round < ROUNDS; round++) {
+    for (const s of scenarios) {
+      const m = await measure(browser, page, s);
+      whole.get(s.name)?.push(m.wholeMs);
+      script.get(s.name)?.push(m.scriptMs);
+      if (process.env.BENCH_VERBOSE) console.log(`  ${s.name}: ${m.wholeMs.toFixed(2)} ms (script ${m.scriptMs.toFixed(2)})`);
+    }
+    console.log(`round ${String(round + 1)} of ${String(ROUNDS)} done`);
+  }
+  const control = median(whole.get('control page') ?? []);
+  const lines = [
+    `Whole frame: renderer main thread, top-level tasks per move (per tap), median of ${ROUNDS} interleaved rounds; CPU 4×, ${MOVES} moves / ${TAPS} taps`,
+    `${'scenario'.padEnd(22)} ${'ms/move'.padStart(8)} ${'× control'.padStart(10)} ${'target'.padStart(7)}    ${'script ms'.padStart(9)}  rounds (ms)`,
+  ];
+  let misses = 0;
+  for (const s of scenarios) {
+    const w = median(whole.get(s.name) ?? []);
+    const ratio = w / control;
+    const target = s.kind === 'control' ? undefined : TARGET[s.kind];
+    const ok = target === undefined || ratio <= target;
+    if (!ok) misses++;
+    lines.push(
+      `${s.name.padEnd(22)} ${w.toFixed(2).padStart(8)} ${ratio.toFixed(2).padStart(10)} ${(target ? `≤ ${target.toFixed(2)}` : '').padStart(7)} ${ok ? ' ok' : ' --'} ${median(script.get(s.name) ?? []).toFixed(2).padStart(9)}  ${(whole.get(s.name) ?? []).map((v) => v.toFixed(1)).join(' ')}`,
+    );
+  }
+  lines.push(misses === 0 ? 'every scenario meets its target' : `${misses} scenario(s) over target`);
+  console.log(lines.join('\n'));
+});

@@ -1,32 +1,12 @@
-// A HiDPI canvas panel with a static and a dynamic layer, a handle overlay, and pan/pinch/wheel zoom.
+// A HiDPI panel: a canvas for what only the view changes (grid), retained SVG layers for the curves and the moving robot, a handle overlay, and pan/pinch/wheel zoom.
 import type { Vec2 } from '../core';
 import { a11yWords } from './a11yWords';
 import { requestFrame } from './frameScheduler';
+import { VectorSketch, type Sketch } from './vectorSketch';
 import { ViewTransform, type Bounds } from './ViewTransform';
 
-/** A view-space rectangle (CSS px). */
-export type Rect = { x: number; y: number; w: number; h: number };
-
-/**
- * Draws one layer. A dynamic layer may return the rectangle it drew into: the next redraw then clears only
- * that rectangle, which matters on phones where a full-canvas clear at device resolution is most of a frame.
- */
-export type DrawLayer = (ctx: CanvasRenderingContext2D, t: ViewTransform, width: number, height: number) => Rect | undefined;
-
-/** The view rectangle covering `points` plus `margin` px on every side. */
-export function rectAround(points: readonly { x: number; y: number }[], margin: number): Rect {
-  let xMin = Infinity;
-  let yMin = Infinity;
-  let xMax = -Infinity;
-  let yMax = -Infinity;
-  for (const p of points) {
-    if (p.x < xMin) xMin = p.x;
-    if (p.x > xMax) xMax = p.x;
-    if (p.y < yMin) yMin = p.y;
-    if (p.y > yMax) yMax = p.y;
-  }
-  return { x: xMin - margin, y: yMin - margin, w: xMax - xMin + 2 * margin, h: yMax - yMin + 2 * margin };
-}
+/** Draws one layer, in CSS px of the panel (the canvas layer is scaled to device pixels, SVG needs no scaling). */
+export type DrawLayer = (ctx: Sketch, t: ViewTransform, width: number, height: number) => void;
 
 /** Arrow keys move the view (the camera), so the drawing moves the other way. */
 const PAN_KEYS: Record<string, [number, number]> = {
@@ -43,7 +23,14 @@ export type PanelOptions = {
   zoomable: boolean;
   /** The model rectangle shown by default and after "reset view". */
   home: () => Bounds;
+  /**
+   * What only the view changes (grid, axes, tick labels): a canvas, redrawn on pan, zoom and resize. Why the split:
+   * a changed canvas is rastered on the main thread and uploaded whole each frame, retained SVG only where it changed.
+   */
   drawStatic: DrawLayer;
+  /** What the design changes (workspace, singular curves): retained SVG under the robot, redrawn on invalidateCurves. */
+  drawCurves?: DrawLayer;
+  /** What every input change moves (bars, joints, markers): retained SVG, redrawn on invalidateDynamic. */
   drawDynamic: DrawLayer;
   /** Called after the view transform or size changed (handles reposition). */
   onViewChange: () => void;
@@ -54,6 +41,7 @@ export type PanelOptions = {
 
 /** Every panel, so a layout change elsewhere on the page (a notice above the panels) can drop their cached rects. */
 const panels = new Set<CanvasPanel>();
+const SVG = 'http://www.w3.org/2000/svg';
 
 /** Forgets every panel's cached page rectangle: call when something above or beside the panels changed size. */
 export function forgetPanelRects(): void {
@@ -67,16 +55,17 @@ export class CanvasPanel {
   width = 0;
   height = 0;
   private readonly staticCanvas: HTMLCanvasElement;
-  private readonly dynamicCanvas: HTMLCanvasElement;
+  private readonly vector: SVGSVGElement;
+  private readonly curves: VectorSketch;
+  private readonly dynamic: VectorSketch;
   private readonly pointers = new Map<number, Vec2>();
   private pinchDistance = 0;
   private viewTouched = false;
   private cachedRect: DOMRect | null = null;
-  private readonly contexts = new Map<HTMLCanvasElement, CanvasRenderingContext2D>();
-  /** What each layer last drew into, so the next redraw clears just that. */
-  private readonly drawn = new Map<HTMLCanvasElement, Rect>();
-  private readonly redrawStatic = (): void => { this.draw(this.staticCanvas, this.options.drawStatic); };
-  private readonly redrawDynamic = (): void => { this.draw(this.dynamicCanvas, this.options.drawDynamic); };
+  private context: CanvasRenderingContext2D | null = null;
+  private readonly redrawStatic = (): void => { this.drawCanvas(); };
+  private readonly redrawCurves = (): void => { this.drawVector(this.curves, this.options.drawCurves); };
+  private readonly redrawDynamic = (): void => { this.drawVector(this.dynamic, this.options.drawDynamic); };
   private readonly notifyView = (): void => { this.options.onViewChange(); };
 
   constructor(private readonly options: PanelOptions) {
@@ -84,11 +73,19 @@ export class CanvasPanel {
     this.element.className = `panel ${options.className}`;
     this.element.setAttribute('role', 'group');
     this.element.setAttribute('aria-label', options.label);
-    this.staticCanvas = this.makeCanvas();
-    this.dynamicCanvas = this.makeCanvas();
+    this.staticCanvas = document.createElement('canvas');
+    this.staticCanvas.setAttribute('aria-hidden', 'true');
+    this.vector = document.createElementNS(SVG, 'svg');
+    this.vector.setAttribute('class', 'panel-vector');
+    this.vector.setAttribute('aria-hidden', 'true');
+    const curves = document.createElementNS(SVG, 'g');
+    const dynamic = document.createElementNS(SVG, 'g');
+    this.vector.append(curves, dynamic);
+    this.curves = new VectorSketch(curves);
+    this.dynamic = new VectorSketch(dynamic);
     this.handleLayer = document.createElement('div');
     this.handleLayer.className = 'handle-layer';
-    this.element.append(this.staticCanvas, this.dynamicCanvas, this.handleLayer);
+    this.element.append(this.staticCanvas, this.vector, this.handleLayer);
     if (options.zoomable) {
       this.addResetButton(options.resetLabel ?? 'Reset view');
       this.listenKeys();
@@ -111,6 +108,10 @@ export class CanvasPanel {
 
   invalidateStatic(): void {
     requestFrame(this.redrawStatic);
+  }
+
+  invalidateCurves(): void {
+    requestFrame(this.redrawCurves);
   }
 
   invalidateDynamic(): void {
@@ -171,14 +172,9 @@ export class CanvasPanel {
 
   private viewChanged(): void {
     this.invalidateStatic();
+    this.invalidateCurves();
     this.invalidateDynamic();
     requestFrame(this.notifyView);
-  }
-
-  private makeCanvas(): HTMLCanvasElement {
-    const c = document.createElement('canvas');
-    c.setAttribute('aria-hidden', 'true');
-    return c;
   }
 
   private resize(): void {
@@ -194,27 +190,27 @@ export class CanvasPanel {
     this.width = w;
     this.height = h;
     const dpr = window.devicePixelRatio || 1;
-    this.drawn.clear();
-    for (const c of [this.staticCanvas, this.dynamicCanvas]) {
-      c.width = Math.max(1, Math.round(w * dpr));
-      c.height = Math.max(1, Math.round(h * dpr));
-    }
+    this.staticCanvas.width = Math.max(1, Math.round(w * dpr));
+    this.staticCanvas.height = Math.max(1, Math.round(h * dpr));
     if (first || !this.viewTouched) this.fitHome();
     else this.viewChanged();
   }
 
-  private draw(canvas: HTMLCanvasElement, layer: DrawLayer): void {
-    const ctx = this.contexts.get(canvas) ?? canvas.getContext('2d');
-    if (ctx) this.contexts.set(canvas, ctx);
+  private drawCanvas(): void {
+    this.context ??= this.staticCanvas.getContext('2d');
+    const ctx = this.context;
     if (!ctx || this.width === 0) return;
-    const dpr = canvas.width / this.width;
+    const dpr = this.staticCanvas.width / this.width;
     ctx.setTransform(dpr, 0, 0, dpr, 0, 0);
-    const dirty = this.drawn.get(canvas);
-    if (dirty && Number.isFinite(dirty.x + dirty.y + dirty.w + dirty.h)) ctx.clearRect(dirty.x, dirty.y, dirty.w, dirty.h);
-    else ctx.clearRect(0, 0, this.width, this.height);
-    const drawn = layer(ctx, this.transform, this.width, this.height);
-    if (drawn) this.drawn.set(canvas, drawn);
-    else this.drawn.delete(canvas);
+    ctx.clearRect(0, 0, this.width, this.height);
+    this.options.drawStatic(ctx, this.transform, this.width, this.height);
+  }
+
+  private drawVector(sketch: VectorSketch, layer: DrawLayer | undefined): void {
+    if (this.width === 0) return;
+    sketch.begin();
+    layer?.(sketch, this.transform, this.width, this.height);
+    sketch.end();
   }
 
   private addResetButton(label: string): void {
@@ -263,7 +259,7 @@ export class CanvasPanel {
   private listen(): void {
     const el = this.element;
     el.addEventListener('pointerdown', (e) => {
-      if (e.target !== this.dynamicCanvas && e.target !== this.handleLayer) return;
+      if (e.target !== this.staticCanvas && e.target !== this.handleLayer) return;
       el.setPointerCapture(e.pointerId);
       this.pointers.set(e.pointerId, this.local(e));
       if (this.pointers.size === 2) this.pinchDistance = this.pointerSpread();

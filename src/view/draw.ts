@@ -1,9 +1,10 @@
-// Canvas drawing primitives shared by every panel: arcs, polylines, bars, joints, and the two kinds of handle glyphs.
+// Drawing primitives shared by every panel (on a canvas or a retained SVG layer, through Sketch): arcs, polylines, bars, joints, and the two kinds of handle glyphs.
 import type { Arc, Vec2 } from '../core';
 import { NO_DASH, palette } from './palette';
+import type { Sketch } from './vectorSketch';
 import type { ViewTransform } from './ViewTransform';
 
-type Ctx = CanvasRenderingContext2D;
+type Ctx = Sketch;
 
 const TAU = 2 * Math.PI;
 /** Model → view without allocating a point (these run for every vertex of every frame). */

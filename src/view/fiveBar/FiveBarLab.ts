@@ -199,8 +199,8 @@ export class FiveBarLab implements LabController {
 
   private onChange(change: LabChange): void {
     if (change.geometry || change.mode) {
-      this.robotPanel.invalidateStatic();
-      this.joint.invalidateStatic();
+      this.robotPanel.invalidateCurves();
+      this.joint.invalidateCurves();
       this.selector.refresh(this.model.state.mode);
       this.element.dataset.mode = this.model.state.mode;
     }

@@ -1,7 +1,7 @@
 // Five-bar panel p2: the (θ1, θ2) square [−π, π]² with the red joint-space singular curves and the yellow point of the current angles.
 import { wrapAngle, type Vec2 } from '../../core';
 import type { FiveBarModel } from '../../model/FiveBarModel';
-import { CanvasPanel, rectAround } from '../CanvasPanel';
+import { CanvasPanel } from '../CanvasPanel';
 import { inputHandles, strokePolylines } from '../draw';
 import { Handle } from '../Handle';
 import { palette, SINGULAR_DASH } from '../palette';
@@ -66,15 +66,13 @@ export function fiveBarJointPanel(model: FiveBarModel, text: Catalogue, onDrag: 
       ctx.textAlign = 'right';
       ctx.textBaseline = 'middle';
       ctx.fillText('θ2', a.x - 3, t.toView({ x: 0, y: PI / 2 }).y);
-      ctx.save();
-      ctx.beginPath();
-      ctx.rect(a.x, a.y, b.x - a.x, b.y - a.y);
-      ctx.clip();
+    },
+    // The curves lie in the square [−π, π]² (the core splits them at ±π), so they need no clip.
+    drawCurves: (ctx, t) => {
       ctx.strokeStyle = palette.singular;
       ctx.lineWidth = 2;
       ctx.setLineDash(SINGULAR_DASH);
       strokePolylines(ctx, t, model.jointSingularCurves.map((c) => c.points));
-      ctx.restore();
     },
     drawDynamic: (ctx, t) => {
       if (model.state.mode === 'ik' && model.posture.closed) {
@@ -89,8 +87,6 @@ export function fiveBarJointPanel(model: FiveBarModel, text: Catalogue, onDrag: 
         }
       }
       inputHandles(ctx, t, [point()], 8);
-      const shown = [point(), ...(model.state.mode === 'ik' ? model.inverseSolutions.map(([a, b]) => ({ x: a, y: b })) : [])];
-      return rectAround(shown.map((q) => t.toView(q)), 14);
     },
   });
   handle = new Handle(panel, {

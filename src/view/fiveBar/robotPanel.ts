@@ -1,7 +1,7 @@
 // Five-bar panel p1: the robot in the XY plane, the blue workspace boundary, the red task-space singular curves (inverse mode), and its six handles.
 import { fiveBarA2, type Vec2 } from '../../core';
 import type { FiveBarModel } from '../../model/FiveBarModel';
-import { CanvasPanel, rectAround } from '../CanvasPanel';
+import { CanvasPanel } from '../CanvasPanel';
 import { baseJoints, geometryHandles, grid, inputHandles, joints, openEnds, strokeArcs, strokePolylines, strokeSegments } from '../draw';
 import { Handle, type HandleSpec } from '../Handle';
 import { addLegend } from '../Legend';
@@ -39,8 +39,8 @@ export function fiveBarRobotPanel(model: FiveBarModel, text: Catalogue, options:
     onViewChange: () => {
       for (const h of handles) h.refresh();
     },
-    drawStatic: (ctx, t, w, h) => {
-      grid(ctx, t, w, h);
+    drawStatic: grid,
+    drawCurves: (ctx, t) => {
       ctx.lineWidth = 2.5;
       ctx.strokeStyle = palette.workspace;
       ctx.setLineDash(NO_DASH);
@@ -79,7 +79,6 @@ export function fiveBarRobotPanel(model: FiveBarModel, text: Catalogue, options:
         geometryHandles(ctx, t, [p.A2], 8);
         geometryHandles(ctx, t, [p.B1, p.B2]);
       }
-      return rectAround([p.A1, p.A2, p.B1, p.B2, end1, end2, grip].map((q) => t.toView(q)), 24);
     },
   });
 

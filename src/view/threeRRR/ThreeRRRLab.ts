@@ -227,12 +227,12 @@ export class ThreeRRRLab implements LabController {
 
   private onChange(change: LabChange): void {
     if (change.geometry) {
-      // p1's static layer is the base triangle PQR: redrawn only when Q or R moved, not on every drag of D, E, F or A.
+      // p1's curves layer is the base triangle PQR: redrawn only when Q or R moved, not on every drag of D, E, F or A.
       const { Qx, Rx, Ry } = this.model.state.geometry;
       const base = this.drawnBase;
       if (base[0] !== Qx || base[1] !== Rx || base[2] !== Ry) {
         this.drawnBase = [Qx, Rx, Ry];
-        this.robotPanel.invalidateStatic();
+        this.robotPanel.invalidateCurves();
       }
     }
     if (change.geometry || change.mode) {

@@ -5,7 +5,6 @@ import type { TrackedRoot } from '../../model/threeRRRPosture';
 import { CanvasPanel } from '../CanvasPanel';
 import { Handle } from '../Handle';
 import { palette } from '../palette';
-import { drawText, type TextStyle } from '../textSprites';
 import type { Catalogue } from '../../i18n/en';
 import { rootColour, rootName } from './rootStyle';
 
@@ -15,9 +14,7 @@ export const IM_RANGE = PI / 2;
 const DEG = PI / 180;
 /** Text on the root discs: black, except on the dark blue one. */
 const NUMBER_INK = ['#000000', '#000000', '#000000', '#ffffff', '#000000', '#000000'] as const;
-const BLACK_NUMBER: TextStyle = { font: '700 11px system-ui, sans-serif', size: 11, colour: '#000000' };
-/** The root numbers as sprites (redrawn every frame while a crank turns), one style per ink. */
-const NUMBER_STYLES: readonly TextStyle[] = NUMBER_INK.map((colour) => ({ font: '700 11px system-ui, sans-serif', size: 11, colour }));
+const NUMBER_FONT = '700 11px system-ui, sans-serif';
 
 /** Where a root sits in the panel (model units = radians), and whether it was pinned to the border. */
 export function rootPoint(root: TrackedRoot): Vec2 & { pinned: boolean } {
@@ -149,7 +146,7 @@ export function complexPlanePanel(
       ctx.textBaseline = 'middle';
       ctx.fillText(text.imAxis, a.x - 3, t.toView({ x: 0, y: IM_RANGE / 2 }).y);
     },
-    drawDynamic: (ctx, t, w) => {
+    drawDynamic: (ctx, t) => {
       const roots = model.roots;
       const chosen = model.chosenSlot;
       ctx.lineWidth = 1.5;
@@ -187,7 +184,11 @@ export function complexPlanePanel(
         ctx.fill();
         ctx.strokeStyle = palette.bar;
         ctx.stroke();
-        drawText(ctx, String(root.slot + 1), v.x, v.y + 0.5, NUMBER_STYLES[root.slot] ?? BLACK_NUMBER, ctx.canvas.width / w);
+        ctx.font = NUMBER_FONT;
+        ctx.textAlign = 'center';
+        ctx.textBaseline = 'middle';
+        ctx.fillStyle = NUMBER_INK[root.slot] ?? '#000000';
+        ctx.fillText(String(root.slot + 1), v.x, v.y + 0.5);
       }
       const current = roots[chosen];
       if (current) {
@@ -196,7 +197,6 @@ export function complexPlanePanel(
         ctx.strokeStyle = '#000000';
         ctx.strokeRect(v.x - 13, v.y - 13, 26, 26);
       }
-      return undefined;
     },
   });
   for (let slot = 0; slot < 6; slot++) {

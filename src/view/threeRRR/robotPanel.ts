@@ -1,13 +1,13 @@
 // 3RRR panel p1: the robot in the XY plane, the blue constant-orientation workspace at the current φ, the singularity aid, and its eleven handles.
 import type { Arc, Vec2 } from '../../core';
 import type { ThreeRRRModel } from '../../model/ThreeRRRModel';
-import { CanvasPanel, rectAround } from '../CanvasPanel';
+import { CanvasPanel } from '../CanvasPanel';
 import { baseJoints, geometryHandles, grid, inputHandles, joints, openEnds, strokeArcs, strokeSegments } from '../draw';
 import { Handle, type HandleSpec } from '../Handle';
-import { drawText, type TextStyle } from '../textSprites';
 import { addLegend } from '../Legend';
 import { AID_DASH, BROKEN_DASH, NO_DASH, palette } from '../palette';
 import type { Bounds, ViewTransform } from '../ViewTransform';
+import type { Sketch } from '../vectorSketch';
 import type { Catalogue } from '../../i18n/en';
 
 const DEG = Math.PI / 180;
@@ -36,21 +36,28 @@ function home(model: ThreeRRRModel): Bounds {
   return { xMin: Math.min(...xs) - pad, xMax: Math.max(...xs) + pad, yMin: Math.min(...ys) - pad, yMax: Math.max(...ys) + pad };
 }
 
-const LABEL: TextStyle = { font: '600 12px system-ui, sans-serif', size: 12, colour: palette.text };
+const LABEL_FONT = '600 12px system-ui, sans-serif';
 
-/** A label a little outside the robot, away from `centre` (a sprite: the moving labels are redrawn every frame). */
-function label(ctx: CanvasRenderingContext2D, t: ViewTransform, p: Vec2, centre: Vec2, text: string, width: number): void {
+/** Text style of the joint labels, set once before a run of `label` calls. */
+function labelStyle(ctx: Sketch): void {
+  ctx.font = LABEL_FONT;
+  ctx.fillStyle = palette.text;
+  ctx.textAlign = 'center';
+  ctx.textBaseline = 'middle';
+}
+
+/** A label a little outside the robot, away from `centre`. */
+function label(ctx: Sketch, t: ViewTransform, p: Vec2, centre: Vec2, text: string): void {
   const v = t.toView(p);
   const c = t.toView(centre);
   const dx = v.x - c.x;
   const dy = v.y - c.y;
   const n = Math.hypot(dx, dy) || 1;
-  drawText(ctx, text, v.x + (15 * dx) / n, v.y + (15 * dy) / n, LABEL, ctx.canvas.width / width);
+  ctx.fillText(text, v.x + (15 * dx) / n, v.y + (15 * dy) / n);
 }
 
 export function threeRRRRobotPanel(model: ThreeRRRModel, text: Catalogue, options: RobotPanelOptions): { panel: CanvasPanel; handles: Handle[] } {
   const handles: Handle[] = [];
-  const extremes: Vec2[] = [];
   const panel = new CanvasPanel({
     className: 'panel-robot',
     label: text.robotPanel,
@@ -60,16 +67,17 @@ export function threeRRRRobotPanel(model: ThreeRRRModel, text: Catalogue, option
     onViewChange: () => {
       for (const h of handles) h.refresh();
     },
-    // The base (triangle PQR and its labels) only moves with the design, so it lives on the static layer.
-    drawStatic: (ctx, t, w, h) => {
-      grid(ctx, t, w, h);
+    drawStatic: grid,
+    // The base (triangle PQR and its labels) only moves with the design: the curves layer.
+    drawCurves: (ctx, t) => {
       const p = model.posture;
       strokeSegments(ctx, t, [[p.P, p.Q], [p.Q, p.R], [p.R, p.P]], palette.axis, 2, [4, 4]);
       ctx.setLineDash(NO_DASH);
       const centre = { x: (p.P.x + p.Q.x + p.R.x) / 3, y: (p.P.y + p.Q.y + p.R.y) / 3 };
-      label(ctx, t, p.P, centre, 'P', w);
-      label(ctx, t, p.Q, centre, 'Q', w);
-      label(ctx, t, p.R, centre, 'R', w);
+      labelStyle(ctx);
+      label(ctx, t, p.P, centre, 'P');
+      label(ctx, t, p.Q, centre, 'Q');
+      label(ctx, t, p.R, centre, 'R');
     },
     // The workspace depends on φ, which changes on nearly every frame, so it is drawn with the robot (cleared by dirty rect).
     drawDynamic: (ctx, t, w, h) => {
@@ -111,18 +119,13 @@ export function threeRRRRobotPanel(model: ThreeRRRModel, text: Catalogue, option
         geometryHandles(ctx, t, [p.D, p.E, p.F, p.A]);
       }
 
-      label(ctx, t, p.D, p.G, 'D', w);
-      label(ctx, t, p.E, p.G, 'E', w);
-      label(ctx, t, p.F, p.G, 'F', w);
-      label(ctx, t, p.A, p.G, 'A', w);
-      label(ctx, t, p.B, p.G, 'B', w);
-      label(ctx, t, p.C, p.G, 'C', w);
-
-      if (aid) return undefined;
-      extremes.length = 0;
-      for (const arc of arcs) arcExtremes(arc, extremes);
-      extremes.push(p.P, p.Q, p.R, p.D, p.E, p.F, p.A, p.B, p.C, p.ends[0], p.ends[1], p.ends[2]);
-      return rectAround(extremes.map((q) => t.toView(q)), 28);
+      labelStyle(ctx);
+      label(ctx, t, p.D, p.G, 'D');
+      label(ctx, t, p.E, p.G, 'E');
+      label(ctx, t, p.F, p.G, 'F');
+      label(ctx, t, p.A, p.G, 'A');
+      label(ctx, t, p.B, p.G, 'B');
+      label(ctx, t, p.C, p.G, 'C');
     },
   });
 
@@ -215,7 +218,7 @@ export function threeRRRRobotPanel(model: ThreeRRRModel, text: Catalogue, option
   return { panel, handles };
 }
 
-function drawPlatform(ctx: CanvasRenderingContext2D, t: ViewTransform, A: Vec2, B: Vec2, C: Vec2, solid: boolean): void {
+function drawPlatform(ctx: Sketch, t: ViewTransform, A: Vec2, B: Vec2, C: Vec2, solid: boolean): void {
   const a = t.toView(A);
   const b = t.toView(B);
   const c = t.toView(C);
@@ -237,7 +240,7 @@ function drawPlatform(ctx: CanvasRenderingContext2D, t: ViewTransform, A: Vec2, 
 }
 
 /** Lines DA, EB, FC extended across the panel, and a ring where they (nearly) meet. */
-function drawAid(ctx: CanvasRenderingContext2D, t: ViewTransform, lines: readonly (readonly [Vec2, Vec2])[], point: Vec2 | null, w: number, h: number): void {
+function drawAid(ctx: Sketch, t: ViewTransform, lines: readonly (readonly [Vec2, Vec2])[], point: Vec2 | null, w: number, h: number): void {
   const reach = 2 * Math.hypot(w, h);
   ctx.save();
   ctx.strokeStyle = palette.singularAid;
