@@ -49,9 +49,15 @@ function stateChanged(): void {
 }
 
 let publishedQuery = '';
+/** Only a lab in a frame has a parent page to tell during a drag; on its own page nothing needs the query until the finger lifts. */
+const embeddedInFrame = window.parent !== window;
 
 function publishState(): void {
   stateTimer = undefined;
+  if (shell.active?.dragging && !embeddedInFrame) {
+    stateTimer = window.setTimeout(publishState, 200);
+    return;
+  }
   const query = `?${currentQuery()}`;
   if (query !== publishedQuery) {
     publishedQuery = query;

@@ -114,7 +114,7 @@ async function taps(session: CDPSession, page: Page): Promise<number> {
   return TAPS;
 }
 
-type Measured = { wholeMs: number; scriptMs: number };
+type Measured = { wholeMs: number; cpuMs: number; scriptMs: number };
 
 async function measure(browser: Browser, page: Page, s: Scenario): Promise<Measured> {
   await page.goto(s.url);
@@ -134,7 +134,8 @@ async function measure(browser: Browser, page: Page, s: Scenario): Promise<Measu
   const script = await page.evaluate(() => (window as unknown as { __frameWork: number[] }).__frameWork.reduce((a, b) => a + b, 0));
   await session.send('Emulation.setCPUThrottlingRate', { rate: 1 });
   await session.detach();
-  return { wholeMs: mainThreadTaskTime(JSON.parse(trace.toString('utf8')) as unknown) / count, scriptMs: script / count };
+  const tasks = mainThreadTaskTime(JSON.parse(trace.toString('utf8')) as unknown);
+  return { wholeMs: tasks.wall / count, cpuMs: tasks.cpu / count, scriptMs: script / count };
 }
 
 test('whole-frame cost per move, as a ratio to the control page', async ({ page, browser }) => {
@@ -146,19 +147,22 @@ test('whole-frame cost per move, as a ratio to the control page', async ({ page,
   );
   const whole = new Map<string, number[]>(scenarios.map((s) => [s.name, []]));
   const script = new Map<string, number[]>(scenarios.map((s) => [s.name, []]));
+  const cpu = new Map<string, number[]>(scenarios.map((s) => [s.name, []]));
   for (let round = 0; round < ROUNDS; round++) {
     for (const s of scenarios) {
       const m = await measure(browser, page, s);
       whole.get(s.name)?.push(m.wholeMs);
       script.get(s.name)?.push(m.scriptMs);
-      if (process.env.BENCH_VERBOSE) console.log(`  ${s.name}: ${m.wholeMs.toFixed(2)} ms (script ${m.scriptMs.toFixed(2)})`);
+      cpu.get(s.name)?.push(m.cpuMs);
+      if (process.env.BENCH_VERBOSE) console.log(`  ${s.name}: ${m.wholeMs.toFixed(2)} ms (cpu ${m.cpuMs.toFixed(2)}, script ${m.scriptMs.toFixed(2)})`);
     }
     console.log(`round ${String(round + 1)} of ${String(ROUNDS)} done`);
   }
   const control = median(whole.get('control page') ?? []);
+  const controlCpu = median(cpu.get('control page') ?? []);
   const lines = [
     `Whole frame: renderer main thread, top-level tasks per move (per tap), median of ${ROUNDS} interleaved rounds; CPU 4×, ${MOVES} moves / ${TAPS} taps`,
-    `${'scenario'.padEnd(22)} ${'ms/move'.padStart(8)} ${'× control'.padStart(10)} ${'target'.padStart(7)}    ${'script ms'.padStart(9)}  rounds (ms)`,
+    `${'scenario'.padEnd(22)} ${'ms/move'.padStart(8)} ${'× control'.padStart(10)} ${'target'.padStart(7)}    ${'cpu ×'.padStart(6)} ${'script ms'.padStart(9)}  rounds (ms)`,
   ];
   let misses = 0;
   for (const s of scenarios) {
@@ -168,7 +172,7 @@ test('whole-frame cost per move, as a ratio to the control page', async ({ page,
     const ok = target === undefined || ratio <= target;
     if (!ok) misses++;
     lines.push(
-      `${s.name.padEnd(22)} ${w.toFixed(2).padStart(8)} ${ratio.toFixed(2).padStart(10)} ${(target ? `≤ ${target.toFixed(2)}` : '').padStart(7)} ${ok ? ' ok' : ' --'} ${median(script.get(s.name) ?? []).toFixed(2).padStart(9)}  ${(whole.get(s.name) ?? []).map((v) => v.toFixed(1)).join(' ')}`,
+      `${s.name.padEnd(22)} ${w.toFixed(2).padStart(8)} ${ratio.toFixed(2).padStart(10)} ${(target ? `≤ ${target.toFixed(2)}` : '').padStart(7)} ${ok ? ' ok' : ' --'} ${(median(cpu.get(s.name) ?? []) / controlCpu).toFixed(2).padStart(6)} ${median(script.get(s.name) ?? []).toFixed(2).padStart(9)}  ${(whole.get(s.name) ?? []).map((v) => v.toFixed(1)).join(' ')}`,
     );
   }
   lines.push(misses === 0 ? 'every scenario meets its target' : `${misses} scenario(s) over target`);
