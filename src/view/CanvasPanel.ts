@@ -1,5 +1,6 @@
 // A HiDPI panel: a canvas for what only the view changes (grid), retained SVG layers for the curves and the moving robot, a handle overlay, and pan/pinch/wheel zoom.
 import type { Vec2 } from '../core';
+import { pickHandle, type Handle } from './Handle';
 import { a11yWords } from './a11yWords';
 import { requestFrame } from './frameScheduler';
 import { VectorSketch, type Sketch } from './vectorSketch';
@@ -59,6 +60,7 @@ export class CanvasPanel {
   private readonly curves: VectorSketch;
   private readonly dynamic: VectorSketch;
   private readonly pointers = new Map<number, Vec2>();
+  private readonly handles: Handle[] = [];
   private pinchDistance = 0;
   private viewTouched = false;
   private cachedRect: DOMRect | null = null;
@@ -104,6 +106,18 @@ export class CanvasPanel {
       },
       { passive: true, capture: true },
     );
+  }
+
+  /** Puts a handle's target on this panel; presses on any of them are picked among all (see pickHandle). */
+  addHandle(handle: Handle): void {
+    this.handles.push(handle);
+    this.handleLayer.append(handle.element);
+  }
+
+  /** The handle a press at this client point means: the drawn centre nearest to it among the targets that hold it. */
+  pick(clientX: number, clientY: number): Handle | null {
+    const r = this.rect();
+    return pickHandle(this.handles, clientX - r.left, clientY - r.top);
   }
 
   invalidateStatic(): void {

@@ -5,10 +5,14 @@ import { a11yWords } from './a11yWords';
 import { timedInput } from './frameScheduler';
 
 export type HandleRole = 'drag' | 'tap' | 'inactive';
+/** What a handle stands for: an input (yellow), a design parameter (magenta) or a forward root (a disc in p2). */
+export type HandleKind = 'input' | 'geometry' | 'root';
 
 export type HandleSpec = {
   /** Accessible name, e.g. "θ1" or "B1"; also what tests look the handle up by. */
   name: string;
+  /** Input by default; on a near tie under the finger an input wins over a geometry handle (issue 10). */
+  kind?: HandleKind;
   /** Accessible name when it changes with the state (e.g. a root's φ); `name` stays the stable data-handle key. */
   label?: () => string;
   /** Where the handle sits, in the panel's model coordinates. */
@@ -27,6 +31,33 @@ export type HandleSpec = {
 
 /** Pointer travel (CSS px) under which a press counts as a tap. */
 const TAP_SLOP = 8;
+/** Centres whose distances to the pointer differ by less than this (CSS px) are a tie, broken by kind. */
+const TIE_PX = 4;
+
+/**
+ * Of the handles whose target contains the point (view px), the one whose drawn centre is nearest; on a near tie an
+ * input beats a geometry handle. Targets overlap (44 px discs around centres a few px apart on a phone), and the
+ * element on top in DOM order is not what the finger meant: the drawn centre nearest to it is.
+ */
+export function pickHandle(handles: readonly Handle[], x: number, y: number): Handle | null {
+  let best: Handle | null = null;
+  let bestDistance = Infinity;
+  const candidates: { handle: Handle; distance: number }[] = [];
+  for (const h of handles) {
+    const c = h.centre();
+    if (!c || h.spec.role() === 'inactive') continue;
+    const distance = Math.hypot(x - c.x, y - c.y);
+    if (distance > h.targetRadius()) continue;
+    candidates.push({ handle: h, distance });
+    if (distance < bestDistance) {
+      bestDistance = distance;
+      best = h;
+    }
+  }
+  if (!best || best.spec.kind !== 'geometry') return best;
+  const input = candidates.filter((c) => c.handle.spec.kind !== 'geometry' && c.distance - bestDistance < TIE_PX).sort((a, b) => a.distance - b.distance)[0];
+  return input ? input.handle : best;
+}
 
 const KEY_STEPS: Record<string, [number, number]> = {
   ArrowLeft: [-1, 0],
@@ -42,6 +73,7 @@ export class Handle {
   private moved = false;
   private dragStarted = false;
   private activePointer: number | null = null;
+  private radius: number | undefined;
   private readonly shown = { x: Number.NaN, y: Number.NaN, role: '', hint: '', label: '', tabbable: null as boolean | null };
 
   constructor(
@@ -53,10 +85,24 @@ export class Handle {
     el.setAttribute('role', 'button');
     el.setAttribute('aria-label', spec.name);
     el.dataset.handle = spec.name;
+    if (spec.kind === 'geometry') el.classList.add('handle-geometry');
+    else if (spec.kind === 'root') el.classList.add('handle-root');
     this.element = el;
-    panel.handleLayer.append(el);
+    panel.addHandle(this);
     this.listen();
     this.refresh();
+  }
+
+  /** The drawn centre in view px, or null while the handle is off the panel. */
+  centre(): Vec2 | null {
+    if (this.shown.x <= -9000 || !Number.isFinite(this.shown.x)) return null;
+    return { x: this.shown.x / 10, y: this.shown.y / 10 };
+  }
+
+  /** Half the target's size (44 px, 48 on coarse pointers: the CSS sets it). */
+  targetRadius(): number {
+    this.radius ??= this.element.offsetWidth / 2 || 22;
+    return this.radius;
   }
 
   /** Moves the target over its point and updates its role (called once per frame when something changed). */
@@ -100,24 +146,31 @@ export class Handle {
     }
   }
 
+  /** A press picked for this handle (by the panel: maybe on another handle's element). */
+  press(e: PointerEvent): void {
+    const role = this.spec.role();
+    if (role === 'inactive' || this.activePointer !== null) return;
+    e.preventDefault();
+    e.stopPropagation();
+    this.element.setPointerCapture(e.pointerId);
+    this.activePointer = e.pointerId;
+    this.pressStart = { x: e.clientX, y: e.clientY };
+    this.moved = false;
+    this.panel.holdRect(true);
+    const at = this.panel.modelAt(e.clientX, e.clientY);
+    const p = this.spec.position();
+    this.grabOffset = { x: p.x - at.x, y: p.y - at.y };
+    this.dragStarted = role === 'drag';
+    if (this.dragStarted) this.spec.dragState?.(true);
+    this.element.classList.add('active');
+  }
+
   private listen(): void {
     const el = this.element;
     el.addEventListener('pointerdown', (e) => {
-      const role = this.spec.role();
-      if (role === 'inactive' || this.activePointer !== null) return;
-      e.preventDefault();
-      e.stopPropagation();
-      el.setPointerCapture(e.pointerId);
-      this.activePointer = e.pointerId;
-      this.pressStart = { x: e.clientX, y: e.clientY };
-      this.moved = false;
-      this.panel.holdRect(true);
-      const at = this.panel.modelAt(e.clientX, e.clientY);
-      const p = this.spec.position();
-      this.grabOffset = { x: p.x - at.x, y: p.y - at.y };
-      this.dragStarted = role === 'drag';
-      if (this.dragStarted) this.spec.dragState?.(true);
-      el.classList.add('active');
+      // The press goes to the handle drawn nearest under the finger, which may be another than the element hit.
+      const picked = this.panel.pick(e.clientX, e.clientY) ?? this;
+      picked.press(e);
     });
     el.addEventListener('pointermove', (e) => {
       if (e.pointerId !== this.activePointer || !this.pressStart) return;

@@ -141,6 +141,7 @@ export function fiveBarRobotPanel(model: FiveBarModel, text: Catalogue, options:
     },
     {
       name: 'A2',
+      kind: 'geometry',
       position: () => model.posture.A2,
       role: geometryRole,
       hint: () => text.hintDragGeometry,
@@ -150,6 +151,7 @@ export function fiveBarRobotPanel(model: FiveBarModel, text: Catalogue, options:
     },
     {
       name: 'B1',
+      kind: 'geometry',
       position: () => model.posture.B1,
       role: geometryRole,
       hint: () => text.hintDragGeometry,
@@ -162,6 +164,7 @@ export function fiveBarRobotPanel(model: FiveBarModel, text: Catalogue, options:
     },
     {
       name: 'B2',
+      kind: 'geometry',
       position: () => model.posture.B2,
       role: geometryRole,
       hint: () => text.hintDragGeometry,
@@ -174,9 +177,6 @@ export function fiveBarRobotPanel(model: FiveBarModel, text: Catalogue, options:
     },
   ];
   for (const spec of specs) handles.push(new Handle(panel, spec));
-  for (const h of handles) {
-    if (['A2', 'B1', 'B2'].includes(h.spec.name)) h.element.classList.add('handle-geometry');
-  }
   addLegend(panel, text, [
     { kind: 'workspace' },
     { kind: 'singular', only: 'ik' },

@@ -91,7 +91,9 @@ export function complexPlanePanel(
   const panel = new CanvasPanel({
     className: 'panel-complex',
     label: text.complexPanel,
-    zoomable: false,
+    // Zooms and pans like p1: near-double roots (1e-4 apart at a singularity) can only be told apart zoomed in.
+    zoomable: true,
+    resetLabel: text.resetView,
     home: () => ({ xMin: -PI * 1.17, xMax: PI * 1.05, yMin: -IM_RANGE * 1.3, yMax: IM_RANGE * 1.08 }),
     onViewChange: () => {
       for (const h of handles) h.refresh();
@@ -204,6 +206,7 @@ export function complexPlanePanel(
     handles.push(
       new Handle(panel, {
         name: `root${slot + 1}`,
+        kind: 'root',
         label: () => {
           const now = performance.now();
           if (dragging() && names[slot] !== '' && now - (namedAt[slot] ?? 0) < LABEL_INTERVAL_MS) return names[slot] ?? '';
@@ -225,6 +228,5 @@ export function complexPlanePanel(
       }),
     );
   }
-  for (const h of handles) h.element.classList.add('handle-root');
   return { panel, handles };
 }

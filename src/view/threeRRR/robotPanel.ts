@@ -163,6 +163,7 @@ export function threeRRRRobotPanel(model: ThreeRRRModel, text: Catalogue, option
 
   const geometry = (name: string, position: () => Vec2, move: (q: Vec2) => boolean): HandleSpec => ({
     name,
+    kind: 'geometry',
     position,
     role: geometryRole,
     hint: () => text.hintDragGeometry,
@@ -211,9 +212,6 @@ export function threeRRRRobotPanel(model: ThreeRRRModel, text: Catalogue, option
     geometry('A', () => model.posture.A, (q) => model.moveA(q)),
   ];
   for (const spec of specs) handles.push(new Handle(panel, spec));
-  for (const h of handles) {
-    if (['Q', 'R', 'D', 'E', 'F', 'A'].includes(h.spec.name)) h.element.classList.add('handle-geometry');
-  }
   addLegend(panel, text, [{ kind: 'workspace' }, { kind: 'input' }, ...(options.geometryLocked() ? [] : [{ kind: 'geometry' } as const]), { kind: 'broken' }, { kind: 'aid' }]);
   return { panel, handles };
 }

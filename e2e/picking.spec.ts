@@ -1,0 +1,104 @@
+// Issue 10 §1: the thing under the finger is the thing picked — the drawn centre nearest the press, inputs winning near ties; p2 zooms like p1.
+import { expect, test, type Page } from '@playwright/test';
+import { drag, settle, tap, usesTouch, type Point } from './support/gestures';
+import { handleCentre, readValue, watchConsole } from './support/lab';
+
+const lab = '.lab:not([hidden])';
+
+/** Presses (touch or mouse) at a point and reports which handle took the press, then lets go. */
+async function pressedHandle(page: Page, at: Point): Promise<string | null> {
+  if (usesTouch()) {
+    const session = await page.context().newCDPSession(page);
+    await session.send('Input.dispatchTouchEvent', { type: 'touchStart', touchPoints: [{ x: at.x, y: at.y, id: 1 }] });
+    const name = await page.locator(`${lab} .handle.active`).getAttribute('data-handle', { timeout: 2000 }).catch(() => null);
+    await session.send('Input.dispatchTouchEvent', { type: 'touchCancel', touchPoints: [] });
+    await session.detach();
+    return name;
+  }
+  await page.mouse.move(at.x, at.y);
+  await page.mouse.down();
+  const name = await page.locator(`${lab} .handle.active`).getAttribute('data-handle', { timeout: 2000 }).catch(() => null);
+  await page.mouse.up();
+  return name;
+}
+
+const root = async (page: Page): Promise<string | null> => page.locator(`${lab} .branch-line`).getAttribute('data-root');
+
+for (const url of ['./?robot=3rrr', './?robot=3rrr&preset=six-real']) {
+  test(`${url}: a tap on disc k selects root k, for every k`, async ({ page }) => {
+    const errors = watchConsole(page);
+    await page.goto(url);
+    for (const k of [1, 2, 3, 4, 5, 6]) {
+      await tap(page, await handleCentre(page, `root${String(k)}`));
+      expect(await root(page), `tap on disc ${String(k)}`).toBe(String(k));
+    }
+    expect(errors).toEqual([]);
+  });
+}
+
+/** Every handle that takes a press, pressed at its drawn centre, is the one picked. */
+for (const url of ['./?robot=five-bar&t1=5&t2=60', './?robot=five-bar', './?robot=five-bar&mode=ik', './?robot=3rrr', './?robot=3rrr&mode=ik']) {
+  test(`${url}: a press at each handle's drawn centre picks that handle`, async ({ page }) => {
+    await page.goto(url);
+    await settle(page);
+    const names = await page
+      .locator(`${lab} .panel-robot .handle:not([data-role="inactive"])`)
+      .evaluateAll((els) => els.map((e) => e.getAttribute('data-handle') ?? ''));
+    expect(names.length).toBeGreaterThan(4);
+    const panel = await page.locator(`${lab} .panel-robot`).boundingBox();
+    if (!panel) throw new Error('no robot panel');
+    let pressed = 0;
+    for (const name of names) {
+      const at = await handleCentre(page, name);
+      // A handle drawn outside the panel's visible part cannot be pressed there.
+      if (at.x < panel.x || at.y < panel.y || at.x > panel.x + panel.width || at.y > panel.y + panel.height) continue;
+      expect(await pressedHandle(page, at), `press at ${name}'s centre`).toBe(name);
+      pressed++;
+    }
+    expect(pressed).toBeGreaterThan(4);
+  });
+}
+
+test('five-bar t1=5, t2=60: a drag from A2 moves A2 (b changes, L1 stays)', async ({ page }) => {
+  await page.goto('./?robot=five-bar&t1=5&t2=60');
+  const before = { b: await readValue(page, 'b'), L1: await readValue(page, 'L1') };
+  const at = await handleCentre(page, 'A2');
+  await drag(page, at, { x: at.x + 30, y: at.y });
+  expect(await readValue(page, 'L1')).toBe(before.L1);
+  expect(await readValue(page, 'b')).toBeGreaterThan(before.b + 0.05);
+});
+
+test('between an input and a geometry handle a few px apart, each centre picks its own handle; on a tie the input wins', async ({ page }) => {
+  // Phone landscape puts θ1 and B1 about 25 px apart; a short crank makes it so on every screen.
+  await page.goto('./?robot=five-bar&L1=0.25&t1=90&t2=60');
+  await settle(page);
+  const crank = await handleCentre(page, 'θ1');
+  const elbow = await handleCentre(page, 'B1');
+  const gap = Math.hypot(crank.x - elbow.x, crank.y - elbow.y);
+  expect(gap).toBeLessThan(44);
+  expect(await pressedHandle(page, crank)).toBe('θ1');
+  expect(await pressedHandle(page, elbow)).toBe('B1');
+  // At the midpoint the two centres are equally far: the input wins.
+  expect(await pressedHandle(page, { x: (crank.x + elbow.x) / 2, y: (crank.y + elbow.y) / 2 })).toBe('θ1');
+});
+
+test('the complex φ plane zooms and pans, and reset view brings it back', async ({ page }) => {
+  await page.goto('./?robot=3rrr');
+  const panel = page.locator(`${lab} .panel-complex`);
+  const box = await panel.boundingBox();
+  if (!box) throw new Error('no complex panel');
+  const before = await handleCentre(page, 'root1');
+  // Keyboard zoom: the panel is a tab stop.
+  await panel.focus();
+  await page.keyboard.press('+');
+  await page.keyboard.press('+');
+  await settle(page);
+  const centre = { x: box.x + box.width / 2, y: box.y + box.height / 2 };
+  const zoomed = await handleCentre(page, 'root1');
+  // Zooming about the centre moves a disc away from it.
+  expect(Math.hypot(zoomed.x - centre.x, zoomed.y - centre.y)).toBeGreaterThan(Math.hypot(before.x - centre.x, before.y - centre.y) * 1.3);
+  await panel.getByRole('button', { name: /reset view/i }).click();
+  await settle(page);
+  const back = await handleCentre(page, 'root1');
+  expect(Math.hypot(back.x - before.x, back.y - before.y)).toBeLessThan(1);
+});

@@ -1,0 +1,152 @@
+// VectorSketch: canvas path semantics turned into SVG elements, reused in draw order, written only where they changed.
+import { afterEach, beforeEach, describe, expect, test, vi } from 'vitest';
+import { VectorSketch } from '../../src/view/vectorSketch';
+
+/** Just enough of an SVG element for the recorder, counting attribute writes. */
+class FakeElement {
+  readonly attrs = new Map<string, string>();
+  textContent = '';
+  writes = 0;
+  parent: FakeGroup | null = null;
+  constructor(readonly tag: string) {}
+  setAttribute(k: string, v: string): void {
+    this.writes++;
+    this.attrs.set(k, v);
+  }
+  replaceWith(other: FakeElement): void {
+    const p = this.parent;
+    if (!p) return;
+    p.children[p.children.indexOf(this)] = other;
+    other.parent = p;
+  }
+}
+class FakeGroup {
+  readonly children: FakeElement[] = [];
+  append(el: FakeElement): void {
+    el.parent = this;
+    this.children.push(el);
+  }
+}
+
+let group: FakeGroup;
+let sketch: VectorSketch;
+beforeEach(() => {
+  vi.stubGlobal('document', { createElementNS: (_ns: string, tag: string) => new FakeElement(tag) });
+  group = new FakeGroup();
+  sketch = new VectorSketch(group as unknown as SVGGElement);
+});
+afterEach(() => {
+  vi.unstubAllGlobals();
+});
+
+const d = (i: number): string => group.children[i]?.attrs.get('d') ?? '';
+/** The end point of every command of a path, as numbers. */
+const numbers = (path: string): number[] => (path.match(/-?\d+(\.\d+)?/g) ?? []).map(Number);
+
+describe('arc', () => {
+  test.each([
+    { name: 'full circle', start: 0, end: 2 * Math.PI, ccw: false, pieces: 2, flag: '1', endAt: [15, 10] },
+    { name: 'quarter, clockwise on screen', start: 0, end: Math.PI / 2, ccw: false, pieces: 1, flag: '1', endAt: [10, 15] },
+    { name: 'quarter, anticlockwise', start: 0, end: -Math.PI / 2, ccw: true, pieces: 1, flag: '0', endAt: [10, 5] },
+    { name: 'three quarters anticlockwise', start: 0, end: Math.PI / 2, ccw: true, pieces: 2, flag: '0', endAt: [10, 15] },
+    { name: 'start past end, clockwise wraps', start: Math.PI / 2, end: 0, ccw: false, pieces: 2, flag: '1', endAt: [15, 10] },
+  ])('$name', ({ start, end, ccw, pieces, flag, endAt }) => {
+    sketch.begin();
+    sketch.beginPath();
+    sketch.arc(10, 10, 5, start, end, ccw);
+    sketch.stroke();
+    sketch.end();
+    const path = d(0);
+    const arcs = path.split('A').slice(1);
+    expect(arcs).toHaveLength(pieces);
+    for (const a of arcs) expect(numbers(a).slice(0, 5)).toEqual([5, 5, 0, 0, Number(flag)]);
+    expect(numbers(path).slice(-2)).toEqual(endAt);
+    // The path starts at the arc's start point (canvas: a line from the current point, here a move).
+    expect(path.startsWith(`M${String(Math.round((10 + 5 * Math.cos(start)) * 100) / 100)} `)).toBe(true);
+  });
+
+  test('joins the current point to the arc start with a line, as a canvas does', () => {
+    sketch.begin();
+    sketch.beginPath();
+    sketch.moveTo(0, 0);
+    sketch.arc(10, 10, 5, 0, Math.PI / 2);
+    sketch.stroke();
+    expect(d(0).startsWith('M0 0L15 10A')).toBe(true);
+  });
+});
+
+describe('elements', () => {
+  test('a fill then a stroke of the same path is one element with both', () => {
+    sketch.begin();
+    sketch.beginPath();
+    sketch.rect(0, 0, 4, 4);
+    sketch.fillStyle = '#ff0000';
+    sketch.globalAlpha = 0.5;
+    sketch.fill();
+    sketch.globalAlpha = 1;
+    sketch.strokeStyle = '#0000ff';
+    sketch.lineWidth = 2;
+    sketch.setLineDash([3, 4]);
+    sketch.stroke();
+    sketch.end();
+    expect(group.children).toHaveLength(1);
+    const el = group.children[0];
+    expect(el?.attrs.get('fill')).toBe('#ff0000');
+    expect(el?.attrs.get('fill-opacity')).toBe('0.5');
+    expect(el?.attrs.get('stroke')).toBe('#0000ff');
+    expect(el?.attrs.get('stroke-opacity')).toBe('1');
+    expect(el?.attrs.get('stroke-dasharray')).toBe('3 4');
+  });
+
+  const frame = (points: number): void => {
+    sketch.begin();
+    for (let i = 0; i < points; i++) {
+      sketch.beginPath();
+      sketch.moveTo(i, 0);
+      sketch.lineTo(i, 10);
+      sketch.stroke();
+    }
+    sketch.fillStyle = '#000';
+    sketch.textAlign = 'center';
+    sketch.fillText('A', 5, 5);
+    sketch.end();
+  };
+
+  test('the same frame twice writes nothing the second time', () => {
+    frame(3);
+    const writes = group.children.map((el) => el.writes);
+    frame(3);
+    expect(group.children.map((el) => el.writes)).toEqual(writes);
+  });
+
+  test('elements a frame does not use are hidden, and shown again when needed', () => {
+    frame(3);
+    frame(1);
+    // Path 0 is used; the text now sits where path 1 was (replaced), the rest are hidden.
+    expect(group.children.map((el) => [el.tag, el.attrs.get('display')])).toEqual([
+      ['path', 'inline'],
+      ['text', 'inline'],
+      ['path', 'none'],
+      ['text', 'none'],
+    ]);
+    frame(3);
+    expect(group.children.filter((el) => el.attrs.get('display') === 'inline')).toHaveLength(4);
+    expect(group.children.map((el) => el.tag)).toEqual(['path', 'path', 'path', 'text']);
+  });
+
+  test('save and restore bring back the styles', () => {
+    sketch.begin();
+    sketch.strokeStyle = '#111';
+    sketch.setLineDash([1, 2]);
+    sketch.save();
+    sketch.strokeStyle = '#222';
+    sketch.setLineDash([]);
+    sketch.restore();
+    sketch.beginPath();
+    sketch.moveTo(0, 0);
+    sketch.lineTo(1, 1);
+    sketch.stroke();
+    expect(group.children[0]?.attrs.get('stroke')).toBe('#111');
+    expect(group.children[0]?.attrs.get('stroke-dasharray')).toBe('1 2');
+  });
+});
