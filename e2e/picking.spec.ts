@@ -102,3 +102,34 @@ test('the complex φ plane zooms and pans, and reset view brings it back', async
   const back = await handleCentre(page, 'root1');
   expect(Math.hypot(back.x - before.x, back.y - before.y)).toBeLessThan(1);
 });
+
+// Issue 10 §3: no handle gets lost off the panel.
+for (const { url, handle } of [
+  { url: './?robot=five-bar&mode=ik', handle: 'P' },
+  { url: './?robot=3rrr&mode=ik', handle: 'G' },
+]) {
+  test(`${url}: ${handle} dragged past the panel's edge stays on the panel, and a reload and reset view show it`, async ({ page }) => {
+    const errors = watchConsole(page);
+    await page.goto(url);
+    const panel = page.locator(`${lab} .panel-robot`);
+    const box = await panel.boundingBox();
+    if (!box) throw new Error('no robot panel');
+    const inside = async (): Promise<boolean> => {
+      const c = await handleCentre(page, handle);
+      return c.x >= box.x && c.y >= box.y && c.x <= box.x + box.width && c.y <= box.y + box.height;
+    };
+    const from = await handleCentre(page, handle);
+    // Far past the bottom-left corner (the pointer is captured, so the moves still reach the handle).
+    await drag(page, from, { x: box.x - 150, y: box.y + box.height + 150 }, 20);
+    expect(await inside(), 'after the drag').toBe(true);
+    await page.waitForFunction(() => window.location.search.includes('x='));
+    await page.waitForTimeout(400);
+    await page.reload();
+    await settle(page);
+    expect(await inside(), 'after a reload').toBe(true);
+    await panel.getByRole('button', { name: /reset view/i }).click();
+    await settle(page);
+    expect(await inside(), 'after reset view').toBe(true);
+    expect(errors).toEqual([]);
+  });
+}

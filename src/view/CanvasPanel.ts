@@ -148,6 +148,14 @@ export class CanvasPanel {
     return this.transform.toModel({ x: clientX - r.left, y: clientY - r.top });
   }
 
+  /** The model point moved inside the visible panel, `margin` px from its edges: a dragged handle never leaves the view. */
+  keepInView(p: Vec2, margin: number): Vec2 {
+    const v = this.transform.toView(p);
+    const x = Math.min(Math.max(v.x, margin), Math.max(margin, this.width - margin));
+    const y = Math.min(Math.max(v.y, margin), Math.max(margin, this.height - margin));
+    return x === v.x && y === v.y ? p : this.transform.toModel({ x, y });
+  }
+
   /** Drops the cached rectangle even during a held drag: the panel has moved (see forgetPanelRects). */
   forgetCachedRect(): void {
     this.cachedRect = null;

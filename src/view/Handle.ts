@@ -33,6 +33,8 @@ export type HandleSpec = {
 const TAP_SLOP = 8;
 /** Centres whose distances to the pointer differ by less than this (CSS px) are a tie, broken by kind. */
 const TIE_PX = 4;
+/** How far inside the panel's edges a dragged handle is held (CSS px): half a target, so it can still be grabbed. */
+const KEEP_IN_VIEW_PX = 12;
 
 /**
  * Of the handles whose target contains the point (view px), the one whose drawn centre is nearest; on a near tie an
@@ -178,7 +180,8 @@ export class Handle {
       if (this.spec.role() !== 'drag') return;
       timedInput(() => {
         const at = this.panel.modelAt(e.clientX, e.clientY);
-        this.spec.drag?.({ x: at.x + this.grabOffset.x, y: at.y + this.grabOffset.y });
+        // Held inside the visible panel: a handle dragged past the edge would be lost off-screen (issue 10 §3).
+        this.spec.drag?.(this.panel.keepInView({ x: at.x + this.grabOffset.x, y: at.y + this.grabOffset.y }, KEEP_IN_VIEW_PX));
       });
     });
     const finish = (e: PointerEvent, cancelled: boolean): void => {

@@ -16,15 +16,16 @@ const BASE_DASH = [4, 4];
 
 export type RobotPanelOptions = { geometryLocked: () => boolean; onDrag: (active: boolean) => void };
 
-/** The model rectangle that holds the reachable workspace and the robot itself. */
+/** The model rectangle that holds the reachable workspace, the robot and every handle (the gripper target too, when outside). */
 function fiveBarHome(model: FiveBarModel): Bounds {
   const g = model.state.geometry;
   const r1 = g.L1 + g.L2;
   const r2 = g.L3 + g.L4;
   const p = model.posture;
-  const xs = [Math.max(-r1, g.b - r2), Math.min(r1, g.b + r2), 0, g.b, p.B1.x, p.B2.x, p.ends[0].x, p.ends[1].x];
+  const target = model.state.mode === 'ik' ? model.state.target : p.ends[0];
+  const xs = [Math.max(-r1, g.b - r2), Math.min(r1, g.b + r2), 0, g.b, p.B1.x, p.B2.x, p.ends[0].x, p.ends[1].x, target.x];
   const ry = Math.min(r1, r2);
-  const ys = [-ry, ry, 0, p.B1.y, p.B2.y, p.ends[0].y, p.ends[1].y];
+  const ys = [-ry, ry, 0, p.B1.y, p.B2.y, p.ends[0].y, p.ends[1].y, target.y];
   return { xMin: Math.min(...xs), xMax: Math.max(...xs), yMin: Math.min(...ys), yMax: Math.max(...ys) };
 }
 

@@ -25,10 +25,11 @@ function arcExtremes(arc: Arc, out: Vec2[]): void {
   }
 }
 
-/** The model rectangle holding the robot and its workspace at the current φ. */
+/** The model rectangle holding the robot, every handle and its workspace at the current φ. */
 function home(model: ThreeRRRModel): Bounds {
   const p = model.posture;
-  const pts: Vec2[] = [p.P, p.Q, p.R, p.D, p.E, p.F, p.A, p.B, p.C, ...p.ends];
+  // Every handle: the pose's G may sit outside the workspace in inverse mode (the robot drawn broken).
+  const pts: Vec2[] = [p.P, p.Q, p.R, p.D, p.E, p.F, p.A, p.B, p.C, p.G, ...p.ends];
   for (const arc of model.workspace) arcExtremes(arc, pts);
   const xs = pts.map((q) => q.x);
   const ys = pts.map((q) => q.y);
