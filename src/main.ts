@@ -13,6 +13,7 @@ import { THREE_RRR_KEYS } from './model/threeRRRQuery';
 import { registerServiceWorker } from './registerServiceWorker';
 import { warmUpSteps } from './model/warmUp';
 import { runWhenIdle } from './view/runWhenIdle';
+import { UndoHistory, type Snapshot } from './model/undoHistory';
 import { Announcer } from './view/Announcer';
 import { AppShell, type LabFactory } from './view/AppShell';
 import { copyText } from './view/clipboard';
@@ -36,6 +37,11 @@ if (options.embed) document.documentElement.classList.add('embed');
 const announcer = new Announcer();
 let bridge: EmbedBridge | null = null;
 let stateTimer: number | undefined;
+let history: UndoHistory | null = null;
+/** Presets and resets applied so far: each is a discrete step even when it leaves the numbers as they were. */
+let designLoads = 0;
+/** The next URL write adds a browser history entry (a preset, reset, mode or robot switch), not replaces the current one. */
+let pushEntry = false;
 
 /**
  * Called whenever a lab's state changed; the parent page hears of it at most every 200 ms and the URL follows when a
@@ -45,6 +51,8 @@ function stateChanged(): void {
   const lab = shell.active;
   if (lab) announcer.changed(() => lab.describe(), lab.dragging);
   if (lab) sheet.refresh(lab);
+  if (history && lab && history.changed(lab.dragging) === 'discrete') pushEntry = true;
+  if (history) shell.setUndoable(history.canUndo, history.canRedo);
   if (stateTimer === undefined) stateTimer = window.setTimeout(publishState, 200);
 }
 
@@ -69,7 +77,10 @@ function publishState(): void {
     return;
   }
   try {
-    if (query !== window.location.search) window.history.replaceState(null, '', `${query}${window.location.hash}`);
+    // Back and Forward move between designs, modes and robots; an embedded lab never adds entries (Back is the host page's).
+    if (pushEntry && !options.embed && query !== window.location.search) window.history.pushState(null, '', `${query}${window.location.hash}`);
+    else if (query !== window.location.search) window.history.replaceState(null, '', `${query}${window.location.hash}`);
+    pushEntry = false;
   } catch {
     // A sandboxed frame (opaque origin) may not rewrite its URL; the state still reaches the parent by message.
   }
@@ -104,6 +115,12 @@ const shell: AppShell = new AppShell(
   text,
   factories,
   {
+    undo: () => {
+      stepHistory('undo');
+    },
+    redo: () => {
+      stepHistory('redo');
+    },
     copyLink: () => {
       const url = `${baseUrl()}?${currentQuery()}`;
       void copyText(url).then((ok) => {
@@ -121,10 +138,12 @@ const shell: AppShell = new AppShell(
       });
     },
     reset: () => {
+      designLoads++;
       shell.active?.applyPreset('default');
       announcer.say(text.resetDone);
     },
     preset: (id) => {
+      designLoads++;
       const lab = shell.active;
       if (lab?.applyPreset(id)) announcer.say(fill(text.presetApplied, { name: lab.presets.find((p) => p.id === id)?.label ?? id }));
     },
@@ -190,6 +209,56 @@ bridge = new EmbedBridge(options.parents, {
 });
 // The bridge has just posted "ready" with this query: a first "state" would only repeat it.
 publishedQuery = `?${currentQuery()}`;
+
+/** What undo goes back to: the lab on screen, exactly (its checkpoint), keyed by its link. */
+function snapshot(): Snapshot {
+  const lab = shell.active;
+  const robot = lab?.robot ?? 'five-bar';
+  const query = lab?.query() ?? '';
+  const restore = lab?.checkpoint();
+  return {
+    key: `${robot}?${query}`,
+    discrete: `${robot}|${new URLSearchParams(query).get('mode') ?? ''}|${String(designLoads)}`,
+    restore: () => {
+      shell.show(robot);
+      restore?.();
+    },
+  };
+}
+history = new UndoHistory(snapshot);
+
+function stepHistory(direction: 'undo' | 'redo'): void {
+  const lab = shell.active;
+  if (!history || !lab) return;
+  const moved = direction === 'undo' ? history.undo(lab.dragging) : history.redo(lab.dragging);
+  if (moved) {
+    pushEntry = false;
+    announcer.say(direction === 'undo' ? text.undone : text.redone);
+  }
+  shell.setUndoable(history.canUndo, history.canRedo);
+}
+
+// Ctrl/Cmd+Z undoes, Shift+Ctrl/Cmd+Z (or Ctrl+Y) redoes; in a text field the field's own undo is left alone.
+document.addEventListener('keydown', (e) => {
+  if (!(e.ctrlKey || e.metaKey) || e.altKey) return;
+  const target = e.target as HTMLElement | null;
+  if (target && (target.isContentEditable || ['INPUT', 'TEXTAREA', 'SELECT'].includes(target.tagName))) return;
+  const key = e.key.toLowerCase();
+  if (key === 'z' || key === 'y') {
+    e.preventDefault();
+    stepHistory(key === 'y' || e.shiftKey ? 'redo' : 'undo');
+  }
+});
+
+// Back and Forward: the entry's link is applied (designs, modes and robots the student moved between).
+window.addEventListener('popstate', () => {
+  const notices = applyQuery(new URLSearchParams(window.location.search), true);
+  shell.showNotices(notices.map((n) => formatNotice(text, n)));
+  publishedQuery = `?${currentQuery()}`;
+  // Recorded now (an undo step), so the frame's change report does not take it for a new discrete step to push.
+  history.changed(false);
+  pushEntry = false;
+});
 
 // ?bench collects each frame's main-thread work for `npm run bench:browser`.
 if (params.has('bench')) {

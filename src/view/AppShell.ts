@@ -9,6 +9,8 @@ import type { LabController, RobotId } from './LabController';
 export type LabFactory = { robot: RobotId; label: string; create: () => LabController };
 
 export type ShellActions = {
+  undo: () => void;
+  redo: () => void;
   copyLink: () => void;
   reset: () => void;
   preset: (id: string) => void;
@@ -24,6 +26,8 @@ export class AppShell {
   private readonly notices: HTMLElement;
   private readonly main: HTMLElement;
   private readonly presetSelect: HTMLSelectElement;
+  private readonly undoButton: HTMLButtonElement;
+  private readonly redoButton: HTMLButtonElement;
   private readonly labs = new Map<RobotId, LabController>();
   private readonly switchInputs = new Map<RobotId, HTMLInputElement>();
   private current: LabController | null = null;
@@ -76,7 +80,13 @@ export class AppShell {
     languageSelect.addEventListener('change', () => {
       actions.language(languageSelect.value as Language);
     });
+    // Icons with the word as their name: two more words would push the language menu off a 360 px phone.
+    this.undoButton = this.iconButton(text.undo, 'undo', 'M6 5 2 9l4 4M2.5 9H10a4 4 0 0 1 0 8H7', actions.undo);
+    this.redoButton = this.iconButton(text.redo, 'redo', 'M12 5l4 4-4 4M15.5 9H8a4 4 0 0 0 0 8h3', actions.redo);
+    this.setUndoable(false, false);
     this.tools.append(
+      this.undoButton,
+      this.redoButton,
       this.button(text.copyLink, 'copy-link', actions.copyLink),
       this.button(text.reset, 'reset', actions.reset),
       this.presetSelect,
@@ -169,6 +179,12 @@ export class AppShell {
     }, 2000);
   }
 
+  /** Enables the undo and redo buttons as the history allows. */
+  setUndoable(canUndo: boolean, canRedo: boolean): void {
+    if (this.undoButton.disabled === canUndo) this.undoButton.disabled = !canUndo;
+    if (this.redoButton.disabled === canRedo) this.redoButton.disabled = !canRedo;
+  }
+
   private refreshPresets(lab: LabController): void {
     const choose = document.createElement('option');
     choose.value = '';
@@ -189,6 +205,15 @@ export class AppShell {
     b.className = `tool tool-${name}`;
     b.textContent = label;
     b.addEventListener('click', onClick);
+    return b;
+  }
+
+  private iconButton(label: string, name: string, path: string, onClick: () => void): HTMLButtonElement {
+    const b = this.button('', name, onClick);
+    b.classList.add('tool-icon');
+    b.setAttribute('aria-label', label);
+    b.title = label;
+    b.innerHTML = `<svg width="18" height="18" viewBox="0 0 18 20" aria-hidden="true" focusable="false" fill="none" stroke="currentColor" stroke-width="1.8" stroke-linecap="round" stroke-linejoin="round"><path d="${path}"/></svg>`;
     return b;
   }
 

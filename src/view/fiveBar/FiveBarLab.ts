@@ -51,6 +51,8 @@ export class FiveBarLab implements LabController {
   ) {
     const onDrag = (active: boolean): void => {
       this.dragging = active;
+      // The end of a gesture is a state change of its own: undo records the whole drag as one step then.
+      if (!active) options.onStateChange();
     };
     const robot = fiveBarRobotPanel(model, text, { geometryLocked: () => options.geometryLocked, onDrag });
     this.robotPanel = robot.panel;
@@ -131,7 +133,10 @@ export class FiveBarLab implements LabController {
   applyPreset(id: string): boolean {
     const preset = FIVE_BAR_PRESETS.find((p) => p.id === id);
     if (!preset) return false;
-    this.model.apply({ ...preset.state, mode: this.options.fixedMode ?? preset.state.mode });
+    // A preset (and Reset, the default one) changes the design, not the mode the student is working in.
+    const mode = this.options.fixedMode ?? this.model.state.mode;
+    this.model.apply({ ...preset.state, mode: preset.state.mode });
+    if (mode !== preset.state.mode) this.model.setMode(mode);
     this.resetView();
     return true;
   }

@@ -60,8 +60,11 @@ export class ThreeRRRLab implements LabController {
     this.format = (v, digits) => formatFixed(options.locale, v, digits);
     const onDrag = (active: boolean): void => {
       this.dragging = active;
-      // Names held back during the drag (root labels) catch up once it ends.
-      if (!active) requestFrame(this.refreshPosture);
+      // Names held back during the drag (root labels) catch up once it ends; undo records the drag as one step.
+      if (!active) {
+        requestFrame(this.refreshPosture);
+        options.onStateChange();
+      }
     };
     const robot = threeRRRRobotPanel(model, text, { geometryLocked: () => options.geometryLocked, onDrag });
     this.robotPanel = robot.panel;
@@ -125,7 +128,10 @@ export class ThreeRRRLab implements LabController {
   applyPreset(id: string): boolean {
     const preset = THREE_RRR_PRESETS.find((p) => p.id === id);
     if (!preset) return false;
-    this.model.apply({ ...preset.state, mode: this.options.fixedMode ?? preset.state.mode });
+    // A preset (and Reset, the default one) changes the design, not the mode the student is working in.
+    const mode = this.options.fixedMode ?? this.model.state.mode;
+    this.model.apply({ ...preset.state, mode: preset.state.mode });
+    if (mode !== preset.state.mode) this.model.setMode(mode);
     this.resetView();
     return true;
   }
