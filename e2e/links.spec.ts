@@ -111,7 +111,30 @@ test('a complex root reached by turning a crank across a singularity comes back 
   await settle(page);
   const before = await screen(page);
   expect(before.real).toBe('false');
+  // This root did meet another one at a singularity, and the notice says so.
+  await expect(page.locator(`${lab} .notice`)).toContainText('met another one at a singularity');
   const url = await linkOf(page);
   expectSameScreen(before, await reopen(page, url));
   expect(errors, 'console errors').toEqual([]);
+});
+
+test.describe('the complex-root notice says only what is true (issue 10 §8)', () => {
+  test('a complex root simply tapped is complex; it met nothing', async ({ page }) => {
+    await page.goto('./?robot=3rrr');
+    await expect(page.locator(`${lab} [data-param="theta1"]`)).toHaveAttribute('data-value', /\d/);
+    const complex = page.locator(`${lab} .panel-complex [data-handle^="root"][aria-label$="complex"]`).first();
+    const k = Number((await complex.getAttribute('data-handle'))?.replace('root', ''));
+    await chooseRoot(page, k);
+    const notice = page.locator(`${lab} .notice`);
+    await expect(notice).toContainText('this root is not a real assembly');
+    await expect(notice).not.toContainText('singularity');
+  });
+
+  test('angles with no real root loaded from a link say that no real assembly exists', async ({ page }) => {
+    await page.goto('./?robot=3rrr&mode=fk&t1=180&t2=0&t3=-90');
+    await expect(page.locator(`${lab} .branch-line`)).toHaveAttribute('data-root-real', 'false');
+    const notice = page.locator(`${lab} .notice`);
+    await expect(notice).toContainText('No real assembly for these angles');
+    await expect(notice).not.toContainText('singularity');
+  });
 });

@@ -99,6 +99,11 @@ export class ThreeRRRModel {
     return this.inputs.mode === 'fk' ? this.tracker.chosenRoot : null;
   }
 
+  /** The chosen root is complex because it met another one at a singularity while followed (not tapped or loaded so). */
+  get chosenTurnedComplex(): boolean {
+    return this.inputs.mode === 'fk' && this.tracker.turnedComplex;
+  }
+
   /** Boundary of the constant-orientation workspace at the drawn φ; rebuilt only when the design or φ changed. */
   get workspace(): readonly Arc[] {
     const g = this.inputs.geometry;
@@ -241,10 +246,13 @@ export class ThreeRRRModel {
     };
   }
 
-  /** Replaces inputs wholesale (URL, typed values, presets); the caller has validated them. */
-  apply(patch: Partial<ThreeRRRInputs>): void {
+  /**
+   * Replaces inputs wholesale (URL, typed values, presets); the caller has validated them. `slotsInLinkOrder` (a link's
+   * `roots` key, threeRRRRootOrder.ts) numbers the roots as the link's lab did; without it they are numbered afresh.
+   */
+  apply(patch: Partial<ThreeRRRInputs>, slotsInLinkOrder: readonly number[] | null = null): void {
     this.inputs = { ...this.inputs, ...patch };
-    this.resetRoots();
+    this.resetRoots(slotsInLinkOrder);
     this.update({}, 'all', true);
   }
 
@@ -282,9 +290,9 @@ export class ThreeRRRModel {
     return true;
   }
 
-  private resetRoots(): void {
+  private resetRoots(slotsInLinkOrder: readonly number[] | null = null): void {
     const s = this.inputs;
-    if (s.mode === 'fk') this.tracker.reset(s.geometry, s.theta, s.rootPhi);
+    if (s.mode === 'fk') this.tracker.reset(s.geometry, s.theta, s.rootPhi, slotsInLinkOrder);
   }
 
   private update(patch: Partial<ThreeRRRInputs>, kind: 'posture' | 'mode' | 'all', geometryChanged = false): void {

@@ -1,20 +1,37 @@
-// The 3RRR lab's URL schema: robot=3rrr, mode, the ten design keys, t1..t3, x, y, phi (degrees), wm; invalid values are refused one by one.
-import { threeRRRForward, threeRRRInverseBranch, type Pose, type Sign, type ThreeRRRGeometry } from '../core';
+// The 3RRR lab's URL schema: robot=3rrr, mode, the ten design keys, t1..t3, x, y, phi, phiIm (degrees), wm, roots; invalid values are refused one by one.
+import { threeRRRForward, threeRRRInverseBranch, type Complex, type Pose, type Sign, type ThreeRRRGeometry } from '../core';
 import type { QueryResult } from './fiveBarQuery';
 import { LENGTH_RANGE, OFFSET_RANGE, POSITION_RANGE } from './limits';
 import { notice, type Notice } from './notice';
 import { buildQuery, degrees, formatQueryNumber, formatSigns, givenValues, parseNumber, parseSigns, radians, type Range } from './queryValues';
+import { parseRootOrder, rootOrderKey } from './threeRRRRootOrder';
 import { phiDistance } from './threeRRRRoots';
-import type { ThreeRRRInputs, Triple } from './threeRRRPosture';
+import type { ThreeRRRInputs, TrackedRoot, Triple } from './threeRRRPosture';
 
 export const THREE_RRR_GEOMETRY_KEYS = ['Qx', 'Rx', 'Ry', 'h', 'a1', 'b1', 'a2', 'b2', 'a3', 'b3'] as const;
 /** Every key the 3RRR reads from a link (page options aside). */
-export const THREE_RRR_KEYS = ['mode', ...THREE_RRR_GEOMETRY_KEYS, 't1', 't2', 't3', 'x', 'y', 'phi', 'wm'] as const;
+export const THREE_RRR_KEYS = ['mode', ...THREE_RRR_GEOMETRY_KEYS, 't1', 't2', 't3', 'x', 'y', 'phi', 'phiIm', 'wm', 'roots'] as const;
 const OFFSET_KEYS: ReadonlySet<string> = new Set(['Qx', 'Rx', 'Ry']);
 const ANGLE_RANGE = { min: -360, max: 360 } as const;
+/**
+ * Im φ of the chosen root (degrees). It grows without bound only as a root nears t = ±i, where the solver's digits are
+ * gone anyway; the lab writes at most this, and compares roots with Im φ clipped to it.
+ */
+export const PHI_IM_RANGE = { min: -3600, max: 3600 } as const;
+const PHI_IM_MAX = radians(PHI_IM_RANGE.max);
+const clipIm = (p: Complex): Complex => ({ re: p.re, im: Math.max(-PHI_IM_MAX, Math.min(PHI_IM_MAX, p.im)) });
+
+/** What the forward roots add to a 3RRR link: the chosen root's Im φ and the roots' numbers (`roots`). */
+export type ForwardRoots = { roots: readonly TrackedRoot[]; chosen: TrackedRoot | null };
+
+/**
+ * The 3RRR query read on top of a state: besides the state, `slotsInLinkOrder` (from `roots`, for ThreeRRRModel.apply)
+ * numbers the forward roots as the link's lab did, or is null to number them afresh.
+ */
+export type ThreeRRRQueryResult = QueryResult<ThreeRRRInputs> & { slotsInLinkOrder: number[] | null };
 
 /** Applies the query on top of `base`; every refused value leaves the base value and adds a notice. */
-export function parseThreeRRRQuery(params: URLSearchParams, base: ThreeRRRInputs): QueryResult<ThreeRRRInputs> {
+export function parseThreeRRRQuery(params: URLSearchParams, base: ThreeRRRInputs): ThreeRRRQueryResult {
   const notices: Notice[] = [];
   const read = (key: string, range: Range, unit = ''): number | undefined => {
     const raw = params.get(key);
@@ -55,6 +72,15 @@ export function parseThreeRRRQuery(params: URLSearchParams, base: ThreeRRRInputs
   const x = poseFromAngles ? undefined : read('x', POSITION_RANGE);
   const y = poseFromAngles ? undefined : read('y', POSITION_RANGE);
   const phiDeg = read('phi', ANGLE_RANGE, '°');
+  // Im φ and the roots' numbers only choose among forward roots; in inverse mode they are checked and not used.
+  const phiImDeg = read('phiIm', PHI_IM_RANGE, '°');
+  let slotsInLinkOrder: number[] | null = null;
+  const rawRoots = params.get('roots');
+  if (rawRoots !== null) {
+    const parsed = parseRootOrder('roots', rawRoots);
+    if (parsed.ok) slotsInLinkOrder = parsed.value;
+    else notices.push(parsed.notice);
+  }
 
   const theta: Triple<number> = [
     t[0] !== undefined ? radians(t[0]) : base.theta[0],
@@ -72,9 +98,10 @@ export function parseThreeRRRQuery(params: URLSearchParams, base: ThreeRRRInputs
   const tryTheta = (requireReal: boolean): boolean => {
     const roots = threeRRRForward(geometry, theta);
     if (requireReal && !roots.some((r) => r.real)) return false;
-    const near = { re: target.phi, im: 0 };
+    const near = { re: target.phi, im: phiImDeg !== undefined ? radians(phiImDeg) : 0 };
+    const gap = (phi: Complex): number => phiDistance(clipIm(phi), near);
     let best = roots[0];
-    for (const r of roots) if (best && phiDistance(r.phi, near) < phiDistance(best.phi, near)) best = r;
+    for (const r of roots) if (best && gap(r.phi) < gap(best.phi)) best = r;
     if (!best) return false;
     state.theta = theta;
     state.target = best.pose;
@@ -107,12 +134,24 @@ export function parseThreeRRRQuery(params: URLSearchParams, base: ThreeRRRInputs
     if (hasTarget && !tryTarget(workingModes)) keepTarget();
     else if (!hasTarget && hasTheta && !tryTheta(true)) notices.push(noTheta);
   }
-  return { state, notices };
+  return { state, notices, slotsInLinkOrder: mode === 'fk' ? slotsInLinkOrder : null };
 }
 
-/** The lab state as a query: `theta` are the drawn angles, `pose` the drawn pose (the real parts for a complex root). */
-export function threeRRRQuery(s: ThreeRRRInputs, theta: Triple<number>, pose: Pose, workingModes: Triple<Sign>): string {
+/**
+ * The lab state as a query: `theta` are the drawn angles, `pose` the drawn pose (the real parts for a complex root).
+ * In forward mode `forward` adds the chosen root's Im φ (when it is complex) and the roots' numbers.
+ */
+export function threeRRRQuery(
+  s: ThreeRRRInputs,
+  theta: Triple<number>,
+  pose: Pose,
+  workingModes: Triple<Sign>,
+  forward: ForwardRoots | null = null,
+): string {
   const g = s.geometry;
+  const fk = s.mode === 'fk' ? forward : null;
+  const im = fk?.chosen?.phi.im ?? 0;
+  const order = fk ? rootOrderKey(fk.roots) : '';
   return buildQuery([
     ['robot', '3rrr'],
     ['mode', s.mode],
@@ -123,6 +162,8 @@ export function threeRRRQuery(s: ThreeRRRInputs, theta: Triple<number>, pose: Po
     ['x', formatQueryNumber(pose.x)],
     ['y', formatQueryNumber(pose.y)],
     ['phi', formatQueryNumber(degrees(pose.phi))],
+    ...(im !== 0 ? [['phiIm', formatQueryNumber(Math.max(PHI_IM_RANGE.min, Math.min(PHI_IM_RANGE.max, degrees(im))))] as const] : []),
     ['wm', formatSigns(workingModes)],
+    ...(order !== '' ? [['roots', order] as const] : []),
   ]);
 }

@@ -3,7 +3,9 @@
 // Each root keeps a slot (its number and colour). After a change of θ or of the design the new roots are matched to the
 // slots: the chosen slot first, to the root nearest its previous φ in the complex plane, then the others greedily by
 // distance. A large change of θ is taken in steps of at most MAX_STEP so the matching stays local even in a fast drag.
+// A link rebuilds the slots from the order it carries (threeRRRRootOrder.ts).
 import { FORWARD_FIELDS, FORWARD_STRIDE, threeRRRForwardInto, wrapAngle, type Complex, type ThreeRRRGeometry } from '../core';
+import { linkOrder } from './threeRRRRootOrder';
 import type { TrackedRoot, Triple } from './threeRRRPosture';
 
 /** Largest step of any joint angle between two matchings (radians). */
@@ -21,6 +23,11 @@ export class RootTracker {
   roots: TrackedRoot[] = [];
   /** The chosen slot. */
   chosen = 0;
+  /**
+   * Whether the chosen root turned complex while it was followed (it met another one at a singularity), rather than
+   * being complex when it was chosen, loaded or solved afresh.
+   */
+  turnedComplex = false;
   private readonly buffer = new Float64Array(6 * FORWARD_STRIDE);
   /** Last known φ of each slot (re, im), kept through degenerate steps. */
   private readonly slotPhi = new Float64Array(12);
@@ -30,13 +37,27 @@ export class RootTracker {
   /** order[s] = index in `buffer` of slot s's root. */
   private readonly order = [0, 1, 2, 3, 4, 5];
 
-  /** Solves afresh: slots in the core's order (real roots by φ first), the chosen one nearest to `near`. */
-  reset(g: ThreeRRRGeometry, theta: Triple<number>, near: Complex): void {
+  /**
+   * Solves afresh, the chosen one nearest to `near`. Slots are in the core's order (real roots by φ first), or, given
+   * `slotsInLinkOrder` (a link's `roots`), the slot of each root in link order.
+   */
+  reset(g: ThreeRRRGeometry, theta: Triple<number>, near: Complex, slotsInLinkOrder: readonly number[] | null = null): void {
     this.count = threeRRRForwardInto(g, theta[0], theta[1], theta[2], this.buffer);
     for (let s = 0; s < 6; s++) this.order[s] = s;
+    if (slotsInLinkOrder && this.count === 6) {
+      const phis: Complex[] = [];
+      for (let j = 0; j < 6; j++) {
+        const o = j * FORWARD_STRIDE;
+        phis.push({ re: this.buffer[o + FORWARD_FIELDS.phiRe] as number, im: this.buffer[o + FORWARD_FIELDS.phiIm] as number });
+      }
+      linkOrder(phis).forEach((j, k) => {
+        this.order[slotsInLinkOrder[k] ?? k] = j;
+      });
+    }
     this.hasSlots = false;
     this.publish();
     this.chosen = this.nearestSlot(near);
+    this.turnedComplex = false;
   }
 
   /** Re-solves after θ moved from `from` to `to` (or only the design changed, when they are equal), following every slot. */
@@ -44,6 +65,7 @@ export class RootTracker {
     const d0 = wrapAngle(to[0] - from[0]);
     const d1 = wrapAngle(to[1] - from[1]);
     const d2 = wrapAngle(to[2] - from[2]);
+    const wasReal = this.chosenRoot?.real === true;
     const steps = Math.min(MAX_STEPS, Math.max(1, Math.ceil(Math.max(Math.abs(d0), Math.abs(d1), Math.abs(d2)) / MAX_STEP)));
     for (let k = 1; k <= steps; k++) {
       const f = k / steps;
@@ -54,6 +76,8 @@ export class RootTracker {
       if (this.count > 0) this.match();
     }
     this.publish();
+    const now = this.chosenRoot;
+    this.turnedComplex = now !== null && !now.real && (wasReal || this.turnedComplex);
   }
 
   /** A way back to exactly this tracking state: the same roots in the same slots, the same one chosen. */
@@ -61,7 +85,7 @@ export class RootTracker {
     const buffer = this.buffer.slice();
     const slotPhi = this.slotPhi.slice();
     const order = [...this.order];
-    const { count, hasSlots, chosen, roots } = this;
+    const { count, hasSlots, chosen, roots, turnedComplex } = this;
     return () => {
       this.buffer.set(buffer);
       this.slotPhi.set(slotPhi);
@@ -71,6 +95,7 @@ export class RootTracker {
       this.count = count;
       this.hasSlots = hasSlots;
       this.chosen = chosen;
+      this.turnedComplex = turnedComplex;
       // publish() always builds a new array, so the one kept here is never changed in place.
       this.roots = roots;
     };
@@ -80,6 +105,7 @@ export class RootTracker {
   choose(slot: number): boolean {
     if (slot < 0 || slot >= this.roots.length || slot === this.chosen) return false;
     this.chosen = slot;
+    this.turnedComplex = false;
     return true;
   }
 

@@ -41,8 +41,14 @@ describe('keyNotices', () => {
   test('every key the labs and the page write is known, so their own links load without a key notice', () => {
     const five = new URLSearchParams(fiveBarQuery(FIVE_BAR_DEFAULT, FIVE_BAR_DEFAULT.theta));
     const m = new ThreeRRRModel();
+    // A complex root chosen, so the link holds phiIm and roots too.
+    const complex = m.roots.find((r) => !r.real);
+    if (complex) m.chooseRoot(complex.slot);
     const p = m.posture;
-    const three = new URLSearchParams(threeRRRQuery(m.state, p.theta, { x: p.G.x, y: p.G.y, phi: p.phi }, m.state.workingModes));
+    const three = new URLSearchParams(
+      threeRRRQuery(m.state, p.theta, { x: p.G.x, y: p.G.y, phi: p.phi }, m.state.workingModes, { roots: m.roots, chosen: m.chosenRoot }),
+    );
+    expect(three.has('phiIm') && three.has('roots')).toBe(true);
     const page = parsePageOptions(new URLSearchParams('embed=1&lock=geometry&modes=fk&panels=p2,p4&parent=https://lms.example.edu&lang=es'));
     const pageKeys = pageOptionEntries(page.options).map(([k]) => k);
     expect(pageKeys.length).toBeGreaterThan(3);

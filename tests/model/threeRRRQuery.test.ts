@@ -1,4 +1,4 @@
-// The 3RRR URL schema: serialise → parse round trips in both modes, φ choosing the forward root, and refused values with notices.
+// The 3RRR URL schema: serialise → parse round trips in both modes, φ choosing the forward root, and refused values with notices (the roots' numbers: threeRRRLinks.test.ts).
 import { formatNotice } from '../../src/i18n';
 import { en } from '../../src/i18n/en';
 import { describe, expect, test } from 'vitest';
@@ -12,15 +12,15 @@ const DEG = Math.PI / 180;
 function queryOf(m: ThreeRRRModel): string {
   const p = m.posture;
   const s = m.state;
-  return threeRRRQuery(s, p.theta, { x: p.G.x, y: p.G.y, phi: p.phi }, p.workingModes ?? s.workingModes);
+  return threeRRRQuery(s, p.theta, { x: p.G.x, y: p.G.y, phi: p.phi }, p.workingModes ?? s.workingModes, { roots: m.roots, chosen: m.chosenRoot });
 }
 
 /** Restores a query into a fresh model, as a page load does. */
 function restore(query: string): { m: ThreeRRRModel; notices: string[] } {
   const m = new ThreeRRRModel();
-  const { state, notices: refused } = parseThreeRRRQuery(new URLSearchParams(query), m.state);
+  const { state, notices: refused, slotsInLinkOrder } = parseThreeRRRQuery(new URLSearchParams(query), m.state);
   const notices = refused.map((n) => formatNotice(en, n));
-  m.apply(state);
+  m.apply(state, slotsInLinkOrder);
   return { m, notices };
 }
 

@@ -137,7 +137,8 @@ export class ThreeRRRLab implements LabController {
   query(): string {
     const p = this.model.posture;
     const s = this.model.state;
-    return threeRRRQuery(s, p.theta, { x: p.G.x, y: p.G.y, phi: p.phi }, p.workingModes ?? s.workingModes);
+    const forward = { roots: this.model.roots, chosen: this.model.chosenRoot };
+    return threeRRRQuery(s, p.theta, { x: p.G.x, y: p.G.y, phi: p.phi }, p.workingModes ?? s.workingModes, forward);
   }
 
   checkpoint(): () => void {
@@ -145,13 +146,13 @@ export class ThreeRRRLab implements LabController {
   }
 
   applyQuery(params: URLSearchParams): Notice[] {
-    const { state, notices } = parseThreeRRRQuery(params, this.model.state);
+    const { state, notices, slotsInLinkOrder } = parseThreeRRRQuery(params, this.model.state);
     const fixed = this.options.fixedMode;
     if (fixed && state.mode !== fixed) {
       if (params.has('mode')) notices.push(notice('noticeModeFixed', { raw: params.get('mode') ?? '', mode: fixed }));
       this.model.apply({ ...state, mode: this.model.state.mode });
       this.model.setMode(fixed);
-    } else this.model.apply(state);
+    } else this.model.apply(state, slotsInLinkOrder);
     this.resetView();
     return notices;
   }
@@ -269,7 +270,8 @@ export class ThreeRRRLab implements LabController {
 
     let message = '';
     let info = false;
-    if (p.reason === 'fk-complex') message = this.text.fkComplex;
+    // "Met another one at a singularity" only when it did; a root tapped or loaded complex is said to be complex.
+    if (p.reason === 'fk-complex') message = m.chosenTurnedComplex ? this.text.fkComplex : realCount === 0 ? this.text.fkNoReal : this.text.fkComplexChosen;
     else if (p.reason === 'fk-degenerate') message = this.text.fkDegenerate;
     else if (p.reason === 'ik-outside-workspace') message = fill(this.text.ikOutside3, { chains: this.unreachable(p.chainReaches) });
     else if (m.singularityAid) {
