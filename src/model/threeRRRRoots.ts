@@ -65,7 +65,9 @@ export class RootTracker {
     const d0 = wrapAngle(to[0] - from[0]);
     const d1 = wrapAngle(to[1] - from[1]);
     const d2 = wrapAngle(to[2] - from[2]);
-    const wasReal = this.chosenRoot?.real === true;
+    // Followed step by step, so a root that turns real and complex again within one change is caught too.
+    let real = this.chosenRoot?.real === true;
+    let turned = this.turnedComplex;
     const steps = Math.min(MAX_STEPS, Math.max(1, Math.ceil(Math.max(Math.abs(d0), Math.abs(d1), Math.abs(d2)) / MAX_STEP)));
     for (let k = 1; k <= steps; k++) {
       const f = k / steps;
@@ -73,11 +75,15 @@ export class RootTracker {
       const t2 = k === steps ? to[1] : from[1] + d1 * f;
       const t3 = k === steps ? to[2] : from[2] + d2 * f;
       this.count = threeRRRForwardInto(g, t1, t2, t3, this.buffer);
-      if (this.count > 0) this.match();
+      if (this.count > 0) {
+        this.match();
+        const nowReal = this.buffer[(this.order[this.chosen] as number) * FORWARD_STRIDE + FORWARD_FIELDS.real] === 1;
+        turned = !nowReal && (real || turned);
+        real = nowReal;
+      }
     }
     this.publish();
-    const now = this.chosenRoot;
-    this.turnedComplex = now !== null && !now.real && (wasReal || this.turnedComplex);
+    this.turnedComplex = this.chosenRoot !== null && turned;
   }
 
   /** A way back to exactly this tracking state: the same roots in the same slots, the same one chosen. */

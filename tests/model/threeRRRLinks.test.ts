@@ -267,6 +267,17 @@ describe('the complex-root notice says only what is true', () => {
     expect(tapped.chosenTurnedComplex).toBe(false);
   });
 
+  test('one large change of θ across the singularity (a typed angle, a fast drag) says so too', () => {
+    const stepped = fromPreset('default');
+    const start = stepped.state.theta;
+    crossSingularity(stepped, 3);
+    const jumped = fromPreset('default');
+    jumped.setTheta(stepped.state.theta);
+    expect(wrapAngle(jumped.state.theta[0] - start[0])).toBeGreaterThan(2 * DEG);
+    expect(jumped.chosenRoot?.real).toBe(false);
+    expect(jumped.chosenTurnedComplex).toBe(true);
+  });
+
   test('a checkpoint brings the flag back with the roots', () => {
     const m = fromPreset('default');
     crossSingularity(m, 1);
