@@ -72,8 +72,10 @@ function publishState(): void {
 /** The active lab's state plus the page options in force (so a copied link reproduces the page as seen). */
 function currentQuery(choice: Partial<ShareChoice> = {}): string {
   const lab = shell.active;
-  const pageEntries = pageOptionEntries({ ...options, ...choice, lang: options.lang });
-  return [lab?.query() ?? '', buildQuery(pageEntries)].filter((s) => s !== '').join('&');
+  const linked = { ...options, ...choice, lang: options.lang };
+  // A link fixed to one mode is written in that mode, so it opens without "mode=… is not available here".
+  const labQuery = lab?.query(linked.fixedMode ?? undefined) ?? '';
+  return [labQuery, buildQuery(pageOptionEntries(linked))].filter((s) => s !== '').join('&');
 }
 
 const baseUrl = (): string => `${window.location.origin}${window.location.pathname}`;
@@ -181,6 +183,7 @@ shell.showNotices([...page.notices, ...applyQuery(params, true)].map((n) => form
 bridge = new EmbedBridge(options.parents, {
   current: () => ({ robot: shell.active?.robot ?? '', query: currentQuery() }),
   apply: (query) => applyQuery(query, false).map((n) => formatNotice(text, n)),
+  reachable: () => shell.active?.closed ?? false,
 });
 // The bridge has just posted "ready" with this query: a first "state" would only repeat it.
 publishedQuery = `?${currentQuery()}`;

@@ -77,6 +77,14 @@ export class FiveBarModel {
     return this.jointCurvesCache;
   }
 
+  /**
+   * True when forward angles give no real posture and p2 has a red curve they are beyond. The joint-space curves are
+   * where the loop is about to open, so they bound the angles where it closes: without any, it closes for no angles.
+   */
+  get beyondSingularCurve(): boolean {
+    return this.posture.reason === 'fk-unreachable' && this.jointSingularCurves.length > 0;
+  }
+
   /** Task-space type-2 singular curves of the chosen working modes (shown in inverse mode). */
   get taskSingularCurves(): readonly TaskSingularCurve[] {
     this.refreshCurves();
@@ -113,8 +121,14 @@ export class FiveBarModel {
     this.update({ target: { x: p.x, y: p.y } }, 'posture');
   }
 
-  flipAssemblyMode(): void {
+  /**
+   * A tap on P in forward mode. With the loop open there is no assembly to flip: flipping the hidden sign would only
+   * surprise the student when the loop closes again, so nothing changes. Returns whether it flipped.
+   */
+  flipAssemblyMode(): boolean {
+    if (!this.posture.closed) return false;
     this.update({ assemblyMode: flip(this.inputs.assemblyMode) }, 'mode');
+    return true;
   }
 
   flipWorkingMode(chain: 0 | 1): void {

@@ -1,5 +1,6 @@
 // The mathjs expression evaluator, kept in its own chunk: imported only when the parameter sheet first opens, so the first load stays small.
 import { all, create, type MathNode } from 'mathjs';
+import { MAX_PARSED_LENGTH } from './typedValue';
 
 // `all` is typed as possibly undefined; it is always defined in the full mathjs build we import.
 const math = create(all ?? {}, { number: 'number' });
@@ -11,8 +12,6 @@ const refuse = (): never => {
 // whitelist below already keeps these names out of anything evaluated).
 math.import({ import: refuse, createUnit: refuse, evaluate: refuse, parse: refuse, simplify: refuse, derivative: refuse, resolve: refuse, reviver: refuse, config: refuse }, { override: true });
 
-/** Longer input is refused unparsed: no parameter needs it, and the parser is recursive. */
-export const MAX_EXPRESSION_LENGTH = 200;
 
 /**
  * The scalar functions a typed value may call. A whitelist, not a blacklist: `config(...)` would change the shared
@@ -70,7 +69,8 @@ export type Evaluated = { kind: 'number'; value: number } | { kind: 'angle'; deg
 
 /** Evaluates one typed expression into a plain number, an angle (a value with an angle unit), or something else; throws when it is not an expression the lab takes. */
 export function evaluateTyped(expression: string): Evaluated {
-  if (expression.length > MAX_EXPRESSION_LENGTH) throw new Error('too long');
+  // readTypedValue refuses longer typed input with its own message; this guards any other caller.
+  if (expression.length > MAX_PARSED_LENGTH) throw new Error('too long');
   const node = parseExpression(expression);
   try {
     check(node);

@@ -5,3 +5,14 @@ export type NoticeId = Extract<MessageKey, `notice${string}`>;
 export type Notice = { readonly id: NoticeId; readonly values: Readonly<Record<string, string>> };
 
 export const notice = (id: NoticeId, values: Record<string, string> = {}): Notice => ({ id, values });
+
+/**
+ * The notice with the link key `key` said as `label`: the parameter sheet names its rows θ2 and φ, not t2 and phi.
+ * A value that is the key, or lists it ("t1=30, t2=400"), is rewritten; nothing else is.
+ */
+export function relabelled(n: Notice, key: string, label: string): Notice {
+  const listed = new RegExp(`(^|, )${key.replace(/[.*+?^${}()|[\]\\]/g, '\\$&')}=`, 'g');
+  const values: Record<string, string> = {};
+  for (const [name, value] of Object.entries(n.values)) values[name] = value === key ? label : value.replace(listed, `$1${label}=`);
+  return { id: n.id, values };
+}

@@ -26,7 +26,10 @@ export function parseNumber(key: string, raw: string, range: Range, unit = ''): 
 export function parseSigns(key: string, raw: string, count: number): Parsed<Sign[]> {
   const text = raw.replace(/ /g, '+');
   if (text.length !== count || !/^[+-]+$/.test(text)) {
-    return { ok: false, notice: notice('noticeSigns', { key, raw: text, count: String(count) }) };
+    if (count === 1) return { ok: false, notice: notice('noticeSign', { key, raw: text }) };
+    // An example of the right length, alternating so both signs show: +-, +-+.
+    const example = Array.from({ length: count }, (_, i) => (i % 2 === 0 ? '+' : '-')).join('');
+    return { ok: false, notice: notice('noticeSigns', { key, raw: text, count: String(count), example }) };
   }
   return { ok: true, value: Array.from(text, (c) => (c === '-' ? -1 : 1)) };
 }

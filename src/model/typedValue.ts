@@ -1,10 +1,15 @@
-// What a typed parameter means: a length or position is a plain number; an angle is degrees, or radians when the expression uses pi or says rad.
+// What a typed parameter means: a length or position is a plain number; an angle is degrees, or radians when the expression mentions pi or tau, calls an inverse trigonometric function, or says rad.
 import type { Evaluated } from './mathEvaluator';
 import { notice, type Notice } from './notice';
 
 export type ParameterKind = 'length' | 'angle' | 'position';
 
 export type TypedResult = { ok: true; value: number } | { ok: false; notice: Notice };
+
+/** Longer input is refused unparsed, for its length: no parameter needs it, and the parser is recursive. */
+export const MAX_EXPRESSION_LENGTH = 200;
+/** The longest text the parser is handed: the typed limit after "°" became " deg", the widest replacement below. */
+export const MAX_PARSED_LENGTH = 4 * MAX_EXPRESSION_LENGTH;
 
 /** Snaps values within 1e-12 of a 9-decimal number, so "30 deg" or "pi/4" land on 30 and 45 despite the degree↔radian round trip. */
 function snap(v: number): number {
@@ -29,8 +34,11 @@ export function decimalCommas(text: string): string {
   return out;
 }
 
-/** Mentions of pi or tau (as whole words) mean the student is writing radians. */
-const speaksRadians = (expression: string): boolean => /\b(pi|tau)\b|π/i.test(expression);
+/**
+ * Mentions of pi or tau (as whole words) mean the student is writing radians, and so does a call of asin, acos, atan
+ * or atan2, which answer in radians: acos(0.5) is 60°, not 1.047°. (asinh, acosh, atanh do not give angles.)
+ */
+const speaksRadians = (expression: string): boolean => /\b(pi|tau)\b|π|\ba(sin|cos|tan|tan2)\s*\(/i.test(expression);
 
 /**
  * Turns an evaluated expression into the number the lab stores (degrees for angles, model units otherwise).
@@ -40,6 +48,9 @@ export function readTypedValue(typed: string, kind: ParameterKind, evaluate: (ex
   const text = decimalCommas(typed.trim().replace(/π/g, 'pi').replace(/°/g, ' deg').replace(/\u2212/g, '-').replace(/×/g, '*').replace(/÷/g, '/'));
   if (text === '') return { ok: false, notice: notice('noticeTypeSomething') };
   const expression = typed.trim();
+  if (expression.length > MAX_EXPRESSION_LENGTH) {
+    return { ok: false, notice: notice('noticeTooLong', { expression, length: String(expression.length), max: String(MAX_EXPRESSION_LENGTH) }) };
+  }
   let result: Evaluated;
   try {
     result = evaluate(text);

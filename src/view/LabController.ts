@@ -27,8 +27,8 @@ export interface LabController {
   readonly element: HTMLElement;
   /** True while a pointer drags one of its handles. */
   readonly dragging: boolean;
-  /** The lab's state as a URL query (no leading "?"). */
-  query(): string;
+  /** The lab's state as a URL query (no leading "?"); with `mode`, the state it would have after switching to that mode (for a one-mode link). */
+  query(mode?: KinematicsMode): string;
   /** Returns a function that puts the lab back exactly as it is now (no rounding, the same branches and roots). */
   checkpoint(): () => void;
   /** Applies a URL query on top of the current state; returns a notice for every refused value. */

@@ -1,13 +1,15 @@
 // The parameter sheet: type any design parameter or input of the current mode as a number or an expression; mathjs loads the first time it opens.
+// No <form>: a frame sandboxed without allow-forms blocks every form submission, so Enter and Set are plain listeners.
 import { fill, type Catalogue } from '../i18n/en';
 import { formatNotice } from '../i18n';
 import type { Evaluated } from '../model/mathEvaluator';
+import { relabelled } from '../model/notice';
 import { readTypedValue } from '../model/typedValue';
 import { formatQueryNumber } from '../model/queryValues';
 import type { LabController, ParameterSpec } from './LabController';
 import { formatFixed } from './formatNumber';
 
-type Row = { form: HTMLFormElement; spec: ParameterSpec; input: HTMLInputElement; message: HTMLElement };
+type Row = { element: HTMLElement; spec: ParameterSpec; input: HTMLInputElement; message: HTMLElement };
 
 /** Without mathjs (it failed to load, e.g. in a sandboxed frame) plain numbers and "N deg" still work. */
 function plainEvaluate(text: string): Evaluated {
@@ -112,8 +114,8 @@ export class ParameterSheet {
   private build(specs: readonly ParameterSpec[], keys: string): void {
     this.rowKeys = keys;
     this.rows = specs.map((spec) => {
-      const form = document.createElement('form');
-      form.className = 'sheet-row';
+      const element = document.createElement('div');
+      element.className = 'sheet-row';
       const id = `sheet-${spec.key}`;
       const label = document.createElement('label');
       label.htmlFor = id;
@@ -128,23 +130,29 @@ export class ParameterSheet {
       const message = document.createElement('p');
       message.className = 'sheet-message';
       message.id = `${id}-message`;
+      // The row's message is said where it is shown, once: a live region of its own, not a copy in the sheet's status.
+      message.setAttribute('role', 'status');
       input.setAttribute('aria-describedby', message.id);
       const set = document.createElement('button');
-      set.type = 'submit';
+      set.type = 'button';
       set.textContent = this.text.sheetSet;
       set.setAttribute('aria-label', `${this.text.sheetSet} ${spec.label}`);
       input.addEventListener('input', () => {
         input.dataset.dirty = 'true';
       });
-      const row: Row = { form, spec, input, message };
-      form.addEventListener('submit', (e) => {
+      const row: Row = { element, spec, input, message };
+      input.addEventListener('keydown', (e) => {
+        if (e.key !== 'Enter' || e.isComposing) return;
         e.preventDefault();
         void this.apply(row);
       });
-      form.append(label, input, set, message);
+      set.addEventListener('click', () => {
+        void this.apply(row);
+      });
+      element.append(label, input, set, message);
       return row;
     });
-    this.list.replaceChildren(...this.rows.map((r) => r.form));
+    this.list.replaceChildren(...this.rows.map((r) => r.element));
   }
 
   private async apply(row: Row): Promise<void> {
@@ -163,11 +171,14 @@ export class ParameterSheet {
     // The same validation as a URL: ranges, reachability, and a notice for anything refused.
     // String() is the shortest exact decimal: a typed sqrt(2)/2 keeps every digit.
     const notices = lab.applyQuery(new URLSearchParams([[row.spec.key, String(result.value)]]));
-    const shown = formatFixed(this.locale, result.value, row.spec.kind === 'angle' ? 2 : 4);
+    const angle = row.spec.kind === 'angle';
+    const shown = `${formatFixed(this.locale, result.value, angle ? 2 : 4)}${angle ? '°' : ''}`;
     if (notices.length > 0) {
       // Nothing was taken, but applying the query re-solved the lab (3RRR roots numbered afresh): put it back as it was.
       restore();
-      this.report(row, fill(this.text.sheetRefused, { reason: notices.map((n) => formatNotice(this.text, n)).join('; ') }), false);
+      // Said with the row's name (θ2, φ), not the link key (t2, phi) the value went through.
+      const reason = notices.map((n) => formatNotice(this.text, relabelled(n, row.spec.key, row.spec.label))).join('; ');
+      this.report(row, fill(this.text.sheetRefused, { reason }), false);
     } else if (wasClosed && !isClosed()) {
       restore();
       lab.resetView();
@@ -183,6 +194,5 @@ export class ParameterSheet {
     row.message.textContent = message;
     row.message.dataset.ok = String(ok);
     row.input.setAttribute('aria-invalid', String(!ok));
-    this.status.textContent = message;
   }
 }

@@ -1,5 +1,5 @@
 // The share/embed dialog: every page-level URL option (embed, lock, modes, panels, parent) as a control, with the link and a copy-ready iframe snippet.
-import type { Catalogue } from '../i18n/en';
+import { fill, type Catalogue } from '../i18n/en';
 import { isOrigin, PANEL_IDS, type PageOptions, type PanelId } from '../model/pageOptions';
 import { copyText } from './clipboard';
 
@@ -14,6 +14,8 @@ export class ShareDialog {
   private readonly modes: HTMLSelectElement;
   private readonly panels = new Map<PanelId, HTMLInputElement>();
   private readonly parent: HTMLInputElement;
+  /** Names what the parent field holds that is not an origin (left out of the link). */
+  private readonly parentWarning: HTMLElement;
 
   constructor(
     private readonly text: Catalogue,
@@ -27,7 +29,10 @@ export class ShareDialog {
     title.id = 'share-title';
     title.textContent = text.shareTitle;
     const form = document.createElement('form');
-    form.method = 'dialog';
+    // Enter in the text field would submit the form (and close the dialog); nothing here is submitted.
+    form.addEventListener('submit', (e) => {
+      e.preventDefault();
+    });
     this.embed = this.checkbox(form, text.shareEmbedOnly, 'share-embed');
     this.lock = this.checkbox(form, text.shareLock, 'share-lock');
     const modesLabel = document.createElement('label');
@@ -60,17 +65,27 @@ export class ShareDialog {
     this.parent.placeholder = 'https://course.example.edu';
     this.parent.autocomplete = 'off';
     parentLabel.append(this.parent);
-    form.append(parentLabel);
+    this.parentWarning = document.createElement('p');
+    this.parentWarning.className = 'share-warning';
+    this.parentWarning.id = 'share-parent-warning';
+    this.parentWarning.setAttribute('role', 'status');
+    this.parent.setAttribute('aria-describedby', this.parentWarning.id);
+    form.append(parentLabel, this.parentWarning);
     this.link = document.createElement('input');
     this.link.readOnly = true;
     this.snippet = document.createElement('textarea');
     this.snippet.readOnly = true;
     this.snippet.rows = 3;
     form.append(this.output(text.shareLink, this.link), this.output(text.shareEmbed, this.snippet));
+    // A plain button, not a form submission: a frame sandboxed without allow-forms blocks even method="dialog".
     const close = document.createElement('button');
-    close.type = 'submit';
+    close.type = 'button';
     close.textContent = text.close;
     close.className = 'share-close';
+    close.addEventListener('click', () => {
+      if (typeof d.close === 'function') d.close();
+      else d.removeAttribute('open');
+    });
     form.append(close);
     form.addEventListener('input', () => {
       this.update();
@@ -85,6 +100,12 @@ export class ShareDialog {
     else this.element.setAttribute('open', '');
   }
 
+  /** The parent field's entries: the origins the link takes, and the rest, which it leaves out. */
+  private parentEntries(): { origins: string[]; dropped: string[] } {
+    const entries = this.parent.value.split(',').map((s) => s.trim()).filter((s) => s !== '');
+    return { origins: entries.filter(isOrigin), dropped: entries.filter((s) => !isOrigin(s)) };
+  }
+
   private choice(): ShareChoice {
     const mode = this.modes.value;
     return {
@@ -92,11 +113,15 @@ export class ShareDialog {
       lockGeometry: this.lock.checked,
       fixedMode: mode === 'fk' || mode === 'ik' ? mode : null,
       panels: new Set(['p1', ...[...this.panels].filter(([, box]) => box.checked).map(([id]) => id)] as PanelId[]),
-      parents: this.parent.value.split(',').map((s) => s.trim()).filter(isOrigin),
+      parents: this.parentEntries().origins,
     };
   }
 
   private update(): void {
+    const { dropped } = this.parentEntries();
+    const warning = dropped.length > 0 ? fill(this.text.shareParentDropped, { list: dropped.join(', ') }) : '';
+    if (this.parentWarning.textContent !== warning) this.parentWarning.textContent = warning;
+    this.parentWarning.hidden = warning === '';
     const url = this.urlFor(this.choice());
     this.link.value = url;
     this.snippet.value = `<iframe src="${url.replace(/&/g, '&amp;').replace(/"/g, '&quot;')}" title="m-PaRoLa" width="800" height="600" style="border:0;max-width:100%" allow="clipboard-write"></iframe>`;

@@ -1,4 +1,4 @@
-// The postMessage API for course pages: posts the lab state to the parent on change, and applies "set state" messages from trusted origins only.
+// The postMessage API for course pages: posts the lab state to the parent on change, and answers "set state" and "get state" requests from trusted origins only.
 
 /** Every message carries this namespace and version, so a course page can tell ours from others and we can evolve the format. */
 export const MESSAGE_SOURCE = 'm-parola';
@@ -6,23 +6,33 @@ export const MESSAGE_VERSION = 1;
 /** Longest query a message may carry (the longest real state is ~250 characters). */
 const MAX_QUERY_LENGTH = 4000;
 
+type Envelope = { source: typeof MESSAGE_SOURCE; version: typeof MESSAGE_VERSION };
 export type OutgoingMessage =
-  | { source: typeof MESSAGE_SOURCE; version: typeof MESSAGE_VERSION; type: 'ready' | 'state'; robot: string; query: string }
-  | { source: typeof MESSAGE_SOURCE; version: typeof MESSAGE_VERSION; type: 'set-state-result'; ok: boolean; notices: string[] };
+  | (Envelope & { type: 'ready' | 'state'; robot: string; query: string })
+  /** `reachable`: the posture after the message closes (false when the lab draws the robot broken). */
+  | (Envelope & { type: 'set-state-result'; ok: boolean; reachable: boolean; notices: string[] });
 
 export type BridgeHooks = {
   /** The active lab and its state as a URL query. */
   current: () => { robot: string; query: string };
   /** Applies a query (validated exactly like a URL); returns the refusal notices. */
   apply: (params: URLSearchParams) => string[];
+  /** True when the drawn posture is a real, closed solution. */
+  reachable: () => boolean;
 };
 
-/** Reads a "set state" message into URL parameters, or says why it is not one. */
-export function readSetState(data: unknown): { params: URLSearchParams } | { error: string } | null {
+/** What a course page asks for: a new state (as URL parameters), the current state, or a reason it is not a request we take. */
+export type Request = { params: URLSearchParams } | { getState: true } | { error: string };
+
+/** Reads a message in our namespace into a request, or null when it is not addressed to us (another source, our own types). */
+export function readRequest(data: unknown): Request | null {
   if (typeof data !== 'object' || data === null) return null;
   const m = data as Record<string, unknown>;
   if (m.source !== MESSAGE_SOURCE) return null;
-  if (m.version !== MESSAGE_VERSION) return { error: `unsupported version ${String(m.version)} (this lab speaks ${MESSAGE_VERSION})` };
+  // "1" (a string) is a different value: say what it must be rather than that version 1 is not the version 1.
+  if (typeof m.version !== 'number') return { error: `version must be the number ${String(MESSAGE_VERSION)}` };
+  if (m.version !== MESSAGE_VERSION) return { error: `unsupported version ${String(m.version)} (this lab speaks ${String(MESSAGE_VERSION)})` };
+  if (m.type === 'get-state') return { getState: true };
   if (m.type !== 'set-state') return null;
   if (typeof m.query === 'string') {
     if (m.query.length > MAX_QUERY_LENGTH) return { error: 'query too long' };
@@ -78,15 +88,24 @@ export class EmbedBridge {
 
   private receive(event: MessageEvent): void {
     if (event.source !== window.parent) return;
-    const read = readSetState(event.data);
+    const read = readRequest(event.data);
     if (read === null) return;
+    const trusted = this.parents.includes(event.origin);
+    // The state goes to whoever already hears it unasked: any parent without parent=, else only those listed.
+    if ('getState' in read) {
+      if (trusted || this.parents.length === 0) this.post('state');
+      return;
+    }
     // Only origins the instructor listed in parent= may change the lab.
-    if (!this.parents.includes(event.origin)) return;
+    if (!trusted) return;
+    const result = (ok: boolean, notices: string[]): OutgoingMessage => ({
+      source: MESSAGE_SOURCE, version: MESSAGE_VERSION, type: 'set-state-result', ok, reachable: this.hooks.reachable(), notices,
+    });
     if ('error' in read) {
-      this.send({ source: MESSAGE_SOURCE, version: MESSAGE_VERSION, type: 'set-state-result', ok: false, notices: [read.error] });
+      this.send(result(false, [read.error]));
       return;
     }
     const notices = this.hooks.apply(read.params);
-    this.send({ source: MESSAGE_SOURCE, version: MESSAGE_VERSION, type: 'set-state-result', ok: notices.length === 0, notices });
+    this.send(result(notices.length === 0, notices));
   }
 }

@@ -124,3 +124,52 @@ describe('FiveBarModel inputs stay inside what a link restores', () => {
     expect(m.state.target).toEqual({ x: 0.5, y: 49.9 });
   });
 });
+
+describe('FiveBarModel says only what is true of a broken robot', () => {
+  const deg = Math.PI / 180;
+  const broken = (geometry?: { b: number; L1: number; L2: number; L3: number; L4: number }): FiveBarModel => {
+    const m = new FiveBarModel();
+    if (geometry) m.apply({ geometry });
+    // Default design: the elbows are 3 apart at (180°, 0°), beyond L2 + L3 = 2.8.
+    m.setTheta(180 * deg, 0);
+    return m;
+  };
+
+  test('with red curves in the θ1θ2 plane, unreachable angles are beyond one', () => {
+    const m = broken();
+    expect(m.posture.reason).toBe('fk-unreachable');
+    expect(m.jointSingularCurves.length).toBeGreaterThan(0);
+    expect(m.beyondSingularCurve).toBe(true);
+  });
+
+  test('a design that closes for no angles has no red curve to be beyond', () => {
+    const m = broken({ b: 10, L1: 0.05, L2: 0.05, L3: 0.05, L4: 0.05 });
+    expect(m.posture.reason).toBe('fk-unreachable');
+    expect(m.jointSingularCurves).toEqual([]);
+    expect(m.beyondSingularCurve).toBe(false);
+  });
+
+  test.each([
+    ['closed, forward', (m: FiveBarModel) => m],
+    ['inverse, outside the workspace', (m: FiveBarModel) => (m.setMode('ik'), m.setTarget({ x: 3, y: 3 }), m)],
+  ] as const)('%s: not beyond a curve', (_name, setUp) => {
+    const m = setUp(new FiveBarModel());
+    expect(m.beyondSingularCurve).toBe(false);
+  });
+
+  test('with the loop open in forward mode there is no assembly mode to flip, and a tap changes nothing', () => {
+    const m = broken();
+    const before = m.state;
+    expect(m.flipAssemblyMode()).toBe(false);
+    expect(m.state).toBe(before);
+    // Turned back, the robot closes in the assembly mode it had before.
+    m.setTheta(120 * deg, 60 * deg);
+    expect(m.posture.assemblyMode).toBe(1);
+  });
+
+  test('with the loop closed a tap flips the assembly mode', () => {
+    const m = new FiveBarModel();
+    expect(m.flipAssemblyMode()).toBe(true);
+    expect(m.posture.assemblyMode).toBe(-1);
+  });
+});

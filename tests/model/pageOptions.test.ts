@@ -1,7 +1,7 @@
 // Page options for embedding: valid values apply, invalid ones become notices, and shared links carry only non-defaults.
 import { describe, expect, test } from 'vitest';
 import { isOrigin, pageOptionEntries, parsePageOptions } from '../../src/model/pageOptions';
-import { readSetState } from '../../src/view/embedBridge';
+import { readRequest as readSetState } from '../../src/view/embedBridge';
 
 describe('parsePageOptions', () => {
   test('reads every option', () => {

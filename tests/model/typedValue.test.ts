@@ -2,8 +2,9 @@
 import { describe, expect, test } from 'vitest';
 import { formatNotice } from '../../src/i18n';
 import { en } from '../../src/i18n/en';
+import { catalogue } from '../../src/i18n';
 import { evaluateTyped } from '../../src/model/mathEvaluator';
-import { decimalCommas, readTypedValue } from '../../src/model/typedValue';
+import { decimalCommas, MAX_EXPRESSION_LENGTH, readTypedValue } from '../../src/model/typedValue';
 
 describe('readTypedValue', () => {
   test.each([
@@ -19,9 +20,18 @@ describe('readTypedValue', () => {
     ['π/6', 'angle', 30],
     ['0.5 rad', 'angle', (0.5 * 180) / Math.PI],
     ['-3*pi/4', 'angle', -135],
-    ['atan2(1, 1)', 'angle', Math.atan2(1, 1)],
+    // An inverse trigonometric function answers in radians, so an angle that calls one is read in radians.
+    ['atan2(1, 1)', 'angle', 45],
+    ['acos(0.5)', 'angle', 60],
+    ['asin(1)', 'angle', 90],
+    ['2*atan(1)', 'angle', 90],
+    ['acos(-1) - atan2(0, 1)', 'angle', 180],
+    // Hyperbolic and forward trigonometric functions do not make the result radians: 10*sin(1) is 8.41°.
+    ['asinh(1)', 'angle', Math.asinh(1)],
+    ['atanh(0.5)', 'angle', Math.atanh(0.5)],
+    ['10*sin(1)', 'angle', 10 * Math.sin(1)],
     // A comma inside brackets separates arguments; only one between digits outside them is a decimal comma.
-    ['atan2(1,1)', 'angle', Math.atan2(1, 1)],
+    ['atan2(1,1)', 'angle', 45],
     ['max(1,2)', 'length', 2],
     ['hypot(0.6,0.8)', 'length', 1],
     ['30,5 deg', 'angle', 30.5],
@@ -80,15 +90,41 @@ describe('typed values that once broke the evaluator', () => {
     expect(readTypedValue('pi/4', 'angle', evaluateTyped)).toEqual({ ok: true, value: 45 });
   });
 
-  test('a very long input is refused, and the message repeats only its start', () => {
+  test('a very long input is refused for its length, and the message repeats only its start', () => {
     const typed = '1'.repeat(400);
     const r = readTypedValue(typed, 'length', evaluateTyped);
     expect(r.ok).toBe(false);
     if (r.ok) return;
     const message = formatNotice(en, r.notice);
-    expect(message).toContain('not an expression');
+    expect(message).toContain(`at most ${MAX_EXPRESSION_LENGTH} characters`);
+    expect(message).toContain('400');
     expect(message).toContain(`${'1'.repeat(79)}…`);
-    expect(message.length).toBeLessThan(160);
+    expect(message.length).toBeLessThan(200);
+  });
+
+  test.each([
+    ['length', `${'1+'.repeat(150)}1`],
+    ['angle', `${'pi/100+'.repeat(40)}0`],
+  ] as const)('a long but valid %s expression is refused for its length, not as "not an expression"', (kind, typed) => {
+    expect(typed.length).toBeGreaterThan(MAX_EXPRESSION_LENGTH);
+    const r = readTypedValue(typed, kind, evaluateTyped);
+    expect(r.ok).toBe(false);
+    if (r.ok) return;
+    const message = formatNotice(en, r.notice);
+    expect(message).not.toContain('not an expression');
+    expect(message).toContain(`at most ${MAX_EXPRESSION_LENGTH} characters`);
+    expect(formatNotice(catalogue('es'), r.notice)).toContain(`${MAX_EXPRESSION_LENGTH} caracteres`);
+  });
+
+  test('an expression of exactly the limit is read', () => {
+    const typed = `${'1+'.repeat(MAX_EXPRESSION_LENGTH / 2 - 1)}11`;
+    expect(typed.length).toBe(MAX_EXPRESSION_LENGTH);
+    expect(readTypedValue(typed, 'length', evaluateTyped)).toEqual({ ok: true, value: 99 + 11 });
+    // "°" is read as " deg": the parser gets a longer text than was typed, and still reads it.
+    const degrees = `${'1°+'.repeat(66)}1°`;
+    expect(degrees.length).toBe(MAX_EXPRESSION_LENGTH);
+    const r = readTypedValue(degrees, 'angle', evaluateTyped);
+    expect(r.ok && r.value).toBeCloseTo(67, 9);
   });
 });
 

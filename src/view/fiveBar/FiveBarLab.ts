@@ -1,7 +1,8 @@
 // The five-bar lab (paper §3.2): panels p1–p4, the branch labels and the plain-language notice, kept in step with the model.
-import type { FiveBarModel } from '../../model/FiveBarModel';
-import type { LabChange } from '../../model/labTypes';
+import { FiveBarModel } from '../../model/FiveBarModel';
+import type { KinematicsMode, LabChange } from '../../model/labTypes';
 import { fill, type Catalogue } from '../../i18n/en';
+import { fiveBarUnreachable } from '../chainWords';
 import { setData, setHidden } from '../domWrites';
 import { formatFixed as formatFixedLocale } from '../formatNumber';
 import { requestFrame } from '../frameScheduler';
@@ -178,8 +179,14 @@ export class FiveBarLab implements LabController {
     });
   }
 
-  query(): string {
-    return fiveBarQuery(this.model.state, this.model.posture.theta);
+  query(mode: KinematicsMode = this.model.state.mode): string {
+    // In the other mode: what this lab would write after switching to it (a copy switches, the lab on screen stays).
+    let m = this.model;
+    if (mode !== m.state.mode) {
+      m = new FiveBarModel(m.state);
+      m.setMode(mode);
+    }
+    return fiveBarQuery(m.state, m.posture.theta);
   }
 
   checkpoint(): () => void {
@@ -217,11 +224,8 @@ export class FiveBarLab implements LabController {
     setData(this.branchLine, 'assemblyMode', p.assemblyMode === null ? '' : p.assemblyMode === 1 ? '+' : '-');
     setData(this.branchLine, 'workingModes', wm ? `${wm[0] === 1 ? '+' : '-'}${wm[1] === 1 ? '+' : '-'}` : '');
     let message = '';
-    if (p.reason === 'fk-unreachable') message = this.text.fkNoSolution;
-    else if (p.reason === 'ik-outside-workspace') {
-      const chains = !p.chainReaches[0] && !p.chainReaches[1] ? this.text.bothChains : !p.chainReaches[0] ? this.text.chain1 : this.text.chain2;
-      message = fill(this.text.ikOutside, { chains });
-    }
+    if (p.reason === 'fk-unreachable') message = this.model.beyondSingularCurve ? this.text.fkNoSolution : this.text.fkNoSolutionAnywhere;
+    else if (p.reason === 'ik-outside-workspace') message = fill(this.text.ikOutside, { chains: fiveBarUnreachable(this.text, p.chainReaches) });
     if (this.notice.textContent !== message) this.notice.textContent = message;
     setHidden(this.notice, message === '');
   }

@@ -13,10 +13,16 @@ const clampAngle = (a: number): number => Math.max(-PI, Math.min(PI, a));
 
 export function fiveBarJointPanel(model: FiveBarModel, text: Catalogue, onDrag: (active: boolean) => void): { panel: CanvasPanel; handle: Handle } {
   let handle: Handle | null = null;
+  /**
+   * In inverse mode outside the workspace there are no angles to show: the chains keep their last ones (p1 draws them
+   * broken), and a point at those would claim a solution. No point then, and the handle leaves the panel.
+   */
+  const solved = (): boolean => model.state.mode === 'fk' || model.posture.closed;
   const point = (): Vec2 => {
     const [t1, t2] = model.posture.theta;
     return { x: wrapAngle(t1), y: wrapAngle(t2) };
   };
+  const NOWHERE: Vec2 = { x: Number.NaN, y: Number.NaN };
   const setFromPointer = (q: Vec2): void => {
     if (model.state.mode === 'fk') model.setTheta(clampAngle(q.x), clampAngle(q.y));
   };
@@ -88,6 +94,7 @@ export function fiveBarJointPanel(model: FiveBarModel, text: Catalogue, onDrag: 
           ctx.stroke();
         }
       }
+      if (!solved()) return { x: 0, y: 0, w: 0, h: 0 };
       inputHandles(ctx, t, [point()], 8);
       const shown = [point(), ...(model.state.mode === 'ik' ? model.inverseSolutions.map(([a, b]) => ({ x: a, y: b })) : [])];
       return rectAround(shown.map((q) => t.toView(q)), 14);
@@ -95,9 +102,10 @@ export function fiveBarJointPanel(model: FiveBarModel, text: Catalogue, onDrag: 
   });
   handle = new Handle(panel, {
     name: 'θ1θ2',
-    position: point,
+    // A non-finite position puts the handle off the panel (Handle.refresh).
+    position: () => (solved() ? point() : NOWHERE),
     role: () => (model.state.mode === 'fk' ? 'drag' : 'inactive'),
-    hint: () => (model.state.mode === 'fk' ? text.hintDragBoth : text.hintShowsSolution),
+    hint: () => (model.state.mode === 'fk' ? text.hintDragBoth : solved() ? text.hintShowsSolution : text.hintNoSolution),
     drag: setFromPointer,
     nudge: (dx, dy, fine) => {
       const d = (fine ? 0.1 : 1) * DEG;

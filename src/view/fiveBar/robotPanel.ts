@@ -126,8 +126,9 @@ export function fiveBarRobotPanel(model: FiveBarModel, text: Catalogue, options:
     {
       name: 'P',
       position: gripper,
-      role: () => (fk() ? 'tap' : 'drag'),
-      hint: () => (fk() ? text.hintFlipAssembly : text.hintDragP),
+      // In forward mode with the loop open there is no assembly mode to flip (the model refuses), so no tap is offered.
+      role: () => (!fk() ? 'drag' : model.posture.closed ? 'tap' : 'inactive'),
+      hint: () => (!fk() ? text.hintDragP : model.posture.closed ? text.hintFlipAssembly : text.hintNoAssemblyToFlip),
       drag: (q) => {
         model.setTarget(q);
       },

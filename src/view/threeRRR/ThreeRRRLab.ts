@@ -2,9 +2,10 @@
 import type { Sign } from '../../core';
 import { fill, type Catalogue } from '../../i18n/en';
 import type { KinematicsMode, LabChange } from '../../model/labTypes';
-import type { ThreeRRRModel } from '../../model/ThreeRRRModel';
+import { ThreeRRRModel } from '../../model/ThreeRRRModel';
 import { parseThreeRRRQuery, threeRRRQuery } from '../../model/threeRRRQuery';
 import type { Triple } from '../../model/threeRRRPosture';
+import { threeRRRUnreachable } from '../chainWords';
 import { setData, setHidden } from '../domWrites';
 import { formatFixed } from '../formatNumber';
 import { requestFrame } from '../frameScheduler';
@@ -134,9 +135,15 @@ export class ThreeRRRLab implements LabController {
     this.robotPanel.resetView();
   }
 
-  query(): string {
-    const p = this.model.posture;
-    const s = this.model.state;
+  query(mode: KinematicsMode = this.model.state.mode): string {
+    // In the other mode: what this lab would write after switching to it (a copy switches, the lab on screen stays).
+    let m = this.model;
+    if (mode !== m.state.mode) {
+      m = new ThreeRRRModel(m.state);
+      m.setMode(mode);
+    }
+    const p = m.posture;
+    const s = m.state;
     return threeRRRQuery(s, p.theta, { x: p.G.x, y: p.G.y, phi: p.phi }, p.workingModes ?? s.workingModes);
   }
 
@@ -281,11 +288,8 @@ export class ThreeRRRLab implements LabController {
     this.notice.classList.toggle('notice-info', info);
   }
 
-  /** "Chain 2", "Chain 1 and Chain 3", or "All three chains": the chains that cannot reach. */
+  /** The sentence saying which chains cannot reach: "Chain 2 cannot reach the platform.", "None of the three chains…". */
   private unreachable(reaches: Triple<boolean>): string {
-    const names = [this.text.chain1, this.text.chain2, this.text.chain3].filter((_, i) => !reaches[i]);
-    if (names.length === 3) return this.text.allChains;
-    if (names.length === 2) return fill(this.text.chainsAnd, { first: names[0] ?? '', second: names[1] ?? '' });
-    return names[0] ?? '';
+    return threeRRRUnreachable(this.text, reaches);
   }
 }
