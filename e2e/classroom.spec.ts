@@ -1,7 +1,6 @@
 // Classroom features in a real browser: copy link round trip, reset and presets, every embed option, postMessage trust, Spanish.
-import { createServer, type Server } from 'node:http';
-import type { AddressInfo } from 'node:net';
 import { expect, test, type Page } from '@playwright/test';
+import { CourseServer } from './support/coursePage';
 import { drag, settle } from './support/gestures';
 import { handleCentre, readValue, readValues, watchConsole } from './support/lab';
 
@@ -121,42 +120,18 @@ test('the share dialog builds the link and the iframe snippet from its controls'
   await expect(dialog).toBeHidden();
 });
 
-/**
- * A course page on another origin: a small server on its own loopback port. (A page faked by routing counts as a
- * public site, and Chrome's local-network checks would then refuse to frame the lab served on 127.0.0.1.)
- */
-let courseOrigin = '';
-let coursePages = new Map<string, string>();
-let courseServer: Server | null = null;
+/** A course page on another origin (e2e/support/coursePage.ts). */
+const course = new CourseServer();
 test.beforeAll(async () => {
-  courseServer = createServer((req, res) => {
-    const body = coursePages.get(req.url ?? '');
-    // Anything else (the browser's favicon request) gets an empty answer rather than a 404 in the console.
-    res.writeHead(body ? 200 : 204, { 'content-type': 'text/html' });
-    res.end(body ?? '');
-  });
-  await new Promise<void>((resolve) => courseServer?.listen(0, '127.0.0.1', resolve));
-  const address = courseServer.address() as AddressInfo;
-  courseOrigin = `http://127.0.0.1:${address.port}`;
+  await course.start();
 });
 test.afterAll(() => {
-  courseServer?.close();
+  course.stop();
 });
-
-/** Serves a course page that frames the lab and records every m-PaRoLa message, and opens it. */
-async function coursePage(page: Page, labUrl: string, sandbox = ''): Promise<void> {
-  const path = `/course-${coursePages.size}.html`;
-  coursePages = new Map(coursePages).set(
-    path,
-    `<!doctype html><html lang="en"><title>course</title><body><iframe id="lab" title="lab" ${sandbox} src="${labUrl}" width="800" height="600"></iframe>
-<script>window.received = []; addEventListener('message', (e) => { if (e.data && e.data.source === 'm-parola') window.received.push(e.data); });</script></body></html>`,
-  );
-  await page.goto(`${courseOrigin}${path}`);
-}
 
 test.describe('postMessage', () => {
   test('a trusted parent receives the state and can set it; the reply carries refusals', async ({ page, baseURL }) => {
-    await coursePage(page, `${baseURL ?? ''}?robot=five-bar&embed=1&parent=${courseOrigin}`);
+    await course.open(page, `${baseURL ?? ''}?robot=five-bar&embed=1&parent=${course.origin}`);
     await expect.poll(() => page.evaluate(() => (window as unknown as { received: { type: string }[] }).received.map((m) => m.type))).toContain('ready');
     await page.evaluate(() => {
       const frame = document.getElementById('lab') as HTMLIFrameElement;
@@ -175,7 +150,7 @@ test.describe('postMessage', () => {
   });
 
   test('a parent that is not listed cannot change the lab', async ({ page, baseURL }) => {
-    await coursePage(page, `${baseURL ?? ''}?robot=five-bar&embed=1&parent=https://someone-else.test`);
+    await course.open(page, `${baseURL ?? ''}?robot=five-bar&embed=1&parent=https://someone-else.test`);
     const lab = page.frameLocator('#lab');
     await expect(lab.locator('[data-param="theta1"]')).toHaveText('120.0');
     await page.evaluate(() => {
@@ -188,7 +163,7 @@ test.describe('postMessage', () => {
   });
 
   test('the lab works in a sandboxed iframe without storage', async ({ page, baseURL }) => {
-    await coursePage(page, `${baseURL ?? ''}?robot=five-bar&embed=1`, 'sandbox="allow-scripts"');
+    await course.open(page, `${baseURL ?? ''}?robot=five-bar&embed=1`, 'sandbox="allow-scripts"');
     const lab = page.frameLocator('#lab');
     await expect(lab.locator('[data-param="theta1"]')).toHaveText('120.0');
   });
