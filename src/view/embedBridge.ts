@@ -1,4 +1,4 @@
-// The postMessage API for course pages: posts the lab state to the parent on change, and answers "set state" and "get state" requests from trusted origins only.
+// The postMessage API for course pages: posts the lab state to the parent on change, applies "set-state" from trusted origins only, and answers "get-state" for whoever hears the state.
 
 /** Every message carries this namespace and version, so a course page can tell ours from others and we can evolve the format. */
 export const MESSAGE_SOURCE = 'm-parola';
