@@ -25,5 +25,7 @@ export default defineConfig({
     // bench/browser holds the Playwright frame benchmark, not Vitest benches.
     benchmark: { include: ['bench/*.bench.ts'] },
     environment: 'node',
+    // Property tests run thousands of cases: on a loaded 2-core machine the 5 s default timed them out (not a hang).
+    testTimeout: 30_000,
   },
 });
