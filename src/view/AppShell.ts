@@ -42,7 +42,7 @@ export class AppShell {
     setA11yWords(text);
     this.root = document.createElement('div');
     this.root.className = embed ? 'app app-embed' : 'app';
-    const header = document.createElement('header');
+    const header = document.createElement('div');
     header.className = 'app-header';
     const title = document.createElement('h1');
     const name = document.createElement('span');
@@ -102,11 +102,20 @@ export class AppShell {
     new ResizeObserver(forgetPanelRects).observe(this.notices);
     this.main = document.createElement('main');
     this.main.className = 'app-main';
+    // The title bar and the tools row are the page's banner landmark (axe: every control inside a landmark).
+    const banner = document.createElement('header');
+    banner.className = 'app-top';
+    banner.append(header, this.tools);
     if (embed) {
       header.hidden = true;
       this.tools.hidden = true;
+      // The lab alone still has a heading for assistive technology to find.
+      const heading = document.createElement('h1');
+      heading.className = 'visually-hidden';
+      heading.textContent = `${text.appTitle} — ${text.appSubtitle}`;
+      this.main.append(heading);
     }
-    this.root.append(header, this.tools, this.notices, this.main);
+    this.root.append(banner, this.notices, this.main);
   }
 
   get active(): LabController | null {

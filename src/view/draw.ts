@@ -154,7 +154,19 @@ export function openEnds(ctx: Ctx, t: ViewTransform, points: readonly Vec2[]): v
   ctx.stroke();
 }
 
-/** Light grid with unit spacing chosen from the zoom, plus the x and y axes. */
+/** Axis and tick labels: 14 px on a desktop (issue 10 §10), 11 px where a phone has no room for more. */
+export function axisFont(): string {
+  return `${window.innerWidth >= 900 ? 14 : 11}px system-ui, sans-serif`;
+}
+
+/** Tick values of the grid, as short as their step allows (0.25 → "0.25", 2 → "2"). */
+function tickText(v: number, step: number): string {
+  const digits = step >= 1 ? 0 : step >= 0.5 ? 1 : 2;
+  const text = (Math.abs(v) < step / 1e6 ? 0 : v).toFixed(digits);
+  return text.replace('-', '−');
+}
+
+/** Light grid with unit spacing chosen from the zoom, the x and y axes, and coordinate labels along the bottom and left edges. */
 export function grid(ctx: Ctx, t: ViewTransform, width: number, height: number): void {
   ctx.fillStyle = palette.background;
   ctx.fillRect(0, 0, width, height);
@@ -183,4 +195,19 @@ export function grid(ctx: Ctx, t: ViewTransform, width: number, height: number):
   ctx.moveTo(Math.round(o.x) + 0.5, 0);
   ctx.lineTo(Math.round(o.x) + 0.5, height);
   ctx.stroke();
+  // Labels: x along the bottom edge, y along the left one, clear of the legend (top left) and reset button (top right).
+  ctx.font = axisFont();
+  ctx.fillStyle = palette.muted;
+  ctx.textAlign = 'center';
+  ctx.textBaseline = 'bottom';
+  for (let x = Math.ceil(visible.xMin / step) * step; x <= visible.xMax; x += step) {
+    const vx = t.toView({ x, y: 0 }).x;
+    if (vx > 40 && vx < width - 20) ctx.fillText(tickText(x, step), vx, height - 3);
+  }
+  ctx.textAlign = 'left';
+  ctx.textBaseline = 'middle';
+  for (let y = Math.ceil(visible.yMin / step) * step; y <= visible.yMax; y += step) {
+    const vy = t.toView({ x: 0, y }).y;
+    if (vy > 64 && vy < height - 24) ctx.fillText(tickText(y, step), 4, vy);
+  }
 }

@@ -5,6 +5,8 @@ export const palette = {
   grid: '#e3e5ea',
   axis: '#b7bcc8',
   text: '#2a2f3a',
+  /** Tick labels: quieter than text, still 4.5:1 on the panel background. */
+  muted: '#5a6275',
   bar: '#1f2a44',
   distal: '#38507a',
   broken: '#b0341e',

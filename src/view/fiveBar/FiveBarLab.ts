@@ -8,6 +8,7 @@ import { formatFixed as formatFixedLocale } from '../formatNumber';
 import { requestFrame } from '../frameScheduler';
 import { ModeSelector } from '../ModeSelector';
 import { Readout } from '../Readout';
+import { labLayout } from '../labLayout';
 import { fiveBarJointPanel } from './jointPanel';
 import { fiveBarRobotPanel } from './robotPanel';
 import type { Sign } from '../../core';
@@ -82,39 +83,23 @@ export class FiveBarLab implements LabController {
       ],
       (v, digits) => formatFixedLocale(options.locale, v, digits),
     );
-    this.branchLine = document.createElement('p');
-    this.branchLine.className = 'branch-line';
-    const note = document.createElement('p');
-    note.className = 'units-note';
-    note.textContent = text.lengthsNote;
-    this.readout.element.append(this.branchLine, note);
-    this.notice = document.createElement('p');
-    this.notice.className = 'notice';
-    // Not a live region of its own: the page's announcer already says it (describe()), and two live regions would
-    // make a screen reader say it twice.
-
-    const side = document.createElement('div');
-    side.className = 'lab-side';
-    const controls = document.createElement('div');
-    controls.className = 'lab-controls';
-    controls.append(this.selector.element, this.readout.element);
-    side.append(this.joint.element, controls);
-    this.element = document.createElement('section');
-    this.element.className = 'lab lab-five-bar';
-    this.element.dataset.mode = model.state.mode;
-    const main = document.createElement('div');
-    main.className = 'lab-main';
-    main.append(this.robotPanel.element, this.notice);
-    this.element.append(main, side);
-
-    if (options.fixedMode) {
-      model.setMode(options.fixedMode);
-      this.selector.element.hidden = true;
-    }
-    this.joint.element.hidden = !options.panels.has('p2');
-    if (!options.panels.has('p3')) this.selector.element.hidden = true;
-    this.readout.element.hidden = !options.panels.has('p4');
-    side.hidden = !options.panels.has('p2') && this.selector.element.hidden && !options.panels.has('p4');
+    const layout = labLayout(
+      {
+        className: 'lab-five-bar',
+        robotPanel: this.robotPanel.element,
+        sidePanel: this.joint.element,
+        sidePanelTab: text.tabJointPlane,
+        selector: this.selector.element,
+        readout: this.readout.element,
+        mode: model.state.mode,
+      },
+      text,
+      options,
+    );
+    this.element = layout.element;
+    this.branchLine = layout.branchLine;
+    this.notice = layout.notice;
+    if (options.fixedMode) model.setMode(options.fixedMode);
 
     model.changed.subscribe((change) => {
       this.onChange(change);

@@ -2,7 +2,7 @@
 import { wrapAngle, type Vec2 } from '../../core';
 import type { FiveBarModel } from '../../model/FiveBarModel';
 import { CanvasPanel } from '../CanvasPanel';
-import { inputHandles, strokePolylines } from '../draw';
+import { axisFont, inputHandles, strokePolylines } from '../draw';
 import { Handle } from '../Handle';
 import { palette, SINGULAR_DASH } from '../palette';
 import type { Catalogue } from '../../i18n/en';
@@ -30,7 +30,7 @@ export function fiveBarJointPanel(model: FiveBarModel, text: Catalogue, onDrag: 
     className: 'panel-joint',
     label: text.jointPanel,
     zoomable: false,
-    home: () => ({ xMin: -PI * 1.3, xMax: PI * 1.06, yMin: -PI * 1.2, yMax: PI * 1.06 }),
+    home: () => ({ xMin: -PI * 1.34, xMax: PI * 1.06, yMin: -PI * 1.2, yMax: PI * 1.06 }),
     onViewChange: () => handle?.refresh(),
     onBackgroundDrag: (q, phase) => {
       if (model.state.mode !== 'fk' || Math.abs(q.x) > PI * 1.02 || Math.abs(q.y) > PI * 1.02) return;
@@ -59,7 +59,7 @@ export function fiveBarJointPanel(model: FiveBarModel, text: Catalogue, onDrag: 
       ctx.strokeStyle = palette.axis;
       ctx.strokeRect(a.x, a.y, b.x - a.x, b.y - a.y);
       ctx.fillStyle = palette.text;
-      ctx.font = '11px system-ui, sans-serif';
+      ctx.font = axisFont();
       ctx.textAlign = 'center';
       ctx.textBaseline = 'top';
       for (const v of [-180, 0, 180]) ctx.fillText(`${v}°`, t.toView({ x: v * DEG, y: 0 }).x, b.y + 3);

@@ -9,23 +9,16 @@ import { threeRRRUnreachable } from '../chainWords';
 import { setData, setHidden } from '../domWrites';
 import { formatFixed } from '../formatNumber';
 import { requestFrame } from '../frameScheduler';
-import type { LabController, ParameterSpec } from '../LabController';
+import type { LabController, LabViewOptions, ParameterSpec } from '../LabController';
 import { notice, type Notice } from '../../model/notice';
 import { THREE_RRR_PRESETS } from '../../model/threeRRRPresets';
 import { ModeSelector } from '../ModeSelector';
 import { Readout, type ReadoutField } from '../Readout';
+import { labLayout } from '../labLayout';
 import { complexPlanePanel } from './complexPlanePanel';
 import { threeRRRRobotPanel } from './robotPanel';
 
 /** What the page gives a lab; the embedding options are optional so the lab also works on a bare page. */
-export type ThreeRRRViewOptions = {
-  locale: string;
-  geometryLocked: boolean;
-  onStateChange: () => void;
-  fixedMode?: KinematicsMode | null;
-  panels?: ReadonlySet<string>;
-};
-
 const signText = (s: Sign): string => (s === 1 ? '+' : '−');
 const signCode = (s: Sign): string => (s === 1 ? '+' : '-');
 const signsCode = (wm: Triple<Sign>): string => wm.map(signCode).join('');
@@ -56,7 +49,7 @@ export class ThreeRRRLab implements LabController {
   constructor(
     readonly model: ThreeRRRModel,
     private readonly text: Catalogue,
-    private readonly options: ThreeRRRViewOptions,
+    private readonly options: LabViewOptions,
   ) {
     this.format = (v, digits) => formatFixed(options.locale, v, digits);
     const onDrag = (active: boolean): void => {
@@ -78,42 +71,23 @@ export class ThreeRRRLab implements LabController {
       model.setMode(mode);
     });
     this.readout = new Readout(text.readout, this.fields(), this.format);
-    this.branchLine = document.createElement('p');
-    this.branchLine.className = 'branch-line';
-    const note = document.createElement('p');
-    note.className = 'units-note';
-    note.textContent = text.lengthsNote;
-    this.readout.element.append(this.branchLine, note);
-    this.notice = document.createElement('p');
-    this.notice.className = 'notice';
-    // Not a live region of its own: the page's announcer already says it (describe()), and two live regions would
-    // make a screen reader say it twice.
-
-    const side = document.createElement('div');
-    side.className = 'lab-side';
-    const controls = document.createElement('div');
-    controls.className = 'lab-controls';
-    controls.append(this.selector.element, this.readout.element);
-    side.append(this.complex.element, controls);
-    const main = document.createElement('div');
-    main.className = 'lab-main';
-    main.append(this.robotPanel.element, this.notice);
-    this.element = document.createElement('section');
-    this.element.className = 'lab lab-3rrr';
-    this.element.dataset.mode = model.state.mode;
-    this.element.append(main, side);
-
-    const panels = options.panels;
-    if (options.fixedMode) {
-      model.setMode(options.fixedMode);
-      this.selector.element.hidden = true;
-    }
-    if (panels) {
-      this.complex.element.hidden = !panels.has('p2');
-      if (!panels.has('p3')) this.selector.element.hidden = true;
-      this.readout.element.hidden = !panels.has('p4');
-      side.hidden = !panels.has('p2') && this.selector.element.hidden && !panels.has('p4');
-    }
+    const layout = labLayout(
+      {
+        className: 'lab-3rrr',
+        robotPanel: this.robotPanel.element,
+        sidePanel: this.complex.element,
+        sidePanelTab: text.tabComplexPlane,
+        selector: this.selector.element,
+        readout: this.readout.element,
+        mode: model.state.mode,
+      },
+      text,
+      options,
+    );
+    this.element = layout.element;
+    this.branchLine = layout.branchLine;
+    this.notice = layout.notice;
+    if (options.fixedMode) model.setMode(options.fixedMode);
 
     model.changed.subscribe((change) => {
       this.onChange(change);

@@ -3,6 +3,7 @@ import { wrapAngle, type Vec2 } from '../../core';
 import type { ThreeRRRModel } from '../../model/ThreeRRRModel';
 import type { TrackedRoot } from '../../model/threeRRRPosture';
 import { CanvasPanel } from '../CanvasPanel';
+import { axisFont } from '../draw';
 import { Handle } from '../Handle';
 import { palette } from '../palette';
 import type { Catalogue } from '../../i18n/en';
@@ -94,7 +95,7 @@ export function complexPlanePanel(
     // Zooms and pans like p1: near-double roots (1e-4 apart at a singularity) can only be told apart zoomed in.
     zoomable: true,
     resetLabel: text.resetView,
-    home: () => ({ xMin: -PI * 1.17, xMax: PI * 1.05, yMin: -IM_RANGE * 1.3, yMax: IM_RANGE * 1.08 }),
+    home: () => ({ xMin: -PI * 1.24, xMax: PI * 1.05, yMin: -IM_RANGE * 1.3, yMax: IM_RANGE * 1.08 }),
     onViewChange: () => {
       for (const h of handles) h.refresh();
     },
@@ -134,7 +135,7 @@ export function complexPlanePanel(
       ctx.lineTo(b.x, o.y);
       ctx.stroke();
       ctx.fillStyle = palette.text;
-      ctx.font = '11px system-ui, sans-serif';
+      ctx.font = axisFont();
       ctx.textAlign = 'center';
       ctx.textBaseline = 'top';
       for (const v of [-180, 0, 180]) ctx.fillText(`${v}°`, t.toView({ x: v * DEG, y: 0 }).x, b.y + 3);

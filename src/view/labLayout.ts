@@ -1,0 +1,96 @@
+// The page skeleton every lab shares: p1 with its notice, and a side column with p2, the mode selector and the readout (plus the branch line and units note), switched by a compact tab row on short screens.
+import type { Catalogue } from '../i18n/en';
+import type { KinematicsMode } from '../model/labTypes';
+import type { LabViewOptions } from './LabController';
+
+export type LabLayoutParts = {
+  /** CSS class of the lab, e.g. "lab-five-bar". */
+  className: string;
+  robotPanel: HTMLElement;
+  /** p2: the (θ1, θ2) plane or the complex φ plane. */
+  sidePanel: HTMLElement;
+  /** What the compact tab row calls p2. */
+  sidePanelTab: string;
+  selector: HTMLElement;
+  readout: HTMLElement;
+  mode: KinematicsMode;
+};
+
+export type LabLayout = { element: HTMLElement; branchLine: HTMLElement; notice: HTMLElement };
+
+/**
+ * Builds the lab's elements and applies the page options that hide parts (panels=, modes=). On a short screen (an
+ * embedded 320×480 frame) the side shows p2 or the controls, one tap apart, so p1 keeps the free space and nothing
+ * sits below the fold (issue 10 §5); elsewhere the tab row is hidden and both show.
+ */
+export function labLayout(parts: LabLayoutParts, text: Catalogue, options: LabViewOptions): LabLayout {
+  const branchLine = document.createElement('p');
+  branchLine.className = 'branch-line';
+  const note = document.createElement('p');
+  note.className = 'units-note';
+  note.textContent = text.lengthsNote;
+  parts.readout.append(branchLine, note);
+  const notice = document.createElement('p');
+  notice.className = 'notice';
+  // Not a live region of its own: the page's announcer already says it (describe()), and two live regions would
+  // make a screen reader say it twice.
+
+  const controls = document.createElement('div');
+  controls.className = 'lab-controls';
+  controls.append(parts.selector, parts.readout);
+  const side = document.createElement('div');
+  side.className = 'lab-side';
+  const main = document.createElement('div');
+  main.className = 'lab-main';
+  // The notice sits above p1, not over it: it must never cover a handle (issue 10 §10).
+  main.append(notice, parts.robotPanel);
+  const element = document.createElement('section');
+  element.className = `lab ${parts.className}`;
+  element.dataset.mode = parts.mode;
+
+  const panels = options.panels;
+  if (options.fixedMode || !panels.has('p3')) parts.selector.hidden = true;
+  parts.sidePanel.hidden = !panels.has('p2');
+  parts.readout.hidden = !panels.has('p4');
+  const controlsShown = !parts.selector.hidden || !parts.readout.hidden;
+  side.hidden = parts.sidePanel.hidden && !controlsShown;
+  const tabs = compactTabs(side, [
+    { id: 'p2', label: parts.sidePanelTab, shown: !parts.sidePanel.hidden },
+    { id: 'controls', label: text.tabControls, shown: controlsShown },
+  ]);
+  side.append(tabs, parts.sidePanel, controls);
+  element.append(main, side);
+  return { element, branchLine, notice };
+}
+
+type Tab = { id: 'p2' | 'controls'; label: string; shown: boolean };
+
+/** The tab row of a short screen; with one section or none it stays empty (and hidden). */
+function compactTabs(side: HTMLElement, tabs: readonly Tab[]): HTMLElement {
+  const row = document.createElement('div');
+  row.className = 'side-tabs';
+  row.setAttribute('role', 'group');
+  const shown = tabs.filter((t) => t.shown);
+  side.dataset.show = shown[0]?.id ?? 'controls';
+  if (shown.length < 2) {
+    row.hidden = true;
+    return row;
+  }
+  const buttons = shown.map((tab) => {
+    const b = document.createElement('button');
+    b.type = 'button';
+    b.className = 'side-tab';
+    b.textContent = tab.label;
+    b.dataset.tab = tab.id;
+    b.addEventListener('click', () => {
+      side.dataset.show = tab.id;
+      for (const other of buttons) other.setAttribute('aria-pressed', String(other === b));
+    });
+    return b;
+  });
+  buttons.forEach((b, i) => {
+    b.setAttribute('aria-pressed', String(i === 0));
+  });
+  row.append(...buttons);
+  return row;
+}
