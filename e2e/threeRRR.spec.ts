@@ -60,10 +60,10 @@ test.describe('forward mode: dragging a crank turns it and the pose is a root of
     test(handle, async ({ page }) => {
       const before = await readValues(page, THETA_KEYS);
       const at = await handleCentre(page, handle);
-      // Across the crank (perpendicular to it), so the angle surely changes.
+      // Across the crank (perpendicular to it), so the angle surely changes: by about 11°, whatever p1's scale (the
+      // handle sits at n from the base, so a sideways step of 0.2·n turns the crank by atan(0.2)).
       const end = await handleCentre(page, elbow);
-      const n = Math.hypot(end.x - at.x, end.y - at.y);
-      await drag(page, at, { x: at.x - (20 * (end.y - at.y)) / n, y: at.y + (20 * (end.x - at.x)) / n });
+      await drag(page, at, { x: at.x - 0.2 * (end.y - at.y), y: at.y + 0.2 * (end.x - at.x) });
       const after = await readValues(page, THETA_KEYS);
       expect(angleGap(after[changed], before[changed])).toBeGreaterThan(1);
       for (const k of THETA_KEYS) if (k !== changed) expect(after[k]).toBe(before[k]);

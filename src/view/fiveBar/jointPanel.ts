@@ -92,7 +92,7 @@ export function fiveBarJointPanel(model: FiveBarModel, text: Catalogue, onDrag: 
           ctx.stroke();
         }
       }
-      if (!solved()) return { x: 0, y: 0, w: 0, h: 0 };
+      if (!solved()) return;
       inputHandles(ctx, t, [point()], 8);
     },
   });
