@@ -1,6 +1,17 @@
 // Shared helpers for the condition-number tests: the reference cases, exact-oracle matrices built from postures, and an independent double-precision Jacobian.
 import fixtures from '../fixtures/condition-cases.json';
-import type { FiveBarGeometry, Pose, ThreeRRRAngles, ThreeRRRGeometry, Vec2 } from '../../src/core';
+import {
+  arcsBounds,
+  threeRRRInverseBranch,
+  threeRRRPlatform,
+  threeRRRWorkspace,
+  type FiveBarGeometry,
+  type Pose,
+  type ThreeRRRAngles,
+  type ThreeRRRGeometry,
+  type ThreeRRRWorkingModes,
+  type Vec2,
+} from '../../src/core';
 import { adjugate, dyadic, exactKappa2, exactKappa3, matMul, mul, sub, type Dyadic, type DyadicMatrix } from './exactConditionNumber';
 
 export const fiveBarCases = fixtures.fiveBar.map((c) => ({
@@ -121,8 +132,8 @@ function inverse3(a: number[][]): number[][] {
   return m.map((row) => row.slice(3));
 }
 
-/** J = A⁻¹B of the 3RRR (unscaled) in plain double by explicit inversion. */
-export function threeRRRJacobianDouble(g: ThreeRRRGeometry, theta: ThreeRRRAngles, pose: Pose): number[][] {
+/** A and the diagonal of B of the 3RRR in plain double, from the definition (rows (wi, cross(ρi, wi)), bi = cross(Di − Oi, wi)). */
+export function threeRRRMatricesDouble(g: ThreeRRRGeometry, theta: ThreeRRRAngles, pose: Pose): { A: number[][]; b: number[]; detA: number } {
   const vertices = platformVertices(g, pose);
   const elbows = threeRRRElbowsOf(g, theta);
   const bases = threeRRRBases(g);
@@ -135,6 +146,18 @@ export function threeRRRJacobianDouble(g: ThreeRRRGeometry, theta: ThreeRRRAngle
     A.push([w.x, w.y, rho.x * w.y - rho.y * w.x]);
     b.push((d.x - o.x) * w.y - (d.y - o.y) * w.x);
   }
+  const [r0, r1, r2] = A as [number[], number[], number[]];
+  const e = (r: number[], k: number): number => r[k] as number;
+  const detA =
+    e(r0, 0) * (e(r1, 1) * e(r2, 2) - e(r1, 2) * e(r2, 1)) -
+    e(r0, 1) * (e(r1, 0) * e(r2, 2) - e(r1, 2) * e(r2, 0)) +
+    e(r0, 2) * (e(r1, 0) * e(r2, 1) - e(r1, 1) * e(r2, 0));
+  return { A, b, detA };
+}
+
+/** J = A⁻¹B of the 3RRR (unscaled) in plain double by explicit inversion. */
+export function threeRRRJacobianDouble(g: ThreeRRRGeometry, theta: ThreeRRRAngles, pose: Pose): number[][] {
+  const { A, b } = threeRRRMatricesDouble(g, theta, pose);
   return inverse3(A).map((row) => row.map((v, j) => v * (b[j] as number)));
 }
 
@@ -173,6 +196,63 @@ export function sampledGains(rows: readonly (readonly number[])[]): { max: numbe
   };
   const angleOfMax = refine(best * step, 1);
   return { max: gain(angleOfMax), min: gain(refine(worst * step, -1)), angleOfMax };
+}
+
+/** Points of the type-2 locus at the φ and working modes of each reference case: sign changes of det A on a grid, bisected. */
+export function typeTwoPoints(g: ThreeRRRGeometry, phi: number, modes: ThreeRRRWorkingModes): { pose: Pose; theta: ThreeRRRAngles }[] {
+  const bounds = arcsBounds(threeRRRWorkspace(g, phi));
+  if (!bounds) return [];
+  const n = 40;
+  const at = (x: number, y: number): { pose: Pose; theta: ThreeRRRAngles; det: number } | null => {
+    const pose = { x, y, phi };
+    const theta = threeRRRInverseBranch(g, pose, modes);
+    return theta ? { pose, theta, det: threeRRRMatricesDouble(g, theta, pose).detA } : null;
+  };
+  const found: { pose: Pose; theta: ThreeRRRAngles }[] = [];
+  for (let j = 0; j < n; j++) {
+    const y = bounds.yMin + ((j + 0.5) * (bounds.yMax - bounds.yMin)) / n;
+    for (let i = 0; i + 1 < n; i++) {
+      let x0 = bounds.xMin + ((i + 0.5) * (bounds.xMax - bounds.xMin)) / n;
+      let x1 = x0 + (bounds.xMax - bounds.xMin) / n;
+      let a = at(x0, y);
+      const b = at(x1, y);
+      if (!a || !b || Math.sign(a.det) === Math.sign(b.det)) continue;
+      let ok = true;
+      for (let k = 0; k < 80 && x1 - x0 > 0; k++) {
+        const xm = 0.5 * (x0 + x1);
+        if (xm === x0 || xm === x1) break;
+        const m = at(xm, y);
+        if (!m) {
+          ok = false;
+          break;
+        }
+        if (Math.sign(m.det) === Math.sign(a.det)) {
+          x0 = xm;
+          a = m;
+        } else x1 = xm;
+      }
+      if (ok) found.push({ pose: a.pose, theta: a.theta });
+    }
+  }
+  return found;
+}
+
+/** A posture with chain 1 (and optionally chain 2) exactly stretched: φ = 0 and y = r/2 put A (and B) on the x axis, θ = 0 puts D (E) there too. */
+export function stretchedPosture(twoChains: boolean): { g: ThreeRRRGeometry; theta: ThreeRRRAngles; pose: Pose } {
+  const probe = { Qx: 1.2, Rx: 0.55, Ry: 1.1, h: 0.3, a1: 0.25, b1: 1, a2: 0.3, b2: 1, a3: 0.45, b3: 1 };
+  const r = probe.h / Math.sqrt(3);
+  const pose = { x: 0.6, y: r / 2, phi: 0 };
+  const { A, B, C } = threeRRRPlatform(probe, pose);
+  const theta: ThreeRRRAngles = [0, twoChains ? 0 : 2.2, -1.9];
+  const bases = threeRRRBases(probe);
+  const lengths = [probe.a1, probe.a2, probe.a3];
+  const bars = [A, B, C].map((v, i) => {
+    const o = bases[i] as Vec2;
+    const t = theta[i] as number;
+    const d = { x: o.x + (lengths[i] as number) * Math.cos(t), y: o.y + (lengths[i] as number) * Math.sin(t) };
+    return Math.hypot(v.x - d.x, v.y - d.y);
+  });
+  return { g: { ...probe, b1: bars[0] as number, b2: bars[1] as number, b3: bars[2] as number }, theta, pose };
 }
 
 /** Distance between two axis directions (angles modulo π). */

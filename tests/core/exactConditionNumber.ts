@@ -39,8 +39,9 @@ const bitLength = (n: bigint): number => (n === 0n ? 0 : (n < 0n ? -n : n).toStr
 export function ratio(a: Dyadic, b: Dyadic): number {
   if (b.n === 0n) throw new RangeError('division by zero');
   if (a.n === 0n) return 0;
-  const shift = Math.max(0, 80 + bitLength(b.n) - bitLength(a.n));
-  const q = (a.n << BigInt(shift)) / b.n;
+  // Scale so the integer quotient has ~80 bits, whichever of a and b is the longer.
+  const shift = 80 + bitLength(b.n) - bitLength(a.n);
+  const q = shift >= 0 ? (a.n << BigInt(shift)) / b.n : a.n / (b.n << BigInt(-shift));
   return scaleByPowerOfTwo(Number(q), a.e - b.e - shift);
 }
 
