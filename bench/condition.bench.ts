@@ -61,18 +61,18 @@ const fiveBar: FiveBarGeometry = { b: 1.321223, L1: 1.61268, L2: 1.69279, L3: 1.
 const threeRRR: ThreeRRRGeometry = fixtures.threeRRR[0]?.geometry ?? { Qx: 1, Rx: 0.5, Ry: 1, h: 0.3, a1: 0.5, b1: 0.5, a2: 0.5, b2: 0.5, a3: 0.5, b3: 0.5 };
 const SIZE = 256;
 const out = new Float32Array(SIZE * SIZE);
-const gridOver = (g: FiveBarGeometry | null, bounds: ReturnType<typeof arcsBounds>): DexterityGrid => ({
+/** A SIZE × SIZE grid over a workspace's bounding box (as a view covering the whole workspace would ask for). */
+const gridOver = (bounds: ReturnType<typeof arcsBounds>): DexterityGrid => ({
   ...(bounds ?? { xMin: -1, xMax: 1, yMin: -1, yMax: 1 }),
   columns: SIZE,
   rows: SIZE,
-  ...(g ? {} : {}),
 });
 let k = 0;
 
 describe(`${SIZE}×${SIZE} dexterity maps after a geometry change, + global index (target ≤ 30 ms)`, () => {
   bench('five-bar task map (working modes ++), over the workspace bounding box', () => {
     const g = { ...fiveBar, L2: fiveBar.L2 + 0.001 * (k++ % 100) };
-    const grid = gridOver(g, arcsBounds(fiveBarWorkspace(g)));
+    const grid = gridOver(arcsBounds(fiveBarWorkspace(g)));
     fiveBarDexterityMap(g, [1, 1], grid, out);
     sink += globalConditioningIndex(out, grid).index;
   });
@@ -84,7 +84,7 @@ describe(`${SIZE}×${SIZE} dexterity maps after a geometry change, + global inde
   });
   bench('3RRR task map at φ = 0.75 (working modes +++), over the workspace bounding box', () => {
     const g = { ...threeRRR, b1: threeRRR.b1 + 0.001 * (k++ % 100) };
-    const grid = gridOver(null, arcsBounds(threeRRRWorkspace(g, 0.75)));
+    const grid = gridOver(arcsBounds(threeRRRWorkspace(g, 0.75)));
     threeRRRDexterityMap(g, 0.75, [1, 1, 1], grid, out);
     sink += globalConditioningIndex(out, grid).index;
   });

@@ -25,10 +25,35 @@ export function gramMajorAngle(p: number, q: number, r: number): number {
   return angle === -Math.PI / 2 ? Math.PI / 2 : angle;
 }
 
-/** Sweeps after which Jacobi stops regardless (3×3 converges quadratically: 4–6 sweeps in practice). */
+/**
+ * Largest eigenvalue of the symmetric positive semi-definite 3×3 matrix [[a, d, e], [d, b, f], [e, f, c]] (a Gram
+ * matrix, so its largest eigenvalue is σmax² of the matrix that gave it, with no squaring of κ: only the smallest
+ * eigenvalue suffers from that). Closed form (Smith 1961, the trigonometric solution of the characteristic cubic on
+ * the shifted matrix): relative error ~ε, up to ~√ε where the two largest eigenvalues (nearly) coincide, since the
+ * formula passes through acos near −1 there. Cheap and branch-light, for the dexterity maps; κ itself uses Jacobi.
+ */
+export function symmetricLargestEigenvalue3(a: number, b: number, c: number, d: number, e: number, f: number): number {
+  const q = (a + b + c) / 3;
+  const aa = a - q, bb = b - q, cc = c - q;
+  const p2 = (aa * aa + bb * bb + cc * cc + 2 * (d * d + e * e + f * f)) / 6;
+  if (!(p2 > 0)) return q;
+  const p = Math.sqrt(p2);
+  // det((G − q)/p)/2, clamped against rounding: cos of 3× the angle of the largest root.
+  const half = (aa * (bb * cc - f * f) - d * (d * cc - f * e) + e * (d * f - bb * e)) / (2 * p2 * p);
+  const r = half < -1 ? -1 : half > 1 ? 1 : half;
+  return q + 2 * p * Math.cos(Math.acos(r) / 3);
+}
+
+/** Sweeps after which Jacobi stops regardless (3×3 converges quadratically: 3–4 sweeps in practice). */
 const MAX_SWEEPS = 16;
-/** Columns count as orthogonal when |ci·cj| ≤ TOLERANCE·|ci|·|cj|. */
+/** Columns count as orthogonal when |ci·cj| ≤ TOLERANCE·|ci|·|cj| (compared squared, without a square root). */
 const TOLERANCE = 1e-15;
+const TOLERANCE_SQUARED = TOLERANCE * TOLERANCE;
+/**
+ * A sweep whose rotations all had |tan θ| below this leaves the columns orthogonal to ~SETTLED² ≤ 1e-16 (quadratic
+ * convergence), which moves no singular value by more than ~1e-32 relative: the checking sweep after it is skipped.
+ */
+const SETTLED = 1e-8;
 
 /**
  * Singular values of the 3×3 matrix whose columns are (m[0], m[1], m[2]), (m[3], m[4], m[5]), (m[6], m[7], m[8]),
@@ -38,8 +63,8 @@ const TOLERANCE = 1e-15;
  */
 export function jacobiSingularValues3(m: Float64Array, out: Float64Array): void {
   for (let sweep = 0; sweep < MAX_SWEEPS; sweep++) {
-    const rotated = rotatePair(m, 0, 3) + rotatePair(m, 0, 6) + rotatePair(m, 3, 6);
-    if (rotated === 0) break;
+    const largest = Math.max(rotatePair(m, 0, 3), rotatePair(m, 0, 6), rotatePair(m, 3, 6));
+    if (largest < SETTLED) break;
   }
   const s0 = columnNorm(m, 0);
   const s1 = columnNorm(m, 3);
@@ -58,8 +83,8 @@ function columnNorm(m: Float64Array, i: number): number {
 }
 
 /**
- * One Jacobi rotation making the columns starting at i and j orthogonal; returns 1 when it rotated, 0 when they
- * already were (to TOLERANCE). The rotation (Demmel & Veselić) picks the smaller angle, tan θ = t, so it converges.
+ * One Jacobi rotation making the columns starting at i and j orthogonal; returns |tan θ| of the rotation, 0 when
+ * they already were orthogonal (to TOLERANCE). The rotation (Demmel & Veselić) picks the smaller angle, so it converges.
  */
 function rotatePair(m: Float64Array, i: number, j: number): number {
   const xi = m[i] as number, yi = m[i + 1] as number, zi = m[i + 2] as number;
@@ -67,7 +92,7 @@ function rotatePair(m: Float64Array, i: number, j: number): number {
   const alpha = xi * xi + yi * yi + zi * zi;
   const beta = xj * xj + yj * yj + zj * zj;
   const gamma = xi * xj + yi * yj + zi * zj;
-  if (!(Math.abs(gamma) > TOLERANCE * Math.sqrt(alpha * beta))) return 0;
+  if (!(gamma * gamma > TOLERANCE_SQUARED * alpha * beta)) return 0;
   const zeta = (beta - alpha) / (2 * gamma);
   // zeta² may overflow for nearly orthogonal columns of very different sizes; then t = 0 and nothing turns.
   const t = (zeta >= 0 ? 1 : -1) / (Math.abs(zeta) + Math.sqrt(1 + zeta * zeta));
@@ -79,5 +104,5 @@ function rotatePair(m: Float64Array, i: number, j: number): number {
   m[j] = s * xi + c * xj;
   m[j + 1] = s * yi + c * yj;
   m[j + 2] = s * zi + c * zj;
-  return t === 0 ? 0 : 1;
+  return Math.abs(t);
 }

@@ -1,18 +1,22 @@
 // 3RRR dexterity map at a fixed orientation φ: 1/κ of diag(1, 1, L)·A⁻¹B over a rectangle of positions of G, each chain in its working mode (issue 12 point 2).
 //
 // At fixed φ the platform arms ρi = Vi − G are constant; each cell is three circle intersections (the elbows), the
-// adj(A)·B columns and a 3×3 one-sided Jacobi SVD (threeRRRConditioning.ts), with no trigonometry.
+// adj(A)·B columns (threeRRRConditioning.ts) and 1/κ = σmin/σmax of M = diag(1, 1, L)·adj(A)·B as
+// |det A|/(σmax(M)·σmax(N)) with N = B⁻¹·A·diag(1, 1, 1/L) = det A·M⁻¹: two largest singular values, each the largest
+// eigenvalue of a 3×3 Gram matrix in closed form. Only smallest eigenvalues of Gram matrices lose digits (κ²), so this
+// keeps ~1e-8 relative or better, below the map's float32 resolution, at 2.5× less cost than the per-posture Jacobi.
 import { circleIntersectionPoints, intersectionPoints } from './circleIntersection';
 import { OUTSIDE_WORKSPACE, dexterityMapArray, type DexterityGrid } from './dexterityGrid';
 import { assertThreeRRRGeometry, platformRadius, threeRRRInternal, type ThreeRRRGeometry, type ThreeRRRWorkingModes } from './threeRRR';
-import { ADJUGATE_LENGTH, CHAIN_VECTORS_LENGTH, threeRRRAdjugateColumns, threeRRRKappaOf } from './threeRRRConditioning';
+import { symmetricLargestEigenvalue3 } from './singularValues';
+import { ADJUGATE_LENGTH, CHAIN_VECTORS_LENGTH, threeRRRAdjugateColumns } from './threeRRRConditioning';
 import { assertFinite, assertPositiveLength } from './validate';
 
 // Module-local handles (see fiveBar.ts: one lookup at load rather than one per cell where imports are property reads).
 const intersect = circleIntersectionPoints;
 const points = intersectionPoints;
 const adjugateColumns = threeRRRAdjugateColumns;
-const kappaOf = threeRRRKappaOf;
+const largestEigenvalue = symmetricLargestEigenvalue3;
 
 const chainVectors = new Float64Array(CHAIN_VECTORS_LENGTH);
 const adjugate = new Float64Array(ADJUGATE_LENGTH);
@@ -31,6 +35,46 @@ function solveChain(chain: number, ox: number, oy: number, a: number, vx: number
   chainVectors[at + 2] = vx - dx;
   chainVectors[at + 3] = vy - dy;
   return true;
+}
+
+/**
+ * 1/κ of diag(1, 1, L)·A⁻¹B from the layout threeRRRAdjugateColumns wrote and the chain vectors: 0 exactly where
+ * threeRRRConditionNumber is Infinity (det A or a bi is 0).
+ */
+function inverseKappa(adj: Float64Array, v: Float64Array, L: number): number {
+  const detA = adj[9] as number, b0 = adj[10] as number, b1 = adj[11] as number, b2 = adj[12] as number;
+  if (detA === 0 || b0 === 0 || b1 === 0 || b2 === 0) return 0;
+  // Columns of M: the columns of adj(A)·B with their rotation row scaled by L.
+  const m0 = adj[0] as number, m1 = adj[1] as number, m2 = (adj[2] as number) * L;
+  const m3 = adj[3] as number, m4 = adj[4] as number, m5 = (adj[5] as number) * L;
+  const m6 = adj[6] as number, m7 = adj[7] as number, m8 = (adj[8] as number) * L;
+  const sigmaM = Math.sqrt(
+    largestEigenvalue(
+      m0 * m0 + m1 * m1 + m2 * m2,
+      m3 * m3 + m4 * m4 + m5 * m5,
+      m6 * m6 + m7 * m7 + m8 * m8,
+      m0 * m3 + m1 * m4 + m2 * m5,
+      m0 * m6 + m1 * m7 + m2 * m8,
+      m3 * m6 + m4 * m7 + m5 * m8,
+    ),
+  );
+  // Rows of N: row i of A, (wi.x, wi.y, cross(ρi, wi)), over bi, the moment entry also over L.
+  const x0 = (v[2] as number) / b0, y0 = (v[3] as number) / b0, z0 = (adj[13] as number) / (b0 * L);
+  const x1 = (v[8] as number) / b1, y1 = (v[9] as number) / b1, z1 = (adj[14] as number) / (b1 * L);
+  const x2 = (v[14] as number) / b2, y2 = (v[15] as number) / b2, z2 = (adj[15] as number) / (b2 * L);
+  const sigmaN = Math.sqrt(
+    largestEigenvalue(
+      x0 * x0 + y0 * y0 + z0 * z0,
+      x1 * x1 + y1 * y1 + z1 * z1,
+      x2 * x2 + y2 * y2 + z2 * z2,
+      x0 * x1 + y0 * y1 + z0 * z1,
+      x0 * x2 + y0 * y2 + z0 * z2,
+      x1 * x2 + y1 * y2 + z1 * z2,
+    ),
+  );
+  // σmin(M) = 1/σmax(M⁻¹) = |det A|/σmax(N); 1/κ ≤ 1 up to rounding.
+  const value = Math.abs(detA) / (sigmaM * sigmaN);
+  return value > 1 ? 1 : value;
 }
 
 /**
@@ -78,7 +122,7 @@ export function threeRRRDexterityMap(
         continue;
       }
       adjugateColumns(chainVectors, adjugate);
-      values[k] = 1 / kappaOf(adjugate, L);
+      values[k] = inverseKappa(adjugate, chainVectors, L);
     }
   }
   return values;

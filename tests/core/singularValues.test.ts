@@ -1,7 +1,7 @@
 // Small-matrix singular values: one-sided Jacobi against the exact oracle (including κ = 1e6, where MᵀM would fail), its invariants, and the 2×2 Gram closed forms.
 import fc from 'fast-check';
 import { describe, expect, test } from 'vitest';
-import { gramLargestEigenvalue, gramMajorAngle, jacobiSingularValues3 } from '../../src/core';
+import { gramLargestEigenvalue, gramMajorAngle, jacobiSingularValues3, symmetricLargestEigenvalue3 } from '../../src/core';
 import { exactKappa3, toDyadicMatrix } from './exactConditionNumber';
 import { relativeError } from './conditionTestUtils';
 import { uniformArb } from './fiveBarArbitraries';
@@ -84,6 +84,46 @@ describe('jacobiSingularValues3', () => {
     expect(jacobi([[0, 0, 0], [0, 0, 0], [0, 0, 0]]).sigma).toEqual([0, 0, 0]);
     // Already orthogonal columns: no rotation, σ are the column norms.
     expect(jacobi([[3, 0, 0], [0, 0, 2], [0, -5, 0]]).sigma).toEqual([5, 3, 2]);
+  });
+});
+
+describe('symmetricLargestEigenvalue3', () => {
+  /** Largest eigenvalue of the Gram matrix MᵀM (M by rows) through the function, against σmax² from Jacobi. */
+  const check = (rows: number[][], tolerance: number): void => {
+    const col = (j: number): number[] => rows.map((r) => r[j] as number);
+    const dot = (i: number, j: number): number => col(i).reduce((s, v, k) => s + v * (col(j)[k] as number), 0);
+    const lambda = symmetricLargestEigenvalue3(dot(0, 0), dot(1, 1), dot(2, 2), dot(0, 1), dot(0, 2), dot(1, 2));
+    const sigma = jacobi(rows).sigma[0] as number;
+    expect(relativeError(lambda, sigma * sigma)).toBeLessThan(tolerance);
+  };
+
+  test('matches σmax² of random matrices to 1e-12', () => {
+    fc.assert(
+      fc.property(matrixArb, (rows) => {
+        if (rows.flat().every((v) => v === 0)) return;
+        check(rows, 1e-12);
+      }),
+      { numRuns: 500 },
+    );
+  });
+
+  test.each([
+    ['isotropic', [1, 1, 1]],
+    ['two largest equal', [1, 1, 1e-3]],
+    ['two largest 1e-9 apart', [1, 1 - 1e-9, 0.5]],
+    ['two smallest equal', [1, 1e-4, 1e-4]],
+    ['rank one', [1, 0, 0]],
+  ])('%s: within ~√ε (1e-7) where the largest two coincide, else 1e-12', (name, diagonal) => {
+    const U = rotation(0.3, -0.7, 1.1), V = rotation(-1.2, 0.4, 2.3);
+    const S = [0, 1, 2].map((i) => [0, 1, 2].map((j) => (i === j ? (diagonal[i] as number) : 0)));
+    const Vt = V[0]?.map((_, j) => V.map((row) => row[j] as number)) ?? [];
+    check(times(times(U, S), Vt), name.startsWith('two largest') || name === 'isotropic' ? 1e-7 : 1e-12);
+  });
+
+  test('the zero matrix and multiples of the identity', () => {
+    expect(symmetricLargestEigenvalue3(0, 0, 0, 0, 0, 0)).toBe(0);
+    expect(symmetricLargestEigenvalue3(2, 2, 2, 0, 0, 0)).toBe(2);
+    expect(symmetricLargestEigenvalue3(1, 2, 3, 0, 0, 0)).toBeCloseTo(3, 14);
   });
 });
 
