@@ -5,8 +5,10 @@ import {
   FIVE_BAR_WORKING_MODES,
   fiveBarConditionNumber,
   fiveBarEllipses,
+  fiveBarForward,
   fiveBarForwardBranch,
   fiveBarInverseBranch,
+  fiveBarJointSingularCurves,
   fiveBarKappaOf,
   fiveBarTaskSingularCurves,
   fiveBarWorkspace,
@@ -176,6 +178,23 @@ describe('fiveBarConditionNumber', () => {
       }
     }
     expect(checked).toBeGreaterThan(2000);
+  });
+
+  test('κ ≥ 1e7 at the vertices of the joint-space type-2 curves, P by forward kinematics (its double root is √ε-accurate)', () => {
+    // On |B1B2| = L2 ± L3 the two assembly modes merge: a vertex within rounding of the curve puts P ~√ε off the line
+    // B1B2, so κ ~ 1/√ε there (median 4e16 over these vertices, smallest ~2.5e7), as at the boundary points above.
+    let checked = 0;
+    for (const [, g] of namedGeometries) {
+      for (const curve of fiveBarJointSingularCurves(g)) {
+        for (const { x: t1, y: t2 } of curve.points) {
+          for (const p of fiveBarForward(g, t1, t2)) {
+            checked++;
+            expect(fiveBarConditionNumber(g, t1, t2, p)).toBeGreaterThanOrEqual(1e7);
+          }
+        }
+      }
+    }
+    expect(checked).toBeGreaterThan(5000);
   });
 
   test.each([0.3, 1.7, -2.4, Math.PI])('exactly Infinity at P = 2·B1 with L1 = L2 (chain 1 stretched), θ1 = %d', (t1) => {
