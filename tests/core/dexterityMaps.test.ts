@@ -29,6 +29,9 @@ import { geometryArb, namedGeometries } from './fiveBarArbitraries';
 import { threeRRRCases } from './conditionTestUtils';
 import { reachableGeometryAndPose } from './threeRRRTestUtils';
 
+// Property runs and reference grids take seconds, and more on a shared machine under load: well past the 5 s default.
+const SLOW = { timeout: 60_000 };
+
 /** Cell centres of a grid, in storage order (row 0 at yMin). */
 function* cells(grid: DexterityGrid): Generator<{ k: number; x: number; y: number }> {
   const dx = (grid.xMax - grid.xMin) / grid.columns;
@@ -61,7 +64,7 @@ function referenceIndex(grid: DexterityGrid, inverseKappa: (x: number, y: number
   return sum / inside;
 }
 
-describe('fiveBarDexterityMap (task space)', () => {
+describe('fiveBarDexterityMap (task space)', SLOW, () => {
   const cases = namedGeometries.flatMap(([name, g]) => FIVE_BAR_WORKING_MODES.map((modes) => [name, modes.join(''), g, modes] as const));
   test.each(cases)('%s, modes %s: each cell is 1/κ of the inverse solution in those modes, or OUTSIDE_WORKSPACE', (_n, _m, g, modes) => {
     const grid = gridAround(fiveBarWorkspace(g), 37, 29);
@@ -116,7 +119,7 @@ describe('fiveBarDexterityMap (task space)', () => {
   });
 });
 
-describe('fiveBarJointDexterityMap', () => {
+describe('fiveBarJointDexterityMap', SLOW, () => {
   const square = (n: number): DexterityGrid => ({ xMin: -Math.PI, xMax: Math.PI, yMin: -Math.PI, yMax: Math.PI, columns: n, rows: n });
   const cases = namedGeometries.flatMap(([name, g]) => ([1, -1] as const).map((mode) => [name, mode, g] as const));
   test.each(cases)('%s, assembly mode %i: each cell is 1/κ of the forward solution in that mode, or OUTSIDE_WORKSPACE', (_n, mode, g) => {
@@ -131,7 +134,7 @@ describe('fiveBarJointDexterityMap', () => {
   });
 });
 
-describe('threeRRRDexterityMap', () => {
+describe('threeRRRDexterityMap', SLOW, () => {
   const cases = threeRRRCases.slice(0, 6).flatMap((c, i) =>
     [THREE_RRR_WORKING_MODES[0], THREE_RRR_WORKING_MODES[5]].map((modes) => [i, (modes ?? []).join(''), c.g, c.pose.phi, modes ?? [1, 1, 1]] as const),
   );
@@ -191,7 +194,7 @@ describe('threeRRRDexterityMap', () => {
   });
 });
 
-describe('globalConditioningIndex, arcsBounds and the grid checks', () => {
+describe('globalConditioningIndex, arcsBounds and the grid checks', SLOW, () => {
   test('the index is the mean over inside cells; 0 with no inside cell', () => {
     const grid = { xMin: 0, xMax: 2, yMin: 0, yMax: 1, columns: 2, rows: 2 };
     expect(globalConditioningIndex(Float32Array.from([0.5, OUTSIDE_WORKSPACE, 0.25, 0]), grid)).toEqual({ index: 0.25, insideCells: 3, area: 1.5 });

@@ -27,9 +27,12 @@ import {
   sampledGains,
 } from './conditionTestUtils';
 
+// Property runs and reference grids take seconds, and more on a shared machine under load: well past the 5 s default.
+const SLOW = { timeout: 60_000 };
+
 const isotropic: FiveBarGeometry = { b: 4, L1: Math.SQRT2, L2: Math.SQRT2, L3: Math.SQRT2, L4: Math.SQRT2 };
 
-describe('fiveBarConditionNumber', () => {
+describe('fiveBarConditionNumber', SLOW, () => {
   test.each(fiveBarCases.map((c, i) => [i, c] as const))('reference case %i (40-digit SVD) to 1e-9', (_i, c) => {
     const kappa = fiveBarConditionNumber(c.g, c.t1, c.t2, c.p);
     expect(relativeError(kappa, c.kappa)).toBeLessThan(1e-9);
@@ -236,7 +239,7 @@ describe('fiveBarConditionNumber', () => {
   });
 });
 
-describe('fiveBarEllipses', () => {
+describe('fiveBarEllipses', SLOW, () => {
   test('semi-axes and direction are those of the image of the unit circle under J (brute force) on random postures', () => {
     let compared = 0;
     fc.assert(

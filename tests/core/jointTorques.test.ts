@@ -23,6 +23,9 @@ import { angleArb, geometryArb, namedGeometries, uniformArb } from './fiveBarArb
 import { fiveBarElbows, stretchedPosture, threeRRRCases, typeTwoPoints } from './conditionTestUtils';
 import { reachableGeometryAndPose } from './threeRRRTestUtils';
 
+// Property runs and reference grids take seconds, and more on a shared machine under load: well past the 5 s default.
+const SLOW = { timeout: 60_000 };
+
 // Loads of size 0.1–3 in any direction (not near 0, where the work terms would be rounding noise).
 const loadArb = fc.tuple(uniformArb(0.1, 3), uniformArb(-Math.PI, Math.PI)).map(([size, angle]) => ({ Fx: size * Math.cos(angle), Fy: size * Math.sin(angle) }));
 
@@ -62,7 +65,7 @@ const clearOfSingularities = (j: { type2: number; type1: readonly number[] }): b
 const STEP = 3e-5;
 const TOLERANCE = 1e-6;
 
-describe('fiveBarJointTorques', () => {
+describe('fiveBarJointTorques', SLOW, () => {
   test('virtual work: τ·δθ + F·δP = 0 for joint steps, δP from the forward kinematics (random postures and loads)', () => {
     let checked = 0;
     fc.assert(
@@ -152,7 +155,7 @@ function nearestAssembly(g: ThreeRRRGeometry, theta: ThreeRRRAngles, pose: Pose)
   return best;
 }
 
-describe('threeRRRJointTorques', () => {
+describe('threeRRRJointTorques', SLOW, () => {
   const unitArb = uniformArb(-1, 1);
   const directionArb = fc.tuple(unitArb, unitArb, unitArb);
 

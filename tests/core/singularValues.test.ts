@@ -6,6 +6,9 @@ import { exactKappa3, toDyadicMatrix } from './exactConditionNumber';
 import { relativeError } from './conditionTestUtils';
 import { uniformArb } from './fiveBarArbitraries';
 
+// Property runs and reference grids take seconds, and more on a shared machine under load: well past the 5 s default.
+const SLOW = { timeout: 60_000 };
+
 /** Runs Jacobi on a matrix given by rows; returns σ (descending) and the rotated columns. */
 function jacobi(rows: readonly (readonly number[])[]): { sigma: number[]; columns: number[][] } {
   const m = new Float64Array(9);
@@ -36,7 +39,7 @@ const times = (p: number[][], q: number[][]): number[][] => p.map((row) => [0, 1
 
 const matrixArb = fc.array(fc.array(uniformArb(-2, 2), { minLength: 3, maxLength: 3 }), { minLength: 3, maxLength: 3 });
 
-describe('jacobiSingularValues3', () => {
+describe('jacobiSingularValues3', SLOW, () => {
   test('κ matches the exact oracle on random matrices (κ ≤ 1e6) and σ keep |det|, |M|² and orthogonal columns', () => {
     let compared = 0;
     fc.assert(
@@ -87,7 +90,7 @@ describe('jacobiSingularValues3', () => {
   });
 });
 
-describe('symmetricLargestEigenvalue3', () => {
+describe('symmetricLargestEigenvalue3', SLOW, () => {
   /** Largest eigenvalue of the Gram matrix MᵀM (M by rows) through the function, against σmax² from Jacobi. */
   const check = (rows: number[][], tolerance: number): void => {
     const col = (j: number): number[] => rows.map((r) => r[j] as number);
@@ -127,7 +130,7 @@ describe('symmetricLargestEigenvalue3', () => {
   });
 });
 
-describe('2×2 Gram closed forms', () => {
+describe('2×2 Gram closed forms', SLOW, () => {
   test('largest eigenvalue and its eigenvector direction match a direct rotation (random symmetric PSD matrices)', () => {
     fc.assert(
       fc.property(uniformArb(-3, 3), uniformArb(-3, 3), uniformArb(-3, 3), uniformArb(-3, 3), (a, b, c, d) => {

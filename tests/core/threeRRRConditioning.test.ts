@@ -30,10 +30,13 @@ import {
 } from './conditionTestUtils';
 import { reachableGeometryAndPose } from './threeRRRTestUtils';
 
+// Property runs and reference grids take seconds, and more on a shared machine under load: well past the 5 s default.
+const SLOW = { timeout: 60_000 };
+
 const scaleGeometry = (g: ThreeRRRGeometry, s: number): ThreeRRRGeometry =>
   Object.fromEntries(Object.entries(g).map(([k, v]) => [k, v * s])) as ThreeRRRGeometry;
 
-describe('threeRRRConditionNumber', () => {
+describe('threeRRRConditionNumber', SLOW, () => {
   test.each(threeRRRCases.map((c, i) => [i, c] as const))('reference case %i (40-digit SVD) to 1e-9', (_i, c) => {
     expect(relativeError(threeRRRConditionNumber(c.g, c.theta, c.pose, c.length), c.kappa)).toBeLessThan(1e-9);
     // The default length is h/√3, the one the reference used.
@@ -193,7 +196,7 @@ describe('threeRRRConditionNumber', () => {
   });
 });
 
-describe('threeRRREllipses', () => {
+describe('threeRRREllipses', SLOW, () => {
   test('semi-axes, direction and rotation gain are those of the unscaled J = A⁻¹B (explicit inverse, brute force), random postures', () => {
     let compared = 0;
     fc.assert(
