@@ -13,3 +13,8 @@ export * from './threeRRR';
 export * from './threeRRRForward';
 export * from './threeRRRJacobian';
 export * from './threeRRRWorkspace';
+export * from './threeRRRClosure';
+export * from './threeRRRRealCount';
+export * from './threeRRRJointSingular';
+export * from './threeRRRCusps';
+export * from './threeRRRTaskSingular';
