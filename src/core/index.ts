@@ -18,3 +18,5 @@ export * from './threeRRRRealCount';
 export * from './threeRRRJointSingular';
 export * from './threeRRRCusps';
 export * from './threeRRRTaskSingular';
+export * from './threeRRRRootFollow';
+export * from './threeRRRCuspLoop';

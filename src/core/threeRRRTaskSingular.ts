@@ -21,8 +21,9 @@ import { assertFinite } from './validate';
 import type { Vec2 } from './vec';
 
 const DEG = Math.PI / 180;
-/** Grid cells per workspace size (the larger side of its bounding box). */
+/** Grid cells per workspace size (the larger side of its bounding box), and the most when a thin annulus asks for more. */
 const GRID_CELLS = 40;
+const GRID_MAX_CELLS = 200;
 /** Largest step along a curve, as a fraction of the workspace size; accepted vertices are at most 1.25 steps (1 %) apart. */
 const STEP_MAX = 0.008;
 const STEP_MIN = 1e-8;
@@ -163,6 +164,170 @@ function correct(x: number, y: number, tx: number, ty: number): number {
   return -1;
 }
 
+/** A sign change of F along a parameter: both sides and their values (lo is NaN when none was found). */
+const bracket = { lo: NaN, hi: NaN, flo: NaN, fhi: NaN };
+
+/**
+ * Along a parameter t ↦ F (NaN outside the workspace), between `inside` (F = fInside) and `outside` (NaN): the edge of
+ * the workspace by bisection, then F at distances from it halving from |inside − edge| down to ~1e-15 of it, for the
+ * sign change nearest the edge. A curve that runs closer to the boundary than any fixed sample shows there, because F
+ * changes like √(distance to the boundary). Into `edge` (lo NaN when F keeps its sign).
+ */
+const edge = { lo: NaN, hi: NaN, flo: NaN, fhi: NaN };
+function signChangeAtEdge(at: (t: number) => number, inside: number, fInside: number, outside: number): void {
+  edge.lo = NaN;
+  let i = inside, o = outside;
+  for (let it = 0; it < 60 && i !== o; it++) {
+    const mid = 0.5 * (i + o);
+    if (Number.isFinite(at(mid))) i = mid;
+    else o = mid;
+  }
+  let lastT = inside, lastF = fInside;
+  for (let j = 1; j <= 50; j++) {
+    const t = i + (inside - i) / 2 ** j;
+    const f = at(t);
+    if (!Number.isFinite(f)) continue;
+    if ((f < 0) !== (lastF < 0)) {
+      edge.lo = lastT;
+      edge.hi = t;
+      edge.flo = lastF;
+      edge.fhi = f;
+      return;
+    }
+    lastT = t;
+    lastF = f;
+  }
+}
+
+
+/** Records the sign change (t0, f0)–(t1, f1) when it is nearer the line's origin than the one held. */
+function offerBracket(t0: number, f0: number, t1: number, f1: number): void {
+  if (Number.isFinite(bracket.lo) && Math.max(Math.abs(bracket.lo), Math.abs(bracket.hi)) <= Math.max(Math.abs(t0), Math.abs(t1))) return;
+  bracket.lo = t0;
+  bracket.hi = t1;
+  bracket.flo = f0;
+  bracket.fhi = f1;
+}
+
+/**
+ * The corrector for where Newton fails, next to the boundary: there F ≈ α + β·√(distance to it), Newton steps out
+ * of the workspace, and the curve may run along the boundary closer than any fixed sample. F is sampled along the
+ * line through (x, y) across (tx, ty) out to ±h; where the line enters the workspace, the boundary point is bisected
+ * and F sampled at distances from it halving down to ~1e-15 of the step. The nearest sign change is solved by
+ * Illinois regula falsi. Same output as correct.
+ */
+function correctBracketed(x: number, y: number, tx: number, ty: number, h: number): number {
+  const nx = -ty, ny = tx;
+  const at = (t: number): number => valueAt(x + t * nx, y + t * ny);
+  bracket.lo = NaN;
+  for (const side of [1, -1]) {
+    let prevT = 0, prevF = at(0), outside = Number.isFinite(prevF) ? NaN : 0;
+    for (let k = 20; k >= 0; k--) {
+      const t = (side * h) / 2 ** k;
+      const f = at(t);
+      if (!Number.isFinite(f)) {
+        if (Number.isFinite(prevF)) break;
+        outside = t;
+        continue;
+      }
+      if (!Number.isFinite(prevF)) {
+        // Entering the workspace between `outside` and t: look just inside the boundary.
+        signChangeAtEdge(at, t, f, outside);
+        if (Number.isFinite(edge.lo)) offerBracket(edge.lo, edge.flo, edge.hi, edge.fhi);
+      } else if ((f < 0) !== (prevF < 0)) {
+        offerBracket(prevT, prevF, t, f);
+        break;
+      }
+      prevT = t;
+      prevF = f;
+    }
+  }
+  if (!Number.isFinite(bracket.lo)) return -1;
+  let a = bracket.lo, b = bracket.hi, fa = bracket.flo, fb = bracket.fhi, side = 0;
+  let t = a;
+  for (let it = 0; it < 200; it++) {
+    const m = (a * fb - b * fa) / (fb - fa);
+    t = m > Math.min(a, b) && m < Math.max(a, b) ? m : 0.5 * (a + b);
+    const ft = at(t);
+    if (!Number.isFinite(ft)) return -1;
+    if (Math.abs(ft) <= 1e-15 || Math.abs(b - a) <= 1e-16 * state.size) break;
+    if ((ft < 0) === (fa < 0)) {
+      a = t;
+      fa = ft;
+      if (side === -1) fb *= 0.5;
+      side = -1;
+    } else {
+      b = t;
+      fb = ft;
+      if (side === 1) fa *= 0.5;
+      side = 1;
+    }
+  }
+  const px = x + t * nx, py = y + t * ny;
+  if (!evaluate(px, py, true) || !(Math.abs(value.f) <= VERTEX_TOLERANCE)) return -1;
+  const g = Math.hypot(value.gx, value.gy);
+  if (!(g > 0)) return -1;
+  found.x = px;
+  found.y = py;
+  found.tx = -value.gy / g;
+  found.ty = value.gx / g;
+  return 10;
+}
+
+/**
+ * Where a curve that grazes the boundary goes on: F on the circle of radius ρ about (x, y), its sign changes within
+ * 60° of the heading (tx, ty), the one nearest the heading solved along the circle. Into `found`; false when none.
+ */
+function probeAhead(x: number, y: number, tx: number, ty: number, radius: number): boolean {
+  const heading = Math.atan2(ty, tx);
+  const at = (a: number): number => valueAt(x + radius * Math.cos(heading + a), y + radius * Math.sin(heading + a));
+  const samples = 48;
+  let best = NaN;
+  let prevA = -Math.PI / 3, prevF = at(prevA);
+  for (let k = 1; k <= samples; k++) {
+    const a = -Math.PI / 3 + ((2 * Math.PI) / 3) * (k / samples);
+    const f = at(a);
+    let lo = NaN, hi = NaN, flo = NaN;
+    if (Number.isFinite(f) && Number.isFinite(prevF) && (f < 0) !== (prevF < 0)) {
+      lo = prevA;
+      hi = a;
+      flo = prevF;
+    } else if (Number.isFinite(f) !== Number.isFinite(prevF)) {
+      // Along the boundary: the curve may go on closer to it than a sample.
+      if (Number.isFinite(f)) signChangeAtEdge(at, a, f, prevA);
+      else signChangeAtEdge(at, prevA, prevF, a);
+      lo = edge.lo;
+      hi = edge.hi;
+      flo = edge.flo;
+    }
+    if (Number.isFinite(lo)) {
+      for (let it = 0; it < 60; it++) {
+        const mid = 0.5 * (lo + hi);
+        const fm = at(mid);
+        if (!Number.isFinite(fm)) break;
+        if ((fm < 0) === (flo < 0)) {
+          lo = mid;
+          flo = fm;
+        } else hi = mid;
+      }
+      const root = 0.5 * (lo + hi);
+      if (!(Math.abs(best) <= Math.abs(root))) best = root;
+    }
+    prevA = a;
+    prevF = f;
+  }
+  if (!Number.isFinite(best)) return false;
+  const px = x + radius * Math.cos(heading + best), py = y + radius * Math.sin(heading + best);
+  if (!evaluate(px, py, true) || !(Math.abs(value.f) <= VERTEX_TOLERANCE)) return false;
+  const g = Math.hypot(value.gx, value.gy);
+  if (!(g > 0)) return false;
+  found.x = px;
+  found.y = py;
+  found.tx = -value.gy / g;
+  found.ty = value.gx / g;
+  return true;
+}
+
 /** Ends of open curves on the boundary: positions, inward normals and whether a traced curve has reached them. */
 type End = { x: number; y: number; nx: number; ny: number; used: boolean };
 
@@ -203,10 +368,21 @@ function arcEnds(arc: Arc, ends: End[]): void {
     const x = cx + radius * c, y = cy + radius * s;
     if (Math.abs(valueAt(x, y)) <= VERTEX_TOLERANCE) ends.push({ x, y, nx: inward * c, ny: inward * s, used: false });
   };
+  const at = (alpha: number): number => valueAt(cx + radius * Math.cos(alpha), cy + radius * Math.sin(alpha));
+  // Where the inset arc leaves the workspace (near a corner, into another annulus's boundary), a curve may end closer
+  // to the corner than a sample.
+  const edgeEnds = (inside: number, fInside: number, outside: number): void => {
+    signChangeAtEdge(at, inside, fInside, outside);
+    if (Number.isFinite(edge.lo)) addEnd(arcRoot(cx, cy, radius, edge.lo, edge.hi, edge.flo, edge.fhi));
+  };
   let a0 = NaN, f0 = NaN, a1 = NaN, f1 = NaN;
   for (let k = 0; k <= m; k++) {
     const alpha = arc.start + (span * k) / m;
-    const f = valueAt(cx + radius * Math.cos(alpha), cy + radius * Math.sin(alpha));
+    const f = at(alpha);
+    if (k > 0 && Number.isFinite(f) !== Number.isFinite(f1)) {
+      if (Number.isFinite(f)) edgeEnds(alpha, f, a1);
+      else edgeEnds(a1, f1, alpha);
+    }
     if (Number.isFinite(f) && Number.isFinite(f1)) {
       if ((f < 0) !== (f1 < 0)) addEnd(arcRoot(cx, cy, radius, a1, alpha, f1, f));
       else if (Number.isFinite(f0) && Math.abs(f1) < Math.abs(f0) && Math.abs(f1) < Math.abs(f) && (f0 < 0) === (f1 < 0)) {
@@ -304,14 +480,16 @@ class TaskTracer {
           return true;
         }
       }
-      const e = this.endAhead(x, y, tx, ty, 1.25 * STEP_MAX * size, Math.cos(25 * DEG));
+      // An end is joined only as a step would be: within this step and along the heading (the curve bends hard near its end).
+      const e = this.endAhead(x, y, tx, ty, 1.25 * h, Math.cos(10 * DEG));
       if (e >= 0 && n > 0) {
         const end = this.ends[e] as End;
         end.used = true;
         pts.push(end.x, end.y);
         return false;
       }
-      const its = correct(x + h * tx, y + h * ty, tx, ty);
+      let its = correct(x + h * tx, y + h * ty, tx, ty);
+      if (its < 0) its = correctBracketed(x + h * tx, y + h * ty, tx, ty, h);
       let accepted = false;
       if (its > 0) {
         const dx = found.x - x, dy = found.y - y;
@@ -339,8 +517,21 @@ class TaskTracer {
             const end = this.ends[near] as End;
             end.used = true;
             pts.push(end.x, end.y);
+            return false;
           }
-          return false;
+          // Or the curve grazes the boundary here without ending: step over the graze to where it goes on.
+          if (!probeAhead(x, y, tx, ty, 0.5 * STEP_MAX * size)) return false;
+          const dx = found.x - x, dy = found.y - y;
+          const d = Math.sqrt(dx * dx + dy * dy);
+          x = found.x;
+          y = found.y;
+          const sign = found.tx * dx + found.ty * dy < 0 ? -1 : 1;
+          tx = sign * found.tx;
+          ty = sign * found.ty;
+          pts.push(x, y);
+          travelled += d;
+          n++;
+          h = 0.25 * STEP_MAX * size;
         }
       }
     }
@@ -350,9 +541,12 @@ class TaskTracer {
   /** Traces from an end of an open curve inward. */
   traceFromEnd(end: End): void {
     end.used = true;
-    if (correct(end.x, end.y, 0, 0) < 0) return;
+    // The end is on the curve already (bisected along the boundary); only its tangent is wanted.
+    if (!evaluate(end.x, end.y, true)) return;
+    const g = Math.hypot(value.gx, value.gy);
+    if (!(g > 0)) return;
     // At the end the curve runs along the boundary; its way in is the tangent direction that leaves the boundary.
-    let tx = found.tx, ty = found.ty;
+    let tx = -value.gy / g, ty = value.gx / g;
     if (tx * end.nx + ty * end.ny < 0) {
       tx = -tx;
       ty = -ty;
@@ -430,9 +624,10 @@ function arcsBox(arcs: readonly Arc[]): [number, number, number, number] {
 }
 
 /** Seeds from the grid: sign changes along edges, and local extrema of F that may hide a closed curve. */
-function gridSeeds(tracer: TaskTracer, box: [number, number, number, number]): void {
+function gridSeeds(tracer: TaskTracer, box: [number, number, number, number], thinnest: number): void {
   const size = state.size;
-  const cell = size / GRID_CELLS;
+  // A thin annulus (a short crank or distal bar) makes a thin workspace: at least four cells across it, at most GRID_MAX_CELLS.
+  const cell = Math.max(size / GRID_MAX_CELLS, Math.min(size / GRID_CELLS, thinnest / 4));
   const nx = Math.max(2, Math.ceil((box[2] - box[0]) / cell) + 1);
   const ny = Math.max(2, Math.ceil((box[3] - box[1]) / cell) + 1);
   // Centre the grid on the box.
@@ -524,7 +719,8 @@ export function threeRRRTaskSingularCurves(g: ThreeRRRGeometry, phi: number, wor
   assertThreeRRRGeometry(g);
   assertFinite(phi, 'phi');
   assertWorkingModes(workingModes);
-  const arcs = annulusIntersectionBoundary(threeRRRWorkspaceAnnuli(g, phi));
+  const annuli = threeRRRWorkspaceAnnuli(g, phi);
+  const arcs = annulusIntersectionBoundary(annuli);
   if (arcs.length === 0) return [];
   const r = platformRadius(g);
   const { A, B, C } = threeRRRInternal.vertices(0, 0, Math.cos(phi), Math.sin(phi), r);
@@ -545,7 +741,7 @@ export function threeRRRTaskSingularCurves(g: ThreeRRRGeometry, phi: number, wor
   for (const arc of arcs) arcEnds(arc, ends);
   const tracer = new TaskTracer(ends);
   for (const end of ends) if (!end.used) tracer.traceFromEnd(end);
-  gridSeeds(tracer, box);
+  gridSeeds(tracer, box, Math.min(...annuli.map((a) => a.outer - a.inner)));
   return tracer.curves.map((c) => {
     const out: Vec2[] = [];
     for (let k = 0; k + 1 < c.length; k += 2) out.push({ x: c[k] as number, y: c[k + 1] as number });

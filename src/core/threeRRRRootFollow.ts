@@ -1,0 +1,126 @@
+// Follows one forward solution of the 3RRR along a path of crank angles by continuation, refining the steps wherever another root comes near: the reference for "the robot follows its tracked root" (issue 11 §3).
+//
+// Each step solves the forward problem afresh (threeRRRForwardInto) and takes the root nearest the predicted φ (the
+// last φ plus the last change) in the complex φ plane. A step is taken only when that choice is unambiguous — the
+// nearest root at most a quarter as far as the second nearest — and otherwise halved, so the followed root never jumps
+// to a neighbour however close the two come (near a singular curve the roots split like √ of the distance to it).
+import { FORWARD_FIELDS, FORWARD_STRIDE, threeRRRForwardInto } from './threeRRRForward';
+import { threeRRRJacobians } from './threeRRRJacobian';
+import { assertThreeRRRGeometry, type ThreeRRRGeometry } from './threeRRR';
+import { assertFinite } from './validate';
+import { wrapAngle } from './vec';
+
+export type ThreeRRRRootFollowing = {
+  /** φ of the followed root at each path vertex (Re φ where it turned complex). */
+  phi: number[];
+  /** True when the followed root was real at every step. */
+  real: boolean;
+  /** Smallest |type2| (det A with normalised rows, threeRRRJacobians) of the followed posture over all steps. */
+  minType2: number;
+  /** False when some step could not be made unambiguous (two roots coincide), or the forward problem degenerated. */
+  tracked: boolean;
+  /** Forward solves made. */
+  steps: number;
+};
+
+const buffer = new Float64Array(6 * FORWARD_STRIDE);
+/** Largest step of θ1, θ2 between solves (radians). */
+const MAX_STEP = 0.25 * (Math.PI / 180);
+const MIN_STEP = 1e-9;
+const MAX_SOLVES = 200000;
+
+/** The root of `buffer` nearest (re, im) and the ratio of its distance to the second nearest's, into `pick`. */
+const pick = { index: -1, ratio: Infinity, distance: Infinity };
+function nearestRoot(re: number, im: number): void {
+  let best = Infinity, second = Infinity, index = -1;
+  for (let k = 0; k < 6; k++) {
+    const o = k * FORWARD_STRIDE;
+    const d = Math.hypot(wrapAngle((buffer[o + FORWARD_FIELDS.phiRe] as number) - re), (buffer[o + FORWARD_FIELDS.phiIm] as number) - im);
+    if (d < best) {
+      second = best;
+      best = d;
+      index = k;
+    } else if (d < second) second = d;
+  }
+  pick.index = index;
+  pick.distance = best;
+  pick.ratio = second > 0 ? best / second : Infinity;
+}
+
+/**
+ * Follows the real forward solution nearest φ0 at path[0] along the polyline `path` of (θ1, θ2) at fixed θ3.
+ * RangeError for a bad geometry, non-finite θ3 or φ0, or a path with a non-finite angle or fewer than one vertex.
+ */
+export function threeRRRFollowRoot(g: ThreeRRRGeometry, theta3: number, path: readonly (readonly [number, number])[], phi0: number): ThreeRRRRootFollowing {
+  assertThreeRRRGeometry(g);
+  assertFinite(theta3, 'theta3');
+  assertFinite(phi0, 'phi0');
+  if (path.length === 0) throw new RangeError('path must have at least one vertex');
+  path.forEach(([a, b], i) => {
+    assertFinite(a, `path[${i}][0]`);
+    assertFinite(b, `path[${i}][1]`);
+  });
+  const result: ThreeRRRRootFollowing = { phi: [], real: true, minType2: Infinity, tracked: true, steps: 0 };
+  const first = path[0] as readonly [number, number];
+  let t1 = first[0], t2 = first[1];
+  if (threeRRRForwardInto(g, t1, t2, theta3, buffer) === 0) return { ...result, tracked: false, real: false };
+  result.steps++;
+  nearestRoot(phi0, 0);
+  let re = buffer[pick.index * FORWARD_STRIDE + FORWARD_FIELDS.phiRe] as number;
+  let im = buffer[pick.index * FORWARD_STRIDE + FORWARD_FIELDS.phiIm] as number;
+  // Rate of change of the followed φ per radian of crank motion, for the prediction.
+  let rateRe = 0, rateIm = 0;
+  const observe = (): void => {
+    const o = pick.index * FORWARD_STRIDE;
+    if (buffer[o + FORWARD_FIELDS.real] !== 1) {
+      result.real = false;
+      return;
+    }
+    const pose = { x: buffer[o + FORWARD_FIELDS.x] as number, y: buffer[o + FORWARD_FIELDS.y] as number, phi: buffer[o + FORWARD_FIELDS.phiRe] as number };
+    result.minType2 = Math.min(result.minType2, Math.abs(threeRRRJacobians(g, [t1, t2, theta3], pose).type2));
+  };
+  observe();
+  result.phi.push(re);
+  for (let v = 1; v < path.length; v++) {
+    const [e1, e2] = path[v] as readonly [number, number];
+    const total1 = wrapAngle(e1 - t1), total2 = wrapAngle(e2 - t2);
+    const length = Math.max(Math.abs(total1), Math.abs(total2));
+    let done = 0;
+    let h = Math.min(1, MAX_STEP / Math.max(length, 1e-300));
+    const s1 = t1, s2 = t2;
+    while (done < 1 && result.tracked) {
+      const next = Math.min(1, done + h);
+      const n1 = s1 + next * total1, n2 = s2 + next * total2;
+      if (result.steps >= MAX_SOLVES || threeRRRForwardInto(g, n1, n2, theta3, buffer) === 0) {
+        result.tracked = false;
+        break;
+      }
+      result.steps++;
+      const ds = (next - done) * length;
+      nearestRoot(re + rateRe * ds, im + rateIm * ds);
+      if (pick.ratio <= 0.25) {
+        const o = pick.index * FORWARD_STRIDE;
+        const nre = buffer[o + FORWARD_FIELDS.phiRe] as number, nim = buffer[o + FORWARD_FIELDS.phiIm] as number;
+        if (ds > 0) {
+          rateRe = wrapAngle(nre - re) / ds;
+          rateIm = (nim - im) / ds;
+        }
+        re = nre;
+        im = nim;
+        t1 = n1;
+        t2 = n2;
+        done = next;
+        observe();
+        h = Math.min(2 * h, MAX_STEP / Math.max(length, 1e-300));
+      } else {
+        h *= 0.5;
+        if (h * length < MIN_STEP) result.tracked = false;
+      }
+    }
+    t1 = e1;
+    t2 = e2;
+    result.phi.push(re);
+    if (!result.tracked) break;
+  }
+  return result;
+}
