@@ -166,3 +166,26 @@ export function threeRRRClosureScale(g: ThreeRRRGeometry, theta1: number, theta2
   }
   return best;
 }
+
+/**
+ * How far the loop-difference system at (θ, φ) is from rank one: √(Δ² + (X/L)² + (Y/L)²)/L² with L the longest length,
+ * dimensionless. Where it vanishes, f has a double root at φ without two solutions meeting: the two linear equations
+ * for A − D are dependent (e.g. |E − D| = h at φ along E − D with b1 = b2, a parallelogram DABE), so loop 1 cuts their
+ * common line in two distinct assemblies with the same φ. Their φ cross; nothing is singular, the real count does not
+ * change. Those double roots form curves of their own in the slice; they are not singular curves.
+ */
+export function threeRRRClosureDegeneracy(g: ThreeRRRGeometry, theta1: number, theta2: number, theta3: number, phi: number): number {
+  const dx = g.a1 * Math.cos(theta1), dy = g.a1 * Math.sin(theta1);
+  const ux = g.Qx + g.a2 * Math.cos(theta2) - dx, uy = g.a2 * Math.sin(theta2) - dy;
+  const vx = g.Rx + g.a3 * Math.cos(theta3) - dx, vy = g.Ry + g.a3 * Math.sin(theta3) - dy;
+  const h = g.h, bb1 = g.b1 * g.b1;
+  const c = Math.cos(phi), s = Math.sin(phi);
+  const c3 = COS_60 * c - SIN_60 * s, s3 = SIN_60 * c + COS_60 * s;
+  const a21 = h * c - ux, a22 = h * s - uy, r2 = -0.5 * (h * h + ux * ux + uy * uy - g.b2 * g.b2 + bb1) + h * (c * ux + s * uy);
+  const a31 = h * c3 - vx, a32 = h * s3 - vy, r3 = -0.5 * (h * h + vx * vx + vy * vy - g.b3 * g.b3 + bb1) + h * (c3 * vx + s3 * vy);
+  const D = a21 * a32 - a22 * a31;
+  const X = r2 * a32 - a22 * r3;
+  const Y = a21 * r3 - r2 * a31;
+  const L = Math.max(h, g.a1, g.b1, g.a2, g.b2, g.a3, g.b3);
+  return Math.sqrt(D * D + (X / L) ** 2 + (Y / L) ** 2) / (L * L);
+}

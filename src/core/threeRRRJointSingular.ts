@@ -10,8 +10,10 @@
 //  2. Tracing: pseudo-arclength predictor–corrector (Allgower & Georg, "Numerical Continuation Methods", ch. 2) with the
 //     exact Jacobian, steps of at most 0.5° in (θ1, θ2, φ), until the curve closes on itself.
 //  3. Every grid edge a traced curve crosses is marked, so the seeds along it are not traced again.
+//  4. f also has double roots where two distinct assemblies share φ (the loop differences dependent, threeRRRClosureDegeneracy):
+//     curves of their own along which nothing is singular and the real count does not change; seeds on them are dropped.
 // Vertices are Newton-converged points of the curve (|f|, |∂f/∂φ| ≤ 1e-11 of max over φ of |f|), never interpolated.
-import { threeRRRClosureJet, threeRRRClosureScale } from './threeRRRClosure';
+import { threeRRRClosureJet, threeRRRClosureDegeneracy, threeRRRClosureScale } from './threeRRRClosure';
 import { realCountGrid, realCountGridAngle } from './threeRRRRealCount';
 import { assertThreeRRRGeometry, type ThreeRRRGeometry } from './threeRRR';
 import { assertFinite } from './validate';
@@ -41,6 +43,8 @@ const MAX_VERTICES = 40000;
 const VERTEX_TOLERANCE = 1e-11;
 /** Newton has converged when its step is below this (radians). */
 const NEWTON_DONE = 1e-12;
+/** Below this a double root is two assemblies crossing in φ, not meeting (threeRRRClosureDegeneracy). */
+const CROSSING = 1e-8;
 /** A seed within this distance (radians, in (θ1, θ2, φ)) of a traced segment lies on a curve already traced. */
 const SAME_CURVE = 0.1 * DEG;
 
@@ -360,6 +364,8 @@ class JointTracer {
     const x = point[0] as number, y = point[1] as number, z = point[2] as number;
     if (Math.abs(wrapAngle(x - t1)) > reach || Math.abs(wrapAngle(y - t2)) > reach) return false;
     if (this.isTraced(x, y, z)) return false;
+    // Two distinct assemblies sharing φ (the Cramer system singular) also make a double root: not a singularity.
+    if (threeRRRClosureDegeneracy(slice.g as ThreeRRRGeometry, x, y, slice.theta3, z) < CROSSING) return false;
     this.trace(x, y, z);
     return true;
   }
@@ -545,10 +551,19 @@ function squarePolylines(b: ThreeRRRJointBranch, out: [number, number][][]): voi
         edgeY = bky > ky ? Math.PI + TWO_PI * ky : -Math.PI + TWO_PI * ky;
         tauY = (edgeY - ay) / (by - ay);
       }
-      const axis: 0 | 1 = tauX <= tauY ? 0 : 1;
-      const tau = Math.min(1, Math.max(0, axis === 0 ? tauX : tauY));
-      const edge = axis === 0 ? edgeX : edgeY;
-      const solved = solveOnEdge(axis, edge, axis === 0 ? ay + tau * (by - ay) : ax + tau * (bx - ax), az + tau * (bz - az));
+      // The edge crossed first; near a corner the solved crossing may lie beyond the other edge, then that one is first.
+      const solveAxis = (axis: 0 | 1): boolean => {
+        const tau = Math.min(1, Math.max(0, axis === 0 ? tauX : tauY));
+        if (!solveOnEdge(axis, axis === 0 ? edgeX : edgeY, axis === 0 ? ay + tau * (by - ay) : ax + tau * (bx - ax), az + tau * (bz - az))) return false;
+        const other = axis === 0 ? (point[1] as number) - TWO_PI * ky : (point[0] as number) - TWO_PI * kx;
+        return Math.abs(other) <= Math.PI + 1e-12;
+      };
+      let axis: 0 | 1 = tauX <= tauY ? 0 : 1;
+      let solved = solveAxis(axis);
+      if (!solved && kx !== bkx && ky !== bky && solveAxis(axis === 0 ? 1 : 0)) {
+        axis = axis === 0 ? 1 : 0;
+        solved = true;
+      }
       const up = axis === 0 ? bkx > kx : bky > ky;
       const cx = point[0] as number, cy = point[1] as number;
       if (solved) current.push(axis === 0 ? [up ? Math.PI : -Math.PI, cy - TWO_PI * ky] : [cx - TWO_PI * kx, up ? Math.PI : -Math.PI]);

@@ -142,6 +142,25 @@ export function referenceClosure(g: ThreeRRRGeometry, t1: number, t2: number, t3
   return X * X + Y * Y - g.b1 * g.b1 * det * det;
 }
 
+/**
+ * How far the two loop-difference equations (2a·m + |m|² = b² − b1²) are from dependent at (θ, φ): the 2 × 2 minors of
+ * their augmented rows over the longest length's powers. 0 where two distinct assemblies share φ (e.g. a parallelogram
+ * DABE with b1 = b2): there f has a double root although no two solutions meet.
+ */
+export function loopDependence(g: ThreeRRRGeometry, t1: number, t2: number, t3: number, phi: number): number {
+  const D = { x: g.a1 * Math.cos(t1), y: g.a1 * Math.sin(t1) };
+  const E = { x: g.Qx + g.a2 * Math.cos(t2), y: g.a2 * Math.sin(t2) };
+  const F = { x: g.Rx + g.a3 * Math.cos(t3), y: g.Ry + g.a3 * Math.sin(t3) };
+  const row = (angle: number, P: Vec2, b: number): number[] => {
+    const mx = g.h * Math.cos(angle) - (P.x - D.x), my = g.h * Math.sin(angle) - (P.y - D.y);
+    return [2 * mx, 2 * my, b * b - g.b1 * g.b1 - mx * mx - my * my];
+  };
+  const [p, q, s] = row(phi, E, g.b2) as [number, number, number];
+  const [u, v, w] = row(phi + Math.PI / 3, F, g.b3) as [number, number, number];
+  const L = Math.max(g.h, g.a1, g.b1, g.a2, g.b2, g.a3, g.b3);
+  return Math.hypot(p * v - q * u, (p * w - s * u) / L, (q * w - s * v) / L) / (L * L);
+}
+
 /** Fourier coefficients [c0, a1, b1, …, a4, b4] of φ ↦ N(φ) (degree ≤ 4), exact from 16 samples. */
 export function closureCoefficients(g: ThreeRRRGeometry, t1: number, t2: number, t3: number): number[] {
   const m = 16;
@@ -170,22 +189,52 @@ export function trigDerivative(c: readonly number[], phi: number, p: number): nu
   return sum;
 }
 
+/** cos kφ_j and sin kφ_j (k = 1…4) on m equally spaced φ_j, so grid evaluations of a closure are multiply-adds. */
+const tables = new Map<number, Float64Array>();
+function trigTable(m: number): Float64Array {
+  let t = tables.get(m);
+  if (!t) {
+    t = new Float64Array(8 * m);
+    for (let j = 0; j < m; j++) {
+      for (let k = 1; k <= 4; k++) {
+        t[8 * j + 2 * k - 2] = Math.cos((k * TWO_PI * j) / m);
+        t[8 * j + 2 * k - 1] = Math.sin((k * TWO_PI * j) / m);
+      }
+    }
+    tables.set(m, t);
+  }
+  return t;
+}
+
+/** The closure with these coefficients at φ_j = 2πj/m, for j = 0…m − 1. */
+function onGrid(c: readonly number[], m: number): Float64Array {
+  const t = trigTable(m);
+  const out = new Float64Array(m);
+  const c0 = c[0] as number;
+  for (let j = 0; j < m; j++) {
+    let sum = c0;
+    for (let q = 0; q < 8; q++) sum += (c[q + 1] as number) * (t[8 * j + q] as number);
+    out[j] = sum;
+  }
+  return out;
+}
+
 /** max over φ of |N|, sampled every 0.1° (the invariants' scale; a sample maximum is at most the true one). */
 export function closureMax(c: readonly number[]): number {
   let best = 0;
-  for (let k = 0; k < 3600; k++) best = Math.max(best, Math.abs(trigDerivative(c, (k * TWO_PI) / 3600, 0)));
+  for (const v of onGrid(c, 3600)) best = Math.max(best, Math.abs(v));
   return best;
 }
 
 /**
- * The double root φ of the closure at θ nearest a candidate: the critical point of f found by Newton on f′ from every
- * local minimum of |f| on a 0.1° grid, returning the one with the smallest |f| and |f′| (relative to max |f|).
+ * The double root φ of the closure at θ: the critical point of f found by Newton on f′ from every local minimum of |f|
+ * on a 0.1° grid, the one with the smallest |f| and |f′| (relative to max |f|).
  */
 export function doubleRootResidual(g: ThreeRRRGeometry, t1: number, t2: number, t3: number): { phi: number; f: number; fp: number; fpp: number } {
   const c = closureCoefficients(g, t1, t2, t3);
-  const M = closureMax(c);
   const n = 3600;
-  const values = Array.from({ length: n }, (_, k) => Math.abs(trigDerivative(c, (k * TWO_PI) / n, 0)));
+  const values = onGrid(c, n).map(Math.abs);
+  const M = values.reduce((a, b) => Math.max(a, b), 0);
   let best = { phi: NaN, f: Infinity, fp: Infinity, fpp: Infinity };
   for (let k = 0; k < n; k++) {
     const v = values[k] as number;
@@ -205,14 +254,9 @@ export function doubleRootResidual(g: ThreeRRRGeometry, t1: number, t2: number, 
 
 /** Real roots of the closure counted by sign changes of f on m equally spaced φ (exact except within ~2π/m of a double root). */
 export function referenceRealCount(g: ThreeRRRGeometry, t1: number, t2: number, t3: number, m = 720): number {
-  const c = closureCoefficients(g, t1, t2, t3);
+  const values = onGrid(closureCoefficients(g, t1, t2, t3), m);
   let count = 0;
-  let previous = trigDerivative(c, 0, 0);
-  for (let k = 1; k <= m; k++) {
-    const f = trigDerivative(c, (k * TWO_PI) / m, 0);
-    if (f < 0 !== previous < 0) count++;
-    previous = f;
-  }
+  for (let j = 0; j < m; j++) if ((values[j] as number) < 0 !== (values[(j + 1) % m] as number) < 0) count++;
   return count;
 }
 
@@ -249,7 +293,13 @@ export function jointReferencePoints(g: ThreeRRRGeometry, t3: number, n: number)
       if (Math.abs(ds) + Math.abs(dphi) < 1e-13) break;
     }
     const r = doubleRootResidual(g, x0 + s * dx, y0 + s * dy, t3);
-    if (r.f <= 1e-9 && r.fp <= 1e-9 && Math.abs(s - (a + b) / 2) < 0.5) points.push({ theta1: wrap(x0 + s * dx), theta2: wrap(y0 + s * dy), phi: r.phi });
+    // Where the two loop-difference equations are (nearly) dependent, two distinct assemblies share φ: f vanishes to
+    // second order there in every direction, so |f|, |f′| ≤ 1e-9 holds in a whole neighbourhood, the sign-change count
+    // flickers, and Newton stops anywhere near. No two solutions meet there (the forward solver's real count does not
+    // change); such points are no reference for the singular curves.
+    if (r.f <= 1e-9 && r.fp <= 1e-9 && Math.abs(s - (a + b) / 2) < 0.5 && loopDependence(g, x0 + s * dx, y0 + s * dy, t3, r.phi) > 1e-3) {
+      points.push({ theta1: wrap(x0 + s * dx), theta2: wrap(y0 + s * dy), phi: r.phi });
+    }
   };
   const w = TWO_PI / n;
   for (let j = 0; j < n; j++) {

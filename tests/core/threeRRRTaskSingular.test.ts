@@ -11,7 +11,7 @@ import {
   type ThreeRRRGeometry,
   type Vec2,
 } from '../../src/core';
-import { polylineDistance, referenceDet, singularCases, taskReferencePoints, workspaceDiameter } from './threeRRRSingularReference';
+import { polylineDistance, referenceDet, singularCases, taskReferencePoints, workspaceDiameter, type SingularCase } from './threeRRRSingularReference';
 import { reachableGeometryAndPose } from './threeRRRTestUtils';
 
 type Modes = readonly [Sign, Sign, Sign];
@@ -67,7 +67,8 @@ describe.each(singularCases)('reference design "$name"', (c) => {
   }, 30_000);
 
   test('at a vertex the lines DA, EB, FC meet (or are parallel)', () => {
-    const v = curves[0]?.[Math.floor((curves[0]?.length ?? 0) / 2)] as Vec2;
+    const curve = curves[0] as Vec2[];
+    const v = curve[Math.floor(curve.length / 2)] as Vec2;
     const pose = { x: v.x, y: v.y, phi: c.task.phi };
     const theta = threeRRRInverseBranch(c.geometry, pose, wm);
     expect(theta).not.toBeNull();
@@ -76,7 +77,7 @@ describe.each(singularCases)('reference design "$name"', (c) => {
 });
 
 describe('all eight working modes of the symmetric design', () => {
-  const c = singularCases[1] ?? (singularCases[0] as (typeof singularCases)[number]);
+  const c = singularCases[1] as SingularCase;
   test.each(THREE_RRR_WORKING_MODES.map((wm) => [wm.join(''), wm] as const))('modes %s: invariants and coverage', (_, wm) => {
     const phi = 0.4;
     const curves = threeRRRTaskSingularCurves(c.geometry, phi, wm);
