@@ -1,7 +1,7 @@
 // Follows one forward solution of the 3RRR along a path of crank angles by continuation, refining the steps wherever another root comes near: the reference for "the robot follows its tracked root" (issue 11 §3).
 //
-// Each step solves the forward problem afresh (threeRRRForwardInto) and takes the root nearest the predicted φ (the
-// last φ plus the last change) in the complex φ plane. A step is taken only when that choice is unambiguous — the
+// Each step solves the forward problem afresh (threeRRRForwardInto) and takes the root nearest the prediction (the last
+// root plus its last change), in the complex φ plane and in G (distinct assemblies may share φ). A step is taken only when that choice is unambiguous — the
 // nearest root at most a quarter as far as the second nearest — and otherwise halved, so the followed root never jumps
 // to a neighbour however close the two come (near a singular curve the roots split like √ of the distance to it).
 import { FORWARD_FIELDS, FORWARD_STRIDE, threeRRRForwardInto } from './threeRRRForward';
@@ -29,13 +29,22 @@ const MAX_STEP = 0.25 * (Math.PI / 180);
 const MIN_STEP = 1e-9;
 const MAX_SOLVES = 200000;
 
-/** The root of `buffer` nearest (re, im) and the ratio of its distance to the second nearest's, into `pick`. */
+/**
+ * The root of `buffer` nearest the prediction (φ = re + i·im, G = (x, y)) and the ratio of its distance to the second
+ * nearest's, into `pick`. The distance takes G into account (over the length `scale`): two distinct assemblies can
+ * share φ (with equal distal bars their φ cross along whole curves of the slice), and φ alone would confuse them there.
+ */
 const pick = { index: -1, ratio: Infinity, distance: Infinity };
-function nearestRoot(re: number, im: number): void {
+function nearestRoot(re: number, im: number, x: number, y: number, scale: number): void {
   let best = Infinity, second = Infinity, index = -1;
   for (let k = 0; k < 6; k++) {
     const o = k * FORWARD_STRIDE;
-    const d = Math.hypot(wrapAngle((buffer[o + FORWARD_FIELDS.phiRe] as number) - re), (buffer[o + FORWARD_FIELDS.phiIm] as number) - im);
+    const d = Math.hypot(
+      wrapAngle((buffer[o + FORWARD_FIELDS.phiRe] as number) - re),
+      (buffer[o + FORWARD_FIELDS.phiIm] as number) - im,
+      ((buffer[o + FORWARD_FIELDS.x] as number) - x) / scale,
+      ((buffer[o + FORWARD_FIELDS.y] as number) - y) / scale,
+    );
     if (d < best) {
       second = best;
       best = d;
@@ -65,11 +74,24 @@ export function threeRRRFollowRoot(g: ThreeRRRGeometry, theta3: number, path: re
   let t1 = first[0], t2 = first[1];
   if (threeRRRForwardInto(g, t1, t2, theta3, buffer) === 0) return { ...result, tracked: false, real: false };
   result.steps++;
-  nearestRoot(phi0, 0);
-  let re = buffer[pick.index * FORWARD_STRIDE + FORWARD_FIELDS.phiRe] as number;
-  let im = buffer[pick.index * FORWARD_STRIDE + FORWARD_FIELDS.phiIm] as number;
-  // Rate of change of the followed φ per radian of crank motion, for the prediction.
-  let rateRe = 0, rateIm = 0;
+  const scale = Math.max(g.h, g.b1, g.b2, g.b3);
+  // The start: the real root nearest φ0 (its pose unknown to the caller, so by φ alone).
+  let startIndex = -1;
+  for (let k = 0, best = Infinity; k < 6; k++) {
+    const o = k * FORWARD_STRIDE;
+    const d = Math.hypot(wrapAngle((buffer[o + FORWARD_FIELDS.phiRe] as number) - phi0), buffer[o + FORWARD_FIELDS.phiIm] as number);
+    if (d < best) {
+      best = d;
+      startIndex = k;
+    }
+  }
+  pick.index = startIndex;
+  let re = buffer[startIndex * FORWARD_STRIDE + FORWARD_FIELDS.phiRe] as number;
+  let im = buffer[startIndex * FORWARD_STRIDE + FORWARD_FIELDS.phiIm] as number;
+  let x = buffer[startIndex * FORWARD_STRIDE + FORWARD_FIELDS.x] as number;
+  let y = buffer[startIndex * FORWARD_STRIDE + FORWARD_FIELDS.y] as number;
+  // Rates of change of the followed root per radian of crank motion, for the prediction.
+  let rateRe = 0, rateIm = 0, rateX = 0, rateY = 0;
   const observe = (): void => {
     const o = pick.index * FORWARD_STRIDE;
     if (buffer[o + FORWARD_FIELDS.real] !== 1) {
@@ -97,14 +119,19 @@ export function threeRRRFollowRoot(g: ThreeRRRGeometry, theta3: number, path: re
       }
       result.steps++;
       const ds = (next - done) * length;
-      nearestRoot(re + rateRe * ds, im + rateIm * ds);
+      nearestRoot(re + rateRe * ds, im + rateIm * ds, x + rateX * ds, y + rateY * ds, scale);
       if (pick.ratio <= 0.25) {
         const o = pick.index * FORWARD_STRIDE;
         const nre = buffer[o + FORWARD_FIELDS.phiRe] as number, nim = buffer[o + FORWARD_FIELDS.phiIm] as number;
+        const nx = buffer[o + FORWARD_FIELDS.x] as number, ny = buffer[o + FORWARD_FIELDS.y] as number;
         if (ds > 0) {
           rateRe = wrapAngle(nre - re) / ds;
           rateIm = (nim - im) / ds;
+          rateX = (nx - x) / ds;
+          rateY = (ny - y) / ds;
         }
+        x = nx;
+        y = ny;
         re = nre;
         im = nim;
         t1 = n1;
