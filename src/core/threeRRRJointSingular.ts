@@ -307,8 +307,10 @@ class JointTracer {
     let pts: number[];
     let curv: number[];
     if (closed) {
-      pts = [x, y, z, ...forward];
-      curv = [startCurv, ...forwardCurv];
+      pts = forward;
+      pts.unshift(x, y, z);
+      curv = forwardCurv;
+      curv.unshift(startCurv);
     } else {
       const backward: number[] = [];
       const backwardCurv: number[] = [];
@@ -319,8 +321,10 @@ class JointTracer {
         pts.push(backward[3 * k] as number, backward[3 * k + 1] as number, backward[3 * k + 2] as number);
         curv.push(backwardCurv[k] as number);
       }
-      pts.push(x, y, z, ...forward);
-      curv.push(startCurv, ...forwardCurv);
+      pts.push(x, y, z);
+      for (const v of forward) pts.push(v);
+      curv.push(startCurv);
+      for (const v of forwardCurv) curv.push(v);
     }
     const count = pts.length / 3;
     if (count < 2) return;
@@ -393,22 +397,29 @@ function candidatePhis(roots: Float64Array, lo: number, hi: number, out: number[
 
 /** How close node's nearest pair of roots is to merging (radians) and at which φ, into closest. */
 const closest = { gap: Infinity, phi: NaN };
+const realScratch = new Float64Array(6);
 function closestPair(roots: Float64Array, node: number): void {
   closest.gap = Infinity;
   closest.phi = NaN;
-  const reals: number[] = [];
+  let n = 0;
   for (let k = 0; k < 6; k++) {
     const re = roots[12 * node + 2 * k] as number, im = roots[12 * node + 2 * k + 1] as number;
-    if (im === 0) reals.push(re);
-    else if (im > 0 && im < closest.gap) {
+    if (im === 0) {
+      // Insertion into the sorted real roots.
+      let j = n++;
+      while (j > 0 && (realScratch[j - 1] as number) > re) {
+        realScratch[j] = realScratch[j - 1] as number;
+        j--;
+      }
+      realScratch[j] = re;
+    } else if (im > 0 && im < closest.gap) {
       closest.gap = im;
       closest.phi = re;
     }
   }
-  reals.sort((a, b) => a - b);
-  for (let k = 0; reals.length > 1 && k < reals.length; k++) {
-    const a = reals[k] as number;
-    const b = k + 1 < reals.length ? (reals[k + 1] as number) : (reals[0] as number) + TWO_PI;
+  for (let k = 0; n > 1 && k < n; k++) {
+    const a = realScratch[k] as number;
+    const b = k + 1 < n ? (realScratch[k + 1] as number) : (realScratch[0] as number) + TWO_PI;
     if (0.5 * (b - a) < closest.gap) {
       closest.gap = 0.5 * (b - a);
       closest.phi = wrapAngle(0.5 * (a + b));
