@@ -48,6 +48,12 @@ const CROSSING = 1e-8;
 /** A seed within this distance (radians, in (θ1, θ2, φ)) of a traced segment lies on a curve already traced. */
 const SAME_CURVE = 0.1 * DEG;
 
+// Module-local handles on the imports used per evaluation: one namespace lookup at load instead of one per call where
+// imports are compiled to namespace property reads (test runners, dev servers); a bundler makes them plain references.
+const closureJet = threeRRRClosureJet;
+const closureScale = threeRRRClosureScale;
+const wrap = wrapAngle;
+
 const jet = new Float64Array(12);
 /** The slice being traced. */
 const slice = { g: null as ThreeRRRGeometry | null, theta3: 0 };
@@ -56,12 +62,12 @@ const point = new Float64Array(3);
 const tangent = new Float64Array(3);
 
 function evaluate(t1: number, t2: number, phi: number): void {
-  threeRRRClosureJet(slice.g as ThreeRRRGeometry, t1, t2, slice.theta3, phi, jet);
+  closureJet(slice.g as ThreeRRRGeometry, t1, t2, slice.theta3, phi, jet);
 }
 
 /** True when the last evaluated point is on the curve to VERTEX_TOLERANCE of max |f| (evaluated there). */
 function onCurve(t1: number, t2: number): boolean {
-  const scale = threeRRRClosureScale(slice.g as ThreeRRRGeometry, t1, t2, slice.theta3);
+  const scale = closureScale(slice.g as ThreeRRRGeometry, t1, t2, slice.theta3);
   const tol = VERTEX_TOLERANCE * scale;
   return scale > 0 && Math.abs(jet[0] as number) <= tol && Math.abs(jet[1] as number) <= tol;
 }
@@ -167,7 +173,7 @@ function follow(x: number, y: number, z: number, sign: 1 | -1, pts: number[], cu
   for (let n = 0; n < MAX_VERTICES; ) {
     // Closing: the start is ahead within a step, on the same heading.
     if (travelled > 4 * STEP_MAX) {
-      const dx = wrapAngle(sx - x), dy = wrapAngle(sy - y), dz = wrapAngle(sz - z);
+      const dx = wrap(sx - x), dy = wrap(sy - y), dz = wrap(sz - z);
       const d = Math.sqrt(dx * dx + dy * dy + dz * dz);
       if (d <= 1.5 * STEP_MAX && dx * tx + dy * ty + dz * tz > 0.5 * d && startTx * tx + startTy * ty + startTz * tz > 0.5) {
         pts.push(x + dx, y + dy, z + dz);
@@ -233,8 +239,8 @@ class JointTracer {
   /** Grid cell (nearest node) of a wrapped angle pair. */
   private cellOf(t1: number, t2: number): number {
     const n = this.n;
-    const i = ((Math.round((wrapAngle(t1) + Math.PI) / this.w - 0.5) % n) + n) % n;
-    const j = ((Math.round((wrapAngle(t2) + Math.PI) / this.w - 0.5) % n) + n) % n;
+    const i = ((Math.round((wrap(t1) + Math.PI) / this.w - 0.5) % n) + n) % n;
+    const j = ((Math.round((wrap(t2) + Math.PI) / this.w - 0.5) % n) + n) % n;
     return j * n + i;
   }
 
@@ -281,7 +287,7 @@ class JointTracer {
   private nearSegment(x: number, y: number, z: number, k: number): boolean {
     const a = this.all;
     const ax = a[3 * k] as number, ay = a[3 * k + 1] as number, az = a[3 * k + 2] as number;
-    const px = wrapAngle(x - ax), py = wrapAngle(y - ay), pz = wrapAngle(z - az);
+    const px = wrap(x - ax), py = wrap(y - ay), pz = wrap(z - az);
     let tau = 0, sx = 0, sy = 0, sz = 0;
     if (this.joined[k] === 1) {
       sx = (a[3 * k + 3] as number) - ax;
@@ -298,7 +304,7 @@ class JointTracer {
   trace(x: number, y: number, z: number): void {
     const g = slice.g as ThreeRRRGeometry;
     const theta3 = slice.theta3;
-    const scaleAt = (t1: number, t2: number): number => threeRRRClosureScale(g, t1, t2, theta3) || 1;
+    const scaleAt = (t1: number, t2: number): number => closureScale(g, t1, t2, theta3) || 1;
     const forward: number[] = [];
     const forwardCurv: number[] = [];
     const closed = follow(x, y, z, 1, forward, forwardCurv, scaleAt);
@@ -366,7 +372,7 @@ class JointTracer {
     if (!Number.isFinite(phi)) return false;
     if (correct(t1, t2, phi, 0, 0, 0) < 0) return false;
     const x = point[0] as number, y = point[1] as number, z = point[2] as number;
-    if (Math.abs(wrapAngle(x - t1)) > reach || Math.abs(wrapAngle(y - t2)) > reach) return false;
+    if (Math.abs(wrap(x - t1)) > reach || Math.abs(wrap(y - t2)) > reach) return false;
     if (this.isTraced(x, y, z)) return false;
     // Two distinct assemblies sharing φ (the Cramer system singular) also make a double root: not a singularity.
     if (threeRRRClosureDegeneracy(slice.g as ThreeRRRGeometry, x, y, slice.theta3, z) < CROSSING) return false;
@@ -389,7 +395,7 @@ function candidatePhis(roots: Float64Array, lo: number, hi: number, out: number[
   for (let k = 0; k < reals.length; k++) {
     const a = reals[k] as number;
     const b = k + 1 < reals.length ? (reals[k + 1] as number) : (reals[0] as number) + TWO_PI;
-    if (reals.length > 1) pairs.push({ phi: wrapAngle(0.5 * (a + b)), key: 0.5 * (b - a) });
+    if (reals.length > 1) pairs.push({ phi: wrap(0.5 * (a + b)), key: 0.5 * (b - a) });
   }
   pairs.sort((p, q) => p.key - q.key);
   for (const p of pairs) out.push(p.phi);
@@ -422,7 +428,7 @@ function closestPair(roots: Float64Array, node: number): void {
     const b = k + 1 < n ? (realScratch[k + 1] as number) : (realScratch[0] as number) + TWO_PI;
     if (0.5 * (b - a) < closest.gap) {
       closest.gap = 0.5 * (b - a);
-      closest.phi = wrapAngle(0.5 * (a + b));
+      closest.phi = wrap(0.5 * (a + b));
     }
   }
 }

@@ -17,7 +17,15 @@ export const realCountGridAngle = (n: number, i: number): number => -Math.PI + (
 /** A solved grid: counts[j·n + i] at (θ1, θ2) = (angle(i), angle(j)); roots[12·(j·n + i) + 2k] = Re φ, + 1 = Im φ of root k (NaN when degenerate). */
 export type RealCountGrid = { n: number; counts: Uint8Array; roots: Float64Array };
 
-const out = new Float64Array(6 * FORWARD_STRIDE);
+// Module-local handles on the imports used per node: one namespace lookup at load instead of one per use where imports
+// are compiled to namespace property reads (test runners, dev servers); a bundler makes them plain references anyway.
+const solve = threeRRRForwardInto;
+const STRIDE = FORWARD_STRIDE;
+const REAL = FORWARD_FIELDS.real;
+const PHI_RE = FORWARD_FIELDS.phiRe;
+const PHI_IM = FORWARD_FIELDS.phiIm;
+
+const out = new Float64Array(6 * STRIDE);
 
 /** One-entry memo: the slice view asks for the counts and the curves of the same slice in a row, and these solves are most of their cost. */
 let memo: { g: ThreeRRRGeometry; theta3: number; grid: RealCountGrid } | null = null;
@@ -39,19 +47,19 @@ export function realCountGrid(g: ThreeRRRGeometry, theta3: number, n: number): R
     const t2 = realCountGridAngle(n, j);
     for (let i = 0; i < n; i++) {
       const node = j * n + i;
-      const solved = threeRRRForwardInto(g, realCountGridAngle(n, i), t2, theta3, out);
+      const solved = solve(g, realCountGridAngle(n, i), t2, theta3, out);
       let count = 0;
       for (let k = 0; k < 6; k++) {
-        const o = k * FORWARD_STRIDE;
+        const o = k * STRIDE;
         if (solved === 0) {
           roots[12 * node + 2 * k] = NaN;
           roots[12 * node + 2 * k + 1] = NaN;
           continue;
         }
-        const real = out[o + FORWARD_FIELDS.real] === 1;
+        const real = out[o + REAL] === 1;
         if (real) count++;
-        roots[12 * node + 2 * k] = out[o + FORWARD_FIELDS.phiRe] as number;
-        roots[12 * node + 2 * k + 1] = real ? 0 : (out[o + FORWARD_FIELDS.phiIm] as number);
+        roots[12 * node + 2 * k] = out[o + PHI_RE] as number;
+        roots[12 * node + 2 * k + 1] = real ? 0 : (out[o + PHI_IM] as number);
       }
       counts[node] = count;
     }
