@@ -85,17 +85,13 @@ test('on the device screen both labs fit without page scroll, in both modes', as
 
 test.describe('a 1366×768 desktop', () => {
   test.use({ viewport: { width: 1366, height: 768 } });
-  test('readout, branch line and axis labels are at least 14 px; the notice does not cover p1', async ({ page }) => {
+  test('readout, branch line and axis labels are at least 14 px', async ({ page }) => {
     await page.goto('./?robot=five-bar&mode=ik&x=3&y=3');
     await settle(page);
     for (const selector of ['.readout dd', '.readout dt', '.branch-line']) {
       const size = await page.locator(`${lab} ${selector}`).first().evaluate((el) => parseFloat(getComputedStyle(el).fontSize));
       expect(size, selector).toBeGreaterThanOrEqual(14);
     }
-    const notice = await page.locator(`${lab} .notice`).boundingBox();
-    const p1 = await page.locator(`${lab} .panel-robot`).boundingBox();
-    if (!notice || !p1) throw new Error('notice or p1 missing');
-    expect(notice.y + notice.height).toBeLessThanOrEqual(p1.y + 0.5);
     // The complex φ plane uses the side column's height, not a 200 px strip.
     await page.goto('./?robot=3rrr');
     const complex = await page.locator(`${lab} .panel-complex`).boundingBox();

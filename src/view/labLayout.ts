@@ -42,8 +42,10 @@ export function labLayout(parts: LabLayoutParts, text: Catalogue, options: LabVi
   side.className = 'lab-side';
   const main = document.createElement('div');
   main.className = 'lab-main';
-  // The notice sits above p1, not over it: it must never cover a handle (issue 10 §10).
-  main.append(notice, parts.robotPanel);
+  // The notice overlays p1's lower edge. In the flow above p1 it kept handles clear, but then every notice shown or
+  // hidden mid-drag (crossing the workspace boundary) resized p1: its canvas was reallocated and the view refitted
+  // under the finger, and the five-bar P drag cost 2.2× the control page instead of 1.2× (npm run bench:browser).
+  main.append(parts.robotPanel, notice);
   const element = document.createElement('section');
   element.className = `lab ${parts.className}`;
   element.dataset.mode = parts.mode;
