@@ -10,7 +10,9 @@ export default defineConfig({
   workers: 1,
   timeout: 180_000,
   reporter: [['list']],
-  use: { baseURL: `http://127.0.0.1:${port}/`, launchOptions: chromiumLaunchOptions(), ...devices['Pixel 7'], browserName: 'chromium' },
+  // Service workers blocked: once the lab's worker controls the origin, the control page's request would bypass
+  // page.route (and round 2 waited forever for a page that never came).
+  use: { baseURL: `http://127.0.0.1:${port}/`, launchOptions: chromiumLaunchOptions(), ...devices['Pixel 7'], browserName: 'chromium', serviceWorkers: 'block' },
   webServer: {
     command: `npx vite build --logLevel warn && node scripts/report-size.mjs && BENCH_ISOLATED=1 npx vite preview --host 127.0.0.1 --port ${port} --strictPort --bypass-lock`,
     url: `http://127.0.0.1:${port}/`,

@@ -110,3 +110,25 @@ test('landmarks and headings: the tools row is inside a landmark, and embed mode
     ).toEqual([]);
   }
 });
+
+test('the notice over p1 moves off the handles: no handle centre under it', async ({ page }) => {
+  // Targets below and above the workspace: the gripper (and its broken bars) sit at p1's lower, then upper edge.
+  for (const query of ['robot=five-bar&mode=ik&x=0.5&y=-2.6', 'robot=five-bar&mode=ik&x=3&y=3', 'robot=3rrr&mode=ik&x=1&y=-1.2&phi=10']) {
+    await page.goto(`./?${query}`);
+    await settle(page);
+    const notice = page.locator(`${lab} .notice`);
+    await expect(notice, query).toBeVisible();
+    const box = await notice.boundingBox();
+    if (!box) throw new Error('no notice box');
+    const centres = await page.locator(`${lab} .panel-robot .handle:not([data-role="inactive"])`).evaluateAll((els) =>
+      els.map((e) => {
+        const r = e.getBoundingClientRect();
+        return { name: e.getAttribute('data-handle'), x: r.x + r.width / 2, y: r.y + r.height / 2 };
+      }),
+    );
+    for (const c of centres) {
+      const under = c.x >= box.x && c.x <= box.x + box.width && c.y >= box.y && c.y <= box.y + box.height;
+      expect(under, `${String(c.name)} under the notice with ${query}`).toBe(false);
+    }
+  }
+});

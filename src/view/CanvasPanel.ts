@@ -120,6 +120,16 @@ export class CanvasPanel {
     return pickHandle(this.handles, clientX - r.left, clientY - r.top);
   }
 
+  /** How many handles that take input are drawn with their centre within [yMin, yMax] (view px), for placing an overlay. */
+  handlesBetween(yMin: number, yMax: number): number {
+    let n = 0;
+    for (const h of this.handles) {
+      const c = h.centre();
+      if (c && c.y >= yMin && c.y <= yMax && h.spec.role() !== 'inactive') n++;
+    }
+    return n;
+  }
+
   invalidateStatic(): void {
     requestFrame(this.redrawStatic);
   }

@@ -1,6 +1,8 @@
 // The page skeleton every lab shares: p1 with its notice, and a side column with p2, the mode selector and the readout (plus the branch line and units note), switched by a compact tab row on short screens.
 import type { Catalogue } from '../i18n/en';
 import type { KinematicsMode } from '../model/labTypes';
+import type { CanvasPanel } from './CanvasPanel';
+import { setHidden } from './domWrites';
 import type { LabViewOptions } from './LabController';
 
 export type LabLayoutParts = {
@@ -95,4 +97,30 @@ function compactTabs(side: HTMLElement, tabs: readonly Tab[]): HTMLElement {
   });
   row.append(...buttons);
   return row;
+}
+
+/** Room a handle's target needs around its centre (CSS px), and the notice's margin from p1's edge. */
+const HANDLE_ROOM = 24;
+const NOTICE_MARGIN = 8;
+const noticeHeights = new WeakMap<HTMLElement, { text: string; height: number }>();
+
+/**
+ * Shows `message` in the notice over p1, at p1's lower edge or, when that would cover more handles, at its upper edge
+ * (issue 10 §10: the notice does not cover handles). The notice's height is measured once per message, not per frame:
+ * reading layout in a drag frame would force it.
+ */
+export function showNotice(notice: HTMLElement, panel: CanvasPanel, message: string): void {
+  if (notice.textContent !== message) notice.textContent = message;
+  setHidden(notice, message === '');
+  if (message === '') return;
+  let known = noticeHeights.get(notice);
+  if (known?.text !== message) {
+    known = { text: message, height: notice.offsetHeight };
+    noticeHeights.set(notice, known);
+  }
+  const band = known.height + NOTICE_MARGIN + HANDLE_ROOM;
+  const below = panel.handlesBetween(panel.height - band, Infinity);
+  const above = panel.handlesBetween(-Infinity, band + 40);
+  const top = below > 0 && above < below;
+  if (notice.classList.contains('notice-top') !== top) notice.classList.toggle('notice-top', top);
 }

@@ -3,12 +3,12 @@ import { FiveBarModel } from '../../model/FiveBarModel';
 import type { KinematicsMode, LabChange } from '../../model/labTypes';
 import { fill, type Catalogue } from '../../i18n/en';
 import { fiveBarUnreachable } from '../chainWords';
-import { setData, setHidden } from '../domWrites';
+import { setData } from '../domWrites';
 import { formatFixed as formatFixedLocale } from '../formatNumber';
 import { requestFrame } from '../frameScheduler';
 import { ModeSelector } from '../ModeSelector';
 import { Readout } from '../Readout';
-import { labLayout } from '../labLayout';
+import { labLayout, showNotice } from '../labLayout';
 import { fiveBarJointPanel } from './jointPanel';
 import { fiveBarRobotPanel } from './robotPanel';
 import type { Sign } from '../../core';
@@ -216,7 +216,6 @@ export class FiveBarLab implements LabController {
     let message = '';
     if (p.reason === 'fk-unreachable') message = this.model.beyondSingularCurve ? this.text.fkNoSolution : this.text.fkNoSolutionAnywhere;
     else if (p.reason === 'ik-outside-workspace') message = fill(this.text.ikOutside, { chains: fiveBarUnreachable(this.text, p.chainReaches) });
-    if (this.notice.textContent !== message) this.notice.textContent = message;
-    setHidden(this.notice, message === '');
+    showNotice(this.notice, this.robotPanel, message);
   }
 }

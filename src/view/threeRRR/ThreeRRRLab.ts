@@ -6,7 +6,7 @@ import { ThreeRRRModel } from '../../model/ThreeRRRModel';
 import { parseThreeRRRQuery, threeRRRQuery } from '../../model/threeRRRQuery';
 import type { Triple } from '../../model/threeRRRPosture';
 import { threeRRRUnreachable } from '../chainWords';
-import { setData, setHidden } from '../domWrites';
+import { setData } from '../domWrites';
 import { formatFixed } from '../formatNumber';
 import { requestFrame } from '../frameScheduler';
 import type { LabController, LabViewOptions, ParameterSpec } from '../LabController';
@@ -14,7 +14,7 @@ import { notice, type Notice } from '../../model/notice';
 import { THREE_RRR_PRESETS } from '../../model/threeRRRPresets';
 import { ModeSelector } from '../ModeSelector';
 import { Readout, type ReadoutField } from '../Readout';
-import { labLayout } from '../labLayout';
+import { labLayout, showNotice } from '../labLayout';
 import { complexPlanePanel } from './complexPlanePanel';
 import { threeRRRRobotPanel } from './robotPanel';
 
@@ -265,8 +265,7 @@ export class ThreeRRRLab implements LabController {
       message = this.text.singularAid;
       info = true;
     }
-    if (this.notice.textContent !== message) this.notice.textContent = message;
-    setHidden(this.notice, message === '');
+    showNotice(this.notice, this.robotPanel, message);
     this.notice.classList.toggle('notice-info', info);
   }
 
