@@ -68,7 +68,11 @@ export class CanvasPanel {
   private readonly redrawStatic = (): void => { this.drawCanvas(); };
   private readonly redrawCurves = (): void => { this.drawVector(this.curves, this.options.drawCurves); };
   private readonly redrawDynamic = (): void => { this.drawVector(this.dynamic, this.options.drawDynamic); };
-  private readonly notifyView = (): void => { this.options.onViewChange(); };
+  private readonly viewListeners: (() => void)[] = [];
+  private readonly notifyView = (): void => {
+    this.options.onViewChange();
+    for (const listener of this.viewListeners) listener();
+  };
 
   constructor(private readonly options: PanelOptions) {
     this.element = document.createElement('div');
@@ -118,6 +122,11 @@ export class CanvasPanel {
   pick(clientX: number, clientY: number): Handle | null {
     const r = this.rect();
     return pickHandle(this.handles, clientX - r.left, clientY - r.top);
+  }
+
+  /** Calls `listener` after every change of the view (pan, zoom, resize), once the handles have moved. */
+  onViewChanged(listener: () => void): void {
+    this.viewListeners.push(listener);
   }
 
   /** How many handles that take input are drawn with their centre within [yMin, yMax] (view px), for placing an overlay. */

@@ -3,6 +3,7 @@ import type { Catalogue } from '../i18n/en';
 import type { KinematicsMode } from '../model/labTypes';
 import type { CanvasPanel } from './CanvasPanel';
 import { setHidden } from './domWrites';
+import { requestFrame } from './frameScheduler';
 import type { LabViewOptions } from './LabController';
 
 export type LabLayoutParts = {
@@ -106,13 +107,31 @@ const noticeHeights = new WeakMap<HTMLElement, { text: string; height: number }>
 
 /**
  * Shows `message` in the notice over p1, at p1's lower edge or, when that would cover more handles, at its upper edge
- * (issue 10 §10: the notice does not cover handles). The notice's height is measured once per message, not per frame:
- * reading layout in a drag frame would force it.
+ * (issue 10 §10: the notice does not cover handles). Placed on the next frame, once the handles have moved there; the
+ * notice's height is measured once per message, not per frame (reading layout in a drag frame would force it).
  */
 export function showNotice(notice: HTMLElement, panel: CanvasPanel, message: string): void {
   if (notice.textContent !== message) notice.textContent = message;
   setHidden(notice, message === '');
   if (message === '') return;
+  let place = placers.get(notice);
+  if (!place) {
+    const placer = (): void => {
+      placeNotice(notice, panel);
+    };
+    placers.set(notice, placer);
+    // Pan, zoom and the first fit move the handles too.
+    panel.onViewChanged(placer);
+    place = placer;
+  }
+  requestFrame(place);
+}
+
+const placers = new WeakMap<HTMLElement, () => void>();
+
+function placeNotice(notice: HTMLElement, panel: CanvasPanel): void {
+  const message = notice.textContent;
+  if (notice.hidden || message === '') return;
   let known = noticeHeights.get(notice);
   if (known?.text !== message) {
     known = { text: message, height: notice.offsetHeight };
@@ -120,7 +139,7 @@ export function showNotice(notice: HTMLElement, panel: CanvasPanel, message: str
   }
   const band = known.height + NOTICE_MARGIN + HANDLE_ROOM;
   const below = panel.handlesBetween(panel.height - band, Infinity);
-  const above = panel.handlesBetween(-Infinity, band + 40);
+  const above = panel.handlesBetween(-Infinity, band + 64);
   const top = below > 0 && above < below;
   if (notice.classList.contains('notice-top') !== top) notice.classList.toggle('notice-top', top);
 }
