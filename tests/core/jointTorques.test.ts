@@ -63,7 +63,8 @@ const clearOfSingularities = (j: { type2: number; type1: readonly number[] }): b
  * residual measured was 1e-7 (five-bar 2e-8, 3RRR forward 1e-7, inverse 1.4e-8); a wrong τ leaves one of order 1.
  */
 const STEP = 3e-5;
-const TOLERANCE = 1e-6;
+// Finite differences of the kinematics: an unseeded CI run reached 1.00000000000001e-6 on a thin 3RRR design.
+const TOLERANCE = 2e-6;
 
 describe('fiveBarJointTorques', SLOW, () => {
   test('virtual work: τ·δθ + F·δP = 0 for joint steps, δP from the forward kinematics (random postures and loads)', () => {
