@@ -2,19 +2,21 @@
 import { defineConfig } from 'vitest/config';
 import { inlineEntryPlugin } from './scripts/inlineEntryPlugin.js';
 import { serviceWorkerPlugin } from './scripts/serviceWorkerPlugin.js';
+import { classicChunksPlugin } from './scripts/classicChunksPlugin.js';
 
 export default defineConfig({
   base: './',
   // The entry is inlined into index.html so the lab starts even in a sandboxed iframe (opaque origin); then dist/sw.js
   // precaches the whole build, so the lab works offline after one visit (README: Offline and installing).
-  plugins: [inlineEntryPlugin(), serviceWorkerPlugin()],
+  // Parts not needed to study the robot load on first use, as classic scripts (scripts/classicChunksPlugin.ts).
+  plugins: [classicChunksPlugin({ share: 'src/lazy/sharePart.ts', expression: 'src/lazy/expressionPart.ts' }), inlineEntryPlugin(), serviceWorkerPlugin()],
   build: {
     target: 'es2022',
     outDir: 'dist',
     assetsInlineLimit: 0,
     sourcemap: false,
-    // The one big chunk is mathjs, loaded lazily by the parameter sheet.
-    chunkSizeWarningLimit: 700,
+    // Building the lazy parts takes most of the build by design: no timing warning about it.
+    rolldownOptions: { checks: { pluginTimings: false } },
   },
   // The frame benchmark serves the build cross-origin isolated, which gives performance.now() 5 µs resolution instead of 100 µs.
   preview: process.env.BENCH_ISOLATED

@@ -97,13 +97,17 @@ test.describe('framed by a course page on another origin (§5 sandbox, §8 postM
     await lab.getByRole('button', { name: 'Set θ1' }).click();
     await expect(lab.locator('#sheet-t1-message')).toContainText('θ1 set to');
     await expect(lab.locator('[data-param="theta1"]')).toHaveText('100.0');
-    // The expression parser is a module fetched from the lab's origin, and a frame with an opaque origin may fetch it only
-    // where the host allows any origin (vite preview does not): then the sheet says so and reads plain numbers, as above.
-    // Those two console lines are that fetch failing, nothing else.
-    const parserBlocked = (e: string): boolean => /mathEvaluator.*blocked by CORS policy/.test(e) || e === 'Failed to load resource: net::ERR_FAILED';
-    const sheetStatus = (await lab.locator('.sheet-status').textContent()) ?? '';
-    if (errors.some(parserBlocked)) expect(sheetStatus).toContain('could not be loaded');
-    errors = errors.filter((e) => !parserBlocked(e));
+    // The expression parser is a lazy part loaded as a classic script, which an opaque origin may load without CORS.
+    await expect(lab.locator('.sheet-status')).toBeEmpty();
+    expect(await typeValue(lab, 't2', 'acos(0.5)')).toContain('θ2 set to 60.00°');
+  });
+
+  test('in an iframe sandboxed with allow-scripts only, Share opens its dialog (a lazy part)', async ({ page, baseURL }) => {
+    await course.open(page, `${baseURL ?? ''}?robot=five-bar`, 'sandbox="allow-scripts"');
+    const lab = page.frameLocator('#lab');
+    await lab.getByRole('button', { name: 'Share' }).click();
+    await expect(lab.getByRole('dialog', { name: 'Share or embed this lab' })).toBeVisible();
+    await expect(lab.getByRole('dialog').locator('input, textarea').first()).toBeVisible();
   });
 
   test.describe('postMessage', () => {

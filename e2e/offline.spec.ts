@@ -86,7 +86,10 @@ test.describe('build output @desktop-only', () => {
       .map((entry) => relative(DIST, join(entry.parentPath, entry.name)).split(sep).join('/'))
       .filter((file) => file !== 'sw.js');
     expect([...list].sort()).toEqual([...all].sort());
-    for (const name of readdirSync(join(DIST, 'assets'))) expect(list).toContain(`assets/${name}`);
+    // The lazy parts (mathjs, the Share dialog …) are classic scripts in lazy/.
+    const lazy = readdirSync(join(DIST, 'lazy'));
+    expect(lazy.some((name) => name.startsWith('expression-'))).toBe(true);
+    for (const name of lazy) expect(list).toContain(`lazy/${name}`);
     for (const file of ['index.html', 'manifest.webmanifest', 'icons/icon-192.png', 'icons/icon-512.png', 'icons/maskable-512.png']) {
       expect(list).toContain(file);
     }

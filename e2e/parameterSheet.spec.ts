@@ -30,10 +30,10 @@ test('mathjs is not part of the first load and arrives when the sheet first open
   });
   await page.reload();
   await settle(page);
-  expect(scripts.some((u) => u.includes('mathEvaluator'))).toBe(false);
+  expect(scripts.some((u) => u.includes('lazy/expression-'))).toBe(false);
   await page.getByRole('button', { name: 'Values' }).click();
   await expect(page.getByRole('region', { name: 'Exact values' })).toBeVisible();
-  await expect.poll(() => scripts.some((u) => u.includes('mathEvaluator'))).toBe(true);
+  await expect.poll(() => scripts.some((u) => u.includes('lazy/expression-'))).toBe(true);
 });
 
 test('typed numbers and expressions apply one at a time', async ({ page }) => {

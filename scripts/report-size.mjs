@@ -10,7 +10,8 @@ const gz = (file) => gzipSync(readFileSync(join(dist, file)), { level: 9 }).leng
 const kb = (n) => `${(n / 1024).toFixed(1)} KB`;
 let first = gzipSync(html, { level: 9 }).length;
 const later = [];
-const assets = existsSync(join(dist, 'assets')) ? readdirSync(join(dist, 'assets')).map((n) => `assets/${n}`) : [];
+const listed = (dir) => (existsSync(join(dist, dir)) ? readdirSync(join(dist, dir)).map((n) => `${dir}/${n}`) : []);
+const assets = [...listed('assets'), ...listed('lazy')];
 for (const file of [...assets, 'sw.js']) {
   if (!/\.(js|css)$/.test(file) || !existsSync(join(dist, file))) continue;
   if (linked.has(file)) first += gz(file);

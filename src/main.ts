@@ -23,7 +23,8 @@ import { ThreeRRRLab } from './view/threeRRR/ThreeRRRLab';
 import { onFrameWork } from './view/frameScheduler';
 import type { LabController, LabViewOptions, RobotId } from './view/LabController';
 import { ParameterSheet } from './view/ParameterSheet';
-import { ShareDialog, type ShareChoice } from './view/ShareDialog';
+import type { ShareChoice, ShareDialog } from './view/ShareDialog';
+import { loadPart } from './view/lazyParts';
 
 const params = new URLSearchParams(window.location.search);
 const page = parsePageOptions(params);
@@ -111,7 +112,30 @@ const factories: LabFactory[] = [
 ];
 
 const sheet = new ParameterSheet(text, language);
-const share = new ShareDialog(text, (choice) => `${baseUrl()}?${currentQuery(choice)}`);
+/** The Share dialog's code loads on first use (a classic script, so also in sandboxed frames): the first load stays small. */
+let share: ShareDialog | null = null;
+function openShare(): void {
+  loadPart('share')
+    .then(({ ShareDialog: Dialog }) => {
+      if (!share) {
+        share = new Dialog(text, (choice) => `${baseUrl()}?${currentQuery(choice)}`);
+        shell.root.append(share.element);
+      }
+      share.open();
+    })
+    .catch(() => {
+      shell.showMessage(text.linkCopyFailed, linkField(`${baseUrl()}?${currentQuery()}`));
+    });
+}
+
+/** A read-only field holding a link, for copying by hand. */
+function linkField(url: string): HTMLInputElement {
+  const field = document.createElement('input');
+  field.readOnly = true;
+  field.value = url;
+  field.setAttribute('aria-label', text.shareLink);
+  return field;
+}
 
 const shell: AppShell = new AppShell(
   text,
@@ -130,10 +154,7 @@ const shell: AppShell = new AppShell(
           announcer.say(text.linkCopied);
           shell.flash(text.linkCopied);
         } else {
-          const field = document.createElement('input');
-          field.readOnly = true;
-          field.value = url;
-          field.setAttribute('aria-label', text.shareLink);
+          const field = linkField(url);
           shell.showMessage(text.linkCopyFailed, field);
           field.select();
         }
@@ -150,7 +171,7 @@ const shell: AppShell = new AppShell(
       if (lab?.applyPreset(id)) announcer.say(fill(text.presetApplied, { name: lab.presets.find((p) => p.id === id)?.label ?? id }));
     },
     share: () => {
-      share.open();
+      openShare();
     },
     language: (lang) => {
       // The whole state is in the URL, so a reload in the new language loses nothing of the lab on screen.
@@ -167,7 +188,7 @@ const shell: AppShell = new AppShell(
   options.embed,
 );
 shell.mount(document.getElementById('app') ?? document.body);
-shell.root.append(announcer.element, share.element, sheet.element);
+shell.root.append(announcer.element, sheet.element);
 const sheetButton = document.createElement('button');
 sheetButton.type = 'button';
 sheetButton.className = 'tool tool-values';

@@ -1,4 +1,4 @@
-// The mathjs expression evaluator, kept in its own chunk: imported only when the parameter sheet first opens, so the first load stays small.
+// The mathjs expression evaluator: a lazy part (src/lazy/expressionPart.ts), loaded only when the parameter sheet first opens, so the first load stays small.
 import { all, create, type MathNode } from 'mathjs';
 import { MAX_PARSED_LENGTH } from './typedValue';
 

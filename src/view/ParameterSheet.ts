@@ -3,6 +3,7 @@
 import { fill, type Catalogue } from '../i18n/en';
 import { formatNotice } from '../i18n';
 import type { Evaluated } from '../model/mathEvaluator';
+import { loadPart } from './lazyParts';
 import { relabelled } from '../model/notice';
 import { readTypedValue } from '../model/typedValue';
 import { formatQueryNumber } from '../model/queryValues';
@@ -79,8 +80,8 @@ export class ParameterSheet {
     this.rows[0]?.input.focus();
     if (!this.evaluate && !this.loading) {
       this.status.textContent = this.text.sheetLoading;
-      // The dynamic import puts mathjs in its own chunk, fetched only now.
-      this.loading = import('../model/mathEvaluator')
+      // mathjs is a lazy part of its own, fetched only now.
+      this.loading = loadPart('expression')
         .then((m) => {
           this.evaluate = m.evaluateTyped;
           this.status.textContent = '';

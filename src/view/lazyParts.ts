@@ -1,0 +1,50 @@
+// Loads the lab's lazy parts: in a build as classic scripts from dist/lazy/ (these load in sandboxed frames, where
+// dynamic import() is refused for want of CORS), in dev straight from the sources.
+import lazyFiles from 'virtual:lazy-parts';
+import type * as ExpressionPart from '../lazy/expressionPart';
+import type * as SharePart from '../lazy/sharePart';
+
+/** Every lazy part, by name: each one's exports. The entries are listed in vite.config.ts. */
+export interface LazyParts {
+  share: typeof SharePart;
+  expression: typeof ExpressionPart;
+}
+
+type PartName = keyof LazyParts;
+
+// Folded away in a build (import.meta.env.DEV is false there), so the sources do not become module chunks.
+const devSources: { [K in PartName]: () => Promise<LazyParts[K]> } | null = import.meta.env.DEV
+  ? { share: () => import('../lazy/sharePart'), expression: () => import('../lazy/expressionPart') }
+  : null;
+
+const loading = new Map<PartName, Promise<unknown>>();
+
+function loadScript<K extends PartName>(name: K): Promise<LazyParts[K]> {
+  const file = lazyFiles[name];
+  if (!file) return Promise.reject(new Error(`lazy part ${name} is not in this build`));
+  return new Promise((resolve, reject) => {
+    const script = document.createElement('script');
+    script.src = new URL(`./${file}`, document.baseURI).href;
+    script.async = true;
+    script.onload = () => {
+      const part = (window as unknown as Record<string, unknown>)[`__mparolaLazy_${name}`];
+      if (part) resolve(part as LazyParts[K]);
+      else reject(new Error(`lazy part ${name} loaded but defined nothing`));
+    };
+    script.onerror = () => {
+      script.remove();
+      reject(new Error(`lazy part ${name} could not be loaded`));
+    };
+    document.head.append(script);
+  });
+}
+
+/** The part's exports, loaded once; a failed load (offline before the first visit cached it) is retried next time. */
+export function loadPart<K extends PartName>(name: K): Promise<LazyParts[K]> {
+  const known = loading.get(name) as Promise<LazyParts[K]> | undefined;
+  if (known) return known;
+  const promise = devSources ? devSources[name]() : loadScript(name);
+  loading.set(name, promise);
+  promise.catch(() => loading.delete(name));
+  return promise;
+}
