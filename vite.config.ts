@@ -16,7 +16,7 @@ export default defineConfig({
     assetsInlineLimit: 0,
     sourcemap: false,
     // Building the lazy parts takes most of the build by design: no timing warning about it.
-    rolldownOptions: { checks: { pluginTimings: false } },
+    rolldownOptions: { checks: { bundlerTimings: false } },
   },
   // The frame benchmark serves the build cross-origin isolated, which gives performance.now() 5 µs resolution instead of 100 µs.
   preview: process.env.BENCH_ISOLATED

@@ -5,7 +5,8 @@
 // copy of what it imports, so a lazy part must not rely on module state shared with the page (it gets what it needs as
 // arguments). The page finds the files through the virtual module `virtual:lazy-parts` (name → hashed file name).
 import { createHash } from 'node:crypto';
-import { build, type Plugin, type Rollup } from 'vite';
+import type { OutputChunk, RolldownOutput } from 'rolldown';
+import { build, type Plugin } from 'vite';
 
 const VIRTUAL_ID = 'virtual:lazy-parts';
 const RESOLVED_ID = `\0${VIRTUAL_ID}`;
@@ -27,8 +28,8 @@ async function buildPart(name: string, entry: string): Promise<string> {
       lib: { entry, formats: ['iife'], name: lazyGlobal(name), fileName: () => `${name}.js` },
     },
   });
-  const outputs = (Array.isArray(result) ? result : [result]) as Rollup.RollupOutput[];
-  const chunk = outputs.flatMap((o) => o.output).find((o): o is Rollup.OutputChunk => o.type === 'chunk' && o.isEntry);
+  const outputs = (Array.isArray(result) ? result : [result]) as RolldownOutput[];
+  const chunk = outputs.flatMap((o) => o.output).find((o): o is OutputChunk => o.type === 'chunk' && o.isEntry);
   if (!chunk) throw new Error(`lazy part ${name}: the build produced no script`);
   return chunk.code;
 }
