@@ -17,5 +17,5 @@ for (const file of [...assets, 'sw.js']) {
   if (linked.has(file)) first += gz(file);
   else later.push([file, gz(file)]);
 }
-console.log(`first load (index.html with inlined JS + CSS, gzip): ${kb(first)}`);
+console.log(`first load (index.html with inlined JS + CSS, gzip): ${kb(first)} (a page in Spanish also loads lazy/spanish-*.js)`);
 for (const [file, size] of later) console.log(`  loaded later: ${file} ${kb(size)} gzip`);

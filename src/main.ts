@@ -1,6 +1,6 @@
 // Entry point: reads the page options and language, builds the shell with its labs, restores the state from the URL, and keeps the URL, the live region and a parent page following the user's changes.
 import './view/styles.css';
-import { catalogue, formatNotice, pickLanguage } from './i18n';
+import { completeCatalogue, formatNotice, pickLanguage } from './i18n';
 import { fill } from './i18n/en';
 import { notice, type Notice } from './model/notice';
 import { FiveBarModel } from './model/FiveBarModel';
@@ -30,7 +30,8 @@ const params = new URLSearchParams(window.location.search);
 const page = parsePageOptions(params);
 const options: PageOptions = page.options;
 const language = pickLanguage(options.lang, navigator.languages);
-const text = catalogue(language);
+// Only English is in the first load; a Spanish page waits for its catalogue (a lazy part; English where it cannot load).
+const text = completeCatalogue(language === 'es' ? await loadPart('spanish').then((part) => part.es, () => ({})) : {});
 document.documentElement.lang = language;
 document.title = `${text.appTitle} — ${text.appSubtitle}`;
 if (options.embed) document.documentElement.classList.add('embed');

@@ -7,7 +7,12 @@ import { es } from './es';
 const catalogues: Record<Language, Partial<Catalogue>> = { en, es };
 
 export function catalogue(lang: Language): Catalogue {
-  return { ...en, ...catalogues[lang] };
+  return completeCatalogue(catalogues[lang]);
+}
+
+/** A translation completed key by key from English (the page loads the Spanish one as a lazy part and uses this). */
+export function completeCatalogue(translation: Partial<Catalogue>): Catalogue {
+  return { ...en, ...translation };
 }
 
 /** The explicit choice, else the first browser language we have, else English. */

@@ -3,18 +3,20 @@
 import lazyFiles from 'virtual:lazy-parts';
 import type * as ExpressionPart from '../lazy/expressionPart';
 import type * as SharePart from '../lazy/sharePart';
+import type * as SpanishPart from '../lazy/spanishPart';
 
 /** Every lazy part, by name: each one's exports. The entries are listed in vite.config.ts. */
 export interface LazyParts {
   share: typeof SharePart;
   expression: typeof ExpressionPart;
+  spanish: typeof SpanishPart;
 }
 
 type PartName = keyof LazyParts;
 
 // Folded away in a build (import.meta.env.DEV is false there), so the sources do not become module chunks.
 const devSources: { [K in PartName]: () => Promise<LazyParts[K]> } | null = import.meta.env.DEV
-  ? { share: () => import('../lazy/sharePart'), expression: () => import('../lazy/expressionPart') }
+  ? { share: () => import('../lazy/sharePart'), expression: () => import('../lazy/expressionPart'), spanish: () => import('../lazy/spanishPart') }
   : null;
 
 const loading = new Map<PartName, Promise<unknown>>();
