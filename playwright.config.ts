@@ -21,7 +21,14 @@ export default defineConfig({
     { name: 'desktop', use: { ...devices['Desktop Chrome'], viewport: { width: 1280, height: 800 } } },
     // Tests tagged @desktop-only check the build itself, not the device: they run once, in the desktop project.
     { name: 'phone', grepInvert: /@desktop-only/, use: { ...devices['Pixel 7'], browserName: 'chromium' } },
-    { name: 'tablet', grepInvert: /@desktop-only/, use: { ...devices['Galaxy Tab S4'], browserName: 'chromium' } },
+    // The tablet repeats what depends on touch and screen size (gestures, picking, layout, undo); the rest (links,
+    // sheets, accessibility scans, framing) does not change between two touch devices, and CI must stay under 20 minutes.
+    {
+      name: 'tablet',
+      testMatch: ['**/fiveBar.spec.ts', '**/threeRRR.spec.ts', '**/picking.spec.ts', '**/layout.spec.ts', '**/undo.spec.ts'],
+      grepInvert: /@desktop-only/,
+      use: { ...devices['Galaxy Tab S4'], browserName: 'chromium' },
+    },
   ],
   webServer: {
     command: `npx vite build --logLevel warn && npx vite preview --host 127.0.0.1 --port ${port} --strictPort --bypass-lock`,

@@ -2,7 +2,7 @@
 import { expect, test, type Page } from '@playwright/test';
 import { fiveBarForward, fiveBarInverse, type FiveBarGeometry } from '../src/core';
 import { drag, insideAny, pinch, settle, tap, usesTouch } from './support/gestures';
-import { angleGap, deg, handleCentre, rad, readoutTexts, readValue, readValues, watchConsole } from './support/lab';
+import { angleGap, deg, FUZZ_ACTIONS, fuzzSeed, handleCentre, rad, readoutTexts, readValue, readValues, watchConsole } from './support/lab';
 
 const GEOMETRY_KEYS = ['b', 'L1', 'L2', 'L3', 'L4'] as const;
 
@@ -274,9 +274,10 @@ test('pinch (touch) or wheel (mouse) zooms p1 about the gesture, and reset view 
   expect(await spread()).toBeCloseTo(before, 0);
 });
 
-test('500 random drags and taps in both modes leave no console error and no NaN', async ({ page }) => {
+test(`${FUZZ_ACTIONS} random drags and taps in both modes leave no console error and no NaN`, async ({ page }, testInfo) => {
   test.setTimeout(240_000);
-  let seed = 12345;
+  // Each project (device) plays its own sequence, so one CI run covers three.
+  let seed = fuzzSeed(testInfo.project.name);
   const random = (): number => {
     seed = (seed * 1103515245 + 12345) % 2147483648;
     return seed / 2147483648;
@@ -291,8 +292,8 @@ test('500 random drags and taps in both modes leave no console error and no NaN'
       return r && r.x > 0 && r.y > 0 ? [{ x: r.x + r.width / 2, y: r.y + r.height / 2 }] : [];
     }), handles), panels);
   let centres = await readCentres();
-  for (let i = 0; i < 500; i++) {
-    if (i === 250) await setMode(page, 'Inverse kinematics');
+  for (let i = 0; i < FUZZ_ACTIONS; i++) {
+    if (i === FUZZ_ACTIONS / 2) await setMode(page, 'Inverse kinematics');
     if (i % 10 === 0) centres = await readCentres();
     const panel = panels[random() < 0.75 ? 0 : 1];
     if (!panel) continue;

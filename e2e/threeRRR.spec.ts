@@ -2,7 +2,7 @@
 import { expect, test, type Page } from '@playwright/test';
 import { threeRRRForward, threeRRRInverse, threeRRRInverseBranch, THREE_RRR_WORKING_MODES, type ThreeRRRGeometry } from '../src/core';
 import { drag, insideAny, settle, tap } from './support/gestures';
-import { angleGap, deg, handleCentre, rad, readoutTexts, readValue, readValues, watchConsole } from './support/lab';
+import { angleGap, deg, FUZZ_ACTIONS, fuzzSeed, handleCentre, rad, readoutTexts, readValue, readValues, watchConsole } from './support/lab';
 
 const GEOMETRY_KEYS = ['Qx', 'Rx', 'Ry', 'h', 'a1', 'b1', 'a2', 'b2', 'a3', 'b3'] as const;
 const POSE_KEYS = ['x', 'y', 'phi'] as const;
@@ -317,10 +317,11 @@ test('handles have their names, touch targets of at least 44 CSS px, and p1 and 
   await expect(page.locator(`${lab} .panel-complex`)).toBeHidden();
 });
 
-test('500 random drags and taps in both modes leave no console error and no NaN', async ({ page }) => {
+test(`${FUZZ_ACTIONS} random drags and taps in both modes leave no console error and no NaN`, async ({ page }, testInfo) => {
   // About a minute on an idle machine; the margin is for a loaded CI runner.
   test.setTimeout(180_000);
-  let seed = 4242;
+  // Each project (device) plays its own sequence, so one CI run covers three.
+  let seed = fuzzSeed(testInfo.project.name);
   const random = (): number => {
     seed = (seed * 1103515245 + 12345) % 2147483648;
     return seed / 2147483648;
@@ -337,8 +338,8 @@ test('500 random drags and taps in both modes leave no console error and no NaN'
       [robot, complex],
     );
   let targets = await centres();
-  for (let i = 0; i < 500; i++) {
-    if (i === 250) {
+  for (let i = 0; i < FUZZ_ACTIONS; i++) {
+    if (i === FUZZ_ACTIONS / 2) {
       await setMode(page, 'Inverse kinematics');
       complex = null;
     }

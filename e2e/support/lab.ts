@@ -42,3 +42,16 @@ export function watchConsole(page: Page): string[] {
 export async function readoutTexts(page: Page): Promise<string[]> {
   return page.locator('[data-param]').allTextContents();
 }
+
+/**
+ * Random gestures per fuzz test and device (E2E_FUZZ_ACTIONS, default 200, even): each project plays its own seeded
+ * sequence, so a CI run covers 600 per lab; raise it locally for a longer hunt.
+ */
+export const FUZZ_ACTIONS = 2 * Math.round(Number(process.env.E2E_FUZZ_ACTIONS ?? 200) / 2);
+
+/** A fixed seed per project name: the same sequence every run on one device, different ones across devices. */
+export function fuzzSeed(project: string): number {
+  let seed = 12345;
+  for (const c of project) seed = (seed * 31 + c.charCodeAt(0)) % 2147483648;
+  return seed;
+}
