@@ -112,9 +112,9 @@ test('landmarks and headings: the tools row is inside a landmark, and embed mode
 });
 
 test('the notice over p1 moves off the handles: no handle centre under it', async ({ page }) => {
-  // Targets below and above the workspace: the gripper (and its broken bars) sit at p1's lower, then upper edge.
-  // (Where handles sit at both edges, e.g. a 3RRR far outside its workspace on a phone, the notice still covers one.)
-  for (const query of ['robot=five-bar&mode=ik&x=0.5&y=-2.6', 'robot=five-bar&mode=ik&x=3&y=3']) {
+  // Targets below and above the workspace: the gripper (and its broken bars) sit at p1's lower, then upper edge; a 3RRR
+  // platform far outside its workspace puts handles at both edges, and the notice takes a corner, half as wide.
+  for (const query of ['robot=five-bar&mode=ik&x=0.5&y=-2.6', 'robot=five-bar&mode=ik&x=3&y=3', 'robot=3rrr&mode=ik&x=3&y=3', 'robot=3rrr&mode=ik&x=0.5&y=4']) {
     await page.goto(`./?${query}`);
     await settle(page);
     const notice = page.locator(`${lab} .notice`);

@@ -130,11 +130,12 @@ export class CanvasPanel {
   }
 
   /** How many handles that take input are drawn with their centre within [yMin, yMax] (view px), for placing an overlay. */
-  handlesBetween(yMin: number, yMax: number): number {
+  /** How many active handles have their centre inside the rectangle (CSS px, panel coordinates). */
+  handlesIn(xMin: number, xMax: number, yMin: number, yMax: number): number {
     let n = 0;
     for (const h of this.handles) {
       const c = h.centre();
-      if (c && c.y >= yMin && c.y <= yMax && h.spec.role() !== 'inactive') n++;
+      if (c && c.x >= xMin && c.x <= xMax && c.y >= yMin && c.y <= yMax && h.spec.role() !== 'inactive') n++;
     }
     return n;
   }

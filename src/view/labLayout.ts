@@ -100,15 +100,20 @@ function compactTabs(side: HTMLElement, tabs: readonly Tab[]): HTMLElement {
   return row;
 }
 
-/** Room a handle's target needs around its centre (CSS px), and the notice's margin from p1's edge. */
+/** Room a handle's target needs around its centre (CSS px), and the notice's margins from p1's edges (styles.css). */
 const HANDLE_ROOM = 24;
 const NOTICE_MARGIN = 8;
-const noticeHeights = new WeakMap<HTMLElement, { text: string; height: number }>();
+const NOTICE_TOP = 64;
+const NOTICE_RIGHT = 64;
+/** The step (CSS px) of the search for a free height when both edges have handles. */
+const NOTICE_SWEEP = 16;
+/** The notice's heights for its message, full width and half width: measured once per message, not per frame. */
+const noticeHeights = new WeakMap<HTMLElement, { text: string; full: number; narrow: number }>();
 
 /**
- * Shows `message` in the notice over p1, at p1's lower edge or, when that would cover more handles, at its upper edge
- * (issue 10 §10: the notice does not cover handles). Placed on the next frame, once the handles have moved there; the
- * notice's height is measured once per message, not per frame (reading layout in a drag frame would force it).
+ * Shows `message` in the notice over p1 where it covers no handle (issue 10 §10): at p1's lower edge, else its upper
+ * edge, else half as wide in one of the four corners, else at the first free height, else where it covers fewest. Placed on the next frame, once
+ * the handles have moved there, and again after every view change (pan, zoom and the first fit move the handles).
  */
 export function showNotice(notice: HTMLElement, panel: CanvasPanel, message: string): void {
   if (notice.textContent !== message) notice.textContent = message;
@@ -120,7 +125,6 @@ export function showNotice(notice: HTMLElement, panel: CanvasPanel, message: str
       placeNotice(notice, panel);
     };
     placers.set(notice, placer);
-    // Pan, zoom and the first fit move the handles too.
     panel.onViewChanged(placer);
     place = placer;
   }
@@ -129,17 +133,66 @@ export function showNotice(notice: HTMLElement, panel: CanvasPanel, message: str
 
 const placers = new WeakMap<HTMLElement, () => void>();
 
+interface NoticePlace {
+  /** Distance from p1's top edge (CSS px), or null for the lower edge (the usual place, which follows a resize). */
+  top: number | null;
+  narrow: boolean;
+  end: boolean;
+}
+
+function measure(notice: HTMLElement, message: string): { full: number; narrow: number } {
+  let known = noticeHeights.get(notice);
+  if (known?.text !== message) {
+    const wasNarrow = notice.classList.contains('notice-narrow');
+    notice.classList.remove('notice-narrow');
+    const full = notice.offsetHeight;
+    notice.classList.add('notice-narrow');
+    const narrow = notice.offsetHeight;
+    notice.classList.toggle('notice-narrow', wasNarrow);
+    known = { text: message, full, narrow };
+    noticeHeights.set(notice, known);
+  }
+  return known;
+}
+
+/** The places to try, in order of preference: the edges at full width, the corners at half width, then any height. */
+function* noticePlaces(panelHeight: number, heights: { full: number; narrow: number }): Generator<NoticePlace> {
+  yield { top: null, narrow: false, end: false };
+  yield { top: NOTICE_TOP, narrow: false, end: false };
+  for (const top of [null, NOTICE_TOP]) for (const end of [false, true]) yield { top, narrow: true, end };
+  for (const narrow of [false, true]) {
+    const lowest = panelHeight - NOTICE_MARGIN - (narrow ? heights.narrow : heights.full);
+    for (let top = lowest - NOTICE_SWEEP; top > NOTICE_TOP; top -= NOTICE_SWEEP) {
+      for (const end of narrow ? [false, true] : [false]) yield { top, narrow, end };
+    }
+  }
+}
+
 function placeNotice(notice: HTMLElement, panel: CanvasPanel): void {
   const message = notice.textContent;
   if (notice.hidden || message === '') return;
-  let known = noticeHeights.get(notice);
-  if (known?.text !== message) {
-    known = { text: message, height: notice.offsetHeight };
-    noticeHeights.set(notice, known);
+  const heights = measure(notice, message);
+  const fullRight = panel.width - NOTICE_RIGHT;
+  const narrowWidth = (fullRight - NOTICE_MARGIN) / 2;
+  let best: NoticePlace = { top: null, narrow: false, end: false };
+  let fewest = Infinity;
+  for (const place of noticePlaces(panel.height, heights)) {
+    const height = place.narrow ? heights.narrow : heights.full;
+    const x0 = place.narrow && place.end ? fullRight - narrowWidth : NOTICE_MARGIN;
+    const x1 = place.narrow && !place.end ? NOTICE_MARGIN + narrowWidth : fullRight;
+    const y0 = place.top ?? panel.height - NOTICE_MARGIN - height;
+    const covered = panel.handlesIn(x0 - HANDLE_ROOM, x1 + HANDLE_ROOM, y0 - HANDLE_ROOM, y0 + height + HANDLE_ROOM);
+    if (covered < fewest) {
+      fewest = covered;
+      best = place;
+    }
+    if (covered === 0) break;
   }
-  const band = known.height + NOTICE_MARGIN + HANDLE_ROOM;
-  const below = panel.handlesBetween(panel.height - band, Infinity);
-  const above = panel.handlesBetween(-Infinity, band + 64);
-  const top = below > 0 && above < below;
-  if (notice.classList.contains('notice-top') !== top) notice.classList.toggle('notice-top', top);
+  const classes = notice.classList;
+  const top = best.top === null ? '' : `${String(Math.round(best.top))}px`;
+  if (notice.style.top !== top) notice.style.top = top;
+  const placed = best.top !== null;
+  if (classes.contains('notice-top') !== placed) classes.toggle('notice-top', placed);
+  if (classes.contains('notice-narrow') !== best.narrow) classes.toggle('notice-narrow', best.narrow);
+  if (classes.contains('notice-end') !== best.end) classes.toggle('notice-end', best.end);
 }
