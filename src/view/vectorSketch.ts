@@ -85,36 +85,37 @@ export class VectorSketch implements Sketch {
 
   /** Ends a frame: the elements this frame did not use are hidden (kept for the next frames that need them). */
   end(): void {
+    this.dropFill();
     for (let i = this.cursor; i < this.written.length; i++) this.set(this.written[i] as Written, 'display', 'none');
   }
 
   beginPath(): void {
     this.path = '';
     this.hasPoint = false;
-    this.filled = null;
+    this.dropFill();
   }
 
   moveTo(x: number, y: number): void {
     this.path += `M${n(x)} ${n(y)}`;
     this.hasPoint = true;
-    this.filled = null;
+    this.dropFill();
   }
 
   lineTo(x: number, y: number): void {
     this.path += `${this.hasPoint ? 'L' : 'M'}${n(x)} ${n(y)}`;
     this.hasPoint = true;
-    this.filled = null;
+    this.dropFill();
   }
 
   closePath(): void {
     if (this.path !== '') this.path += 'Z';
-    this.filled = null;
+    this.dropFill();
   }
 
   rect(x: number, y: number, w: number, h: number): void {
     this.path += `M${n(x)} ${n(y)}h${n(w)}v${n(h)}h${n(-w)}Z`;
     this.hasPoint = true;
-    this.filled = null;
+    this.dropFill();
   }
 
   /** Canvas arc semantics (a line from the current point to the start; clockwise on screen unless anticlockwise). */
@@ -133,7 +134,7 @@ export class VectorSketch implements Sketch {
       const a = start + (sweep * k) / pieces;
       this.path += `A${n(r)} ${n(r)} 0 0 ${flag} ${n(x + r * Math.cos(a))} ${n(y + r * Math.sin(a))}`;
     }
-    this.filled = null;
+    this.dropFill();
   }
 
   stroke(): void {
@@ -152,13 +153,16 @@ export class VectorSketch implements Sketch {
       this.filled = null;
       return;
     }
+    this.dropFill();
     this.write(this.next('path'), { d: this.path, fill: 'none', ...attrs });
   }
 
   fill(): void {
     if (this.path === '') return;
+    this.dropFill();
     const el = this.next('path');
-    this.write(el, { d: this.path, fill: colour(this.fillStyle), 'fill-opacity': n(this.globalAlpha), stroke: 'none' });
+    // Its stroke is settled by what comes next: the stroke of the same path, or 'none' (see dropFill).
+    this.write(el, { d: this.path, fill: colour(this.fillStyle), 'fill-opacity': n(this.globalAlpha) });
     this.filled = el;
   }
 
@@ -175,7 +179,7 @@ export class VectorSketch implements Sketch {
     this.beginPath();
     this.rect(x, y, w, h);
     this.fill();
-    this.filled = null;
+    this.dropFill();
     this.path = path;
   }
 
@@ -208,6 +212,16 @@ export class VectorSketch implements Sketch {
     ({ strokeStyle: this.strokeStyle, fillStyle: this.fillStyle, lineWidth: this.lineWidth, lineCap: this.lineCap, lineJoin: this.lineJoin } = s);
     this.globalAlpha = s.globalAlpha;
     ({ font: this.font, textAlign: this.textAlign, textBaseline: this.textBaseline, dash: this.dash } = s);
+  }
+
+  /**
+   * The last fill was not followed by a stroke of the same path: it has no stroke. Written only now, not in fill(), so
+   * a disc filled then stroked every frame does not toggle its stroke to 'none' and back (two style writes per frame).
+   */
+  private dropFill(): void {
+    if (!this.filled) return;
+    this.set(this.filled, 'stroke', 'none');
+    this.filled = null;
   }
 
   /** The next element in draw order, made or replaced when this frame needs another kind there. */

@@ -150,3 +150,47 @@ describe('elements', () => {
     expect(group.children[0]?.attrs.get('stroke-dasharray')).toBe('1 2');
   });
 });
+
+describe('filled then stroked', () => {
+  const disc = (): void => {
+    sketch.beginPath();
+    sketch.arc(10, 10, 5, 0, 2 * Math.PI);
+    sketch.fillStyle = '#ff0';
+    sketch.fill();
+    sketch.strokeStyle = '#123';
+    sketch.stroke();
+  };
+
+  test('a disc filled and stroked the same way every frame writes nothing after the first frame', () => {
+    sketch.begin();
+    disc();
+    sketch.end();
+    const el = group.children[0];
+    if (!el) throw new Error('no element');
+    expect(el.attrs.get('stroke')).toBe('#123');
+    const before = el.writes;
+    sketch.begin();
+    disc();
+    sketch.end();
+    expect(el.writes).toBe(before);
+  });
+
+  test('a fill with no stroke of its path gets no stroke, also when it is the last thing drawn', () => {
+    sketch.begin();
+    disc();
+    sketch.beginPath();
+    sketch.rect(0, 0, 4, 4);
+    sketch.fill();
+    sketch.end();
+    expect(group.children.map((c) => c.attrs.get('stroke'))).toEqual(['#123', 'none']);
+    // The next frame strokes the square too: the same element takes the stroke.
+    sketch.begin();
+    disc();
+    sketch.beginPath();
+    sketch.rect(0, 0, 4, 4);
+    sketch.fill();
+    sketch.stroke();
+    sketch.end();
+    expect(group.children.map((c) => c.attrs.get('stroke'))).toEqual(['#123', '#123']);
+  });
+});
