@@ -30,3 +30,7 @@ export * from './threeRRRCusps';
 export * from './threeRRRTaskSingular';
 export * from './threeRRRRootFollow';
 export * from './threeRRRCuspLoop';
+export * from './paths';
+export * from './pathTracking';
+export * from './fiveBarPaths';
+export * from './threeRRRPaths';
