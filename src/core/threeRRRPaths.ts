@@ -9,7 +9,7 @@
 // back). Both choices depend on where the double root is, not on the sampling, so a finer path reaches the same root.
 import { FORWARD_FIELDS, FORWARD_STRIDE, threeRRRForwardInto } from './threeRRRForward';
 import { threeRRRConditionNumber } from './threeRRRConditioning';
-import { threeRRRJacobians } from './threeRRRJacobian';
+import { threeRRRSingularityMeasures } from './threeRRRJacobian';
 import {
   assertThreeRRRGeometry,
   threeRRRInverseBranch,
@@ -27,7 +27,7 @@ import { wrapAngle } from './vec';
 type Angles = readonly [number, number, number];
 
 function measures(g: ThreeRRRGeometry, theta: Angles, pose: Pose): PathMeasures {
-  const { type1, type2 } = threeRRRJacobians(g, theta, pose);
+  const { type1, type2 } = threeRRRSingularityMeasures(g, theta, pose);
   return { type1, type2, inverseKappa: 1 / threeRRRConditionNumber(g, theta, pose) };
 }
 
@@ -89,18 +89,17 @@ type FollowState = { theta: Angles; re: number; im: number; x: number; y: number
 const buffer = new Float64Array(6 * FORWARD_STRIDE);
 const field = (k: number, f: number): number => buffer[k * FORWARD_STRIDE + f] as number;
 
-/** Distance of root k of `buffer` from (re, im, x, y), G over the length `scale` (distinct assemblies may share φ). */
+/** Squared distance of root k of `buffer` from (re, im, x, y), G over the length `scale` (distinct assemblies may share φ). */
 function rootDistance(k: number, re: number, im: number, x: number, y: number, scale: number): number {
-  return Math.hypot(
-    wrapAngle(field(k, FORWARD_FIELDS.phiRe) - re),
-    field(k, FORWARD_FIELDS.phiIm) - im,
-    (field(k, FORWARD_FIELDS.x) - x) / scale,
-    (field(k, FORWARD_FIELDS.y) - y) / scale,
-  );
+  const dRe = wrapAngle(field(k, FORWARD_FIELDS.phiRe) - re), dIm = field(k, FORWARD_FIELDS.phiIm) - im;
+  const dx = (field(k, FORWARD_FIELDS.x) - x) / scale, dy = (field(k, FORWARD_FIELDS.y) - y) / scale;
+  // Squared: only compared (Math.hypot of four terms cost more than the forward solve it follows).
+  return dRe * dRe + dIm * dIm + dx * dx + dy * dy;
 }
 
-/** Indices of the nearest and second nearest roots of `buffer`. */
-function nearestTwo(re: number, im: number, x: number, y: number, scale: number): { best: number; second: number; ratio: number } {
+/** Indices of the nearest and second nearest roots of `buffer` and the ratio of their distances, into one scratch record. */
+const nearest = { best: -1, second: -1, ratio: Infinity };
+function nearestTwo(re: number, im: number, x: number, y: number, scale: number): typeof nearest {
   let best = -1, second = -1, bestD = Infinity, secondD = Infinity;
   for (let k = 0; k < 6; k++) {
     const d = rootDistance(k, re, im, x, y, scale);
@@ -114,7 +113,10 @@ function nearestTwo(re: number, im: number, x: number, y: number, scale: number)
       secondD = d;
     }
   }
-  return { best, second, ratio: secondD > 0 ? bestD / secondD : Infinity };
+  nearest.best = best;
+  nearest.second = second;
+  nearest.ratio = secondD > 0 ? Math.sqrt(bestD / secondD) : Infinity;
+  return nearest;
 }
 
 function stateOf(k: number, theta: Angles, lastReal: Pose | null): FollowState {
@@ -209,8 +211,9 @@ export function threeRRRForwardSolver(g: ThreeRRRGeometry, path: PathFunction, p
     assertFinite(c, 'theta3');
     return [a, b, c];
   };
-  // Each sample keeps its follower state (the literal, unwrapped path angles and the lastReal pose) for the next.
-  const states = new WeakMap<PathSample, FollowState>();
+  // Each sample keeps its follower state (the literal, unwrapped path angles and the lastReal pose) for the next. A Map,
+  // not a WeakMap: it lives as long as the solver, and ephemeron tables made the garbage collector a third of the cost.
+  const states = new Map<PathSample, FollowState>();
   return (s, from) => {
     const theta = anglesAt(s);
     const previous = from ? states.get(from) : undefined;
