@@ -80,6 +80,11 @@ export function threeRRRInverseSolver(g: ThreeRRRGeometry, path: PathFunction, w
 const MAX_STEP = 0.25 * (Math.PI / 180);
 /** Below this step (radians) the nearest root stays ambiguous: two roots have met. */
 const MIN_STEP = 1e-9;
+/**
+ * Largest miss of the prediction a step may have (radians of φ, or lengths over the design's scale): where a root moves
+ * fast (near a cusp) the ratio test alone accepted long steps that landed on a neighbour, so the steps shrink there too.
+ */
+const MAX_MOVE = 0.02;
 /** How far past a double root the follower steps before choosing (radians). */
 const JUMP = 1e-6;
 
@@ -98,7 +103,7 @@ function rootDistance(k: number, re: number, im: number, x: number, y: number, s
 }
 
 /** Indices of the nearest and second nearest roots of `buffer` and the ratio of their distances, into one scratch record. */
-const nearest = { best: -1, second: -1, ratio: Infinity };
+const nearest = { best: -1, second: -1, ratio: Infinity, distance: Infinity };
 function nearestTwo(re: number, im: number, x: number, y: number, scale: number): typeof nearest {
   let best = -1, second = -1, bestD = Infinity, secondD = Infinity;
   for (let k = 0; k < 6; k++) {
@@ -116,6 +121,7 @@ function nearestTwo(re: number, im: number, x: number, y: number, scale: number)
   nearest.best = best;
   nearest.second = second;
   nearest.ratio = secondD > 0 ? Math.sqrt(bestD / secondD) : Infinity;
+  nearest.distance = Math.sqrt(bestD);
   return nearest;
 }
 
@@ -148,9 +154,9 @@ function follow(g: ThreeRRRGeometry, state: FollowState, to: Angles, scale: numb
     const theta: Angles = next === 1 ? to : [s1 + next * d1, s2 + next * d2, s3 + next * d3];
     if (threeRRRForwardInto(g, theta[0], theta[1], theta[2], buffer) === 0) return null;
     const ds = (next - done) * length;
-    const { best, second, ratio } = nearestTwo(current.re + rateRe * ds, current.im + rateIm * ds, current.x + rateX * ds, current.y + rateY * ds, scale);
+    const { best, ratio } = nearestTwo(current.re + rateRe * ds, current.im + rateIm * ds, current.x + rateX * ds, current.y + rateY * ds, scale);
     let chosen = -1;
-    if (ratio <= 0.25 || length === 0) chosen = best;
+    if ((ratio <= 0.25 && nearest.distance <= MAX_MOVE) || length === 0) chosen = best;
     else if (h * length < MIN_STEP) {
       // Ambiguous however small the step: step JUMP past the double root (not past `to`) and choose by the rule above.
       const past = Math.min(1, done + JUMP / length);
@@ -211,14 +217,22 @@ export function threeRRRForwardSolver(g: ThreeRRRGeometry, path: PathFunction, p
     assertFinite(c, 'theta3');
     return [a, b, c];
   };
-  // Each sample keeps its follower state (the literal, unwrapped path angles and the lastReal pose) for the next. A Map,
-  // not a WeakMap: it lives as long as the solver, and ephemeron tables made the garbage collector a third of the cost.
-  const states = new Map<PathSample, FollowState>();
+  // The follower restarts from a sample's own record (its path angles, φ, G); only an open sample's last real pose
+  // is not in it, so it is kept here (a Map, not a WeakMap: ephemeron tables cost the garbage collector dearly).
+  const lastReal = new Map<PathSample, Pose | null>();
+  const stateFrom = (p: PathSample): FollowState => ({
+    theta: anglesAt(p.s),
+    re: p.pose.phi ?? 0,
+    im: p.phiIm,
+    x: p.pose.x,
+    y: p.pose.y,
+    real: p.reachable,
+    lastReal: p.reachable ? { x: p.pose.x, y: p.pose.y, phi: p.pose.phi ?? 0 } : lastReal.get(p) ?? null,
+  });
   return (s, from) => {
     const theta = anglesAt(s);
-    const previous = from ? states.get(from) : undefined;
     let state: FollowState | null;
-    if (previous) state = follow(g, previous, theta, scale);
+    if (from) state = follow(g, stateFrom(from), theta, scale);
     else state = threeRRRForwardInto(g, theta[0], theta[1], theta[2], buffer) === 0 ? null : startState(theta, phi0);
     const wrapped: Angles = [wrapAngle(theta[0]), wrapAngle(theta[1]), wrapAngle(theta[2])];
     if (!state) {
@@ -236,7 +250,7 @@ export function threeRRRForwardSolver(g: ThreeRRRGeometry, path: PathFunction, p
       phiIm: state.im,
       measures: state.real ? measures(g, wrapped, pose) : null,
     };
-    states.set(sample, state);
+    if (!state.real) lastReal.set(sample, state.lastReal);
     return sample;
   };
 }
