@@ -132,14 +132,15 @@ export function jointPathFunction(path: JointPath, angles: 2 | 3): PathFunction 
 }
 
 /**
- * Piecewise-linear path through rows of values at increasing parameters `s` (an imported file): s before the first
- * row or after the last holds the end row. RangeError when s is not increasing or the rows differ in length.
+ * Piecewise-linear path through rows of values at non-decreasing parameters `s` (an imported file; two rows at one s
+ * are a jump, the later row from there on): s before the first row or after the last holds the end row. RangeError
+ * when s decreases, or a row differs in length or holds a non-finite value.
  */
 export function tablePathFunction(s: readonly number[], rows: readonly (readonly number[])[]): PathFunction {
   if (s.length === 0 || s.length !== rows.length) throw new RangeError(`path rows (${rows.length}) and s values (${s.length}) must match and not be empty`);
   s.forEach((v, i) => {
     assertFinite(v, `s[${i}]`);
-    if (i > 0 && !(v > (s[i - 1] as number))) throw new RangeError(`s[${i}] must be greater than s[${i - 1}]`);
+    if (i > 0 && !(v >= (s[i - 1] as number))) throw new RangeError(`s[${i}] must not be less than s[${i - 1}]`);
   });
   const width = (rows[0] as readonly number[]).length;
   rows.forEach((r, i) => {
@@ -158,7 +159,9 @@ export function tablePathFunction(s: readonly number[], rows: readonly (readonly
       else hi = mid;
     }
     const a = rows[lo - 1] as readonly number[], b = rows[lo] as readonly number[];
-    const f = (t - (s[lo - 1] as number)) / ((s[lo] as number) - (s[lo - 1] as number));
+    const piece = (s[lo] as number) - (s[lo - 1] as number);
+    if (!(piece > 0)) return b;
+    const f = (t - (s[lo - 1] as number)) / piece;
     return a.map((v, j) => v + f * ((b[j] as number) - v));
   };
 }

@@ -145,4 +145,13 @@ export const es: Partial<Catalogue> = {
   noticeNotReal: '«{expression}» no es un número real.',
   noticeAngleForLength: '«{expression}» es un ángulo; este valor es una longitud en unidades del modelo.',
   noticeNotFinite: '«{expression}» no es un número finito.',
+  noticeCsvEmpty: 'el archivo no tiene filas: necesita una fila de cabecera y al menos una fila de valores',
+  noticeCsvMissingHeader: 'línea 1: la cabecera no tiene la columna {column} (un archivo de poses necesita {pose}; uno de ángulos, {angles})',
+  noticeCsvMissingValue: 'línea {line}: falta el valor de la columna {column} (columna {index})',
+  noticeCsvExtraValue: 'línea {line}: {count} valores, pero la cabecera nombra {columns} columnas',
+  noticeCsvNotNumber: 'línea {line}, columna {column}: «{raw}» no es un número',
+  noticeCsvNotFinite: 'línea {line}, columna {column}: {raw} no es un número finito',
+  noticeCsvTooManyRows: 'línea {line}: el archivo tiene más de {max} filas de valores',
+  noticeCsvDecreasingS: 'línea {line}, columna s: {raw} es menor que la s anterior',
+  noticePath: '{key}={raw} no es una trayectoria (como {example})',
 };

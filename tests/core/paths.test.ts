@@ -115,7 +115,8 @@ describe('bad input throws a RangeError naming the field', () => {
     ['L2', () => fiveBarInversePath({ ...g, L2: -1 }, segment({ x: 1, y: 1 }), [1, 1], 10)],
     ['path.from', () => threeRRRForwardPath({ Qx: 2, Rx: 1, Ry: 1.75, h: 0.7, a1: 0.8, b1: 0.8, a2: 0.8, b2: 0.8, a3: 0.8, b3: 0.8 }, { from: [0, 0], to: [0, 0, 0] }, 0, 10)],
     ['path.to[2]', () => threeRRRForwardPath({ Qx: 2, Rx: 1, Ry: 1.75, h: 0.7, a1: 0.8, b1: 0.8, a2: 0.8, b2: 0.8, a3: 0.8, b3: 0.8 }, { from: [0, 0, 0], to: [0, 0, Number.NaN] }, 0, 10)],
-    ['s[2]', () => tablePathFunction([0, 1, 1], [[0], [1], [2]])],
+    ['s[2]', () => tablePathFunction([0, 1, 0.5], [[0], [1], [2]])],
+    ['rows[1][0]', () => tablePathFunction([0, 1], [[0], [Number.NaN]])],
   ])('%s', (field, call) => {
     expect(call).toThrow(RangeError);
     expect(call).toThrow(field);

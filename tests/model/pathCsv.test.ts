@@ -1,0 +1,152 @@
+// Path CSV (issue 13 §4): the header, locale-free 12-digit numbers, export → import to 1e-10, and bad files refused with their line and column.
+import fc from 'fast-check';
+import { describe, expect, test } from 'vitest';
+import {
+  angleDiff,
+  fiveBarForwardSolver,
+  fiveBarInversePath,
+  tablePathFunction,
+  threeRRRForwardPath,
+  threeRRRInverseBranch,
+  trackedPath,
+  type TrackedPath,
+} from '../../src/core';
+import { formatCsvNumber, parsePathCsv, pathCsv, pathCsvColumns, pathCsvRows, type PathRobot } from '../../src/model/pathCsv';
+
+const fiveBar = { b: 1, L1: 1, L2: 1.2, L3: 1.2, L4: 1 };
+const threeRRR = { Qx: 2, Rx: 1, Ry: 1.75, h: 0.7, a1: 0.8, b1: 0.8, a2: 0.8, b2: 0.8, a3: 0.8, b3: 0.8 };
+const start = threeRRRInverseBranch(threeRRR, { x: 1, y: 0.6, phi: 0.17 }, [1, 1, 1]) ?? [0, 0, 0];
+
+const paths: [PathRobot, string, TrackedPath][] = [
+  ['five-bar', 'inverse segment leaving the workspace', fiveBarInversePath(fiveBar, { shape: { kind: 'segment', from: { x: -1, y: 1 }, to: { x: 2.5, y: 1.2 } } }, [1, -1], 300)],
+  ['3rrr', 'forward joint segment', threeRRRForwardPath(threeRRR, { from: start, to: [start[0] + 1.2, start[1] - 0.9, start[2] + 0.5] }, 0.17, 300)],
+];
+
+const DECIMAL = /^-?(\d+)(\.\d+)?(e[+-]\d+)?$/;
+
+describe('export', () => {
+  test.each(paths)('%s (%s): the header names every column with its unit, and every row has one cell per column', (robot, _name, path) => {
+    const lines = pathCsv(robot, path).trimEnd().split('\n');
+    expect(lines[0]).toBe(pathCsvColumns(robot).join(','));
+    expect(lines[0]).toContain(robot === 'five-bar' ? 's,x,y,theta1_deg,theta2_deg' : 's,x,y,phi_deg,theta1_deg,theta2_deg,theta3_deg');
+    expect(lines.length - 1).toBe(path.samples.length + path.events.length);
+    for (const line of lines.slice(1)) expect(line.split(',')).toHaveLength(pathCsvColumns(robot).length);
+  });
+
+  test('numbers: 12 significant digits, "." decimals, no locale, 0 for -0', () => {
+    fc.assert(
+      fc.property(fc.double({ noNaN: true, noDefaultInfinity: true, min: -1e12, max: 1e12 }), (v) => {
+        const text = formatCsvNumber(v);
+        expect(text).toMatch(DECIMAL);
+        const digits = (text.split('e')[0] ?? '').replace(/^-/, '').replace('.', '').replace(/^0+/, '');
+        expect(digits.length).toBeLessThanOrEqual(12);
+        expect(Math.abs(Number(text) - v)).toBeLessThanOrEqual(5e-12 * Math.abs(v));
+      }),
+      { seed: 1314, numRuns: 500 },
+    );
+    expect(formatCsvNumber(-0)).toBe('0');
+    expect(formatCsvNumber(Math.PI)).toBe('3.14159265359');
+    // The exporter never calls toLocaleString: a language with decimal commas changes nothing.
+    expect(formatCsvNumber(1234.5)).toBe((1234.5).toPrecision(12).replace(/0+$/, ''));
+  });
+
+  test('events are rows of their own, marked singular only for type-1 and type-2', () => {
+    const [robot, , path] = paths[0] as [PathRobot, string, TrackedPath];
+    const lines = pathCsv(robot, path).trimEnd().split('\n').slice(1);
+    const singular = pathCsvColumns(robot).indexOf('singular');
+    const marked = lines.filter((l) => l.split(',')[singular] === '1').length;
+    expect(marked).toBe(path.events.filter((e) => e.kind === 'type1' || e.kind === 'type2').length);
+    expect(path.events.length).toBeGreaterThan(0);
+  });
+});
+
+describe('export → import', () => {
+  test.each(paths)('%s (%s): the same samples to 1e-10', (robot, _name, path) => {
+    const parsed = parsePathCsv(pathCsv(robot, path), robot);
+    expect(parsed.ok).toBe(true);
+    if (!parsed.ok) return;
+    const rows = pathCsvRows(path);
+    const { s, poses, angles } = parsed.table;
+    expect(s).toHaveLength(rows.length);
+    rows.forEach(({ sample }, k) => {
+      expect(Math.abs((s[k] as number) - sample.s)).toBeLessThan(1e-10);
+      const pose = poses?.[k], theta = angles?.[k];
+      expect(Math.abs((pose?.x ?? NaN) - sample.pose.x)).toBeLessThan(1e-10);
+      expect(Math.abs((pose?.y ?? NaN) - sample.pose.y)).toBeLessThan(1e-10);
+      if (robot === '3rrr') expect(Math.abs(angleDiff(pose?.phi ?? NaN, sample.pose.phi ?? 0))).toBeLessThan(1e-10);
+      sample.theta.forEach((t, i) => {
+        expect(Math.abs(angleDiff(theta?.[i] ?? NaN, t))).toBeLessThan(1e-10);
+      });
+    });
+  });
+
+  test('a joint-angle file played back with the forward solver gives the exported postures', () => {
+    const path = trackedPath(fiveBarForwardSolver(fiveBar, (s) => [1 - 2 * s, 2 - 1.5 * s], 1), [0, 0.25, 0.5, 0.75, 1]);
+    const parsed = parsePathCsv(pathCsv('five-bar', path), 'five-bar');
+    if (!parsed.ok) throw new Error('refused');
+    const angles = parsed.table.angles ?? [];
+    const replay = trackedPath(fiveBarForwardSolver(fiveBar, tablePathFunction(parsed.table.s, angles), 1), parsed.table.s);
+    replay.samples.forEach((p, k) => {
+      const q = pathCsvRows(path)[k]?.sample;
+      expect(p.reachable).toBe(q?.reachable);
+      expect(Math.hypot(p.pose.x - (q?.pose.x ?? NaN), p.pose.y - (q?.pose.y ?? NaN))).toBeLessThan(1e-9);
+    });
+  });
+});
+
+describe('bad files are refused with the line and column', () => {
+  const header = 's,x,y,theta1_deg,theta2_deg';
+  const good = (n: number): string[] => Array.from({ length: n }, (_, k) => `${k / Math.max(1, n - 1)},0.5,1.5,${10 + k},${120 - k}`);
+  const file = (rows: string[], head = header): string => [head, ...rows].join('\n');
+  test.each([
+    ['text in a value', file([...good(3), '1,0.5,abc,10,20']), 5, 'y', 'noticeCsvNotNumber'],
+    ['a missing column in a row', file([...good(2), '1,0.5,1.5,10']), 4, 'theta2_deg', 'noticeCsvMissingValue'],
+    ['an empty value', file(['0,0.5,,10,20', ...good(2)]), 2, 'y', 'noticeCsvMissingValue'],
+    ['NaN', file([...good(1), '0.5,NaN,1,10,20', '1,0,0,0,0']), 3, 'x', 'noticeCsvNotFinite'],
+    ['Infinity', file([...good(4), '1,0,0,-Infinity,0']), 6, 'theta1_deg', 'noticeCsvNotFinite'],
+    ['a decimal comma (semicolon file)', 's;x;y;theta1_deg;theta2_deg\n0;0,5;1;2;3', 1, 'theta1_deg', 'noticeCsvMissingHeader'],
+    ['a header without the angle or pose columns', file(good(2), 's,X,Y,theta1_deg,theta2_dg'), 1, 'theta2_deg', 'noticeCsvMissingHeader'],
+    ['a header with x but no y', file(good(2), 's,x,why,t1,t2'), 1, 'y', 'noticeCsvMissingHeader'],
+    ['s going back', file(['0,0,0,0,0', '0.5,0,0,0,0', '0.25,0,0,0,0']), 4, 's', 'noticeCsvDecreasingS'],
+    ['more values than columns', file(['0,0,0,0,0,7']), 2, null, 'noticeCsvExtraValue'],
+    ['no rows', `${header}\n\n`, 1, null, 'noticeCsvEmpty'],
+  ] as const)('%s', (_name, text, line, column, id) => {
+    const parsed = parsePathCsv(text, 'five-bar');
+    expect(parsed.ok).toBe(false);
+    if (parsed.ok) return;
+    expect(parsed.line).toBe(line);
+    expect(parsed.column).toBe(column);
+    expect(parsed.notice.id).toBe(id);
+    if (parsed.notice.id !== 'noticeCsvEmpty' && parsed.notice.id !== 'noticeCsvMissingHeader') expect(parsed.notice.values.line).toBe(String(line));
+  });
+
+  test('too many rows: the first row past 100 000 is named', () => {
+    const rows = Array.from({ length: 100_001 }, (_, k) => `${k},1,1,0,0`);
+    const parsed = parsePathCsv(file(rows), 'five-bar');
+    expect(parsed.ok).toBe(false);
+    if (!parsed.ok) {
+      expect(parsed.notice.id).toBe('noticeCsvTooManyRows');
+      expect(parsed.line).toBe(100_002);
+    }
+    // Exactly the limit is accepted.
+    expect(parsePathCsv(file(rows.slice(0, 100_000)), 'five-bar').ok).toBe(true);
+  });
+
+  test('a 3RRR pose file needs phi_deg; the joint angles are then optional', () => {
+    expect(parsePathCsv('x,y\n1,1', '3rrr')).toMatchObject({ ok: false, line: 1, column: 'phi_deg' });
+    const parsed = parsePathCsv('x,y,phi_deg\n1,1,90\n2,1,180', '3rrr');
+    expect(parsed).toMatchObject({ ok: true, table: { s: [0, 1], angles: null } });
+    if (parsed.ok) expect(parsed.table.poses?.[1]?.phi).toBeCloseTo(Math.PI, 15);
+  });
+
+  test('any text gives a result record, never an exception', () => {
+    fc.assert(
+      fc.property(fc.string({ unit: fc.constantFrom('0', '1', '.', ',', '\n', 'x', 'y', 's', 'e', '-', 'theta1_deg', 'theta2_deg', 'NaN', ' ', '\r') , maxLength: 80 }), (text) => {
+        const parsed = parsePathCsv(`s,x,y,theta1_deg,theta2_deg\n${text}`, 'five-bar');
+        expect(typeof parsed.ok).toBe('boolean');
+        if (!parsed.ok) expect(parsed.line).toBeGreaterThanOrEqual(1);
+      }),
+      { seed: 1315, numRuns: 500 },
+    );
+  });
+});
