@@ -32,7 +32,8 @@ function measures(g: ThreeRRRGeometry, theta: Angles, pose: Pose): PathMeasures 
 }
 
 function assertModes(workingModes: ThreeRRRWorkingModes): void {
-  workingModes.forEach((w, i) => {
+  // Typed ±1, but a caller in plain JavaScript or a cast can pass anything: checked like every other input.
+  (workingModes as readonly number[]).forEach((w, i) => {
     if (w !== 1 && w !== -1) throw new RangeError(`workingModes[${i}] must be +1 or -1 (got ${String(w)})`);
   });
 }

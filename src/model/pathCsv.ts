@@ -132,7 +132,7 @@ export function parsePathCsv(text: string, robot: PathRobot): PathCsvResult {
     ok: true,
     table: {
       s,
-      poses: hasPose ? xs.map((x, k) => ({ x, y: ys[k] as number, phi: ((phis[k] ?? 0) as number) / DEG })) : null,
+      poses: hasPose ? xs.map((x, k) => ({ x, y: ys[k] as number, phi: (phis[k] ?? 0) / DEG })) : null,
       angles: hasAngles ? values.map((_, k) => angleValues.map((c) => (c[k] as number) / DEG)) : null,
     },
   };

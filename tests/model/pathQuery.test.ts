@@ -3,7 +3,7 @@ import fc from 'fast-check';
 import { describe, expect, test } from 'vitest';
 import type { Vec2 } from '../../src/core';
 import { THREE_RRR_DEFAULT } from '../../src/model/ThreeRRRModel';
-import { MAX_LINK_POINTS, parsePathQuery, pathQueryValue, simplifyPolyline, type PathDefinition } from '../../src/model/pathQuery';
+import { MAX_LINK_POINTS, parsePathQuery, pathQueryValue, simplifyPolyline } from '../../src/model/pathQuery';
 import { threeRRRQuery } from '../../src/model/threeRRRQuery';
 import { uniformArb } from '../core/fiveBarArbitraries';
 
@@ -30,7 +30,7 @@ describe('round trips', () => {
     ['3rrr', { mode: 'ik', path: { shape: { kind: 'polyline', points: [{ x: 1, y: 0.6 }, { x: 1.1, y: 0.7 }, { x: 1.25, y: 0.65 }] }, phi: [0, 0] } }],
     ['3rrr', { mode: 'fk', path: { from: [30 * deg, 120 * deg, 200 * deg], to: [40 * deg, 100 * deg, -150 * deg] } }],
   ] as const)('%s %j', (robot, def) => {
-    const value = pathQueryValue(def as PathDefinition);
+    const value = pathQueryValue(def);
     // Written as is in a link: no character needs percent-encoding.
     expect(encodeURIComponent(value)).toBe(value);
     const parsed = parsePathQuery(value, robot);
