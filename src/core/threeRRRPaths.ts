@@ -13,7 +13,6 @@ import { threeRRRSingularityMeasures } from './threeRRRJacobian';
 import {
   assertThreeRRRGeometry,
   threeRRRInverseBranch,
-  threeRRRWorkingModes,
   type Pose,
   type ThreeRRRGeometry,
   type ThreeRRRWorkingModes,
@@ -22,7 +21,7 @@ import { chainAngle } from './fiveBar';
 import { jointPathFunction, pathParameters, taskPathFunction, type JointPath, type PathFunction, type TaskPath } from './paths';
 import { trackedPath, type PathMeasures, type PathSample, type PathSolver, type TrackedPath } from './pathTracking';
 import { assertFinite } from './validate';
-import { wrapAngle } from './vec';
+import { signOf, wrapAngle } from './vec';
 
 type Angles = readonly [number, number, number];
 
@@ -221,8 +220,17 @@ export function threeRRRForwardSolver(g: ThreeRRRGeometry, path: PathFunction, p
   // The follower restarts from a sample's own record (its path angles, φ, G); only an open sample's last real pose
   // is not in it, so it is kept here (a Map, not a WeakMap: ephemeron tables cost the garbage collector dearly).
   const lastReal = new Map<PathSample, Pose | null>();
+  // The last target's angles: the next sample usually continues from it, so the path is not evaluated twice.
+  let lastS = Number.NaN, lastAngles: Angles = [0, 0, 0];
+  const cachedAngles = (s: number): Angles => {
+    if (s !== lastS) {
+      lastAngles = anglesAt(s);
+      lastS = s;
+    }
+    return lastAngles;
+  };
   const stateFrom = (p: PathSample): FollowState => ({
-    theta: anglesAt(p.s),
+    theta: cachedAngles(p.s),
     re: p.pose.phi ?? 0,
     im: p.phiIm,
     x: p.pose.x,
@@ -231,9 +239,10 @@ export function threeRRRForwardSolver(g: ThreeRRRGeometry, path: PathFunction, p
     lastReal: p.reachable ? { x: p.pose.x, y: p.pose.y, phi: p.pose.phi ?? 0 } : lastReal.get(p) ?? null,
   });
   return (s, from) => {
-    const theta = anglesAt(s);
+    const start = from ? stateFrom(from) : null;
+    const theta = cachedAngles(s);
     let state: FollowState | null;
-    if (from) state = follow(g, stateFrom(from), theta, scale);
+    if (start) state = follow(g, start, theta, scale);
     else state = threeRRRForwardInto(g, theta[0], theta[1], theta[2], buffer) === 0 ? null : startState(theta, phi0);
     const wrapped: Angles = [wrapAngle(theta[0]), wrapAngle(theta[1]), wrapAngle(theta[2])];
     if (!state) {
@@ -241,15 +250,17 @@ export function threeRRRForwardSolver(g: ThreeRRRGeometry, path: PathFunction, p
       return { s, pose: from?.pose ?? { x: 0, y: 0, phi: phi0 }, theta: wrapped, reachable: false, assemblyMode: null, workingModes: null, phiIm: 0, measures: null };
     }
     const pose = { x: state.x, y: state.y, phi: wrapAngle(state.re) };
+    const m = state.real ? measures(g, wrapped, pose) : null;
     const sample: PathSample = {
       s,
       pose,
       theta: wrapped,
       reachable: state.real,
       assemblyMode: null,
-      workingModes: state.real ? threeRRRWorkingModes(g, wrapped, pose) : null,
+      // type1[i] is cross(Di − Oi, Vi − Di) over a positive length: its sign is chain i's working mode (threeRRRWorkingModes).
+      workingModes: m ? [signOf(m.type1[0] as number), signOf(m.type1[1] as number), signOf(m.type1[2] as number)] : null,
       phiIm: state.im,
-      measures: state.real ? measures(g, wrapped, pose) : null,
+      measures: m,
     };
     if (!state.real) lastReal.set(sample, state.lastReal);
     return sample;
