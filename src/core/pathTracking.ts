@@ -84,17 +84,22 @@ export function pathEvents(solve: PathSolver, samples: readonly PathSample[]): P
       events.push({ s: closed.s, kind: a.reachable ? 'exit' : 'entry', chain: null, sample: closed });
       continue;
     }
-    if (!a.measures || !b.measures) continue;
+    const ma = a.measures, mb = b.measures;
+    if (!ma || !mb) continue;
+    // Most sample pairs change nothing: compare the signs before building any closure.
+    let changed = signOf(ma.type2) !== signOf(mb.type2);
+    for (let i = 0; i < ma.type1.length && !changed; i++) changed = signOf(ma.type1[i] as number) !== signOf(mb.type1[i] as number);
+    if (!changed) continue;
     const found: PathEvent[] = [];
     const probe = (kind: 'type1' | 'type2', chain: number | null, pick: (m: PathMeasures) => number): void => {
-      const sign = measureSign(a.measures, pick);
-      if (sign === measureSign(b.measures, pick)) return;
+      const sign = measureSign(ma, pick);
+      if (sign === measureSign(mb, pick)) return;
       // A measure changes sign only through 0 while the posture stays closed; if it opens in between, an exit/entry pair hides there.
       const { lo, hi } = bisect(solve, a, b.s, (p) => measureSign(p.measures, pick) === sign);
       const at = solve(0.5 * (lo.s + hi.s), lo);
       found.push({ s: at.s, kind, chain, sample: at });
     };
-    a.measures.type1.forEach((_, i) => {
+    ma.type1.forEach((_, i) => {
       probe('type1', i, (m) => m.type1[i] as number);
     });
     probe('type2', null, (m) => m.type2);
