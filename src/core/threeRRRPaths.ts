@@ -88,8 +88,14 @@ const MAX_MOVE = 0.02;
 /** How far past a double root the follower steps before choosing (radians). */
 const JUMP = 1e-6;
 
-/** The followed root: crank angles, φ = re + i·im, G = (x, y); `lastReal` is its last real pose. */
+/**
+ * The followed root: crank angles, φ = re + i·im, G = (x, y); `lastReal` is its last real pose while it is complex
+ * (null when it is real: then the state itself is; one object fewer per step).
+ */
 type FollowState = { theta: Angles; re: number; im: number; x: number; y: number; real: boolean; lastReal: Pose | null };
+
+/** The last real pose of a followed root: its own when real. */
+const lastRealOf = (state: FollowState): Pose | null => (state.real ? { x: state.x, y: state.y, phi: state.re } : state.lastReal);
 
 const buffer = new Float64Array(6 * FORWARD_STRIDE);
 const field = (k: number, f: number): number => buffer[k * FORWARD_STRIDE + f] as number;
@@ -125,10 +131,10 @@ function nearestTwo(re: number, im: number, x: number, y: number, scale: number)
   return nearest;
 }
 
-function stateOf(k: number, theta: Angles, lastReal: Pose | null): FollowState {
+function stateOf(k: number, theta: Angles, previous: FollowState | null): FollowState {
   const real = buffer[k * FORWARD_STRIDE + FORWARD_FIELDS.real] === 1;
   const re = field(k, FORWARD_FIELDS.phiRe), x = field(k, FORWARD_FIELDS.x), y = field(k, FORWARD_FIELDS.y);
-  return { theta, re, im: real ? 0 : field(k, FORWARD_FIELDS.phiIm), x, y, real, lastReal: real ? { x, y, phi: re } : lastReal };
+  return { theta, re, im: real ? 0 : field(k, FORWARD_FIELDS.phiIm), x, y, real, lastReal: real || !previous ? null : lastRealOf(previous) };
 }
 
 /** Of two roots that just met and parted: Im φ > 0 if they turned complex, else the one nearer the last real pose. */
@@ -163,7 +169,7 @@ function follow(g: ThreeRRRGeometry, state: FollowState, to: Angles, scale: numb
       const theta2: Angles = past === 1 ? to : [s1 + past * d1, s2 + past * d2, s3 + past * d3];
       if (threeRRRForwardInto(g, theta2[0], theta2[1], theta2[2], buffer) === 0) return null;
       const pair = nearestTwo(current.re, current.im, current.x, current.y, scale);
-      current = stateOf(choosePast(pair.best, pair.second, current.lastReal, scale), theta2, current.lastReal);
+      current = stateOf(choosePast(pair.best, pair.second, lastRealOf(current), scale), theta2, current);
       done = past;
       rateRe = rateIm = rateX = rateY = 0;
       h = Math.min(1, MAX_STEP / length);
@@ -173,7 +179,7 @@ function follow(g: ThreeRRRGeometry, state: FollowState, to: Angles, scale: numb
       h *= 0.5;
       continue;
     }
-    const nextState = stateOf(chosen, theta, current.lastReal);
+    const nextState = stateOf(chosen, theta, current);
     if (ds > 0) {
       rateRe = wrapAngle(nextState.re - current.re) / ds;
       rateIm = (nextState.im - current.im) / ds;
@@ -236,7 +242,7 @@ export function threeRRRForwardSolver(g: ThreeRRRGeometry, path: PathFunction, p
     x: p.pose.x,
     y: p.pose.y,
     real: p.reachable,
-    lastReal: p.reachable ? { x: p.pose.x, y: p.pose.y, phi: p.pose.phi ?? 0 } : lastReal.get(p) ?? null,
+    lastReal: p.reachable ? null : lastReal.get(p) ?? null,
   });
   return (s, from) => {
     const start = from ? stateFrom(from) : null;
