@@ -1,5 +1,7 @@
 // Tracks a robot along a sampled path and locates its events in s (issue 13 §2): the same sample loop and bisection for both robots and both modes.
 import type { Sign } from './fiveBar';
+import { MAX_PATH_SAMPLES } from './paths';
+import { assertFinite } from './validate';
 import { signOf } from './vec';
 
 /** P (five-bar: no φ) or the platform pose G, φ (3RRR; the real parts for a complex forward root). */
@@ -44,8 +46,16 @@ export type PathSolver = (s: number, from: PathSample | null) => PathSample;
 /** Events are bracketed to this width in s (the issue asks for 1e-9). */
 export const EVENT_TOLERANCE = 1e-10;
 
-/** Samples the path at `parameters` (increasing), each continued from the one before, and finds its events. */
+/**
+ * Samples the path at `parameters` (finite, non-decreasing: an imported file's s), each continued from the one before,
+ * and finds its events. RangeError naming the first bad parameter, or for more than MAX_PATH_SAMPLES of them.
+ */
 export function trackedPath(solve: PathSolver, parameters: readonly number[]): TrackedPath {
+  if (parameters.length > MAX_PATH_SAMPLES) throw new RangeError(`parameters must hold at most ${MAX_PATH_SAMPLES} values (got ${parameters.length})`);
+  parameters.forEach((s, k) => {
+    assertFinite(s, `parameters[${k}]`);
+    if (k > 0 && s < (parameters[k - 1] as number)) throw new RangeError(`parameters[${k}] must not be less than parameters[${k - 1}]`);
+  });
   const samples: PathSample[] = [];
   let previous: PathSample | null = null;
   for (const s of parameters) {

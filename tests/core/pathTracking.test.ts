@@ -218,6 +218,9 @@ describe('events against independent references', () => {
           const phi = e.sample.pose.phi ?? 0;
           const close = roots.filter((r) => Math.abs(angleDiff(r.pose.phi, phi)) < 1e-3);
           expect(close.length, `roots near φ = ${phi} at s = ${e.s}`).toBeGreaterThanOrEqual(2);
+          // Past the double root the path takes the root of the complex pair with Im φ > 0 (the rule of threeRRRPaths.ts).
+          const after = path.samples.find((p) => p.s > e.s);
+          if (after && !after.reachable) expect(after.phiIm, `Im φ after the exit at s = ${e.s}`).toBeGreaterThan(0);
           exits++;
         }
         // The number of real roots changed while the tracked one stayed real: other solutions met, no event may say so.
@@ -227,7 +230,7 @@ describe('events against independent references', () => {
           othersMet++;
         }
       }),
-      { seed: SEED + 6, numRuns: 20 },
+      { seed: SEED + 6, numRuns: 40 },
     );
     expect(exits).toBeGreaterThan(2);
     expect(othersMet).toBeGreaterThan(0);

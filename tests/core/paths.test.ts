@@ -1,7 +1,7 @@
 // Path definitions and sampling (issue 13 §1): ends, arc length, φ interpolation, table paths, and RangeErrors naming the field.
 import fc from 'fast-check';
 import { describe, expect, test } from 'vitest';
-import { fiveBarInversePath, jointPathFunction, pathParameters, shapeSampler, tablePathFunction, taskPathFunction, threeRRRForwardPath, type Vec2 } from '../../src/core';
+import { fiveBarInversePath, fiveBarInverseSolver, trackedPath, jointPathFunction, pathParameters, shapeSampler, tablePathFunction, taskPathFunction, threeRRRForwardPath, type Vec2 } from '../../src/core';
 import { uniformArb } from './fiveBarArbitraries';
 
 const pointArb = fc.record({ x: uniformArb(-5, 5), y: uniformArb(-5, 5) });
@@ -117,6 +117,8 @@ describe('bad input throws a RangeError naming the field', () => {
     ['path.to[2]', () => threeRRRForwardPath({ Qx: 2, Rx: 1, Ry: 1.75, h: 0.7, a1: 0.8, b1: 0.8, a2: 0.8, b2: 0.8, a3: 0.8, b3: 0.8 }, { from: [0, 0, 0], to: [0, 0, Number.NaN] }, 0, 10)],
     ['s[2]', () => tablePathFunction([0, 1, 0.5], [[0], [1], [2]])],
     ['rows[1][0]', () => tablePathFunction([0, 1], [[0], [Number.NaN]])],
+    ['parameters[2]', () => trackedPath(fiveBarInverseSolver(g, () => [0, 1], [1, 1]), [0, 0.5, 0.25])],
+    ['parameters[1]', () => trackedPath(fiveBarInverseSolver(g, () => [0, 1], [1, 1]), [0, Number.NaN])],
   ])('%s', (field, call) => {
     expect(call).toThrow(RangeError);
     expect(call).toThrow(field);
