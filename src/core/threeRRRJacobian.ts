@@ -98,33 +98,3 @@ export function threeRRRLinesMeet(g: ThreeRRRGeometry, theta: readonly [number, 
   const miss = Math.max(...lines.map(({ n, offset }) => Math.abs(n.x * point.x + n.y * point.y - offset)));
   return { point, spread: miss / g.h };
 }
-
-/**
- * The `type1` and `type2` measures of threeRRRJacobians, bit for bit (the same operations in the same order), without
- * building A and B: path tracking evaluates them at every sample and in every bisection step (issue 13).
- */
-export function threeRRRSingularityMeasures(g: ThreeRRRGeometry, theta: readonly [number, number, number], pose: Pose): { type1: [number, number, number]; type2: number } {
-  assertThreeRRRGeometry(g);
-  assertAngles(theta);
-  assertPose(pose);
-  const { D, E, F } = threeRRRInternal.elbows(g, theta[0], theta[1], theta[2]);
-  const { A, B, C } = threeRRRInternal.vertices(pose.x, pose.y, Math.cos(pose.phi), Math.sin(pose.phi), platformRadius(g));
-  const w1x = A.x - D.x, w1y = A.y - D.y, w2x = B.x - E.x, w2y = B.y - E.y, w3x = C.x - F.x, w3y = C.y - F.y;
-  // Third column of A: cross(Vi − G, wi).
-  const m1 = (A.x - pose.x) * w1y - (A.y - pose.y) * w1x;
-  const m2 = (B.x - pose.x) * w2y - (B.y - pose.y) * w2x;
-  const m3 = (C.x - pose.x) * w3y - (C.y - pose.y) * w3x;
-  const detA = det3([
-    [w1x, w1y, m1],
-    [w2x, w2y, m2],
-    [w3x, w3y, m3],
-  ]);
-  const n1 = Math.hypot(w1x, w1y), n2 = Math.hypot(w2x, w2y), n3 = Math.hypot(w3x, w3y);
-  const scale = n1 * n2 * n3 * platformRadius(g);
-  // Diagonal of B: cross(Di − Oi, wi).
-  const b1 = D.x * w1y - D.y * w1x;
-  const b2 = (E.x - g.Qx) * w2y - E.y * w2x;
-  const b3 = (F.x - g.Rx) * w3y - (F.y - g.Ry) * w3x;
-  const ratio = (b: number, n: number): number => (n > 0 ? b / n : 0);
-  return { type1: [ratio(b1, g.a1 * n1), ratio(b2, g.a2 * n2), ratio(b3, g.a3 * n3)], type2: scale > 0 ? detA / scale : 0 };
-}

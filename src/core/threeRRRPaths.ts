@@ -8,10 +8,14 @@
 // tracked posture has left the workspace), or the one nearer the last real posture when they turned real (it comes
 // back). Both choices depend on where the double root is, not on the sampling, so a finer path reaches the same root.
 import { FORWARD_FIELDS, FORWARD_STRIDE, threeRRRForwardInto } from './threeRRRForward';
-import { threeRRRConditionNumber } from './threeRRRConditioning';
-import { threeRRRSingularityMeasures } from './threeRRRJacobian';
+import { ADJUGATE_LENGTH, CHAIN_VECTORS_LENGTH, threeRRRAdjugateColumns, threeRRRKappaOf } from './threeRRRConditioning';
+import { det3 } from './threeRRRJacobian';
 import {
+  assertAngles,
+  assertPose,
   assertThreeRRRGeometry,
+  platformRadius,
+  threeRRRInternal,
   threeRRRInverseBranch,
   type Pose,
   type ThreeRRRGeometry,
@@ -25,10 +29,52 @@ import { signOf, wrapAngle } from './vec';
 
 type Angles = readonly [number, number, number];
 
-function measures(g: ThreeRRRGeometry, theta: Angles, pose: Pose): PathMeasures {
-  const { type1, type2 } = threeRRRSingularityMeasures(g, theta, pose);
-  return { type1, type2, inverseKappa: 1 / threeRRRConditionNumber(g, theta, pose) };
+const chainVectors = new Float64Array(CHAIN_VECTORS_LENGTH);
+const adjugate = new Float64Array(ADJUGATE_LENGTH);
+
+/** Loads chain i's vectors (crank, distal bar, platform arm) as threeRRRConditioning does, the same operations. */
+function loadChain(i: number, ox: number, oy: number, d: { x: number; y: number }, v: { x: number; y: number }, pose: Pose): void {
+  chainVectors[6 * i] = d.x - ox;
+  chainVectors[6 * i + 1] = d.y - oy;
+  chainVectors[6 * i + 2] = v.x - d.x;
+  chainVectors[6 * i + 3] = v.y - d.y;
+  chainVectors[6 * i + 4] = v.x - pose.x;
+  chainVectors[6 * i + 5] = v.y - pose.y;
 }
+
+/**
+ * The type1 and type2 measures of threeRRRJacobians and 1/threeRRRConditionNumber, bit for bit (the same operations on
+ * the same chain vectors), from one pass over the chains: a path evaluates them at every sample and bisection step.
+ */
+export function threeRRRPathMeasures(g: ThreeRRRGeometry, theta: Angles, pose: Pose): PathMeasures {
+  assertThreeRRRGeometry(g);
+  assertAngles(theta);
+  assertPose(pose);
+  const r = platformRadius(g);
+  const { D, E, F } = threeRRRInternal.elbows(g, theta[0], theta[1], theta[2]);
+  const { A, B, C } = threeRRRInternal.vertices(pose.x, pose.y, Math.cos(pose.phi), Math.sin(pose.phi), r);
+  loadChain(0, 0, 0, D, A, pose);
+  loadChain(1, g.Qx, 0, E, B, pose);
+  loadChain(2, g.Rx, g.Ry, F, C, pose);
+  threeRRRAdjugateColumns(chainVectors, adjugate);
+  const v = chainVectors, adj = adjugate;
+  // Rows (wi, cross(ρi, wi)) of A; det3 as threeRRRJacobians computes it (adj[9] is the same value by another sum).
+  const detA = det3([
+    [v[2] as number, v[3] as number, adj[13] as number],
+    [v[8] as number, v[9] as number, adj[14] as number],
+    [v[14] as number, v[15] as number, adj[15] as number],
+  ]);
+  const n1 = Math.hypot(v[2] as number, v[3] as number), n2 = Math.hypot(v[8] as number, v[9] as number), n3 = Math.hypot(v[14] as number, v[15] as number);
+  const scale = n1 * n2 * n3 * r;
+  const ratio = (b: number, n: number): number => (n > 0 ? b / n : 0);
+  return {
+    type1: [ratio(adj[10] as number, g.a1 * n1), ratio(adj[11] as number, g.a2 * n2), ratio(adj[12] as number, g.a3 * n3)],
+    type2: scale > 0 ? detA / scale : 0,
+    inverseKappa: 1 / threeRRRKappaOf(adj, r),
+  };
+}
+
+const measures = threeRRRPathMeasures;
 
 function assertModes(workingModes: ThreeRRRWorkingModes): void {
   // Typed ±1, but a caller in plain JavaScript or a cast can pass anything: checked like every other input.
