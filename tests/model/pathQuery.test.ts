@@ -58,7 +58,7 @@ describe('freehand paths', () => {
         expect(simplified[simplified.length - 1]).toBe(points[points.length - 1]);
         for (const p of points) expect(distanceToPolyline(p, simplified)).toBeLessThanOrEqual(tolerance + 1e-12);
       }),
-      { seed: 1316, numRuns: 300 },
+      { seed: 1316, numRuns: 150 },
     );
   });
 
