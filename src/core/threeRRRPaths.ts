@@ -9,7 +9,6 @@
 // back). Both choices depend on where the double root is, not on the sampling, so a finer path reaches the same root.
 import { FORWARD_FIELDS, FORWARD_STRIDE, threeRRRForwardInto } from './threeRRRForward';
 import { ADJUGATE_LENGTH, CHAIN_VECTORS_LENGTH, threeRRRAdjugateColumns, threeRRRKappaOf } from './threeRRRConditioning';
-import { det3 } from './threeRRRJacobian';
 import {
   assertAngles,
   assertPose,
@@ -58,12 +57,12 @@ export function threeRRRPathMeasures(g: ThreeRRRGeometry, theta: Angles, pose: P
   loadChain(2, g.Rx, g.Ry, F, C, pose);
   threeRRRAdjugateColumns(chainVectors, adjugate);
   const v = chainVectors, adj = adjugate;
-  // Rows (wi, cross(ρi, wi)) of A; det3 as threeRRRJacobians computes it (adj[9] is the same value by another sum).
-  const detA = det3([
-    [v[2] as number, v[3] as number, adj[13] as number],
-    [v[8] as number, v[9] as number, adj[14] as number],
-    [v[14] as number, v[15] as number, adj[15] as number],
-  ]);
+  // Rows (wi, cross(ρi, wi)) of A; det A with det3's operations, as threeRRRJacobians computes it (adj[9] is the same
+  // value by another sum), written out so no matrix is built per sample.
+  const a = v[2] as number, b = v[3] as number, c = adj[13] as number;
+  const d = v[8] as number, e = v[9] as number, f = adj[14] as number;
+  const gx = v[14] as number, h = v[15] as number, i = adj[15] as number;
+  const detA = a * (e * i - f * h) - b * (d * i - f * gx) + c * (d * h - e * gx);
   const n1 = Math.hypot(v[2] as number, v[3] as number), n2 = Math.hypot(v[8] as number, v[9] as number), n3 = Math.hypot(v[14] as number, v[15] as number);
   const scale = n1 * n2 * n3 * r;
   const ratio = (b: number, n: number): number => (n > 0 ? b / n : 0);
