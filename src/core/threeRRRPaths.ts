@@ -147,8 +147,12 @@ const field = (k: number, f: number): number => buffer[k * FORWARD_STRIDE + f] a
 
 /** Squared distance of root k of `buffer` from (re, im, x, y), G over the length `scale` (distinct assemblies may share φ). */
 function rootDistance(k: number, re: number, im: number, x: number, y: number, scale: number): number {
-  const dRe = wrapAngle(field(k, FORWARD_FIELDS.phiRe) - re), dIm = field(k, FORWARD_FIELDS.phiIm) - im;
-  const dx = (field(k, FORWARD_FIELDS.x) - x) / scale, dy = (field(k, FORWARD_FIELDS.y) - y) / scale;
+  // Plain indexed reads: through a helper per field this was a sixth of the follower's time.
+  const o = k * FORWARD_STRIDE;
+  let dRe = (buffer[o + FORWARD_FIELDS.phiRe] as number) - re;
+  if (dRe > Math.PI || dRe <= -Math.PI) dRe = wrapAngle(dRe);
+  const dIm = (buffer[o + FORWARD_FIELDS.phiIm] as number) - im;
+  const dx = ((buffer[o + FORWARD_FIELDS.x] as number) - x) / scale, dy = ((buffer[o + FORWARD_FIELDS.y] as number) - y) / scale;
   // Squared: only compared (Math.hypot of four terms cost more than the forward solve it follows).
   return dRe * dRe + dIm * dIm + dx * dx + dy * dy;
 }
