@@ -140,6 +140,7 @@ export const en = {
   noticeUnknownKey: '{key} is not a key of robot={robot}',
   noticeRepeatedKey: '{key} is given {count} times; the first ({raw}) was used',
   noticePageOptionByMessage: '{key} is a page option: only a link sets it',
+  noticeLoad: 'load={raw} must be {form} within {min}…{max}, or off',
   noticeNotOrigin: 'parent={raw} is not an origin such as https://example.org',
   noticeTypeSomething: 'Type a number or an expression, such as 1.2, pi/4, sqrt(2)/2 or 30 deg.',
   noticeNotExpression: '“{expression}” is not an expression the lab understands.',
@@ -152,6 +153,22 @@ export const en = {
 } as const;
 
 export type MessageKey = keyof typeof en;
+
+/**
+ * Issue 12's words (legend switches, colour scale, load handles): apart from the catalogue so that only the
+ * dexterity lazy part, which uses them, carries them; es.ts has them as `dexterityEs`.
+ */
+export const dexterityEn = {
+  dexMap: 'Dexterity map 1/κ',
+  dexVelocity: 'Velocity ellipse',
+  dexForce: 'Force ellipse',
+  dexLoad: 'Load',
+  dexScaleLabel: 'Colour scale of 1/κ: 0 singular (dark) to 1 isotropic (yellow); GCI {gci}',
+  dexScales: 'ℓ = {l}; velocity: ‖δθ‖ = 0.25 rad; force: ‖τ‖ ≤ ℓ; 1 force unit = ℓ/2',
+  hintDragLoad: 'Drag to set the load on the gripper',
+  hintDragMoment: 'Drag around the dial to set the moment',
+} as const;
+export type DexterityWords = Record<keyof typeof dexterityEn, string>;
 export type Catalogue = Record<MessageKey, string>;
 
 /** Fills `{name}` placeholders. */

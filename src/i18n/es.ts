@@ -1,5 +1,5 @@
 // Spanish message catalogue (es): the same keys as the English one; a missing key falls back to English and fails a unit test.
-import type { Catalogue } from './en';
+import type { Catalogue, DexterityWords } from './en';
 
 export const es: Partial<Catalogue> = {
   appTitle: 'm-PaRoLa',
@@ -145,4 +145,17 @@ export const es: Partial<Catalogue> = {
   noticeNotReal: '«{expression}» no es un número real.',
   noticeAngleForLength: '«{expression}» es un ángulo; este valor es una longitud en unidades del modelo.',
   noticeNotFinite: '«{expression}» no es un número finito.',
+  noticeLoad: 'load={raw} debe ser {form} dentro de {min}…{max}, u off',
+};
+
+/** Issue 12's words (see dexterityEn). */
+export const dexterityEs: DexterityWords = {
+  dexMap: 'Mapa de destreza 1/κ',
+  dexVelocity: 'Elipse de velocidad',
+  dexForce: 'Elipse de fuerza',
+  dexLoad: 'Carga',
+  dexScaleLabel: 'Escala de color de 1/κ: 0 singular (oscuro) a 1 isótropo (amarillo); GCI {gci}',
+  dexScales: 'ℓ = {l}; velocidad: ‖δθ‖ = 0,25 rad; fuerza: ‖τ‖ ≤ ℓ; 1 unidad de fuerza = ℓ/2',
+  hintDragLoad: 'Arrastra para fijar la carga sobre la pinza',
+  hintDragMoment: 'Arrastra alrededor del dial para fijar el momento',
 };

@@ -5,6 +5,7 @@ import {
   type FiveBarGeometry,
   type Sign,
 } from '../core';
+import { DEXTERITY_KEYS } from './dexterityQuery';
 import type { FiveBarInputs } from './fiveBarPosture';
 import { notice, type Notice } from './notice';
 import { LENGTH_RANGE, OFFSET_RANGE, POSITION_RANGE } from './limits';
@@ -21,7 +22,7 @@ import {
 
 const GEOMETRY_KEYS = ['b', 'L1', 'L2', 'L3', 'L4'] as const;
 /** Every key the five-bar reads from a link (page options aside). */
-export const FIVE_BAR_KEYS = ['mode', ...GEOMETRY_KEYS, 't1', 't2', 'x', 'y', 'asm', 'wm'] as const;
+export const FIVE_BAR_KEYS = ['mode', ...GEOMETRY_KEYS, 't1', 't2', 'x', 'y', 'asm', 'wm', ...DEXTERITY_KEYS] as const;
 const ANGLE_RANGE = { min: -360, max: 360 } as const;
 
 export type QueryResult<T> = { state: T; notices: Notice[] };

@@ -1,5 +1,6 @@
 // The 3RRR lab's URL schema: robot=3rrr, mode, the ten design keys, t1..t3, x, y, phi, phiIm (degrees), wm, roots; invalid values are refused one by one.
 import { threeRRRForward, threeRRRInverseBranch, type Complex, type Pose, type Sign, type ThreeRRRGeometry } from '../core';
+import { DEXTERITY_KEYS } from './dexterityQuery';
 import type { QueryResult } from './fiveBarQuery';
 import { LENGTH_RANGE, OFFSET_RANGE, POSITION_RANGE } from './limits';
 import { notice, type Notice } from './notice';
@@ -10,7 +11,7 @@ import type { ThreeRRRInputs, TrackedRoot, Triple } from './threeRRRPosture';
 
 export const THREE_RRR_GEOMETRY_KEYS = ['Qx', 'Rx', 'Ry', 'h', 'a1', 'b1', 'a2', 'b2', 'a3', 'b3'] as const;
 /** Every key the 3RRR reads from a link (page options aside). */
-export const THREE_RRR_KEYS = ['mode', ...THREE_RRR_GEOMETRY_KEYS, 't1', 't2', 't3', 'x', 'y', 'phi', 'phiIm', 'wm', 'roots'] as const;
+export const THREE_RRR_KEYS = ['mode', ...THREE_RRR_GEOMETRY_KEYS, 't1', 't2', 't3', 'x', 'y', 'phi', 'phiIm', 'wm', 'roots', ...DEXTERITY_KEYS] as const;
 const OFFSET_KEYS: ReadonlySet<string> = new Set(['Qx', 'Rx', 'Ry']);
 const ANGLE_RANGE = { min: -360, max: 360 } as const;
 /**

@@ -118,6 +118,11 @@ export class CanvasPanel {
     this.handleLayer.append(handle.element);
   }
 
+  /** Puts `el` between the static canvas and the drawn layers (a raster under the robot, e.g. a dexterity map). */
+  addUnderlay(el: Element): void {
+    this.staticCanvas.after(el);
+  }
+
   /** The handle a press at this client point means: the drawn centre nearest to it among the targets that hold it. */
   pick(clientX: number, clientY: number): Handle | null {
     const r = this.rect();

@@ -5,7 +5,10 @@ export type ReadoutField = {
   param: string;
   /** Visible label, e.g. "L₁" or "θ₁". */
   label: string;
-  kind: 'length' | 'angle' | 'position';
+  /** A ratio (κ, the GCI) and a torque (length × force) are plain numbers, like lengths. */
+  kind: 'length' | 'angle' | 'position' | 'ratio' | 'torque';
+  /** Text for ±Infinity (κ at a singularity: "∞"; an unbounded torque: "→ ∞"); without it, "—". */
+  infinite?: string;
   /** Current value (radians for angles) or null when undefined (the loop does not close). */
   value: () => number | null;
   group: 'design' | 'posture';
@@ -51,14 +54,15 @@ export class Readout {
   refresh(): void {
     for (const cell of this.cells) {
       const v = cell.field.value();
-      const shown = v === null || !Number.isFinite(v) ? null : cell.field.kind === 'angle' ? v * DEGREE : v;
+      const infinite = cell.field.infinite !== undefined && (v === Infinity || v === -Infinity);
+      const shown = infinite ? v : v === null || !Number.isFinite(v) ? null : cell.field.kind === 'angle' ? v * DEGREE : v;
       if (shown === cell.exact) continue;
       cell.exact = shown;
       // The exact value (degrees for angles) lets tests and scripts check the kinematics without rounding; it must follow
       // every change, even one too small to change the rounded text.
       if (shown === null) cell.value.removeAttribute('data-value');
       else cell.value.setAttribute('data-value', String(shown));
-      const text = shown === null ? '—' : this.format(shown, cell.field.kind === 'angle' ? 1 : 3);
+      const text = shown === null ? '—' : infinite ? (cell.field.infinite as string) : this.format(shown, cell.field.kind === 'angle' ? 1 : 3);
       if (text === cell.text) continue;
       cell.text = text;
       cell.textNode.data = text;

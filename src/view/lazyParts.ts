@@ -1,6 +1,7 @@
 // Loads the lab's lazy parts: in a build as classic scripts from dist/lazy/ (these load in sandboxed frames, where
 // dynamic import() is refused for want of CORS), in dev straight from the sources.
 import lazyFiles from 'virtual:lazy-parts';
+import type * as DexterityPart from '../lazy/dexterityPart';
 import type * as ExpressionPart from '../lazy/expressionPart';
 import type * as SharePart from '../lazy/sharePart';
 import type * as SpanishPart from '../lazy/spanishPart';
@@ -10,14 +11,25 @@ export interface LazyParts {
   share: typeof SharePart;
   expression: typeof ExpressionPart;
   spanish: typeof SpanishPart;
+  dexterity: typeof DexterityPart;
 }
 
 type PartName = keyof LazyParts;
 
 // Folded away in a build (import.meta.env.DEV is false there), so the sources do not become module chunks.
 const devSources: { [K in PartName]: () => Promise<LazyParts[K]> } | null = import.meta.env.DEV
-  ? { share: () => import('../lazy/sharePart'), expression: () => import('../lazy/expressionPart'), spanish: () => import('../lazy/spanishPart') }
+  ? { share: () => import('../lazy/sharePart'), expression: () => import('../lazy/expressionPart'), spanish: () => import('../lazy/spanishPart'), dexterity: () => import('../lazy/dexterityPart') }
   : null;
+
+/**
+ * The URL of a built part's script, for a part that runs as a Web Worker (it defines no exports for the page); in dev
+ * the source, run as a module worker. Null when the build has no such part.
+ */
+export function lazyPartUrl(name: string): string | null {
+  if (import.meta.env.DEV) return new URL(`src/lazy/${name}.ts`, document.baseURI).href;
+  const file = lazyFiles[name];
+  return file ? new URL(`./${file}`, document.baseURI).href : null;
+}
 
 const loading = new Map<PartName, Promise<unknown>>();
 

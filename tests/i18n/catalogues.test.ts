@@ -1,7 +1,7 @@
 // Every message has a Spanish translation with the same placeholders, and language choice follows lang= then the browser.
 import { describe, expect, test } from 'vitest';
-import { en, type MessageKey } from '../../src/i18n/en';
-import { es } from '../../src/i18n/es';
+import { dexterityEn, en, type MessageKey } from '../../src/i18n/en';
+import { dexterityEs, es } from '../../src/i18n/es';
 import { pickLanguage } from '../../src/i18n';
 
 const placeholders = (s: string): string[] => [...s.matchAll(/\{(\w+)\}/g)].map((m) => m[1] ?? '').sort();
@@ -14,6 +14,14 @@ describe('Spanish catalogue', () => {
   });
   test('has no keys English lacks', () => {
     expect(Object.keys(es).filter((k) => !(k in en))).toEqual([]);
+  });
+});
+
+describe('Spanish words of the dexterity part', () => {
+  test.each(Object.keys(dexterityEn) as (keyof typeof dexterityEn)[])('%s is translated with the same placeholders', (key) => {
+    expect(dexterityEs[key], `dexterityEs.${key}`).toBeTypeOf('string');
+    expect(dexterityEs[key]).not.toBe(dexterityEn[key]);
+    expect(placeholders(dexterityEs[key])).toEqual(placeholders(dexterityEn[key]));
   });
 });
 

@@ -6,6 +6,7 @@ import { fiveBarUnreachable } from '../chainWords';
 import { setData } from '../domWrites';
 import { formatFixed as formatFixedLocale } from '../formatNumber';
 import { requestFrame } from '../frameScheduler';
+import { DexterityHook } from '../dexterityHook';
 import { ModeSelector } from '../ModeSelector';
 import { Readout } from '../Readout';
 import { labLayout, showNotice } from '../labLayout';
@@ -14,6 +15,7 @@ import { fiveBarRobotPanel } from './robotPanel';
 import type { Sign } from '../../core';
 import { notice, type Notice } from '../../model/notice';
 import { fiveBarQuery, parseFiveBarQuery } from '../../model/fiveBarQuery';
+import { buildQuery } from '../../model/queryValues';
 import type { LabController, LabViewOptions, ParameterSpec } from '../LabController';
 import { FIVE_BAR_PRESETS } from '../../model/fiveBarPresets';
 import type { MessageKey } from '../../i18n/en';
@@ -44,6 +46,8 @@ export class FiveBarLab implements LabController {
   private readonly selector: ModeSelector;
   private readonly branchLine: HTMLElement;
   private readonly notice: HTMLElement;
+  /** Issue 12: dexterity map, ellipses, load (a lazy part behind a small hook). */
+  private readonly dexterity: DexterityHook;
   dragging = false;
 
   constructor(
@@ -54,14 +58,42 @@ export class FiveBarLab implements LabController {
     const onDrag = (active: boolean): void => {
       this.dragging = active;
       // The end of a gesture is a state change of its own: undo records the whole drag as one step then.
-      if (!active) options.onStateChange();
+      if (!active) {
+        this.dexterity.changed(true);
+        options.onStateChange();
+      }
     };
-    const robot = fiveBarRobotPanel(model, text, { geometryLocked: () => options.geometryLocked, onDrag });
+    const robot = fiveBarRobotPanel(model, text, {
+      geometryLocked: () => options.geometryLocked,
+      onDrag,
+      overlay: (ctx, t, w, h) => {
+        this.dexterity.overlay(ctx, t, w, h);
+      },
+    });
     this.robotPanel = robot.panel;
     this.handles = robot.handles;
     const joint = fiveBarJointPanel(model, text, onDrag);
     this.joint = joint.panel;
     this.jointHandle = joint.handle;
+    this.dexterity = new DexterityHook({
+      robotPanel: this.robotPanel,
+      jointPanel: this.joint,
+      legend: robot.legend,
+      language: options.locale,
+      format: (v, digits) => formatFixedLocale(options.locale, v, digits),
+      source: () => {
+        const p = model.posture;
+        const s = model.state;
+        const workingModes = p.workingModes ?? s.workingModes;
+        return { robot: 'five-bar', geometry: s.geometry, workingModes, assemblyMode: p.assemblyMode ?? s.assemblyMode, theta: p.theta, P: p.closed ? p.P : null };
+      },
+      dragging: () => this.dragging,
+      onDrag,
+      refreshReadout: () => {
+        this.readout.refresh();
+      },
+      onStateChange: options.onStateChange,
+    });
 
     this.selector = new ModeSelector('five-bar-mode', text.kinematics, { fk: text.forward, ik: text.inverse }, (mode) => {
       model.setMode(mode);
@@ -80,6 +112,7 @@ export class FiveBarLab implements LabController {
         { param: 'theta2', label: 'θ2', kind: 'angle', group: 'posture', value: () => (model.state.mode === 'fk' || p().chainReaches[1] ? p().theta[1] : null) },
         { param: 'x', label: 'x', kind: 'position', group: 'posture', value: () => (model.state.mode === 'ik' ? model.state.target.x : (p().P?.x ?? null)) },
         { param: 'y', label: 'y', kind: 'position', group: 'posture', value: () => (model.state.mode === 'ik' ? model.state.target.y : (p().P?.y ?? null)) },
+        ...this.dexterity.fields(2),
       ],
       (v, digits) => formatFixedLocale(options.locale, v, digits),
     );
@@ -176,11 +209,16 @@ export class FiveBarLab implements LabController {
       m = new FiveBarModel(m.state);
       m.setMode(mode);
     }
-    return fiveBarQuery(m.state, m.posture.theta);
+    return [fiveBarQuery(m.state, m.posture.theta), buildQuery(this.dexterity.entries())].filter((q) => q !== '').join('&');
   }
 
   checkpoint(): () => void {
-    return this.model.checkpoint();
+    const model = this.model.checkpoint();
+    const views = this.dexterity.checkpoint();
+    return () => {
+      model();
+      views();
+    };
   }
 
   applyQuery(params: URLSearchParams): Notice[] {
@@ -190,11 +228,13 @@ export class FiveBarLab implements LabController {
       this.model.apply({ ...state, mode: this.model.state.mode });
       this.model.setMode(this.options.fixedMode);
     } else this.model.apply(state);
+    notices.push(...this.dexterity.applyQuery(params));
     this.resetView();
     return notices;
   }
 
   private onChange(change: LabChange): void {
+    this.dexterity.changed(change.geometry || change.mode);
     if (change.geometry || change.mode) {
       this.robotPanel.invalidateCurves();
       this.joint.invalidateCurves();

@@ -1,7 +1,7 @@
 // Five-bar panel p1: the robot in the XY plane, the blue workspace boundary, the red task-space singular curves (inverse mode), and its six handles.
 import { fiveBarA2, type Vec2 } from '../../core';
 import type { FiveBarModel } from '../../model/FiveBarModel';
-import { CanvasPanel } from '../CanvasPanel';
+import { CanvasPanel, type DrawLayer } from '../CanvasPanel';
 import { baseJoints, geometryHandles, grid, inputHandles, joints, openEnds, strokeArcs, strokePolylines, strokeSegments } from '../draw';
 import { Handle, type HandleSpec } from '../Handle';
 import { addLegend } from '../Legend';
@@ -14,7 +14,12 @@ const mid = (a: Vec2, b: Vec2): Vec2 => ({ x: (a.x + b.x) / 2, y: (a.y + b.y) / 
 /** The base line A1A2 is dashed: it is the frame, not a bar. */
 const BASE_DASH = [4, 4];
 
-export type RobotPanelOptions = { geometryLocked: () => boolean; onDrag: (active: boolean) => void };
+export type RobotPanelOptions = {
+  geometryLocked: () => boolean;
+  onDrag: (active: boolean) => void;
+  /** Drawn over the robot in the moving layer (issue 12's ellipses and load). */
+  overlay?: DrawLayer;
+};
 
 /** The model rectangle that holds the reachable workspace, the robot and every handle (the gripper target too, when outside). */
 function fiveBarHome(model: FiveBarModel): Bounds {
@@ -29,7 +34,7 @@ function fiveBarHome(model: FiveBarModel): Bounds {
   return { xMin: Math.min(...xs), xMax: Math.max(...xs), yMin: Math.min(...ys), yMax: Math.max(...ys) };
 }
 
-export function fiveBarRobotPanel(model: FiveBarModel, text: Catalogue, options: RobotPanelOptions): { panel: CanvasPanel; handles: Handle[] } {
+export function fiveBarRobotPanel(model: FiveBarModel, text: Catalogue, options: RobotPanelOptions): { panel: CanvasPanel; handles: Handle[]; legend: HTMLElement } {
   const handles: Handle[] = [];
   const panel = new CanvasPanel({
     className: 'panel-robot',
@@ -54,7 +59,7 @@ export function fiveBarRobotPanel(model: FiveBarModel, text: Catalogue, options:
         ctx.setLineDash(NO_DASH);
       }
     },
-    drawDynamic: (ctx, t) => {
+    drawDynamic: (ctx, t, w, h) => {
       const p = model.posture;
       const ik = model.state.mode === 'ik';
       const [end1, end2] = p.ends;
@@ -80,6 +85,7 @@ export function fiveBarRobotPanel(model: FiveBarModel, text: Catalogue, options:
         geometryHandles(ctx, t, [p.A2], 8);
         geometryHandles(ctx, t, [p.B1, p.B2]);
       }
+      options.overlay?.(ctx, t, w, h);
     },
   });
 
@@ -179,12 +185,12 @@ export function fiveBarRobotPanel(model: FiveBarModel, text: Catalogue, options:
     },
   ];
   for (const spec of specs) handles.push(new Handle(panel, spec));
-  addLegend(panel, text, [
+  const legend = addLegend(panel, text, [
     { kind: 'workspace' },
     { kind: 'singular', only: 'ik' },
     { kind: 'input' },
     ...(options.geometryLocked() ? [] : [{ kind: 'geometry' } as const]),
     { kind: 'broken' },
   ]);
-  return { panel, handles };
+  return { panel, handles, legend };
 }

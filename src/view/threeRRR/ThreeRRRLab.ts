@@ -4,6 +4,7 @@ import { fill, type Catalogue } from '../../i18n/en';
 import type { KinematicsMode, LabChange } from '../../model/labTypes';
 import { ThreeRRRModel } from '../../model/ThreeRRRModel';
 import { parseThreeRRRQuery, threeRRRQuery } from '../../model/threeRRRQuery';
+import { buildQuery } from '../../model/queryValues';
 import type { Triple } from '../../model/threeRRRPosture';
 import { threeRRRUnreachable } from '../chainWords';
 import { setData } from '../domWrites';
@@ -12,6 +13,7 @@ import { requestFrame } from '../frameScheduler';
 import type { LabController, LabViewOptions, ParameterSpec } from '../LabController';
 import { notice, type Notice } from '../../model/notice';
 import { THREE_RRR_PRESETS } from '../../model/threeRRRPresets';
+import { DexterityHook } from '../dexterityHook';
 import { ModeSelector } from '../ModeSelector';
 import { Readout, type ReadoutField } from '../Readout';
 import { labLayout, showNotice } from '../labLayout';
@@ -36,6 +38,8 @@ export class ThreeRRRLab implements LabController {
   private readonly branchLine: HTMLElement;
   private readonly notice: HTMLElement;
   private readonly format: (v: number, digits: number) => string;
+  /** Issue 12: dexterity map, ellipses, load (a lazy part behind a small hook). */
+  private readonly dexterity: DexterityHook;
   /** Qx, Rx, Ry of the base drawn on p1's static layer. */
   private drawnBase: readonly [number, number, number] = [Number.NaN, Number.NaN, Number.NaN];
   private readonly refreshPosture = (): void => {
@@ -56,13 +60,38 @@ export class ThreeRRRLab implements LabController {
       this.dragging = active;
       // Names held back during the drag (root labels) catch up once it ends; undo records the drag as one step.
       if (!active) {
+        this.dexterity.changed(true);
         requestFrame(this.refreshPosture);
         options.onStateChange();
       }
     };
-    const robot = threeRRRRobotPanel(model, text, { geometryLocked: () => options.geometryLocked, onDrag });
+    const robot = threeRRRRobotPanel(model, text, {
+      geometryLocked: () => options.geometryLocked,
+      onDrag,
+      overlay: (ctx, t, w, h) => {
+        this.dexterity.overlay(ctx, t, w, h);
+      },
+    });
     this.robotPanel = robot.panel;
     this.handles = robot.handles;
+    this.dexterity = new DexterityHook({
+      robotPanel: this.robotPanel,
+      jointPanel: null,
+      legend: robot.legend,
+      language: options.locale,
+      format: this.format,
+      source: () => {
+        const p = model.posture;
+        const workingModes = p.workingModes ?? model.state.workingModes;
+        return { robot: '3rrr', geometry: model.state.geometry, workingModes, phi: p.phi, theta: p.theta, pose: p.closed ? p.pose : null };
+      },
+      dragging: () => this.dragging,
+      onDrag,
+      refreshReadout: () => {
+        this.readout.refresh();
+      },
+      onStateChange: options.onStateChange,
+    });
     const complex = complexPlanePanel(model, text, this.format, () => this.dragging);
     this.complex = complex.panel;
     this.rootHandles = complex.handles;
@@ -125,11 +154,17 @@ export class ThreeRRRLab implements LabController {
     const p = m.posture;
     const s = m.state;
     const forward = { roots: m.roots, chosen: m.chosenRoot };
-    return threeRRRQuery(s, p.theta, { x: p.G.x, y: p.G.y, phi: p.phi }, p.workingModes ?? s.workingModes, forward);
+    const lab = threeRRRQuery(s, p.theta, { x: p.G.x, y: p.G.y, phi: p.phi }, p.workingModes ?? s.workingModes, forward);
+    return [lab, buildQuery(this.dexterity.entries())].filter((q) => q !== '').join('&');
   }
 
   checkpoint(): () => void {
-    return this.model.checkpoint();
+    const model = this.model.checkpoint();
+    const views = this.dexterity.checkpoint();
+    return () => {
+      model();
+      views();
+    };
   }
 
   applyQuery(params: URLSearchParams): Notice[] {
@@ -140,6 +175,7 @@ export class ThreeRRRLab implements LabController {
       this.model.apply({ ...state, mode: this.model.state.mode });
       this.model.setMode(fixed);
     } else this.model.apply(state, slotsInLinkOrder);
+    notices.push(...this.dexterity.applyQuery(params));
     this.resetView();
     return notices;
   }
@@ -210,10 +246,12 @@ export class ThreeRRRLab implements LabController {
       { param: 'x', label: 'x', kind: 'position', group: 'posture', value: () => pose('x') },
       { param: 'y', label: 'y', kind: 'position', group: 'posture', value: () => pose('y') },
       { param: 'phi', label: 'φ', kind: 'angle', group: 'posture', value: () => pose('phi') },
+      ...this.dexterity.fields(3),
     ];
   }
 
   private onChange(change: LabChange): void {
+    this.dexterity.changed(change.geometry || change.mode);
     if (change.geometry) {
       // p1's curves layer is the base triangle PQR: redrawn only when Q or R moved, not on every drag of D, E, F or A.
       const { Qx, Rx, Ry } = this.model.state.geometry;

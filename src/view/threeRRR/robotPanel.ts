@@ -1,7 +1,7 @@
 // 3RRR panel p1: the robot in the XY plane, the blue constant-orientation workspace at the current φ, the singularity aid, and its eleven handles.
 import type { Arc, Vec2 } from '../../core';
 import type { ThreeRRRModel } from '../../model/ThreeRRRModel';
-import { CanvasPanel } from '../CanvasPanel';
+import { CanvasPanel, type DrawLayer } from '../CanvasPanel';
 import { baseJoints, geometryHandles, grid, inputHandles, joints, openEnds, strokeArcs, strokeSegments } from '../draw';
 import { Handle, type HandleSpec } from '../Handle';
 import { addLegend } from '../Legend';
@@ -13,7 +13,12 @@ import type { Catalogue } from '../../i18n/en';
 const DEG = Math.PI / 180;
 const mid = (a: Vec2, b: Vec2): Vec2 => ({ x: (a.x + b.x) / 2, y: (a.y + b.y) / 2 });
 
-export type RobotPanelOptions = { geometryLocked: () => boolean; onDrag: (active: boolean) => void };
+export type RobotPanelOptions = {
+  geometryLocked: () => boolean;
+  onDrag: (active: boolean) => void;
+  /** Drawn over the robot in the moving layer (issue 12's ellipses, gauge and load). */
+  overlay?: DrawLayer;
+};
 
 /** Points bounding an arc: its ends and the circle's extreme points that lie on it. */
 function arcExtremes(arc: Arc, out: Vec2[]): void {
@@ -57,7 +62,7 @@ function label(ctx: Sketch, t: ViewTransform, p: Vec2, centre: Vec2, text: strin
   ctx.fillText(text, v.x + (15 * dx) / n, v.y + (15 * dy) / n);
 }
 
-export function threeRRRRobotPanel(model: ThreeRRRModel, text: Catalogue, options: RobotPanelOptions): { panel: CanvasPanel; handles: Handle[] } {
+export function threeRRRRobotPanel(model: ThreeRRRModel, text: Catalogue, options: RobotPanelOptions): { panel: CanvasPanel; handles: Handle[]; legend: HTMLElement } {
   const handles: Handle[] = [];
   const panel = new CanvasPanel({
     className: 'panel-robot',
@@ -127,6 +132,7 @@ export function threeRRRRobotPanel(model: ThreeRRRModel, text: Catalogue, option
       label(ctx, t, p.A, p.G, 'A');
       label(ctx, t, p.B, p.G, 'B');
       label(ctx, t, p.C, p.G, 'C');
+      options.overlay?.(ctx, t, w, h);
     },
   });
 
@@ -213,8 +219,8 @@ export function threeRRRRobotPanel(model: ThreeRRRModel, text: Catalogue, option
     geometry('A', () => model.posture.A, (q) => model.moveA(q)),
   ];
   for (const spec of specs) handles.push(new Handle(panel, spec));
-  addLegend(panel, text, [{ kind: 'workspace' }, { kind: 'input' }, ...(options.geometryLocked() ? [] : [{ kind: 'geometry' } as const]), { kind: 'broken' }, { kind: 'aid' }]);
-  return { panel, handles };
+  const legend = addLegend(panel, text, [{ kind: 'workspace' }, { kind: 'input' }, ...(options.geometryLocked() ? [] : [{ kind: 'geometry' } as const]), { kind: 'broken' }, { kind: 'aid' }]);
+  return { panel, handles, legend };
 }
 
 function drawPlatform(ctx: Sketch, t: ViewTransform, A: Vec2, B: Vec2, C: Vec2, solid: boolean): void {

@@ -1,0 +1,443 @@
+// The dexterity view a lab composes when first needed (issue 12): the 1/κ maps under p1 (and the five-bar's p2), their colour scale, κ and the GCI for the readout, the velocity and force ellipses at the gripper, and the load with its motor torques.
+//
+// Lives in a lazy part with its own copy of every module it imports, so whatever is shared with the page (the frame
+// scheduler, the Handle class, the options) comes in through DexterityDeps.
+import {
+  fiveBarConditionNumber,
+  fiveBarEllipses,
+  fiveBarJointTorques,
+  threeRRRConditionNumber,
+  threeRRREllipses,
+  threeRRRJointTorques,
+  wrapAngle,
+  type GainEllipse,
+  type Vec2,
+} from '../../core';
+import { fill } from '../../i18n/en';
+import type { ViewTransform } from '../ViewTransform';
+import type { Sketch } from '../vectorSketch';
+import { ColourScale } from './colourScale';
+import { MapClient, type MapTarget } from './mapClient';
+import type { MapRequest, MapResult } from './mapJob';
+import { RasterLayer } from './rasterLayer';
+import type { DexterityDeps, DexteritySource, DexterityView } from './types';
+import type { DexterityOptions } from '../../model/dexterityQuery';
+import { dexterityEn, type DexterityWords } from '../../i18n/en';
+import { dexterityEs } from '../../i18n/es';
+
+/** Longer side of a map in cells: exact when still, a draft during a drag that changes it. */
+const FINE_SIZE = 256;
+const DRAFT_SIZE = 64;
+/** The velocity ellipse is where the gripper goes for joint steps ‖δθ‖ ≤ this (radians). */
+export const VELOCITY_STEP = 0.25;
+/** Drawn size of a force: one force unit is this many characteristic lengths ℓ. */
+export const FORCE_DRAWN = 0.5;
+/** Radius of the 3RRR moment dial and of the rotation gauge, CSS px. */
+const DIAL_PX = 36;
+const GAUGE_PX = 24;
+/** Largest |M|/ℓ the dial takes (¾ turn of the dial each way). */
+const MOMENT_MAX = 3;
+const COLOUR = { velocity: '#d35400', force: '#00796b', load: '#263238' } as const;
+
+/** ℓ: the mean bar length, the unit the ellipses and the load are drawn in (so they scale with the robot). */
+export function characteristicLength(s: DexteritySource): number {
+  if (s.robot === 'five-bar') {
+    const g = s.geometry;
+    return (g.L1 + g.L2 + g.L3 + g.L4) / 4;
+  }
+  const g = s.geometry;
+  return (g.a1 + g.b1 + g.a2 + g.b2 + g.a3 + g.b3) / 6;
+}
+
+/** The gripper (P or G), or null while the loop is open. */
+const gripperOf = (s: DexteritySource): Vec2 | null => (s.robot === 'five-bar' ? s.P : s.pose);
+
+/** The map requests of the current state, by target (p1, and the five-bar's p2). */
+function requests(s: DexteritySource, size: number): { task: MapRequest; joint: MapRequest | null } {
+  if (s.robot === 'five-bar') {
+    return {
+      task: { kind: 'five-bar-task', geometry: { ...s.geometry }, workingModes: [s.workingModes[0], s.workingModes[1]], size },
+      joint: { kind: 'five-bar-joint', geometry: { ...s.geometry }, assemblyMode: s.assemblyMode, size },
+    };
+  }
+  return { task: { kind: '3rrr-task', geometry: { ...s.geometry }, workingModes: [...s.workingModes], phi: s.phi, size }, joint: null };
+}
+
+/** What a request depends on, without its resolution. */
+const keyOf = (r: MapRequest): string => JSON.stringify({ ...r, size: 0 });
+
+export function createDexterityView(deps: DexterityDeps): DexterityView {
+  const { robotPanel, jointPanel } = deps;
+  const text = wordsFor(deps.language);
+  const opt = deps.options;
+  const layers: Record<MapTarget, RasterLayer | null> = { task: new RasterLayer(robotPanel), joint: jointPanel ? new RasterLayer(jointPanel) : null };
+  const scale = new ColourScale(text, deps.format);
+  robotPanel.element.append(scale.element);
+  // The scales of the ellipses and the arrow, said in the legend (ℓ follows the design).
+  const note = document.createElement('li');
+  note.className = 'legend-note';
+  note.dataset.legend = 'dex-scales';
+  deps.legend.querySelector('ul')?.append(note);
+  const refreshNote = (): void => {
+    const o = opt();
+    note.hidden = !(o.velocity || o.force || o.load);
+    const t = fill(text.dexScales, { l: deps.format(characteristicLength(deps.source()), 2) });
+    if (note.textContent !== t) note.textContent = t;
+  };
+  const asked: Record<MapTarget, { key: string; size: number }> = { task: { key: '', size: 0 }, joint: { key: '', size: 0 } };
+  let gci: number | null = null;
+
+  const client = new MapClient(deps.workerUrl, (target: MapTarget, result: MapResult | null) => {
+    const layer = layers[target];
+    if (target === 'task') {
+      gci = result ? result.gci : null;
+      scale.setGci(gci);
+      deps.schedule(deps.refreshReadout);
+    }
+    if (result && layer) {
+      layer.show(result);
+      // For tests and the benchmark: the resolution and cost of the map on screen.
+      const panel = target === 'task' ? robotPanel : jointPanel;
+      if (panel) {
+        panel.element.dataset.mapCells = `${String(result.grid.columns)}x${String(result.grid.rows)}`;
+        panel.element.dataset.mapMs = result.ms.toFixed(2);
+        panel.element.dataset.mapWorker = String(client.inWorker);
+      }
+    }
+  });
+
+  /** Asks for the maps the state needs: the task map always (it gives the GCI), drafts only while dragging with the map shown. */
+  const refreshMaps = (): void => {
+    const dragging = deps.dragging();
+    const size = dragging ? DRAFT_SIZE : FINE_SIZE;
+    const wanted = requests(deps.source(), size);
+    for (const target of ['task', 'joint'] as const) {
+      const request = wanted[target];
+      if (!request) continue;
+      if (target === 'joint' && !opt().map) continue;
+      if (dragging && !opt().map) continue;
+      const key = keyOf(request);
+      const last = asked[target];
+      if (key === last.key && size <= last.size) continue;
+      asked[target] = { key, size };
+      client.request(target, request);
+    }
+  };
+
+  const refreshShown = (): void => {
+    refreshNote();
+    switches.refresh();
+    layers.task?.setVisible(opt().map);
+    layers.joint?.setVisible(opt().map);
+    scale.setVisible(opt().map);
+  };
+
+  /** Everything that follows the options: layers, maps, handles, the moving layer, the readout. */
+  const optionsChanged = (): void => {
+    refreshShown();
+    deps.schedule(refreshMaps);
+    deps.schedule(refreshHandles);
+    robotPanel.invalidateDynamic();
+    deps.schedule(deps.refreshReadout);
+  };
+  const setOptions = (o: DexterityOptions): void => {
+    deps.setOptions(o);
+    optionsChanged();
+  };
+  const setLoad = (Fx: number, Fy: number, M: number): void => {
+    setOptions({ ...opt(), Fx, Fy, M });
+  };
+  const switches = legendSwitches(deps, text, setOptions);
+
+  const ell = (): number => characteristicLength(deps.source());
+  const loadHandle = deps.addHandle({
+    name: 'load F',
+    position: () => {
+      const s = deps.source();
+      const p = gripperOf(s);
+      if (!opt().load || !p) return { x: Number.NaN, y: Number.NaN };
+      const k = FORCE_DRAWN * characteristicLength(s);
+      return { x: p.x + k * opt().Fx, y: p.y + k * opt().Fy };
+    },
+    role: () => (opt().load && gripperOf(deps.source()) ? 'drag' : 'inactive'),
+    hint: () => text.hintDragLoad,
+    drag: (q) => {
+      const s = deps.source();
+      const p = gripperOf(s);
+      if (!p) return;
+      const k = FORCE_DRAWN * characteristicLength(s);
+      setLoad(clampForce((q.x - p.x) / k), clampForce((q.y - p.y) / k), opt().M);
+    },
+    nudge: (dx, dy, fine) => {
+      const step = fine ? 0.01 : 0.1;
+      setLoad(clampForce(opt().Fx + dx * step), clampForce(opt().Fy + dy * step), opt().M);
+    },
+    dragState: deps.onDrag,
+  });
+  const momentHandles: { refresh: () => void }[] = [];
+  if (deps.source().robot === '3rrr') {
+    const dialAngle = (): number => Math.PI / 2 + (opt().M / ell()) * (Math.PI / 4);
+    momentHandles.push(
+      deps.addHandle({
+        name: 'load M',
+        position: () => {
+          const p = gripperOf(deps.source());
+          if (!opt().load || !p) return { x: Number.NaN, y: Number.NaN };
+          const r = DIAL_PX / robotPanel.transform.scale;
+          const a = dialAngle();
+          return { x: p.x + r * Math.cos(a), y: p.y + r * Math.sin(a) };
+        },
+        role: () => (opt().load && gripperOf(deps.source()) ? 'drag' : 'inactive'),
+        hint: () => text.hintDragMoment,
+        drag: (q) => {
+          const p = gripperOf(deps.source());
+          if (!p || (q.x === p.x && q.y === p.y)) return;
+          const turns = wrapAngle(Math.atan2(q.y - p.y, q.x - p.x) - Math.PI / 2) / (Math.PI / 4);
+          setLoad(opt().Fx, opt().Fy, ell() * Math.max(-MOMENT_MAX, Math.min(MOMENT_MAX, turns)));
+        },
+        nudge: (dx, dy, fine) => {
+          const m = opt().M + (dx + dy) * (fine ? 0.01 : 0.1) * ell();
+          setLoad(opt().Fx, opt().Fy, Math.max(-MOMENT_MAX * ell(), Math.min(MOMENT_MAX * ell(), m)));
+        },
+        dragState: deps.onDrag,
+      }),
+    );
+  }
+  const refreshHandles = (): void => {
+    loadHandle.refresh();
+    for (const h of momentHandles) h.refresh();
+  };
+  robotPanel.onViewChanged(refreshHandles);
+
+  const kappa = (): number | null => {
+    const s = deps.source();
+    try {
+      if (s.robot === 'five-bar') return s.P ? fiveBarConditionNumber(s.geometry, s.theta[0], s.theta[1], s.P) : null;
+      return s.pose ? threeRRRConditionNumber(s.geometry, s.theta, s.pose) : null;
+    } catch {
+      return null;
+    }
+  };
+
+  const torques = (): number[] | null => {
+    const s = deps.source();
+    if (!opt().load) return null;
+    try {
+      if (s.robot === 'five-bar') return s.P ? fiveBarJointTorques(s.geometry, s.theta[0], s.theta[1], s.P, { Fx: opt().Fx, Fy: opt().Fy }).torques : null;
+      return s.pose ? threeRRRJointTorques(s.geometry, s.theta, s.pose, { Fx: opt().Fx, Fy: opt().Fy, M: opt().M }).torques : null;
+    } catch {
+      return null;
+    }
+  };
+
+  const drawOverlay = (ctx: Sketch, t: ViewTransform, w: number, h: number): void => {
+    if (!opt().velocity && !opt().force && !opt().load) return;
+    const s = deps.source();
+    const p = gripperOf(s);
+    if (!p) return;
+    const l = characteristicLength(s);
+    const at = t.toView(p);
+    const reach = 2 * Math.hypot(w, h);
+    let e: ReturnType<typeof fiveBarEllipses>;
+    let rotation = 0;
+    try {
+      if (s.robot === 'five-bar') e = fiveBarEllipses(s.geometry, s.theta[0], s.theta[1], p);
+      else {
+        const r = threeRRREllipses(s.geometry, s.theta, s.pose ?? { x: p.x, y: p.y, phi: s.phi });
+        e = r;
+        rotation = r.rotationGain;
+      }
+    } catch {
+      return;
+    }
+    ctx.save();
+    ctx.font = '600 12px system-ui, sans-serif';
+    ctx.textBaseline = 'middle';
+    ctx.textAlign = 'left';
+    if (opt().velocity) {
+      drawEllipse(ctx, at, e.velocity, VELOCITY_STEP * t.scale, reach, COLOUR.velocity, [], 'v');
+      if (s.robot === '3rrr') drawGauge(ctx, at, rotation * VELOCITY_STEP, COLOUR.velocity);
+    }
+    if (opt().force) drawEllipse(ctx, at, e.force, l * l * FORCE_DRAWN * t.scale, reach, COLOUR.force, [6, 4], 'F');
+    if (opt().load) {
+      const k = FORCE_DRAWN * l * t.scale;
+      drawArrow(ctx, at, { x: at.x + k * opt().Fx, y: at.y - k * opt().Fy }, COLOUR.load);
+      if (s.robot === '3rrr') drawDial(ctx, at, opt().M / l, COLOUR.load);
+    }
+    ctx.restore();
+  };
+
+  addStyles();
+  refreshShown();
+  refreshMaps();
+  robotPanel.invalidateDynamic();
+  deps.schedule(deps.refreshReadout);
+  return {
+    update: (design) => {
+      // A 3RRR posture change may change φ (forward mode) and so the map: the key comparison decides.
+      if (design || s3rrr()) deps.schedule(refreshMaps);
+      if (design) deps.schedule(refreshNote);
+      deps.schedule(refreshHandles);
+    },
+    optionsChanged,
+    drawOverlay,
+    kappa,
+    gci: () => gci,
+    torque: (i) => torques()?.[i] ?? null,
+  };
+
+  function s3rrr(): boolean {
+    return deps.source().robot === '3rrr';
+  }
+}
+
+/** A force component within what the link accepts. */
+const clampForce = (v: number): number => Math.max(-100, Math.min(100, Math.round(v * 1000) / 1000));
+
+/**
+ * An ellipse at `c` (view px) with semi-axes scaled by `k` px per unit; an unbounded one (or one larger than the panel)
+ * is drawn as the strip or the ellipse cut at `reach`, and labelled "→ ∞".
+ */
+function drawEllipse(ctx: Sketch, c: Vec2, e: GainEllipse, k: number, reach: number, colour: string, dash: number[], name: string): void {
+  const a = Math.min(e.major * k, reach);
+  const b = Math.min(e.minor * k, reach);
+  const clipped = e.unbounded || e.major * k > reach;
+  // Model angles are counter-clockwise with +y up; on screen y runs down.
+  const ux = Math.cos(e.angle), uy = -Math.sin(e.angle);
+  const vx = -uy, vy = ux;
+  ctx.strokeStyle = colour;
+  ctx.fillStyle = colour;
+  ctx.lineWidth = 2;
+  ctx.setLineDash(dash);
+  ctx.beginPath();
+  if (a > 0 || b > 0) {
+    const n = 48;
+    for (let i = 0; i <= n; i++) {
+      const s = (2 * Math.PI * i) / n;
+      const x = c.x + a * Math.cos(s) * ux + b * Math.sin(s) * vx;
+      const y = c.y + a * Math.cos(s) * uy + b * Math.sin(s) * vy;
+      if (i === 0) ctx.moveTo(x, y);
+      else ctx.lineTo(x, y);
+    }
+  }
+  ctx.stroke();
+  ctx.setLineDash([]);
+  // The label sits at the end of the major axis, or inside the panel's reach when that end is beyond it.
+  const d = Math.min(a, 60) + 6;
+  ctx.fillText(clipped ? `${name} → ∞` : name, c.x + d * ux + 4, c.y + d * uy - 8);
+}
+
+/** The 3RRR's rotation gauge: an arc of ± the platform's largest turn for the same joint step (radians), "→ ∞" at a type-2 singularity. */
+function drawGauge(ctx: Sketch, c: Vec2, turn: number, colour: string): void {
+  const sweep = Math.min(Number.isFinite(turn) ? turn : Math.PI, Math.PI);
+  ctx.lineWidth = 3;
+  ctx.strokeStyle = colour;
+  ctx.beginPath();
+  ctx.arc(c.x, c.y, GAUGE_PX, -Math.PI / 2 - sweep, -Math.PI / 2 + sweep);
+  ctx.stroke();
+  ctx.textAlign = 'center';
+  ctx.fillText(Number.isFinite(turn) ? 'φ̇' : 'φ̇ → ∞', c.x, c.y - GAUGE_PX - 9);
+  ctx.textAlign = 'left';
+}
+
+function drawArrow(ctx: Sketch, from: Vec2, to: Vec2, colour: string): void {
+  const dx = to.x - from.x;
+  const dy = to.y - from.y;
+  const n = Math.hypot(dx, dy);
+  ctx.strokeStyle = colour;
+  ctx.fillStyle = colour;
+  ctx.lineWidth = 3;
+  ctx.lineCap = 'round';
+  ctx.beginPath();
+  ctx.moveTo(from.x, from.y);
+  ctx.lineTo(to.x, to.y);
+  ctx.stroke();
+  if (n < 1) return;
+  const ux = dx / n, uy = dy / n;
+  const head = Math.min(12, n);
+  ctx.beginPath();
+  ctx.moveTo(to.x + ux * 2, to.y + uy * 2);
+  ctx.lineTo(to.x - ux * head - uy * head * 0.5, to.y - uy * head + ux * head * 0.5);
+  ctx.lineTo(to.x - ux * head + uy * head * 0.5, to.y - uy * head - ux * head * 0.5);
+  ctx.closePath();
+  ctx.fill();
+  ctx.fillText('F', to.x + 8, to.y);
+}
+
+/** The moment dial: a ring around G, the arc from its top to the handle (counter-clockwise positive), in quarter turns per ℓ. */
+function drawDial(ctx: Sketch, c: Vec2, turns: number, colour: string): void {
+  ctx.strokeStyle = colour;
+  ctx.lineWidth = 1;
+  ctx.setLineDash([2, 3]);
+  ctx.beginPath();
+  ctx.arc(c.x, c.y, DIAL_PX, 0, 2 * Math.PI);
+  ctx.stroke();
+  ctx.setLineDash([]);
+  ctx.lineWidth = 3;
+  const top = -Math.PI / 2;
+  const end = top - turns * (Math.PI / 4);
+  ctx.beginPath();
+  ctx.arc(c.x, c.y, DIAL_PX, Math.min(top, end), Math.max(top, end));
+  ctx.stroke();
+  ctx.fillText('M', c.x + DIAL_PX * Math.cos(end) + 8, c.y + DIAL_PX * Math.sin(end));
+}
+
+const wordsFor = (language: string): DexterityWords => (language === 'es' ? dexterityEs : dexterityEn);
+
+type SwitchKey = 'map' | 'velocity' | 'force' | 'load';
+const SWITCHES: readonly [SwitchKey, keyof DexterityWords][] = [['map', 'dexMap'], ['velocity', 'dexVelocity'], ['force', 'dexForce'], ['load', 'dexLoad']];
+
+/** The on/off switches in p1's legend (aria-pressed buttons; the open list lets pointers through, these take them). */
+function legendSwitches(deps: DexterityDeps, text: DexterityWords, set: (o: DexterityOptions) => void): { refresh: () => void } {
+  const row = document.createElement('li');
+  row.className = 'legend-switches';
+  const buttons = SWITCHES.map(([key, label]) => {
+    const b = document.createElement('button');
+    b.type = 'button';
+    b.className = 'legend-switch';
+    b.dataset.switch = key;
+    b.textContent = text[label];
+    b.addEventListener('click', () => {
+      const o = deps.options();
+      set({ ...o, [key]: !o[key] });
+    });
+    row.append(b);
+    return { key, b };
+  });
+  deps.legend.querySelector('ul')?.append(row);
+  return {
+    refresh: () => {
+      const o = deps.options();
+      for (const { key, b } of buttons) if (b.getAttribute('aria-pressed') !== String(o[key])) b.setAttribute('aria-pressed', String(o[key]));
+    },
+  };
+}
+
+/** The part's styles, added once with the part (so they stay out of the first load). */
+function addStyles(): void {
+  if (document.getElementById('dex-styles')) return;
+  const style = document.createElement('style');
+  style.id = 'dex-styles';
+  style.textContent = STYLES;
+  document.head.append(style);
+}
+
+const STYLES = `
+.panel canvas.dex-raster { inset: auto; left: 0; top: 0; transform-origin: 0 0; pointer-events: none; }
+.panel canvas.dex-raster[hidden], .dex-scale[hidden], .legend-note[hidden] { display: none; }
+.dex-scale {
+  position: absolute; right: 8px; top: 60px; display: flex; flex-direction: column; align-items: center; gap: 3px;
+  padding: 4px 6px; border: 1px solid #767f92; border-radius: 6px; background: rgb(255 255 255 / 0.92); color: var(--ink);
+  font-size: 12px; line-height: 1.1; pointer-events: none;
+}
+.dex-scale-title, .dex-scale-gci { font-weight: 600; white-space: nowrap; }
+.dex-scale-body { display: flex; gap: 4px; height: 96px; }
+.dex-scale-bar { position: relative; width: 12px; border: 1px solid #2a2f3a; }
+.dex-scale-marker { position: absolute; left: -5px; right: -5px; height: 0; border-top: 2px solid #fff; outline: 1px solid #2a2f3a; }
+.dex-scale-ticks { display: flex; flex-direction: column; justify-content: space-between; }
+.legend-switches { display: flex; flex-wrap: wrap; gap: 4px; padding: 4px 0 2px; pointer-events: auto; }
+.legend-switch { min-height: 32px; padding: 0 8px; border: 1px solid #767f92; border-radius: 6px; background: #fff; color: var(--ink); font: inherit; cursor: pointer; }
+.legend-switch[aria-pressed='true'] { background: #1f2a44; border-color: #1f2a44; color: #fff; }
+@media (pointer: coarse) { .legend-switch { min-height: 36px; } }
+.legend-note { max-width: 30em; color: #5a6275; }
+`;

@@ -1,0 +1,97 @@
+// One dexterity map job, pure and DOM-free so the worker and the main-thread fallback run the same code: the grid a request covers, its rows computed in bands by the core, and its colouring.
+import {
+  arcsBounds,
+  fiveBarDexterityMap,
+  fiveBarJointDexterityMap,
+  fiveBarWorkspace,
+  globalConditioningIndex,
+  OUTSIDE_WORKSPACE,
+  threeRRRDexterityMap,
+  threeRRRWorkspace,
+  type DexterityGrid,
+  type FiveBarGeometry,
+  type Sign,
+  type ThreeRRRGeometry,
+} from '../../core';
+import { VIRIDIS_TABLE } from './viridis';
+
+/** What a map shows: p1 of either robot (task space, working modes fixed; 3RRR at φ), or the five-bar's p2 (joint space, assembly mode fixed). */
+export type MapRequest =
+  | { kind: 'five-bar-task'; geometry: FiveBarGeometry; workingModes: readonly [Sign, Sign]; size: number }
+  | { kind: 'five-bar-joint'; geometry: FiveBarGeometry; assemblyMode: Sign; size: number }
+  | { kind: '3rrr-task'; geometry: ThreeRRRGeometry; workingModes: readonly [Sign, Sign, Sign]; phi: number; size: number };
+
+/**
+ * A computed map: 1/κ per cell (OUTSIDE_WORKSPACE outside), its RGBA image (row 0 at the top, yMax, as a canvas
+ * draws), the global conditioning index over the cells inside (task maps), and the compute time in ms.
+ */
+export type MapResult = { grid: DexterityGrid; values: Float32Array; rgba: Uint8ClampedArray; gci: number; ms: number };
+
+/** Opacity of the field over the grid: the grid lines still show through faintly. */
+const FIELD_ALPHA = 215;
+
+/** The rectangle a request covers, cells square, the longer side `size` cells; null when the workspace is empty. */
+export function mapGrid(request: MapRequest): DexterityGrid | null {
+  const size = Math.max(8, Math.min(1024, Math.round(request.size)));
+  if (request.kind === 'five-bar-joint') return { xMin: -Math.PI, xMax: Math.PI, yMin: -Math.PI, yMax: Math.PI, columns: size, rows: size };
+  const arcs = request.kind === 'five-bar-task' ? fiveBarWorkspace(request.geometry) : threeRRRWorkspace(request.geometry, request.phi);
+  const b = arcsBounds(arcs);
+  if (!b || !(b.xMax > b.xMin) || !(b.yMax > b.yMin)) return null;
+  const w = b.xMax - b.xMin;
+  const h = b.yMax - b.yMin;
+  const cell = Math.max(w, h) / (size - 2);
+  // One cell of margin each side, so the boundary is never cut by the image's edge.
+  const columns = Math.max(3, Math.ceil(w / cell) + 2);
+  const rows = Math.max(3, Math.ceil(h / cell) + 2);
+  const cx = (b.xMin + b.xMax) / 2;
+  const cy = (b.yMin + b.yMax) / 2;
+  return { xMin: cx - (columns * cell) / 2, xMax: cx + (columns * cell) / 2, yMin: cy - (rows * cell) / 2, yMax: cy + (rows * cell) / 2, columns, rows };
+}
+
+/** Fills rows [j0, j1) of `values` (the whole grid's array) by asking the core for that band of the grid. */
+export function computeRows(request: MapRequest, grid: DexterityGrid, values: Float32Array, j0: number, j1: number): void {
+  const dy = (grid.yMax - grid.yMin) / grid.rows;
+  const band: DexterityGrid = { ...grid, yMin: grid.yMin + j0 * dy, yMax: grid.yMin + j1 * dy, rows: j1 - j0 };
+  const out = values.subarray(j0 * grid.columns, j1 * grid.columns);
+  if (request.kind === 'five-bar-task') fiveBarDexterityMap(request.geometry, request.workingModes, band, out);
+  else if (request.kind === 'five-bar-joint') fiveBarJointDexterityMap(request.geometry, request.assemblyMode, band, out);
+  else threeRRRDexterityMap(request.geometry, request.phi, request.workingModes, band, out);
+}
+
+/** The RGBA image of a map: viridis of 1/κ, transparent outside; flipped so the image's top row is yMax. */
+export function colourise(values: Float32Array, grid: DexterityGrid, rgba: Uint8ClampedArray): void {
+  const { columns, rows } = grid;
+  for (let j = 0; j < rows; j++) {
+    let at = 4 * (rows - 1 - j) * columns;
+    for (let i = 0, k = j * columns; i < columns; i++, k++, at += 4) {
+      const v = values[k] as number;
+      if (v === OUTSIDE_WORKSPACE || !(v >= 0)) {
+        rgba[at + 3] = 0;
+        continue;
+      }
+      const c = 3 * Math.round(Math.min(1, v) * 255);
+      rgba[at] = VIRIDIS_TABLE[c] as number;
+      rgba[at + 1] = VIRIDIS_TABLE[c + 1] as number;
+      rgba[at + 2] = VIRIDIS_TABLE[c + 2] as number;
+      rgba[at + 3] = FIELD_ALPHA;
+    }
+  }
+}
+
+/** The finished result of a grid whose rows are all computed. */
+export function finishMap(grid: DexterityGrid, values: Float32Array, ms: number): MapResult {
+  const rgba = new Uint8ClampedArray(4 * grid.columns * grid.rows);
+  colourise(values, grid, rgba);
+  const gci = globalConditioningIndex(values, grid).index;
+  return { grid, values, rgba, gci, ms };
+}
+
+/** The whole job at once (the worker's way); null for an empty workspace. */
+export function computeMap(request: MapRequest): MapResult | null {
+  const start = performance.now();
+  const grid = mapGrid(request);
+  if (!grid) return null;
+  const values = new Float32Array(grid.columns * grid.rows);
+  computeRows(request, grid, values, 0, grid.rows);
+  return finishMap(grid, values, performance.now() - start);
+}

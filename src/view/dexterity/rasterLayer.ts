@@ -1,0 +1,58 @@
+// The dexterity map's raster under a panel's robot: one small canvas the size of the map's grid, placed and scaled by a CSS transform, so pan and zoom move it without redrawing and it is redrawn only when a new map arrives (issue 9's frame cost).
+import type { DexterityGrid } from '../../core';
+import type { CanvasPanel } from '../CanvasPanel';
+import type { MapResult } from './mapJob';
+
+export class RasterLayer {
+  readonly canvas: HTMLCanvasElement;
+  private grid: DexterityGrid | null = null;
+  private placed = '';
+
+  constructor(private readonly panel: CanvasPanel) {
+    const canvas = document.createElement('canvas');
+    canvas.className = 'dex-raster';
+    canvas.setAttribute('aria-hidden', 'true');
+    canvas.hidden = true;
+    this.canvas = canvas;
+    panel.addUnderlay(canvas);
+    panel.onViewChanged(() => {
+      this.place();
+    });
+  }
+
+  /** Draws a new map (its RGBA image) and places it. */
+  show(result: MapResult): void {
+    const { columns, rows } = result.grid;
+    const c = this.canvas;
+    if (c.width !== columns || c.height !== rows) {
+      c.width = columns;
+      c.height = rows;
+      c.style.width = `${String(columns)}px`;
+      c.style.height = `${String(rows)}px`;
+    }
+    c.getContext('2d')?.putImageData(new ImageData(result.rgba as Uint8ClampedArray<ArrayBuffer>, columns, rows), 0, 0);
+    c.dataset.columns = String(columns);
+    this.grid = result.grid;
+    this.placed = '';
+    this.place();
+  }
+
+  setVisible(visible: boolean): void {
+    if (this.canvas.hidden === !visible) return;
+    this.canvas.hidden = !visible;
+  }
+
+  /** The CSS transform taking the grid's pixels to the grid's model rectangle in the panel's current view. */
+  private place(): void {
+    const g = this.grid;
+    if (!g) return;
+    const t = this.panel.transform;
+    const corner = t.toView({ x: g.xMin, y: g.yMax });
+    const sx = ((g.xMax - g.xMin) / g.columns) * t.scale;
+    const sy = ((g.yMax - g.yMin) / g.rows) * t.scale;
+    const transform = `translate(${corner.x.toFixed(2)}px, ${corner.y.toFixed(2)}px) scale(${sx.toFixed(5)}, ${sy.toFixed(5)})`;
+    if (transform === this.placed) return;
+    this.placed = transform;
+    this.canvas.style.transform = transform;
+  }
+}
