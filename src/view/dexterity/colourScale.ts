@@ -53,7 +53,8 @@ export class ColourScale {
     if (v === this.shownGci) return;
     this.shownGci = v;
     const shown = gci === null ? '—' : this.format(gci, 2);
-    this.gciText.textContent = `GCI ${shown}`;
+    // Two lines ("GCI", the value) keep the scale narrow enough to sit beside the open legend on a phone.
+    this.gciText.textContent = `GCI\n${shown}`;
     this.marker.hidden = gci === null;
     if (gci !== null) this.marker.style.bottom = `${(100 * Math.min(1, Math.max(0, gci))).toFixed(1)}%`;
     this.element.setAttribute('aria-label', fill(this.text.dexScaleLabel, { gci: shown }));

@@ -333,10 +333,11 @@ function drawGauge(ctx: Sketch, c: Vec2, turn: number, colour: string): void {
   ctx.lineWidth = 3;
   ctx.strokeStyle = colour;
   ctx.beginPath();
-  ctx.arc(c.x, c.y, GAUGE_PX, -Math.PI / 2 - sweep, -Math.PI / 2 + sweep);
+  // Centred below G, where the moment dial's handle (which starts at the top) is least often.
+  ctx.arc(c.x, c.y, GAUGE_PX, Math.PI / 2 - sweep, Math.PI / 2 + sweep);
   ctx.stroke();
   ctx.textAlign = 'center';
-  ctx.fillText(Number.isFinite(turn) ? 'φ̇' : 'φ̇ → ∞', c.x, c.y - GAUGE_PX - 9);
+  ctx.fillText(Number.isFinite(turn) ? 'φ̇' : 'φ̇ → ∞', c.x, c.y + GAUGE_PX + 9);
   ctx.textAlign = 'left';
 }
 
@@ -430,7 +431,7 @@ const STYLES = `
   padding: 4px 6px; border: 1px solid #767f92; border-radius: 6px; background: rgb(255 255 255 / 0.92); color: var(--ink);
   font-size: 12px; line-height: 1.1; pointer-events: none;
 }
-.dex-scale-title, .dex-scale-gci { font-weight: 600; white-space: nowrap; }
+.dex-scale-title, .dex-scale-gci { font-weight: 600; white-space: pre; text-align: center; }
 .dex-scale-body { display: flex; gap: 4px; height: 96px; }
 .dex-scale-bar { position: relative; width: 12px; border: 1px solid #2a2f3a; }
 .dex-scale-marker { position: absolute; left: -5px; right: -5px; height: 0; border-top: 2px solid #fff; outline: 1px solid #2a2f3a; }

@@ -1,0 +1,140 @@
+// Issue 12's views in the browser: the dexterity map switches from the legend and round-trips through its link key, its scale is readable on a phone, the load arrow drags by touch, and κ, 1/κ, GCI and τ are never NaN.
+import { expect, test, type Page } from '@playwright/test';
+import { drag } from './support/gestures';
+import { handleCentre, readValue, watchConsole } from './support/lab';
+
+const lab = '.lab:not([hidden])';
+
+let errors: string[] = [];
+test.beforeEach(({ page }) => {
+  errors = watchConsole(page);
+});
+test.afterEach(() => {
+  expect(errors, 'console errors').toEqual([]);
+});
+
+/** Opens p1's legend and waits for the dexterity part to have added its switches (it loads in idle time). */
+async function openLegend(page: Page): Promise<void> {
+  await page.locator(`${lab} .panel-robot .legend-toggle`).click();
+  await expect(page.locator(`${lab} .legend-switch[data-switch="map"]`)).toBeVisible();
+}
+
+/** The query of the page's URL once the lab has written it (a drag's or a switch's state reaches the URL shortly after). */
+async function urlHas(page: Page, key: string, value: string | null): Promise<void> {
+  await expect.poll(() => new URL(page.url()).searchParams.get(key)).toBe(value);
+}
+
+test('the map switches on from the legend, survives a reload through dex=map, and switches off', async ({ page }) => {
+  await page.goto('./?robot=five-bar');
+  await openLegend(page);
+  const raster = page.locator(`${lab} .panel-robot canvas.dex-raster`);
+  const jointRaster = page.locator(`${lab} .panel-joint canvas.dex-raster`);
+  await expect(raster).toBeHidden();
+  const mapSwitch = page.locator(`${lab} .legend-switch[data-switch="map"]`);
+  await expect(mapSwitch).toHaveAttribute('aria-pressed', 'false');
+  await mapSwitch.click();
+  await expect(mapSwitch).toHaveAttribute('aria-pressed', 'true');
+  await expect(raster).toBeVisible();
+  await expect(jointRaster).toBeVisible();
+  // The exact map (256 cells along its longer side), computed off the main thread, and the index in its scale.
+  await expect(page.locator(`${lab} .panel-robot`)).toHaveAttribute('data-map-cells', /256/);
+  await expect(page.locator(`${lab} .panel-robot`)).toHaveAttribute('data-map-worker', 'true');
+  await expect(page.locator(`${lab} .dex-scale`)).toContainText(/GCI\s0\.\d\d/);
+  await urlHas(page, 'dex', 'map');
+
+  await page.reload();
+  await expect(raster).toBeVisible();
+  await openLegend(page);
+  await expect(mapSwitch).toHaveAttribute('aria-pressed', 'true');
+  await mapSwitch.click();
+  await expect(raster).toBeHidden();
+  await expect(page.locator(`${lab} .dex-scale`)).toBeHidden();
+  await urlHas(page, 'dex', null);
+});
+
+test('the 3RRR map at the current φ: its GCI is a finite index in (0, 1], the same in the readout and the scale', async ({ page }) => {
+  await page.goto('./?robot=3rrr&dex=map');
+  await expect(page.locator(`${lab} .panel-robot canvas.dex-raster`)).toBeVisible();
+  await expect(page.locator(`${lab} [data-param="gci"]`)).toHaveAttribute('data-value', /\d/);
+  const gci = await readValue(page, 'gci');
+  expect(gci).toBeGreaterThan(0);
+  expect(gci).toBeLessThanOrEqual(1);
+  await expect(page.locator(`${lab} .dex-scale-gci`)).toHaveText(`GCI\n${gci.toFixed(2)}`);
+  const kappa = await readValue(page, 'kappa');
+  expect(kappa).toBeGreaterThanOrEqual(1);
+  expect(await readValue(page, 'inverseKappa')).toBeCloseTo(1 / kappa, 12);
+});
+
+test('bad dex and load values get a notice and change nothing', async ({ page }) => {
+  await page.goto('./?robot=five-bar&dex=maps&load=1,x');
+  const notices = page.locator('.app-notices');
+  await expect(notices).toContainText('dex=maps');
+  await expect(notices).toContainText('load=1,x');
+  await expect(page.locator(`${lab} [data-param="kappa"]`)).toHaveAttribute('data-value', /\d/);
+  await expect(page.locator(`${lab} .panel-robot canvas.dex-raster`)).toBeHidden();
+  await expect(page.locator(`${lab} [data-param="tau1"]`)).toHaveText('—');
+});
+
+test('the legend and the colour scale are readable on the screen: 12 px text or larger, inside p1, not under the legend', async ({ page }) => {
+  await page.goto('./?robot=five-bar&dex=map');
+  await openLegend(page);
+  const panel = await page.locator(`${lab} .panel-robot`).boundingBox();
+  const scale = await page.locator(`${lab} .dex-scale`).boundingBox();
+  const legend = await page.locator(`${lab} .panel-robot .legend`).boundingBox();
+  expect(panel && scale && legend).toBeTruthy();
+  if (!panel || !scale || !legend) return;
+  expect(scale.x).toBeGreaterThanOrEqual(panel.x);
+  expect(scale.x + scale.width).toBeLessThanOrEqual(panel.x + panel.width);
+  expect(scale.y + scale.height).toBeLessThanOrEqual(panel.y + panel.height);
+  const overlap = Math.min(scale.x + scale.width, legend.x + legend.width) - Math.max(scale.x, legend.x) > 0 &&
+    Math.min(scale.y + scale.height, legend.y + legend.height) - Math.max(scale.y, legend.y) > 0;
+  expect(overlap, 'the open legend covers the colour scale').toBe(false);
+  for (const selector of ['.dex-scale-ticks span', '.dex-scale-gci', '.legend-switch', '.legend-list li span']) {
+    const sizes = await page.locator(`${lab} ${selector}`).evaluateAll((els) => els.map((e) => parseFloat(getComputedStyle(e).fontSize)));
+    expect(sizes.length, selector).toBeGreaterThan(0);
+    for (const size of sizes) expect(size, `${selector} font size`).toBeGreaterThanOrEqual(12);
+  }
+  for (const box of await page.locator(`${lab} .legend-switch`).evaluateAll((els) => els.map((e) => e.getBoundingClientRect().height))) {
+    expect(box, 'a switch is a comfortable target').toBeGreaterThanOrEqual(32);
+  }
+  await expect(page.locator(`${lab} .dex-scale-ticks`)).toHaveText('10.50');
+});
+
+test('the load arrow drags (by touch on a phone) and the motor torques follow, finite', async ({ page }) => {
+  await page.goto('./?robot=five-bar&load=0,-1');
+  await expect(page.locator(`${lab} [data-param="tau1"]`)).toHaveAttribute('data-value', /\d/);
+  const before = [await readValue(page, 'tau1'), await readValue(page, 'tau2')];
+  const at = await handleCentre(page, 'load F');
+  await drag(page, at, { x: at.x + 60, y: at.y + 10 });
+  await expect.poll(async () => readValue(page, 'tau1')).not.toBeCloseTo(before[0] ?? 0, 3);
+  const after = [await readValue(page, 'tau1'), await readValue(page, 'tau2')];
+  expect(after.every(Number.isFinite)).toBe(true);
+  // The force moved right: its x component is now positive, and the link says so once the finger lifts.
+  await expect.poll(() => Number(new URL(page.url()).searchParams.get('load')?.split(',')[0])).toBeGreaterThan(0.1);
+  // Keyboard: the handle is a tab stop with the same arrows as the others.
+  await page.locator(`${lab} [data-handle="load F"]`).focus();
+  const load = new URL(page.url()).searchParams.get('load') ?? '';
+  await page.keyboard.press('ArrowUp');
+  await expect.poll(() => new URL(page.url()).searchParams.get('load')).not.toBe(load);
+});
+
+test('the 3RRR moment dial drags and τ3 follows; a stretched five-bar chain (type 1) keeps τ finite and κ huge', async ({ page }) => {
+  await page.goto('./?robot=3rrr&load=0,0,0');
+  await expect(page.locator(`${lab} [data-param="tau3"]`)).toHaveAttribute('data-value', /\d/);
+  expect(await readValue(page, 'tau3')).toBe(0);
+  const dial = await handleCentre(page, 'load M');
+  await drag(page, dial, { x: dial.x - 30, y: dial.y + 20 });
+  await expect.poll(async () => Math.abs(await readValue(page, 'tau3'))).toBeGreaterThan(1e-6);
+  await expect.poll(() => Number(new URL(page.url()).searchParams.get('load')?.split(',')[2] ?? 'NaN')).toBeGreaterThan(0);
+
+  // Chain 1 stretched: P at L1 + L2 = 2.4 from A1 (to 1e-11).
+  await page.goto('./?robot=five-bar&mode=ik&x=1.2&y=2.07846096908&load=1,1');
+  await expect(page.locator(`${lab} [data-param="tau1"]`)).toHaveAttribute('data-value', /\d/);
+  const kappa = await page.locator(`${lab} [data-param="kappa"]`).getAttribute('data-value');
+  expect(kappa === 'Infinity' || Number(kappa) > 1e5, `κ = ${String(kappa)}`).toBe(true);
+  // The stretched chain holds the load along its line: its motor's torque goes to 0, the other's stays finite.
+  const tau2 = await readValue(page, 'tau2');
+  expect(Math.abs(await readValue(page, 'tau1'))).toBeLessThan(1e-3 * Math.abs(tau2));
+  expect(Math.abs(tau2)).toBeGreaterThan(0.1);
+  for (const text of await page.locator(`${lab} [data-param]`).allTextContents()) expect(text).not.toMatch(/NaN|Infinity|undefined/);
+});
