@@ -138,3 +138,18 @@ test('the 3RRR moment dial drags and τ3 follows; a stretched five-bar chain (ty
   expect(Math.abs(tau2)).toBeGreaterThan(0.1);
   for (const text of await page.locator(`${lab} [data-param]`).allTextContents()) expect(text).not.toMatch(/NaN|Infinity|undefined/);
 });
+
+test('where no worker can start (as in a sandboxed frame), the map is computed on the main thread in slices and still arrives exact', async ({ page }) => {
+  await page.addInitScript(() => {
+    // What an opaque-origin frame does: new Worker throws.
+    (window as unknown as { Worker: unknown }).Worker = function refused(): never {
+      throw new DOMException('workers are not allowed here', 'SecurityError');
+    };
+  });
+  await page.goto('./?robot=3rrr&dex=map');
+  const panel = page.locator(`${lab} .panel-robot`);
+  await expect(panel).toHaveAttribute('data-map-cells', /256/);
+  await expect(panel).toHaveAttribute('data-map-worker', 'false');
+  await expect(page.locator(`${lab} .panel-robot canvas.dex-raster`)).toBeVisible();
+  expect(await readValue(page, 'gci')).toBeGreaterThan(0);
+});

@@ -9,7 +9,7 @@ import { lazyPartUrl, loadPart } from './lazyParts';
 import type { ReadoutField } from './Readout';
 import { runWhenIdle } from './runWhenIdle';
 
-export type DexterityHost = Pick<DexterityDeps, 'robotPanel' | 'jointPanel' | 'legend' | 'language' | 'format' | 'source' | 'dragging' | 'onDrag'> & {
+export type DexterityHost = Pick<DexterityDeps, 'robotPanel' | 'jointPanel' | 'legend' | 'language' | 'format' | 'model' | 'dragging' | 'onDrag'> & {
   /** The lab's readout refresh. */
   refreshReadout: () => void;
   /** The lab's "state changed" (URL, undo). */
@@ -26,7 +26,7 @@ export class DexterityHook {
   };
 
   constructor(private readonly host: DexterityHost) {
-    this.withMoment = host.source().robot === '3rrr';
+    this.withMoment = host.model.robot === '3rrr';
     // κ, the GCI and the legend's switches come with the part, in idle time after the first frames.
     runWhenIdle([
       () => {

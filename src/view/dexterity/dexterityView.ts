@@ -49,6 +49,17 @@ export function characteristicLength(s: DexteritySource): number {
   return (g.a1 + g.b1 + g.a2 + g.b2 + g.a3 + g.b3) / 6;
 }
 
+/** The lab's current design, branches and posture (P / pose null while the loop is open). */
+export function sourceOf(m: DexterityDeps['model']): DexteritySource {
+  if (m.robot === 'five-bar') {
+    const p = m.model.posture;
+    const s = m.model.state;
+    return { robot: 'five-bar', geometry: s.geometry, workingModes: p.workingModes ?? s.workingModes, assemblyMode: p.assemblyMode ?? s.assemblyMode, theta: p.theta, P: p.closed ? p.P : null };
+  }
+  const p = m.model.posture;
+  return { robot: '3rrr', geometry: m.model.state.geometry, workingModes: p.workingModes ?? m.model.state.workingModes, phi: p.phi, theta: p.theta, pose: p.closed ? p.pose : null };
+}
+
 /** The gripper (P or G), or null while the loop is open. */
 const gripperOf = (s: DexteritySource): Vec2 | null => (s.robot === 'five-bar' ? s.P : s.pose);
 
@@ -68,6 +79,7 @@ const keyOf = (r: MapRequest): string => JSON.stringify({ ...r, size: 0 });
 
 export function createDexterityView(deps: DexterityDeps): DexterityView {
   const { robotPanel, jointPanel } = deps;
+  const source = (): DexteritySource => sourceOf(deps.model);
   const text = wordsFor(deps.language);
   const opt = deps.options;
   const layers: Record<MapTarget, RasterLayer | null> = { task: new RasterLayer(robotPanel), joint: jointPanel ? new RasterLayer(jointPanel) : null };
@@ -81,7 +93,7 @@ export function createDexterityView(deps: DexterityDeps): DexterityView {
   const refreshNote = (): void => {
     const o = opt();
     note.hidden = !(o.velocity || o.force || o.load);
-    const t = fill(text.dexScales, { l: deps.format(characteristicLength(deps.source()), 2) });
+    const t = fill(text.dexScales, { l: deps.format(characteristicLength(source()), 2) });
     if (note.textContent !== t) note.textContent = t;
   };
   const asked: Record<MapTarget, { key: string; size: number }> = { task: { key: '', size: 0 }, joint: { key: '', size: 0 } };
@@ -110,7 +122,7 @@ export function createDexterityView(deps: DexterityDeps): DexterityView {
   const refreshMaps = (): void => {
     const dragging = deps.dragging();
     const size = dragging ? DRAFT_SIZE : FINE_SIZE;
-    const wanted = requests(deps.source(), size);
+    const wanted = requests(source(), size);
     for (const target of ['task', 'joint'] as const) {
       const request = wanted[target];
       if (!request) continue;
@@ -149,20 +161,20 @@ export function createDexterityView(deps: DexterityDeps): DexterityView {
   };
   const switches = legendSwitches(deps, text, setOptions);
 
-  const ell = (): number => characteristicLength(deps.source());
+  const ell = (): number => characteristicLength(source());
   const loadHandle = deps.addHandle({
     name: 'load F',
     position: () => {
-      const s = deps.source();
+      const s = source();
       const p = gripperOf(s);
       if (!opt().load || !p) return { x: Number.NaN, y: Number.NaN };
       const k = FORCE_DRAWN * characteristicLength(s);
       return { x: p.x + k * opt().Fx, y: p.y + k * opt().Fy };
     },
-    role: () => (opt().load && gripperOf(deps.source()) ? 'drag' : 'inactive'),
+    role: () => (opt().load && gripperOf(source()) ? 'drag' : 'inactive'),
     hint: () => text.hintDragLoad,
     drag: (q) => {
-      const s = deps.source();
+      const s = source();
       const p = gripperOf(s);
       if (!p) return;
       const k = FORCE_DRAWN * characteristicLength(s);
@@ -175,22 +187,22 @@ export function createDexterityView(deps: DexterityDeps): DexterityView {
     dragState: deps.onDrag,
   });
   const momentHandles: { refresh: () => void }[] = [];
-  if (deps.source().robot === '3rrr') {
+  if (source().robot === '3rrr') {
     const dialAngle = (): number => Math.PI / 2 + (opt().M / ell()) * (Math.PI / 4);
     momentHandles.push(
       deps.addHandle({
         name: 'load M',
         position: () => {
-          const p = gripperOf(deps.source());
+          const p = gripperOf(source());
           if (!opt().load || !p) return { x: Number.NaN, y: Number.NaN };
           const r = DIAL_PX / robotPanel.transform.scale;
           const a = dialAngle();
           return { x: p.x + r * Math.cos(a), y: p.y + r * Math.sin(a) };
         },
-        role: () => (opt().load && gripperOf(deps.source()) ? 'drag' : 'inactive'),
+        role: () => (opt().load && gripperOf(source()) ? 'drag' : 'inactive'),
         hint: () => text.hintDragMoment,
         drag: (q) => {
-          const p = gripperOf(deps.source());
+          const p = gripperOf(source());
           if (!p || (q.x === p.x && q.y === p.y)) return;
           const turns = wrapAngle(Math.atan2(q.y - p.y, q.x - p.x) - Math.PI / 2) / (Math.PI / 4);
           setLoad(opt().Fx, opt().Fy, ell() * Math.max(-MOMENT_MAX, Math.min(MOMENT_MAX, turns)));
@@ -210,7 +222,7 @@ export function createDexterityView(deps: DexterityDeps): DexterityView {
   robotPanel.onViewChanged(refreshHandles);
 
   const kappa = (): number | null => {
-    const s = deps.source();
+    const s = source();
     try {
       if (s.robot === 'five-bar') return s.P ? fiveBarConditionNumber(s.geometry, s.theta[0], s.theta[1], s.P) : null;
       return s.pose ? threeRRRConditionNumber(s.geometry, s.theta, s.pose) : null;
@@ -220,7 +232,7 @@ export function createDexterityView(deps: DexterityDeps): DexterityView {
   };
 
   const torques = (): number[] | null => {
-    const s = deps.source();
+    const s = source();
     if (!opt().load) return null;
     try {
       if (s.robot === 'five-bar') return s.P ? fiveBarJointTorques(s.geometry, s.theta[0], s.theta[1], s.P, { Fx: opt().Fx, Fy: opt().Fy }).torques : null;
@@ -232,7 +244,7 @@ export function createDexterityView(deps: DexterityDeps): DexterityView {
 
   const drawOverlay = (ctx: Sketch, t: ViewTransform, w: number, h: number): void => {
     if (!opt().velocity && !opt().force && !opt().load) return;
-    const s = deps.source();
+    const s = source();
     const p = gripperOf(s);
     if (!p) return;
     const l = characteristicLength(s);
@@ -287,7 +299,7 @@ export function createDexterityView(deps: DexterityDeps): DexterityView {
   };
 
   function s3rrr(): boolean {
-    return deps.source().robot === '3rrr';
+    return source().robot === '3rrr';
   }
 }
 

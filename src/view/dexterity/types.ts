@@ -3,6 +3,8 @@ import type { FiveBarGeometry, Pose, Sign, ThreeRRRGeometry, Vec2 } from '../../
 import type { CanvasPanel, DrawLayer } from '../CanvasPanel';
 import type { HandleSpec } from '../Handle';
 import type { DexterityOptions } from '../../model/dexterityQuery';
+import type { FiveBarModel } from '../../model/FiveBarModel';
+import type { ThreeRRRModel } from '../../model/ThreeRRRModel';
 
 /** The lab's current design, branches and posture, as the part reads it (P / pose null while the loop is open). */
 export type DexteritySource =
@@ -25,7 +27,8 @@ export type DexterityDeps = {
   addHandle: (spec: HandleSpec) => { refresh: () => void };
   /** The worker script, or null to compute on the main thread. */
   workerUrl: string | null;
-  source: () => DexteritySource;
+  /** The lab's model (its posture and state are read through sourceOf, in the part). */
+  model: { robot: 'five-bar'; model: FiveBarModel } | { robot: '3rrr'; model: ThreeRRRModel };
   /** What is shown and the load, now (the page replaces its options on every change). */
   options: () => Readonly<DexterityOptions>;
   dragging: () => boolean;

@@ -81,12 +81,7 @@ export class FiveBarLab implements LabController {
       legend: robot.legend,
       language: options.locale,
       format: (v, digits) => formatFixedLocale(options.locale, v, digits),
-      source: () => {
-        const p = model.posture;
-        const s = model.state;
-        const workingModes = p.workingModes ?? s.workingModes;
-        return { robot: 'five-bar', geometry: s.geometry, workingModes, assemblyMode: p.assemblyMode ?? s.assemblyMode, theta: p.theta, P: p.closed ? p.P : null };
-      },
+      model: { robot: 'five-bar', model },
       dragging: () => this.dragging,
       onDrag,
       refreshReadout: () => {

@@ -80,11 +80,7 @@ export class ThreeRRRLab implements LabController {
       legend: robot.legend,
       language: options.locale,
       format: this.format,
-      source: () => {
-        const p = model.posture;
-        const workingModes = p.workingModes ?? model.state.workingModes;
-        return { robot: '3rrr', geometry: model.state.geometry, workingModes, phi: p.phi, theta: p.theta, pose: p.closed ? p.pose : null };
-      },
+      model: { robot: '3rrr', model },
       dragging: () => this.dragging,
       onDrag,
       refreshReadout: () => {
