@@ -1,0 +1,84 @@
+// The map job the worker and the main-thread fallback share: its grid holds the whole workspace with square cells, bands computed apart equal the whole map, and the image is viridis, flipped, transparent outside.
+import { describe, expect, test } from 'vitest';
+import {
+  arcsBounds,
+  fiveBarDexterityMap,
+  fiveBarWorkspace,
+  OUTSIDE_WORKSPACE,
+  threeRRRDexterityMap,
+  type DexterityGrid,
+} from '../../src/core';
+import { colourise, computeMap, computeRows, mapGrid, type MapRequest } from '../../src/view/dexterity/mapJob';
+import { VIRIDIS_STOPS, VIRIDIS_TABLE } from '../../src/view/dexterity/viridis';
+
+const fiveBar = { b: 1, L1: 1, L2: 1.4, L3: 1.4, L4: 1 };
+const threeRRR = { Qx: 2, Rx: 1, Ry: 1.75, h: 0.7, a1: 0.8, b1: 0.8, a2: 0.8, b2: 0.8, a3: 0.8, b3: 0.8 };
+const requests: MapRequest[] = [
+  { kind: 'five-bar-task', geometry: fiveBar, workingModes: [-1, 1], size: 64 },
+  { kind: 'five-bar-joint', geometry: fiveBar, assemblyMode: 1, size: 48 },
+  { kind: '3rrr-task', geometry: threeRRR, workingModes: [1, 1, 1], phi: 0.2, size: 64 },
+];
+
+describe('mapGrid', () => {
+  test('the five-bar task grid holds the workspace with a margin, square cells, 64 along the longer side', () => {
+    const grid = mapGrid(requests[0] as MapRequest) as DexterityGrid;
+    const b = arcsBounds(fiveBarWorkspace(fiveBar));
+    expect(b).not.toBeNull();
+    if (!b) return;
+    expect(grid.xMin).toBeLessThan(b.xMin);
+    expect(grid.xMax).toBeGreaterThan(b.xMax);
+    expect(grid.yMin).toBeLessThan(b.yMin);
+    expect(grid.yMax).toBeGreaterThan(b.yMax);
+    expect(Math.max(grid.columns, grid.rows)).toBeLessThanOrEqual(66);
+    expect((grid.xMax - grid.xMin) / grid.columns).toBeCloseTo((grid.yMax - grid.yMin) / grid.rows, 12);
+  });
+
+  test('an empty workspace gives no grid and no map', () => {
+    const far = { ...threeRRR, Qx: 20 };
+    const request: MapRequest = { kind: '3rrr-task', geometry: far, workingModes: [1, 1, 1], phi: 0, size: 32 };
+    expect(mapGrid(request)).toBeNull();
+    expect(computeMap(request)).toBeNull();
+  });
+});
+
+describe('computeRows', () => {
+  test.each(requests)('$kind: bands of rows equal the map computed at once', (request) => {
+    const grid = mapGrid(request) as DexterityGrid;
+    const banded = new Float32Array(grid.columns * grid.rows);
+    for (let j = 0; j < grid.rows; j += 7) computeRows(request, grid, banded, j, Math.min(grid.rows, j + 7));
+    const whole = request.kind === '3rrr-task' ? threeRRRDexterityMap(threeRRR, 0.2, [1, 1, 1], grid) : null;
+    const once = new Float32Array(grid.columns * grid.rows);
+    computeRows(request, grid, once, 0, grid.rows);
+    for (let k = 0; k < once.length; k++) expect(Math.abs((banded[k] as number) - (once[k] as number)), `cell ${String(k)}`).toBeLessThan(1e-6);
+    if (whole) for (let k = 0; k < once.length; k++) expect(Math.abs((whole[k] as number) - (once[k] as number))).toBeLessThan(1e-6);
+    expect(once.some((v) => v === OUTSIDE_WORKSPACE)).toBe(true);
+    expect(once.some((v) => v > 0.5)).toBe(true);
+  });
+
+  test('the task map is the core map of that grid, and its GCI is the mean of the cells inside', () => {
+    const result = computeMap(requests[0] as MapRequest);
+    expect(result).not.toBeNull();
+    if (!result) return;
+    const core = fiveBarDexterityMap(fiveBar, [-1, 1], result.grid);
+    expect([...result.values]).toEqual([...core]);
+    const inside = [...core].filter((v) => v >= 0);
+    expect(result.gci).toBeCloseTo(inside.reduce((a, b) => a + b, 0) / inside.length, 6);
+  });
+});
+
+describe('colourise', () => {
+  test('viridis by 1/κ, row 0 of the map (yMin) at the bottom of the image, transparent outside', () => {
+    const grid: DexterityGrid = { xMin: 0, xMax: 2, yMin: 0, yMax: 2, columns: 2, rows: 2 };
+    const values = new Float32Array([0, 1, OUTSIDE_WORKSPACE, 0.5]);
+    const rgba = new Uint8ClampedArray(16);
+    colourise(values, grid, rgba);
+    const hex = (i: number): string => `#${[0, 1, 2].map((c) => (rgba[4 * i + c] as number).toString(16).padStart(2, '0')).join('')}`;
+    // Image row 1 (bottom) is map row 0: 1/κ = 0 and 1, the ends of the map.
+    expect(hex(2)).toBe(VIRIDIS_STOPS[0]);
+    expect(hex(3)).toBe(VIRIDIS_STOPS[8]);
+    expect(rgba[4 * 2 + 3]).toBeGreaterThan(0);
+    // Image row 0 (top) is map row 1: outside (transparent), then the middle of the map.
+    expect(rgba[3]).toBe(0);
+    expect([rgba[4], rgba[5], rgba[6]]).toEqual([VIRIDIS_TABLE[3 * 128], VIRIDIS_TABLE[3 * 128 + 1], VIRIDIS_TABLE[3 * 128 + 2]]);
+  });
+});
