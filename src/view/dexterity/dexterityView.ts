@@ -106,6 +106,7 @@ export function createDexterityView(deps: DexterityDeps): DexterityView {
       scale.setGci(gci);
       deps.schedule(deps.refreshReadout);
     }
+    if (!result) layer?.clear();
     if (result && layer) {
       layer.show(result);
       // For tests and the benchmark: the resolution and cost of the map on screen.

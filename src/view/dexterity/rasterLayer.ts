@@ -37,6 +37,13 @@ export class RasterLayer {
     this.place();
   }
 
+  /** No map (the workspace is empty): nothing drawn, rather than the last design's map. */
+  clear(): void {
+    const c = this.canvas;
+    c.getContext('2d')?.clearRect(0, 0, c.width, c.height);
+    delete c.dataset.columns;
+  }
+
   setVisible(visible: boolean): void {
     if (this.canvas.hidden === !visible) return;
     this.canvas.hidden = !visible;
