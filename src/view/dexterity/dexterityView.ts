@@ -161,6 +161,8 @@ export function createDexterityView(deps: DexterityDeps): DexterityView {
     setOptions({ ...opt(), Fx, Fy, M });
   };
   const switches = legendSwitches(deps, text, setOptions);
+  // The scales' line under the switches.
+  deps.legend.querySelector('ul')?.append(note);
 
   const ell = (): number => characteristicLength(source());
   const loadHandle = deps.addHandle({
@@ -271,7 +273,7 @@ export function createDexterityView(deps: DexterityDeps): DexterityView {
       drawEllipse(ctx, at, e.velocity, VELOCITY_STEP * t.scale, reach, COLOUR.velocity, [], 'v');
       if (s.robot === '3rrr') drawGauge(ctx, at, rotation * VELOCITY_STEP, COLOUR.velocity);
     }
-    if (opt().force) drawEllipse(ctx, at, e.force, l * l * FORCE_DRAWN * t.scale, reach, COLOUR.force, [6, 4], 'F');
+    if (opt().force) drawEllipse(ctx, at, e.force, l * l * FORCE_DRAWN * t.scale, reach, COLOUR.force, [6, 4], 'f');
     if (opt().load) {
       const k = FORCE_DRAWN * l * t.scale;
       drawArrow(ctx, at, { x: at.x + k * opt().Fx, y: at.y - k * opt().Fy }, COLOUR.load);
