@@ -52,6 +52,20 @@ test('the map switches on from the legend, survives a reload through dex=map, an
   await urlHas(page, 'dex', null);
 });
 
+test('a switch is an undo step: Undo turns the map off again, Redo turns it on', async ({ page }) => {
+  await page.goto('./?robot=3rrr');
+  await openLegend(page);
+  const raster = page.locator(`${lab} .panel-robot canvas.dex-raster`);
+  await page.locator(`${lab} .legend-switch[data-switch="map"]`).click();
+  await expect(raster).toBeVisible();
+  await urlHas(page, 'dex', 'map');
+  await page.getByRole('button', { name: 'Undo' }).click();
+  await expect(raster).toBeHidden();
+  await expect(page.locator(`${lab} .legend-switch[data-switch="map"]`)).toHaveAttribute('aria-pressed', 'false');
+  await page.getByRole('button', { name: 'Redo' }).click();
+  await expect(raster).toBeVisible();
+});
+
 test('the 3RRR map at the current φ: its GCI is a finite index in (0, 1], the same in the readout and the scale', async ({ page }) => {
   await page.goto('./?robot=3rrr&dex=map');
   await expect(page.locator(`${lab} .panel-robot canvas.dex-raster`)).toBeVisible();

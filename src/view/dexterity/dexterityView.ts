@@ -124,7 +124,8 @@ export function createDexterityView(deps: DexterityDeps): DexterityView {
     for (const target of ['task', 'joint'] as const) {
       const request = wanted[target];
       if (!request) continue;
-      if (target === 'joint' && !opt().map) continue;
+      // p2's map only while it is shown (panels= may hide p2).
+      if (target === 'joint' && (!opt().map || !jointPanel || jointPanel.element.hidden)) continue;
       if (dragging && !opt().map) continue;
       const key = keyOf(request);
       const last = asked[target];
