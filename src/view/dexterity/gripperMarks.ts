@@ -3,7 +3,7 @@ import type { GainEllipse, Vec2 } from '../../core';
 import type { Sketch } from '../vectorSketch';
 
 /** Radius of the 3RRR moment dial and of the rotation gauge, CSS px. */
-export const DIAL_PX = 36;
+export const DIAL_PX = 50;
 const GAUGE_PX = 24;
 
 /**
@@ -49,7 +49,7 @@ export function drawGauge(ctx: Sketch, c: Vec2, turn: number, colour: string): v
   ctx.arc(c.x, c.y, GAUGE_PX, Math.PI / 2 - sweep, Math.PI / 2 + sweep);
   ctx.stroke();
   ctx.textAlign = 'center';
-  ctx.fillText(Number.isFinite(turn) ? 'φ̇' : 'φ̇ → ∞', c.x, c.y + GAUGE_PX + 9);
+  ctx.fillText(Number.isFinite(turn) ? 'φ̇' : 'φ̇ → ∞', c.x, c.y + GAUGE_PX + 14);
   ctx.textAlign = 'left';
 }
 
@@ -80,11 +80,14 @@ export function drawArrow(ctx: Sketch, from: Vec2, to: Vec2, colour: string): vo
 /** The moment dial: a ring around G, the arc from its top to the handle (counter-clockwise positive), in quarter turns per ℓ. */
 export function drawDial(ctx: Sketch, c: Vec2, turns: number, colour: string): void {
   ctx.strokeStyle = colour;
+  ctx.fillStyle = colour;
   ctx.lineWidth = 1;
-  ctx.setLineDash([2, 3]);
+  ctx.globalAlpha = 0.6;
+  ctx.setLineDash([2, 4]);
   ctx.beginPath();
   ctx.arc(c.x, c.y, DIAL_PX, 0, 2 * Math.PI);
   ctx.stroke();
+  ctx.globalAlpha = 1;
   ctx.setLineDash([]);
   ctx.lineWidth = 3;
   const top = -Math.PI / 2;
@@ -92,5 +95,12 @@ export function drawDial(ctx: Sketch, c: Vec2, turns: number, colour: string): v
   ctx.beginPath();
   ctx.arc(c.x, c.y, DIAL_PX, Math.min(top, end), Math.max(top, end));
   ctx.stroke();
-  ctx.fillText('M', c.x + DIAL_PX * Math.cos(end) + 8, c.y + DIAL_PX * Math.sin(end));
+  // The knob the "load M" handle sits on.
+  ctx.beginPath();
+  ctx.arc(c.x + DIAL_PX * Math.cos(end), c.y + DIAL_PX * Math.sin(end), 6, 0, 2 * Math.PI);
+  ctx.fill();
+  // Outside the ring, beyond the handle's disc.
+  ctx.textAlign = 'center';
+  ctx.fillText('M', c.x + (DIAL_PX + 26) * Math.cos(end), c.y + (DIAL_PX + 26) * Math.sin(end));
+  ctx.textAlign = 'left';
 }
