@@ -1,6 +1,6 @@
 // Issue 12's views in the browser: the dexterity map switches from the legend and round-trips through its link key, its scale is readable on a phone, the load arrow drags by touch, and κ, 1/κ, GCI and τ are never NaN.
 import { expect, test, type Page } from '@playwright/test';
-import { drag } from './support/gestures';
+import { drag, usesTouch, type Point } from './support/gestures';
 import { handleCentre, readValue, watchConsole } from './support/lab';
 
 const lab = '.lab:not([hidden])';
@@ -50,6 +50,40 @@ test('the map switches on from the legend, survives a reload through dex=map, an
   await expect(raster).toBeHidden();
   await expect(page.locator(`${lab} .dex-scale`)).toBeHidden();
   await urlHas(page, 'dex', null);
+});
+
+/** Presses at `from`, moves through `path` and holds (touch through CDP on touch devices); returns the release. */
+async function hold(page: Page, from: Point, path: readonly Point[]): Promise<() => Promise<void>> {
+  if (usesTouch()) {
+    const session = await page.context().newCDPSession(page);
+    await session.send('Input.dispatchTouchEvent', { type: 'touchStart', touchPoints: [{ x: from.x, y: from.y, id: 1 }] });
+    for (const p of path) await session.send('Input.dispatchTouchEvent', { type: 'touchMove', touchPoints: [{ x: p.x, y: p.y, id: 1 }] });
+    return async () => {
+      await session.send('Input.dispatchTouchEvent', { type: 'touchEnd', touchPoints: [] });
+      await session.detach();
+    };
+  }
+  await page.mouse.move(from.x, from.y);
+  await page.mouse.down();
+  for (const p of path) await page.mouse.move(p.x, p.y);
+  return async () => {
+    await page.mouse.up();
+  };
+}
+
+test('during a design drag the map is a 64-cell draft that follows the design; when the finger lifts it is exact (256)', async ({ page }) => {
+  await page.goto('./?robot=five-bar&dex=map');
+  const panel = page.locator(`${lab} .panel-robot`);
+  await expect(panel).toHaveAttribute('data-map-cells', /256/);
+  const gciBefore = await readValue(page, 'gci');
+  const b1 = await handleCentre(page, 'B1');
+  const path = Array.from({ length: 8 }, (_, i) => ({ x: b1.x - 4 * (i + 1), y: b1.y - 3 * (i + 1) }));
+  const release = await hold(page, b1, path);
+  await expect(panel).toHaveAttribute('data-map-cells', /^\d+x64$|^64x\d+$/);
+  await release();
+  await expect(panel).toHaveAttribute('data-map-cells', /256/);
+  // The stretched design has another index, and the readout has it.
+  await expect.poll(async () => readValue(page, 'gci')).not.toBeCloseTo(gciBefore, 4);
 });
 
 test('a switch is an undo step: Undo turns the map off again, Redo turns it on', async ({ page }) => {
