@@ -26,11 +26,11 @@ export function parseDexterityQuery(params: URLSearchParams, base: Readonly<Dext
   }
   const load = params.get('load');
   if (load !== null) {
-    if (load === 'off' || load === 'none') options.load = false;
+    if (load === 'off') options.load = false;
     else {
       const parts = load.split(',');
       const counts = withMoment ? [2, 3] : [2];
-      const parsed = parts.map((p, i) => parseNumber(['Fx', 'Fy', 'M'][i] ?? 'load', p, LOAD_RANGE));
+      const parsed = parts.map((p) => parseNumber('load', p, LOAD_RANGE));
       if (!counts.includes(parts.length) || parsed.some((p) => !p.ok)) {
         notices.push(notice('noticeLoad', { raw: load, form: withMoment ? 'Fx,Fy,M' : 'Fx,Fy', min: String(LOAD_RANGE.min), max: String(LOAD_RANGE.max) }));
       } else {
