@@ -1,5 +1,5 @@
 // Spanish message catalogue (es): the same keys as the English one; a missing key falls back to English and fails a unit test.
-import type { Catalogue } from './en';
+import type { Catalogue, DexterityWords } from './en';
 
 export const es: Partial<Catalogue> = {
   appTitle: 'm-PaRoLa',
@@ -154,4 +154,17 @@ export const es: Partial<Catalogue> = {
   noticeCsvTooManyRows: 'línea {line}: el archivo tiene más de {max} filas de valores',
   noticeCsvDecreasingS: 'línea {line}, columna s: {raw} es menor que la s anterior',
   noticePath: '{key}={raw} no es una trayectoria (como {example})',
+  noticeLoad: 'load={raw} debe ser {form} dentro de {min}…{max}, u off',
+};
+
+/** Issue 12's words (see dexterityEn). */
+export const dexterityEs: DexterityWords = {
+  dexMap: 'Mapa de destreza 1/κ',
+  dexVelocity: 'Elipse de velocidad',
+  dexForce: 'Elipse de fuerza',
+  dexLoad: 'Carga',
+  dexScaleLabel: 'Escala de color de 1/κ: 0 singular (oscuro) a 1 isótropo (amarillo); GCI {gci}',
+  dexScales: 'ℓ = {l}; velocidad: ‖δθ‖ = 0,25 rad; fuerza: ‖τ‖ ≤ ℓ; 1 unidad de fuerza = ℓ/2',
+  hintDragLoad: 'Arrastra para fijar la carga sobre la pinza',
+  hintDragMoment: 'Arrastra alrededor del dial para fijar el momento',
 };
