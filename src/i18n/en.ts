@@ -118,6 +118,7 @@ export const en = {
   sheetDone: '{key} set to {value}.',
   sheetRefused: 'Not applied: {reason}. Nothing changed.',
   threeRRRPresetSixReal: 'Symmetric, six real solutions',
+  threeRRRPresetCusp: 'Symmetric, next to a cusp',
   // Accessibility (issue 4 §5): legend, handle kinds, keyboard pan and zoom.
   legendTitle: 'Legend',
   legendBroken: 'broken bar: the loop cannot close',

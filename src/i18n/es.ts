@@ -115,6 +115,7 @@ export const es: Partial<Catalogue> = {
   threeRRRPresetDefault: 'Por defecto',
   announceThreeRRR: 'θ1 {t1}°, θ2 {t2}°, θ3 {t3}°, plataforma en ({x}; {y}), φ {phi}°, raíz {root}, modos de trabajo {wm}.',
   threeRRRPresetSixReal: 'Simétrico, seis soluciones reales',
+  threeRRRPresetCusp: 'Simétrico, junto a una cúspide',
   legendTitle: 'Leyenda',
   legendBroken: 'barra rota: el lazo no puede cerrarse',
   legendAid: 'ayuda de singularidad: rectas DA, EB, FC',

@@ -1,8 +1,10 @@
 // Follows the six forward roots of the 3RRR by continuity, so the chosen assembly mode never jumps to another by itself (issue 3 §2).
 //
 // Each root keeps a slot (its number and colour). After a change of θ or of the design the new roots are matched to the
-// slots: the chosen slot first, to the root nearest its previous φ in the complex plane, then the others greedily by
-// distance. A large change of θ is taken in steps of at most MAX_STEP so the matching stays local even in a fast drag.
+// slots: the chosen slot first, to the root nearest its predicted φ (complex plane) and G, then the others greedily by
+// distance. A change of θ is taken in steps of at most MAX_STEP, halved near close roots (issue 11 §3), so the matching
+// stays local even in a fast drag and around a cusp. G is part of the distance because with equal distal bars distinct
+// assemblies share φ along whole curves of the slice.
 // A link rebuilds the slots from the order it carries (threeRRRRootOrder.ts).
 import { FORWARD_FIELDS, FORWARD_STRIDE, threeRRRForwardInto, wrapAngle, type Complex, type ThreeRRRGeometry } from '../core';
 import { linkOrder } from './threeRRRRootOrder';
@@ -10,8 +12,12 @@ import type { TrackedRoot, Triple } from './threeRRRPosture';
 
 /** Largest step of any joint angle between two matchings (radians). */
 const MAX_STEP = Math.PI / 180;
-/** Cap on the steps of one change, so a pathological jump costs at most ~0.5 ms. */
-const MAX_STEPS = 240;
+/** Smallest step the ambiguity rule halves down to (radians): below it two roots coincide for the solver. */
+const MIN_STEP = 1e-7;
+/** Cap on the solves of one change, so a pathological jump costs at most a few ms; past it the rest is one step. */
+const MAX_SOLVES = 1500;
+/** A match is unambiguous when the nearest root is at most this fraction as far as the second nearest. */
+const AMBIGUITY = 0.25;
 
 /** Distance in the complex φ plane, with Re φ taken modulo 2π (φ = π and φ = −π are the same assembly). */
 export function phiDistance(a: Complex, b: Complex): number {
@@ -31,6 +37,12 @@ export class RootTracker {
   private readonly buffer = new Float64Array(6 * FORWARD_STRIDE);
   /** Last known φ of each slot (re, im), kept through degenerate steps. */
   private readonly slotPhi = new Float64Array(12);
+  /** Last known G of each slot (x, y). */
+  private readonly slotG = new Float64Array(12);
+  /** Change of each slot's (Re φ, Im φ, x, y) per radian of crank motion over the last step: the prediction. */
+  private readonly slotRate = new Float64Array(24);
+  /** Length over which G distances count like radians of φ (the largest platform or distal bar). */
+  private scale = 1;
   private count = 0;
   /** Whether slotPhi holds a previous solution to match against. */
   private hasSlots = false;
@@ -43,6 +55,7 @@ export class RootTracker {
    */
   reset(g: ThreeRRRGeometry, theta: Triple<number>, near: Complex, slotsInLinkOrder: readonly number[] | null = null): void {
     this.count = threeRRRForwardInto(g, theta[0], theta[1], theta[2], this.buffer);
+    this.scale = Math.max(g.h, g.b1, g.b2, g.b3);
     for (let s = 0; s < 6; s++) this.order[s] = s;
     if (slotsInLinkOrder && this.count === 6) {
       const phis: Complex[] = [];
@@ -60,27 +73,47 @@ export class RootTracker {
     this.turnedComplex = false;
   }
 
-  /** Re-solves after θ moved from `from` to `to` (or only the design changed, when they are equal), following every slot. */
+  /**
+   * Re-solves after θ moved from `from` to `to` (or only the design changed, when they are equal), following every slot.
+   * The steps are halved wherever the chosen root's match is ambiguous (threeRRRFollowRoot's rule): the root nearest its
+   * prediction must be at most a quarter as far as the second nearest, so each step stays well below the gap to the
+   * nearest other root and the chosen root cannot swap with a neighbour however close they come (around a cusp).
+   */
   follow(g: ThreeRRRGeometry, from: Triple<number>, to: Triple<number>): void {
     const d0 = wrapAngle(to[0] - from[0]);
     const d1 = wrapAngle(to[1] - from[1]);
     const d2 = wrapAngle(to[2] - from[2]);
+    this.scale = Math.max(g.h, g.b1, g.b2, g.b3);
     // Followed step by step, so a root that turns real and complex again within one change is caught too.
     let real = this.chosenRoot?.real === true;
     let turned = this.turnedComplex;
-    const steps = Math.min(MAX_STEPS, Math.max(1, Math.ceil(Math.max(Math.abs(d0), Math.abs(d1), Math.abs(d2)) / MAX_STEP)));
-    for (let k = 1; k <= steps; k++) {
-      const f = k / steps;
-      const t1 = k === steps ? to[0] : from[0] + d0 * f;
-      const t2 = k === steps ? to[1] : from[1] + d1 * f;
-      const t3 = k === steps ? to[2] : from[2] + d2 * f;
-      this.count = threeRRRForwardInto(g, t1, t2, t3, this.buffer);
+    const length = Math.max(Math.abs(d0), Math.abs(d1), Math.abs(d2));
+    const longest = length > 0 ? Math.min(1, MAX_STEP / length) : 1;
+    let done = 0;
+    let h = longest;
+    let solves = 0;
+    while (done < 1) {
+      const next = Math.min(1, done + h);
+      const last = next === 1;
+      this.count = threeRRRForwardInto(g, last ? to[0] : from[0] + d0 * next, last ? to[1] : from[1] + d1 * next, last ? to[2] : from[2] + d2 * next, this.buffer);
+      solves++;
+      const ds = (next - done) * length;
+      if (this.count > 0 && this.hasSlots && length > 0) {
+        // Past the budget, or where two roots truly coincide (no step makes the match unambiguous), the step is taken as is.
+        const ambiguous = this.ambiguity(ds) > AMBIGUITY;
+        if (ambiguous && solves < MAX_SOLVES && (h * length) / 2 >= MIN_STEP) {
+          h /= 2;
+          continue;
+        }
+      }
       if (this.count > 0) {
-        this.match();
+        this.match(ds);
         const nowReal = this.buffer[(this.order[this.chosen] as number) * FORWARD_STRIDE + FORWARD_FIELDS.real] === 1;
         turned = !nowReal && (real || turned);
         real = nowReal;
       }
+      done = next;
+      h = solves >= MAX_SOLVES ? 1 : Math.min(2 * h, longest);
     }
     this.publish();
     this.turnedComplex = this.chosenRoot !== null && turned;
@@ -90,11 +123,15 @@ export class RootTracker {
   snapshot(): () => void {
     const buffer = this.buffer.slice();
     const slotPhi = this.slotPhi.slice();
+    const slotG = this.slotG.slice();
+    const slotRate = this.slotRate.slice();
     const order = [...this.order];
     const { count, hasSlots, chosen, roots, turnedComplex } = this;
     return () => {
       this.buffer.set(buffer);
       this.slotPhi.set(slotPhi);
+      this.slotG.set(slotG);
+      this.slotRate.set(slotRate);
       order.forEach((o, s) => {
         this.order[s] = o;
       });
@@ -132,12 +169,29 @@ export class RootTracker {
     return best;
   }
 
-  /** Assigns the freshly solved roots in `buffer` to slots, the chosen slot first. */
-  private match(): void {
+  /**
+   * For the chosen slot: the distance from its prediction `ds` radians on to the nearest fresh root over the distance to
+   * the second nearest (0 = unambiguous, 1 = two roots equally near).
+   */
+  private ambiguity(ds: number): number {
+    let best = Infinity;
+    let second = Infinity;
+    for (let j = 0; j < 6; j++) {
+      const d = this.distanceTo(this.chosen, j, ds);
+      if (d < best) {
+        second = best;
+        best = d;
+      } else if (d < second) second = d;
+    }
+    return second > 0 ? best / second : 1;
+  }
+
+  /** Assigns the freshly solved roots in `buffer` to slots (predicted `ds` radians of crank motion on), the chosen slot first. */
+  private match(ds = 0): void {
     const order = this.order;
     if (!this.hasSlots) {
       for (let s = 0; s < 6; s++) order[s] = s;
-      this.recordSlots();
+      this.recordSlots(0);
       return;
     }
     for (let s = 0; s < 6; s++) order[s] = -1;
@@ -147,7 +201,7 @@ export class RootTracker {
       let bestDistance = Infinity;
       for (let j = 0; j < 6; j++) {
         if (taken[j]) continue;
-        const d = this.distanceTo(slot, j);
+        const d = this.distanceTo(slot, j, ds);
         if (d < bestDistance) {
           bestDistance = d;
           best = j;
@@ -166,7 +220,7 @@ export class RootTracker {
         if (order[s] !== -1) continue;
         for (let j = 0; j < 6; j++) {
           if (taken[j]) continue;
-          const d = this.distanceTo(s, j);
+          const d = this.distanceTo(s, j, ds);
           if (d < bestDistance) {
             bestDistance = d;
             bestSlot = s;
@@ -177,22 +231,44 @@ export class RootTracker {
       order[bestSlot] = bestRoot;
       taken[bestRoot] = true;
     }
-    this.recordSlots();
+    this.recordSlots(ds);
   }
 
-  private recordSlots(): void {
+  /** Stores each slot's root as the one to match against next, and its rate of change over a step of `ds` radians (0: no rate). */
+  private recordSlots(ds: number): void {
+    const rate = this.slotRate;
     for (let s = 0; s < 6; s++) {
       const o = (this.order[s] as number) * FORWARD_STRIDE;
-      this.slotPhi[2 * s] = this.buffer[o + FORWARD_FIELDS.phiRe] as number;
-      this.slotPhi[2 * s + 1] = this.buffer[o + FORWARD_FIELDS.phiIm] as number;
+      const re = this.buffer[o + FORWARD_FIELDS.phiRe] as number;
+      const im = this.buffer[o + FORWARD_FIELDS.phiIm] as number;
+      const x = this.buffer[o + FORWARD_FIELDS.x] as number;
+      const y = this.buffer[o + FORWARD_FIELDS.y] as number;
+      if (ds > 0 && this.hasSlots) {
+        rate[4 * s] = wrapAngle(re - (this.slotPhi[2 * s] as number)) / ds;
+        rate[4 * s + 1] = (im - (this.slotPhi[2 * s + 1] as number)) / ds;
+        rate[4 * s + 2] = (x - (this.slotG[2 * s] as number)) / ds;
+        rate[4 * s + 3] = (y - (this.slotG[2 * s + 1] as number)) / ds;
+      } else {
+        // A fresh solve or a change of design only: no motion to extrapolate.
+        rate.fill(0, 4 * s, 4 * s + 4);
+      }
+      this.slotPhi[2 * s] = re;
+      this.slotPhi[2 * s + 1] = im;
+      this.slotG[2 * s] = x;
+      this.slotG[2 * s + 1] = y;
     }
     this.hasSlots = true;
   }
 
-  private distanceTo(slot: number, j: number): number {
+  /** Distance of fresh root j from slot's prediction `ds` radians on, in the complex φ plane (Re φ modulo 2π) and in G. */
+  private distanceTo(slot: number, j: number, ds: number): number {
     const o = j * FORWARD_STRIDE;
-    const dRe = wrapAngle((this.buffer[o + FORWARD_FIELDS.phiRe] as number) - (this.slotPhi[2 * slot] as number));
-    return Math.hypot(dRe, (this.buffer[o + FORWARD_FIELDS.phiIm] as number) - (this.slotPhi[2 * slot + 1] as number));
+    const rate = this.slotRate;
+    const dRe = wrapAngle((this.buffer[o + FORWARD_FIELDS.phiRe] as number) - (this.slotPhi[2 * slot] as number) - (rate[4 * slot] as number) * ds);
+    const dIm = (this.buffer[o + FORWARD_FIELDS.phiIm] as number) - (this.slotPhi[2 * slot + 1] as number) - (rate[4 * slot + 1] as number) * ds;
+    const dx = (this.buffer[o + FORWARD_FIELDS.x] as number) - (this.slotG[2 * slot] as number) - (rate[4 * slot + 2] as number) * ds;
+    const dy = (this.buffer[o + FORWARD_FIELDS.y] as number) - (this.slotG[2 * slot + 1] as number) - (rate[4 * slot + 3] as number) * ds;
+    return Math.hypot(dRe, dIm, dx / this.scale, dy / this.scale);
   }
 
   /** Builds the slot records from the last solve: slot s is root order[s] of the buffer. */
@@ -201,7 +277,7 @@ export class RootTracker {
       this.roots = [];
       return;
     }
-    if (!this.hasSlots) this.recordSlots();
+    if (!this.hasSlots) this.recordSlots(0);
     const roots: TrackedRoot[] = [];
     for (let s = 0; s < 6; s++) {
       const o = (this.order[s] as number) * FORWARD_STRIDE;

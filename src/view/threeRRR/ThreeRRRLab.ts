@@ -96,7 +96,7 @@ export class ThreeRRRLab implements LabController {
   }
 
   get presets(): readonly { id: string; label: string }[] {
-    const labels: Record<string, string> = { default: this.text.threeRRRPresetDefault, 'six-real': this.text.threeRRRPresetSixReal };
+    const labels: Record<string, string> = { default: this.text.threeRRRPresetDefault, 'six-real': this.text.threeRRRPresetSixReal, cusp: this.text.threeRRRPresetCusp };
     return THREE_RRR_PRESETS.map((p) => ({ id: p.id, label: labels[p.id] ?? p.id }));
   }
 
