@@ -9,7 +9,7 @@ export default defineConfig({
   // The entry is inlined into index.html so the lab starts even in a sandboxed iframe (opaque origin); then dist/sw.js
   // precaches the whole build, so the lab works offline after one visit (README: Offline and installing).
   // Parts not needed to study the robot load on first use, as classic scripts (scripts/classicChunksPlugin.ts).
-  plugins: [classicChunksPlugin({ share: 'src/lazy/sharePart.ts', expression: 'src/lazy/expressionPart.ts', spanish: 'src/lazy/spanishPart.ts' }), inlineEntryPlugin(), serviceWorkerPlugin()],
+  plugins: [classicChunksPlugin({ share: 'src/lazy/sharePart.ts', expression: 'src/lazy/expressionPart.ts', spanish: 'src/lazy/spanishPart.ts', taskCurves: 'src/lazy/taskCurvesPart.ts', slice: 'src/lazy/slicePart.ts' }), inlineEntryPlugin(), serviceWorkerPlugin()],
   build: {
     target: 'es2022',
     outDir: 'dist',

@@ -118,6 +118,9 @@ export const en = {
   sheetDone: '{key} set to {value}.',
   sheetRefused: 'Not applied: {reason}. Nothing changed.',
   threeRRRPresetSixReal: 'Symmetric, six real solutions',
+  showSlice: 'Slice θ1θ2',
+  showComplexPlane: 'φ plane',
+  legendTaskCurvesShow: 'show singular curves (det A = 0)',
   threeRRRPresetCusp: 'Symmetric, next to a cusp',
   // Accessibility (issue 4 §5): legend, handle kinds, keyboard pan and zoom.
   legendTitle: 'Legend',

@@ -1,4 +1,4 @@
-// The 3RRR lab's URL schema: robot=3rrr, mode, the ten design keys, t1..t3, x, y, phi, phiIm (degrees), wm, roots; invalid values are refused one by one.
+// The 3RRR lab's URL schema: robot=3rrr, mode, the ten design keys, t1..t3, x, y, phi, phiIm (degrees), wm, roots, view (p2's view); invalid values are refused one by one.
 import { threeRRRForward, threeRRRInverseBranch, type Complex, type Pose, type Sign, type ThreeRRRGeometry } from '../core';
 import type { QueryResult } from './fiveBarQuery';
 import { LENGTH_RANGE, OFFSET_RANGE, POSITION_RANGE } from './limits';
@@ -10,7 +10,7 @@ import type { ThreeRRRInputs, TrackedRoot, Triple } from './threeRRRPosture';
 
 export const THREE_RRR_GEOMETRY_KEYS = ['Qx', 'Rx', 'Ry', 'h', 'a1', 'b1', 'a2', 'b2', 'a3', 'b3'] as const;
 /** Every key the 3RRR reads from a link (page options aside). */
-export const THREE_RRR_KEYS = ['mode', ...THREE_RRR_GEOMETRY_KEYS, 't1', 't2', 't3', 'x', 'y', 'phi', 'phiIm', 'wm', 'roots'] as const;
+export const THREE_RRR_KEYS = ['mode', ...THREE_RRR_GEOMETRY_KEYS, 't1', 't2', 't3', 'x', 'y', 'phi', 'phiIm', 'wm', 'roots', 'view'] as const;
 const OFFSET_KEYS: ReadonlySet<string> = new Set(['Qx', 'Rx', 'Ry']);
 const ANGLE_RANGE = { min: -360, max: 360 } as const;
 /**
@@ -166,4 +166,17 @@ export function threeRRRQuery(
     ['wm', formatSigns(workingModes)],
     ...(order !== '' ? [['roots', order] as const] : []),
   ]);
+}
+
+/** What p2 shows in forward mode: the complex φ plane or the joint-space slice (θ1, θ2) at θ3 (issue 11 §2). */
+export type P2View = 'complex' | 'slice';
+const P2_VIEWS: readonly P2View[] = ['complex', 'slice'];
+
+/** The `view` key: p2's view, or undefined (absent, or refused with a notice in `notices`). */
+export function parseP2View(params: URLSearchParams, notices: Notice[]): P2View | undefined {
+  const raw = params.get('view');
+  if (raw === null) return undefined;
+  if ((P2_VIEWS as readonly string[]).includes(raw)) return raw as P2View;
+  notices.push(notice('noticeChoice', { key: 'view', raw, choices: P2_VIEWS.join(', ') }));
+  return undefined;
 }

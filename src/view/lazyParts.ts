@@ -4,19 +4,29 @@ import lazyFiles from 'virtual:lazy-parts';
 import type * as ExpressionPart from '../lazy/expressionPart';
 import type * as SharePart from '../lazy/sharePart';
 import type * as SpanishPart from '../lazy/spanishPart';
+import type * as TaskCurvesPart from '../lazy/taskCurvesPart';
+import type * as SlicePart from '../lazy/slicePart';
 
 /** Every lazy part, by name: each one's exports. The entries are listed in vite.config.ts. */
 export interface LazyParts {
   share: typeof SharePart;
   expression: typeof ExpressionPart;
   spanish: typeof SpanishPart;
+  taskCurves: typeof TaskCurvesPart;
+  slice: typeof SlicePart;
 }
 
 type PartName = keyof LazyParts;
 
 // Folded away in a build (import.meta.env.DEV is false there), so the sources do not become module chunks.
 const devSources: { [K in PartName]: () => Promise<LazyParts[K]> } | null = import.meta.env.DEV
-  ? { share: () => import('../lazy/sharePart'), expression: () => import('../lazy/expressionPart'), spanish: () => import('../lazy/spanishPart') }
+  ? {
+      share: () => import('../lazy/sharePart'),
+      expression: () => import('../lazy/expressionPart'),
+      spanish: () => import('../lazy/spanishPart'),
+      taskCurves: () => import('../lazy/taskCurvesPart'),
+      slice: () => import('../lazy/slicePart'),
+    }
   : null;
 
 const loading = new Map<PartName, Promise<unknown>>();
@@ -39,6 +49,12 @@ function loadScript<K extends PartName>(name: K): Promise<LazyParts[K]> {
     };
     document.head.append(script);
   });
+}
+
+/** The URL of a built part's classic script (null in dev): the slice part also runs as a classic worker from it. */
+export function partUrl(name: PartName): string | null {
+  const file = lazyFiles[name];
+  return devSources || !file ? null : new URL(`./${file}`, document.baseURI).href;
 }
 
 /** The part's exports, loaded once; a failed load (offline before the first visit cached it) is retried next time. */

@@ -3,7 +3,7 @@ import type { Sign } from '../../core';
 import { fill, type Catalogue } from '../../i18n/en';
 import type { KinematicsMode, LabChange } from '../../model/labTypes';
 import { ThreeRRRModel } from '../../model/ThreeRRRModel';
-import { parseThreeRRRQuery, threeRRRQuery } from '../../model/threeRRRQuery';
+import { parseP2View, parseThreeRRRQuery, threeRRRQuery } from '../../model/threeRRRQuery';
 import type { Triple } from '../../model/threeRRRPosture';
 import { threeRRRUnreachable } from '../chainWords';
 import { setData } from '../domWrites';
@@ -17,6 +17,7 @@ import { Readout, type ReadoutField } from '../Readout';
 import { labLayout, showNotice } from '../labLayout';
 import { complexPlanePanel } from './complexPlanePanel';
 import { threeRRRRobotPanel } from './robotPanel';
+import { threeRRRSliceSwitch, type SliceSwitch } from './slicePanel';
 
 /** What the page gives a lab; the embedding options are optional so the lab also works on a bare page. */
 const signText = (s: Sign): string => (s === 1 ? '+' : '−');
@@ -28,6 +29,10 @@ export class ThreeRRRLab implements LabController {
   readonly element: HTMLElement;
   dragging = false;
   private readonly robotPanel;
+  private readonly taskCurves;
+  private readonly slice: SliceSwitch;
+  /** What the last cusp loop did, said while the cranks stay where it ended. */
+  private cuspNotice: { text: string; theta: readonly number[] } | null = null;
   private readonly complex;
   private readonly handles;
   private readonly rootHandles;
@@ -56,6 +61,8 @@ export class ThreeRRRLab implements LabController {
       this.dragging = active;
       // Names held back during the drag (root labels) catch up once it ends; undo records the drag as one step.
       if (!active) {
+        // The drag's end draws the exact type-2 curves (drafts only while it lasted).
+        this.taskCurves.update(false);
         requestFrame(this.refreshPosture);
         options.onStateChange();
       }
@@ -63,9 +70,21 @@ export class ThreeRRRLab implements LabController {
     const robot = threeRRRRobotPanel(model, text, { geometryLocked: () => options.geometryLocked, onDrag });
     this.robotPanel = robot.panel;
     this.handles = robot.handles;
+    this.taskCurves = robot.taskCurves;
     const complex = complexPlanePanel(model, text, this.format, () => this.dragging);
     this.complex = complex.panel;
     this.rootHandles = complex.handles;
+    this.slice = threeRRRSliceSwitch(model, text, complex.panel, {
+      language: options.locale.startsWith('es') ? 'es' : 'en',
+      onDrag,
+      onViewChange: () => {
+        options.onStateChange();
+      },
+      onCuspRun: (_run, message) => {
+        this.cuspNotice = { text: message, theta: [...model.state.theta] };
+        requestFrame(this.refreshPosture);
+      },
+    });
 
     this.selector = new ModeSelector('three-rrr-mode', text.kinematics, { fk: text.forward, ik: text.inverse }, (mode) => {
       model.setMode(mode);
@@ -125,7 +144,8 @@ export class ThreeRRRLab implements LabController {
     const p = m.posture;
     const s = m.state;
     const forward = { roots: m.roots, chosen: m.chosenRoot };
-    return threeRRRQuery(s, p.theta, { x: p.G.x, y: p.G.y, phi: p.phi }, p.workingModes ?? s.workingModes, forward);
+    const query = threeRRRQuery(s, p.theta, { x: p.G.x, y: p.G.y, phi: p.phi }, p.workingModes ?? s.workingModes, forward);
+    return this.slice.view === 'slice' ? `${query}&view=slice` : query;
   }
 
   checkpoint(): () => void {
@@ -134,6 +154,8 @@ export class ThreeRRRLab implements LabController {
 
   applyQuery(params: URLSearchParams): Notice[] {
     const { state, notices, slotsInLinkOrder } = parseThreeRRRQuery(params, this.model.state);
+    const view = parseP2View(params, notices);
+    if (view) this.slice.setView(view);
     const fixed = this.options.fixedMode;
     if (fixed && state.mode !== fixed) {
       if (params.has('mode')) notices.push(notice('noticeModeFixed', { raw: params.get('mode') ?? '', mode: fixed }));
@@ -227,6 +249,8 @@ export class ThreeRRRLab implements LabController {
       this.selector.refresh(this.model.state.mode);
       this.element.dataset.mode = this.model.state.mode;
     }
+    this.taskCurves.update(this.dragging);
+    this.slice.update();
     this.robotPanel.invalidateDynamic();
     this.complex.invalidateDynamic();
     requestFrame(this.refreshPosture);
@@ -264,6 +288,12 @@ export class ThreeRRRLab implements LabController {
     else if (m.singularityAid) {
       message = this.text.singularAid;
       info = true;
+    } else if (this.cuspNotice) {
+      const t = m.state.theta;
+      if (this.cuspNotice.theta.every((v, i) => v === t[i])) {
+        message = this.cuspNotice.text;
+        info = true;
+      } else this.cuspNotice = null;
     }
     showNotice(this.notice, this.robotPanel, message);
     this.notice.classList.toggle('notice-info', info);

@@ -9,6 +9,7 @@ import { AID_DASH, BROKEN_DASH, NO_DASH, palette } from '../palette';
 import type { Bounds, ViewTransform } from '../ViewTransform';
 import type { Sketch } from '../vectorSketch';
 import type { Catalogue } from '../../i18n/en';
+import { taskCurvesLayer, type TaskCurvesLayer } from './taskCurvesLayer';
 
 const DEG = Math.PI / 180;
 const mid = (a: Vec2, b: Vec2): Vec2 => ({ x: (a.x + b.x) / 2, y: (a.y + b.y) / 2 });
@@ -57,8 +58,9 @@ function label(ctx: Sketch, t: ViewTransform, p: Vec2, centre: Vec2, text: strin
   ctx.fillText(text, v.x + (15 * dx) / n, v.y + (15 * dy) / n);
 }
 
-export function threeRRRRobotPanel(model: ThreeRRRModel, text: Catalogue, options: RobotPanelOptions): { panel: CanvasPanel; handles: Handle[] } {
+export function threeRRRRobotPanel(model: ThreeRRRModel, text: Catalogue, options: RobotPanelOptions): { panel: CanvasPanel; handles: Handle[]; taskCurves: TaskCurvesLayer } {
   const handles: Handle[] = [];
+  let taskCurves: TaskCurvesLayer | null = null;
   const panel = new CanvasPanel({
     className: 'panel-robot',
     label: text.robotPanel,
@@ -71,6 +73,7 @@ export function threeRRRRobotPanel(model: ThreeRRRModel, text: Catalogue, option
     drawStatic: grid,
     // The base (triangle PQR and its labels) only moves with the design: the curves layer.
     drawCurves: (ctx, t) => {
+      taskCurves?.draw(ctx, t);
       const p = model.posture;
       strokeSegments(ctx, t, [[p.P, p.Q], [p.Q, p.R], [p.R, p.P]], palette.axis, 2, [4, 4]);
       ctx.setLineDash(NO_DASH);
@@ -213,8 +216,15 @@ export function threeRRRRobotPanel(model: ThreeRRRModel, text: Catalogue, option
     geometry('A', () => model.posture.A, (q) => model.moveA(q)),
   ];
   for (const spec of specs) handles.push(new Handle(panel, spec));
-  addLegend(panel, text, [{ kind: 'workspace' }, { kind: 'input' }, ...(options.geometryLocked() ? [] : [{ kind: 'geometry' } as const]), { kind: 'broken' }, { kind: 'aid' }]);
-  return { panel, handles };
+  const curves = taskCurvesLayer(model, panel);
+  taskCurves = curves;
+  const showCurves = { label: 'legendTaskCurvesShow', pressed: () => curves.shownInForward, set: curves.setShownInForward } as const;
+  addLegend(panel, text, [
+    { kind: 'workspace' },
+    { kind: 'singular', only: 'ik' },
+    { kind: 'singular', only: 'fk', toggle: showCurves },
+    { kind: 'input' }, ...(options.geometryLocked() ? [] : [{ kind: 'geometry' } as const]), { kind: 'broken' }, { kind: 'aid' }]);
+  return { panel, handles, taskCurves: curves };
 }
 
 function drawPlatform(ctx: Sketch, t: ViewTransform, A: Vec2, B: Vec2, C: Vec2, solid: boolean): void {

@@ -1,0 +1,528 @@
+// Lazy part: the 3RRR joint-space slice at the current θ3 (issue 11 §2–3) — computed in a worker (this same file run as a classic worker) or in ≤ 4 ms slices between frames, drawn as a count raster plus retained curves and cusps — and the "Go around the cusp" animation.
+//
+// A lazy part has its own copy of every module it imports, so everything page-wide (the panel, the frame scheduler,
+// the words) comes in through SliceViewDeps.
+import { threeRRRCuspLoop, threeRRRNearestCusp, type ThreeRRRCuspLoop } from '../core/threeRRRCuspLoop';
+import { threeRRRCuspsUnchecked, type ThreeRRRCusp } from '../core/threeRRRCusps';
+import { FORWARD_FIELDS, FORWARD_STRIDE, threeRRRForwardInto } from '../core/threeRRRForward';
+import { threeRRRJacobians } from '../core/threeRRRJacobian';
+import { threeRRRJointSingularCurves } from '../core/threeRRRJointSingular';
+import { realCountGridAngle } from '../core/threeRRRRealCount';
+import type { ThreeRRRGeometry } from '../core/threeRRR';
+import { wrapAngle } from '../core/vec';
+import { fill } from '../i18n/en';
+import { sliceWords, type SliceWords } from '../i18n/sliceWords';
+import type { ThreeRRRModel } from '../model/ThreeRRRModel';
+import type { CanvasPanel } from '../view/CanvasPanel';
+import { axisFont, inputHandles } from '../view/draw';
+import type { Handle } from '../view/Handle';
+import type { LegendItem } from '../view/Legend';
+import { NO_DASH, palette } from '../view/palette';
+import type { Sketch } from '../view/vectorSketch';
+import type { ViewTransform } from '../view/ViewTransform';
+
+const PI = Math.PI;
+/** The fine grid of the count raster, and the coarse one shown first. */
+export const SLICE_SIDE = 128;
+const COARSE_SIDE = 32;
+/** Time a main-thread slice may take between frames (ms), where no worker runs. */
+const SLICE_BUDGET_MS = 4;
+/** Region shades by real count 0, 2, 4, 6: lighter to darker, so the order also reads in grey; numbers say the count. */
+const SHADES: Record<number, [number, number, number]> = { 0: [255, 255, 255], 2: [222, 233, 247], 4: [176, 204, 236], 6: [120, 164, 222] };
+const ODD_SHADE: [number, number, number] = [236, 236, 236];
+
+export type SliceCounts = { n: number; counts: Uint8Array };
+export type SliceResult = SliceCounts & { curves: [number, number][][]; cusps: ThreeRRRCusp[] };
+type Request = { id: number; g: ThreeRRRGeometry; theta3: number };
+
+const buffer = new Float64Array(6 * FORWARD_STRIDE);
+
+/** Real forward solutions at the centres of rows [j0, j1) of the n × n grid (threeRRRRealCountGrid's layout), into `counts`. */
+function countRows(g: ThreeRRRGeometry, theta3: number, n: number, counts: Uint8Array, j0: number, j1: number): void {
+  for (let j = j0; j < j1; j++) {
+    const t2 = realCountGridAngle(n, j);
+    for (let i = 0; i < n; i++) {
+      const solved = threeRRRForwardInto(g, realCountGridAngle(n, i), t2, theta3, buffer);
+      let count = 0;
+      for (let k = 0; k < solved; k++) if (buffer[k * FORWARD_STRIDE + FORWARD_FIELDS.real] === 1) count++;
+      counts[j * n + i] = solved === 0 ? 0 : count;
+    }
+  }
+}
+
+function countGrid(g: ThreeRRRGeometry, theta3: number, n: number): SliceCounts {
+  const counts = new Uint8Array(n * n);
+  countRows(g, theta3, n, counts, 0, n);
+  return { n, counts };
+}
+
+/** The whole slice at once: counts, curves and cusps (the worker's job). */
+export function computeSlice(g: ThreeRRRGeometry, theta3: number): SliceResult {
+  return { ...countGrid(g, theta3, SLICE_SIDE), curves: threeRRRJointSingularCurves(g, theta3), cusps: threeRRRCuspsUnchecked(g, theta3) };
+}
+
+// Run as a classic worker (no document): answer each request with the coarse counts, then the whole slice.
+const workerScope = typeof document === 'undefined' && typeof self !== 'undefined' ? (self as unknown as { onmessage: unknown; postMessage: (m: unknown) => void }) : null;
+if (workerScope) {
+  workerScope.onmessage = (e: MessageEvent<Request>) => {
+    const { id, g, theta3 } = e.data;
+    try {
+      workerScope.postMessage({ id, coarse: countGrid(g, theta3, COARSE_SIDE) });
+      workerScope.postMessage({ id, slice: computeSlice(g, theta3) });
+    } catch {
+      workerScope.postMessage({ id, failed: true });
+    }
+  };
+}
+
+/** What the page lends the slice view. */
+export type SliceViewDeps = {
+  model: ThreeRRRModel;
+  /** The panel's element (the raster canvas goes into it) and its layers' invalidation. */
+  element: HTMLElement;
+  invalidateCurves: () => void;
+  invalidateDynamic: () => void;
+  /** The page's frame scheduler (one requestAnimationFrame loop for the page). */
+  requestFrame: (task: () => void) => void;
+  /** The classic script of this part, to run as a worker; null where there is none (dev). */
+  workerUrl: string | null;
+  /** Region labels may be placed only where the panel's corner controls are not. */
+  labelFont: () => string;
+};
+
+/** Connected regions of equal count (4-neighbours, wrapping: the slice is a torus) with the cell deepest inside each. */
+function regionLabels(s: SliceCounts): { i: number; j: number; count: number }[] {
+  const { n, counts } = s;
+  const region = new Int32Array(n * n).fill(-1);
+  const labels: { i: number; j: number; count: number }[] = [];
+  const queue = new Int32Array(n * n);
+  for (let start = 0; start < n * n; start++) {
+    if (region[start] !== -1) continue;
+    const count = counts[start] as number;
+    let head = 0, tail = 0;
+    queue[tail++] = start;
+    region[start] = labels.length;
+    let sumI = 0, sumJ = 0, size = 0;
+    const cells: number[] = [];
+    while (head < tail) {
+      const c = queue[head++] as number;
+      const i = c % n, j = (c - i) / n;
+      sumI += i;
+      sumJ += j;
+      size++;
+      cells.push(c);
+      for (const [di, dj] of [[1, 0], [-1, 0], [0, 1], [0, -1]] as const) {
+        const ni = i + di, nj = j + dj;
+        if (ni < 0 || nj < 0 || ni >= n || nj >= n) continue;
+        const m = nj * n + ni;
+        if (region[m] === -1 && counts[m] === count) {
+          region[m] = labels.length;
+          queue[tail++] = m;
+        }
+      }
+    }
+    // Small regions (thin horns) are left to the legend: a number there would hide the curves.
+    if (size < (n * n) / 400) {
+      labels.push({ i: -1, j: -1, count });
+      continue;
+    }
+    // The region's cell nearest its centroid, so the number sits inside even a curved region.
+    const ci = sumI / size, cj = sumJ / size;
+    let best = cells[0] as number, bestD = Infinity;
+    for (const c of cells) {
+      const i = c % n, j = (c - i) / n;
+      const d = (i - ci) ** 2 + (j - cj) ** 2;
+      if (d < bestD) {
+        bestD = d;
+        best = c;
+      }
+    }
+    labels.push({ i: best % n, j: Math.floor(best / n), count });
+  }
+  return labels.filter((l) => l.i >= 0);
+}
+
+export type SliceView = {
+  /** Draws the curves, cusps and region numbers (retained SVG, redrawn only with a new slice or view). */
+  drawCurves: (ctx: Sketch, t: ViewTransform) => void;
+  /** Draws the current (θ1, θ2). */
+  drawDynamic: (ctx: Sketch, t: ViewTransform) => void;
+  /** Moves the raster image after a pan or zoom. */
+  placeRaster: (t: ViewTransform) => void;
+  /** After a model change: recomputes the slice when the design or θ3 changed. */
+  update: () => void;
+  /** Runs the cusp loop; resolves with what happened, or null when there is no cusp with a loop. */
+  goAroundCusp: (onStep: () => void) => Promise<CuspRun | null>;
+  /** The state for tests: "coarse", "ready", and the slice's counts of curves and cusps. */
+  readonly status: string;
+  readonly cusps: readonly ThreeRRRCusp[];
+};
+
+export type CuspRun = {
+  loop: ThreeRRRCuspLoop;
+  startSlot: number;
+  endSlot: number;
+  startPhi: number;
+  endPhi: number;
+  allReal: boolean;
+  minType2: number;
+};
+
+export function createSliceView(deps: SliceViewDeps): SliceView {
+  const { model } = deps;
+  const raster = document.createElement('canvas');
+  raster.className = 'slice-raster';
+  raster.setAttribute('aria-hidden', 'true');
+  deps.element.querySelector('canvas')?.after(raster);
+  let shown: SliceCounts | null = null;
+  let curves: [number, number][][] = [];
+  let cusps: ThreeRRRCusp[] = [];
+  let labels: { i: number; j: number; count: number }[] = [];
+  let status = 'loading';
+  let key: { g: ThreeRRRGeometry; theta3: number } | null = null;
+  let nextId = 0;
+  let lastTransform: ViewTransform | null = null;
+
+  const paint = (s: SliceCounts): void => {
+    shown = s;
+    raster.width = s.n;
+    raster.height = s.n;
+    const ctx = raster.getContext('2d');
+    if (!ctx) return;
+    const image = ctx.createImageData(s.n, s.n);
+    for (let j = 0; j < s.n; j++) {
+      for (let i = 0; i < s.n; i++) {
+        const shade = SHADES[s.counts[j * s.n + i] as number] ?? ODD_SHADE;
+        // Row j grows upward in θ2; image rows grow downward.
+        const o = 4 * ((s.n - 1 - j) * s.n + i);
+        image.data[o] = shade[0];
+        image.data[o + 1] = shade[1];
+        image.data[o + 2] = shade[2];
+        image.data[o + 3] = 255;
+      }
+    }
+    ctx.putImageData(image, 0, 0);
+    labels = regionLabels(s);
+    if (lastTransform) placeRaster(lastTransform);
+  };
+  const placeRaster = (t: ViewTransform): void => {
+    lastTransform = t;
+    const a = t.toView({ x: -PI, y: PI });
+    const b = t.toView({ x: PI, y: -PI });
+    raster.style.left = `${a.x}px`;
+    raster.style.top = `${a.y}px`;
+    raster.style.width = `${b.x - a.x}px`;
+    raster.style.height = `${b.y - a.y}px`;
+  };
+  const publish = (s: SliceResult): void => {
+    paint(s);
+    curves = s.curves;
+    cusps = s.cusps;
+    status = 'ready';
+    deps.element.dataset.slice = `ready ${String(curves.length)} ${String(cusps.length)}`;
+    deps.invalidateCurves();
+  };
+
+  let worker: Worker | null = null;
+  if (deps.workerUrl && typeof Worker !== 'undefined') {
+    try {
+      worker = new Worker(deps.workerUrl);
+      worker.onmessage = (e: MessageEvent<{ id: number; coarse?: SliceCounts; slice?: SliceResult; failed?: boolean }>) => {
+        if (e.data.id !== nextId) return;
+        if (e.data.coarse && status !== 'ready') {
+          paint(e.data.coarse);
+          status = 'coarse';
+          deps.element.dataset.slice = 'coarse';
+        } else if (e.data.slice) publish(e.data.slice);
+        else if (e.data.failed) worker = null;
+      };
+      worker.onerror = () => {
+        // A worker that cannot run here (a blocked script): the main-thread slices take over.
+        worker = null;
+        key = null;
+        update();
+      };
+    } catch {
+      // A sandboxed frame refuses workers: computed in time slices below.
+      worker = null;
+    }
+  }
+
+  /** Main-thread route: the coarse grid, then the fine one row by row, ≤ SLICE_BUDGET_MS per frame, then curves and cusps. */
+  const sliced = (id: number, g: ThreeRRRGeometry, theta3: number): void => {
+    const fine = new Uint8Array(SLICE_SIDE * SLICE_SIDE);
+    let row = 0;
+    const step = (): void => {
+      if (id !== nextId) return;
+      const start = performance.now();
+      if (row === 0 && status !== 'coarse') {
+        paint(countGrid(g, theta3, COARSE_SIDE));
+        status = 'coarse';
+        deps.element.dataset.slice = 'coarse';
+        deps.invalidateCurves();
+      }
+      while (row < SLICE_SIDE && performance.now() - start < SLICE_BUDGET_MS) {
+        countRows(g, theta3, SLICE_SIDE, fine, row, row + 1);
+        row++;
+      }
+      if (row < SLICE_SIDE) {
+        setTimeout(() => deps.requestFrame(step), 0);
+        return;
+      }
+      // The traced curves are one call (their seeding is a grid of its own): left to its own task after the raster.
+      setTimeout(() => {
+        if (id !== nextId) return;
+        publish({ n: SLICE_SIDE, counts: fine, curves: threeRRRJointSingularCurves(g, theta3), cusps: threeRRRCuspsUnchecked(g, theta3) });
+      }, 0);
+    };
+    deps.requestFrame(step);
+  };
+
+  const update = (): void => {
+    const g = model.state.geometry;
+    const theta3 = model.posture.theta[2];
+    if (key && key.g === g && key.theta3 === theta3) return;
+    key = { g, theta3 };
+    const id = ++nextId;
+    status = status === 'ready' ? 'stale' : status;
+    if (worker) worker.postMessage({ id, g, theta3 });
+    else sliced(id, g, theta3);
+  };
+
+  const goAroundCusp = (onStep: () => void): Promise<CuspRun | null> => {
+    const g = model.state.geometry;
+    const [t1, t2, theta3] = model.posture.theta;
+    const cusp = threeRRRNearestCusp(g, theta3, t1, t2);
+    const loop = cusp ? threeRRRCuspLoop(g, theta3, cusp) : null;
+    if (!loop) return Promise.resolve(null);
+    const start = loop.points[0] as [number, number];
+    const root = model.chosenRoot;
+    // Not already at the loop's start on its outer solution: go there first (a fresh solve, nearest that solution).
+    const atStart = Math.hypot(wrapAngle(start[0] - t1), wrapAngle(start[1] - t2)) < 1e-9 && root?.real === true && Math.abs(root.phi.re - loop.startPhi) < 1e-6;
+    if (!atStart) model.apply({ theta: [start[0], start[1], theta3], rootPhi: { re: loop.startPhi, im: 0 } });
+    const startSlot = model.chosenSlot;
+    const startPhi = model.chosenRoot?.phi.re ?? NaN;
+    let allReal = true;
+    let minType2 = Infinity;
+    let k = 0;
+    // About 2.5 s whatever the loop's length: two or three vertices (≤ 0.5° each) a frame.
+    const perFrame = Math.max(1, Math.round(loop.points.length / 150));
+    return new Promise((resolve) => {
+      const frame = (): void => {
+        k = Math.min(loop.points.length - 1, k + perFrame);
+        const [a, b] = loop.points[k] as [number, number];
+        model.setTheta([a, b, theta3]);
+        const p = model.posture;
+        if (model.chosenRoot?.real !== true || !p.pose) allReal = false;
+        else minType2 = Math.min(minType2, Math.abs(threeRRRJacobians(g, p.theta, p.pose).type2));
+        onStep();
+        if (k < loop.points.length - 1) requestAnimationFrame(frame);
+        else resolve({ loop, startSlot, endSlot: model.chosenSlot, startPhi, endPhi: model.chosenRoot?.phi.re ?? NaN, allReal, minType2 });
+      };
+      requestAnimationFrame(frame);
+    });
+  };
+
+  return {
+    drawCurves: (ctx, t) => {
+      placeRaster(t);
+      if (shown) {
+        // Region numbers: the count of real solutions, so the shading is not told by colour alone.
+        ctx.font = deps.labelFont();
+        ctx.fillStyle = palette.text;
+        ctx.textAlign = 'center';
+        ctx.textBaseline = 'middle';
+        const n = shown.n;
+        for (const l of labels) {
+          const v = t.toView({ x: realCountGridAngle(n, l.i), y: realCountGridAngle(n, l.j) });
+          ctx.fillText(String(l.count), v.x, v.y);
+        }
+      }
+      ctx.lineWidth = 2;
+      ctx.strokeStyle = palette.singular;
+      ctx.setLineDash(NO_DASH);
+      ctx.beginPath();
+      for (const line of curves) {
+        line.forEach(([x, y], i) => {
+          const v = t.toView({ x, y });
+          if (i === 0) ctx.moveTo(v.x, v.y);
+          else ctx.lineTo(v.x, v.y);
+        });
+      }
+      ctx.stroke();
+      // Cusps: a black diamond with a white edge, drawn over the curves.
+      ctx.lineWidth = 1.5;
+      ctx.strokeStyle = '#ffffff';
+      ctx.fillStyle = '#000000';
+      for (const c of cusps) {
+        const v = t.toView({ x: c.theta1, y: c.theta2 });
+        ctx.beginPath();
+        ctx.moveTo(v.x, v.y - 7);
+        ctx.lineTo(v.x + 7, v.y);
+        ctx.lineTo(v.x, v.y + 7);
+        ctx.lineTo(v.x - 7, v.y);
+        ctx.closePath();
+        ctx.fill();
+        ctx.stroke();
+      }
+    },
+    drawDynamic: (ctx, t) => {
+      const [t1, t2] = model.posture.theta;
+      inputHandles(ctx, t, [{ x: t1, y: t2 }], 8);
+    },
+    placeRaster,
+    update,
+    goAroundCusp,
+    get status() {
+      return status;
+    },
+    get cusps() {
+      return cusps;
+    },
+  };
+}
+
+/** What the page lends the slice panel: its page-wide classes and scheduler, and its words. */
+export type SlicePanelDeps = {
+  model: ThreeRRRModel;
+  language: 'en' | 'es';
+  showComplexLabel: string;
+  resetLabel: string;
+  hintDrag: string;
+  CanvasPanel: typeof CanvasPanel;
+  Handle: typeof Handle;
+  addLegend: (panel: CanvasPanel, items: readonly LegendItem[]) => HTMLElement;
+  requestFrame: (task: () => void) => void;
+  workerUrl: string | null;
+  onDrag: (active: boolean) => void;
+  onShowComplex: () => void;
+  onCuspRun: (run: CuspRun | null, message: string) => void;
+};
+
+export type SliceParts = { element: HTMLElement; update: () => void };
+
+const DEG = PI / 180;
+const clampAngle = (a: number): number => Math.max(-PI, Math.min(PI, a));
+const formatDegrees = (r: number): string => (r / DEG).toFixed(1).replace('-', '−');
+
+function button(label: string, className: string, onClick: () => void): HTMLButtonElement {
+  const b = document.createElement('button');
+  b.type = 'button';
+  b.className = className;
+  b.textContent = label;
+  b.addEventListener('click', onClick);
+  return b;
+}
+
+/** The notice after the loop: what changed, and that the curves crossed belong to other solutions. */
+export function cuspRunMessage(words: SliceWords, run: CuspRun): string {
+  if (!run.allReal || run.startSlot === run.endSlot) return words.cuspLoopFailed;
+  return fill(words.cuspLoopDone, { from: String(run.startSlot + 1), to: String(run.endSlot + 1), phiFrom: formatDegrees(run.startPhi), phiTo: formatDegrees(run.endPhi) });
+}
+
+/** The slice panel of p2: the page's CanvasPanel with this part's drawing, the (θ1, θ2) handle, its legend and buttons. */
+export function createSlicePanel(deps: SlicePanelDeps): SliceParts {
+  const { model } = deps;
+  const words: SliceWords = sliceWords[deps.language];
+  const holder: { view: SliceView | null; handle: Handle | null } = { view: null, handle: null };
+  const panel = new deps.CanvasPanel({
+    className: 'panel-complex panel-slice',
+    label: words.slicePanel,
+    zoomable: true,
+    resetLabel: deps.resetLabel,
+    home: () => ({ xMin: -PI * 1.16, xMax: PI * 1.04, yMin: -PI * 1.12, yMax: PI * 1.04 }),
+    onViewChange: () => {
+      holder.handle?.refresh();
+    },
+    drawStatic: (ctx, t, w, h) => {
+      ctx.fillStyle = palette.background;
+      ctx.fillRect(0, 0, w, h);
+      const a = t.toView({ x: -PI, y: PI });
+      const b = t.toView({ x: PI, y: -PI });
+      ctx.fillStyle = palette.text;
+      ctx.font = axisFont();
+      ctx.textAlign = 'center';
+      ctx.textBaseline = 'top';
+      for (const v of [-180, -90, 0, 90, 180]) ctx.fillText(`${v}°`, t.toView({ x: v * DEG, y: 0 }).x, b.y + 3);
+      ctx.fillText('θ1', t.toView({ x: 135 * DEG, y: 0 }).x, b.y + 3);
+      ctx.textAlign = 'right';
+      ctx.textBaseline = 'middle';
+      for (const v of [-180, 0, 180]) ctx.fillText(`${v}°`, a.x - 3, t.toView({ x: 0, y: v * DEG }).y);
+      ctx.fillText('θ2', a.x - 3, t.toView({ x: 0, y: 90 * DEG }).y);
+    },
+    drawCurves: (ctx, t) => holder.view?.drawCurves(ctx, t),
+    drawDynamic: (ctx, t) => holder.view?.drawDynamic(ctx, t),
+  });
+  const view = createSliceView({
+    model,
+    element: panel.element,
+    invalidateCurves: () => {
+      panel.invalidateCurves();
+    },
+    invalidateDynamic: () => {
+      panel.invalidateDynamic();
+    },
+    requestFrame: deps.requestFrame,
+    workerUrl: deps.workerUrl,
+    labelFont: axisFont,
+  });
+  holder.view = view;
+  const handle = new deps.Handle(panel, {
+    name: 'θ1θ2',
+    position: () => ({ x: model.posture.theta[0], y: model.posture.theta[1] }),
+    role: () => (model.state.mode === 'fk' ? 'drag' : 'inactive'),
+    hint: () => deps.hintDrag,
+    drag: (q) => {
+      model.setTheta([clampAngle(q.x), clampAngle(q.y), model.state.theta[2]]);
+    },
+    nudge: (dx, dy, fine) => {
+      const d = (fine ? 0.1 : 1) * DEG;
+      const t = model.state.theta;
+      model.setTheta([t[0] + dx * d, t[1] + dy * d, t[2]]);
+    },
+    dragState: deps.onDrag,
+  });
+  holder.handle = handle;
+  const go = button(words.goAroundCusp, 'p2-switch cusp-go', () => {
+    if (go.disabled) return;
+    go.disabled = true;
+    const el = panel.element;
+    el.dataset.cuspRun = 'running';
+    void view.goAroundCusp(() => {
+      handle.refresh();
+    }).then((run) => {
+      go.disabled = false;
+      if (!run) {
+        el.dataset.cuspRun = 'none';
+        deps.onCuspRun(null, words.noCuspLoop);
+        return;
+      }
+      Object.assign(el.dataset, {
+        cuspRun: 'done',
+        cuspStartRoot: String(run.startSlot + 1),
+        cuspEndRoot: String(run.endSlot + 1),
+        cuspStartPhi: String(run.startPhi),
+        cuspEndPhi: String(run.endPhi),
+        cuspAllReal: String(run.allReal),
+        cuspMinType2: String(run.minType2),
+      });
+      deps.onCuspRun(run, cuspRunMessage(words, run));
+    });
+  });
+  panel.element.append(button(deps.showComplexLabel, 'p2-switch', deps.onShowComplex), go);
+  deps.addLegend(panel, [
+    { kind: 'regions', label: words.legendRegions },
+    { kind: 'sliceCurve', label: words.legendSliceCurve },
+    { kind: 'cusp', label: words.legendCusp },
+    { kind: 'input', label: words.legendPoint },
+  ]);
+  view.update();
+  return {
+    element: panel.element,
+    update: () => {
+      view.update();
+      panel.invalidateDynamic();
+      handle.refresh();
+    },
+  };
+}

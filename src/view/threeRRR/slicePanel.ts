@@ -1,0 +1,85 @@
+// p2's switch in forward mode between the complex φ plane and the joint-space slice (θ1, θ2) at θ3 (issue 11 §2): the slice panel, its drawing and computing are the lazy part "slice", loaded on first show; the page lends it what is page-wide.
+import type { Catalogue } from '../../i18n/en';
+import type { ThreeRRRModel } from '../../model/ThreeRRRModel';
+import type { P2View } from '../../model/threeRRRQuery';
+import type { CuspRun, SliceParts } from '../../lazy/slicePart';
+import { CanvasPanel } from '../CanvasPanel';
+import { requestFrame } from '../frameScheduler';
+import { Handle } from '../Handle';
+import { loadPart, partUrl } from '../lazyParts';
+import { addLegend } from '../Legend';
+
+export type SliceSwitch = {
+  readonly view: P2View;
+  setView: (view: P2View) => void;
+  /** After every model change. */
+  update: () => void;
+};
+
+export type SliceHooks = {
+  language: 'en' | 'es';
+  onDrag: (active: boolean) => void;
+  /** The view changed (the URL holds it). */
+  onViewChange: () => void;
+  /** The cusp loop ended: the lab shows `message` in its notice. */
+  onCuspRun: (run: CuspRun | null, message: string) => void;
+};
+
+export function threeRRRSliceSwitch(model: ThreeRRRModel, text: Catalogue, complex: CanvasPanel, hooks: SliceHooks): SliceSwitch {
+  let view: P2View = 'complex';
+  let slice: SliceParts | null = null;
+  let loading = false;
+  const show = (): void => {
+    complex.element.hidden = view === 'slice' && slice !== null;
+    if (slice) slice.element.hidden = view !== 'slice';
+  };
+  const setView = (next: P2View): void => {
+    if (next === view || (complex.element.hidden && !slice)) return;
+    view = next;
+    show();
+    if (next === 'slice' && !slice && !loading) {
+      loading = true;
+      void loadPart('slice').then((part) => {
+        slice = part.createSlicePanel({
+          model,
+          language: hooks.language,
+          showComplexLabel: text.showComplexPlane,
+          resetLabel: text.resetView,
+          hintDrag: text.hintDragBoth,
+          CanvasPanel,
+          Handle,
+          addLegend: (panel, items) => addLegend(panel, text, items),
+          requestFrame,
+          workerUrl: partUrl('slice'),
+          onDrag: hooks.onDrag,
+          onShowComplex: () => {
+            setView('complex');
+          },
+          onCuspRun: hooks.onCuspRun,
+        });
+        complex.element.after(slice.element);
+        show();
+      });
+    }
+    slice?.update();
+    hooks.onViewChange();
+  };
+  const button = document.createElement('button');
+  button.type = 'button';
+  button.className = 'p2-switch';
+  button.textContent = text.showSlice;
+  button.addEventListener('click', () => {
+    setView('slice');
+  });
+  complex.element.append(button);
+
+  return {
+    get view() {
+      return view;
+    },
+    setView,
+    update: () => {
+      if (view === 'slice') slice?.update();
+    },
+  };
+}
