@@ -414,6 +414,31 @@ function button(label: string, className: string, onClick: () => void): HTMLButt
   return b;
 }
 
+const SVG = 'http://www.w3.org/2000/svg';
+
+/** A 28×14 legend sample drawn as the panel draws it: the four shades, a curve, a cusp. */
+function legendSample(kind: 'regions' | 'curve' | 'cusp'): SVGElement {
+  const el = (name: string, attrs: Record<string, string>): SVGElement => {
+    const e = document.createElementNS(SVG, name);
+    for (const [k, v] of Object.entries(attrs)) e.setAttribute(k, v);
+    return e;
+  };
+  const box = el('svg', { width: '28', height: '14', viewBox: '0 0 28 14', 'aria-hidden': 'true', focusable: 'false' });
+  if (kind === 'regions') {
+    [0, 2, 4, 6].forEach((count, i) => {
+      const [r, g, b] = SHADES[count] ?? ODD_SHADE;
+      box.append(el('rect', { x: String(i * 7), y: '1', width: '7', height: '12', fill: `rgb(${String(r)},${String(g)},${String(b)})`, stroke: '#767f92', 'stroke-width': '0.5' }));
+    });
+  } else if (kind === 'curve') box.append(el('line', { x1: '2', y1: '7', x2: '26', y2: '7', stroke: palette.singular, 'stroke-width': '2' }));
+  else box.append(el('path', { d: 'M14 1 L20 7 L14 13 L8 7 Z', fill: '#000000', stroke: '#ffffff', 'stroke-width': '1.2' }));
+  return box;
+}
+
+/** Styles only the slice panel needs, added with it (kept out of the first load's stylesheet). */
+const SLICE_CSS =
+  '.slice-raster{position:absolute;image-rendering:pixelated;pointer-events:none}' +
+  '.p2-switch.cusp-go{left:auto;right:6px}.p2-switch:disabled{opacity:.6;cursor:progress}.panel-slice[hidden]{display:none}';
+
 /** The notice after the loop: what changed, and that the curves crossed belong to other solutions. */
 export function cuspRunMessage(words: SliceWords, run: CuspRun): string {
   if (!run.allReal || run.startSlot === run.endSlot) return words.cuspLoopFailed;
@@ -424,6 +449,9 @@ export function cuspRunMessage(words: SliceWords, run: CuspRun): string {
 export function createSlicePanel(deps: SlicePanelDeps): SliceParts {
   const { model } = deps;
   const words: SliceWords = sliceWords[deps.language];
+  const style = document.createElement('style');
+  style.textContent = SLICE_CSS;
+  document.head.append(style);
   const holder: { view: SliceView | null; handle: Handle | null } = { view: null, handle: null };
   const panel = new deps.CanvasPanel({
     className: 'panel-complex panel-slice',
@@ -511,9 +539,9 @@ export function createSlicePanel(deps: SlicePanelDeps): SliceParts {
   });
   panel.element.append(button(deps.showComplexLabel, 'p2-switch', deps.onShowComplex), go);
   deps.addLegend(panel, [
-    { kind: 'regions', label: words.legendRegions },
-    { kind: 'sliceCurve', label: words.legendSliceCurve },
-    { kind: 'cusp', label: words.legendCusp },
+    { kind: 'input', label: words.legendRegions, sample: () => legendSample('regions') },
+    { kind: 'input', label: words.legendSliceCurve, sample: () => legendSample('curve') },
+    { kind: 'input', label: words.legendCusp, sample: () => legendSample('cusp') },
     { kind: 'input', label: words.legendPoint },
   ]);
   view.update();

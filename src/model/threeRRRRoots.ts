@@ -1,7 +1,7 @@
 // Follows the six forward roots of the 3RRR by continuity, so the chosen assembly mode never jumps to another by itself (issue 3 §2).
 //
 // Each root keeps a slot (its number and colour). After a change of θ or of the design the new roots are matched to the
-// slots: the chosen slot first, to the root nearest its predicted φ (complex plane) and G, then the others greedily by
+// slots: the chosen slot first, to the root nearest its previous φ (complex plane) and G, then the others greedily by
 // distance. A change of θ is taken in steps of at most MAX_STEP, halved near close roots (issue 11 §3), so the matching
 // stays local even in a fast drag and around a cusp. G is part of the distance because with equal distal bars distinct
 // assemblies share φ along whole curves of the slice.
@@ -39,8 +39,6 @@ export class RootTracker {
   private readonly slotPhi = new Float64Array(12);
   /** Last known G of each slot (x, y). */
   private readonly slotG = new Float64Array(12);
-  /** Change of each slot's (Re φ, Im φ, x, y) per radian of crank motion over the last step: the prediction. */
-  private readonly slotRate = new Float64Array(24);
   /** Length over which G distances count like radians of φ (the largest platform or distal bar). */
   private scale = 1;
   private count = 0;
@@ -76,7 +74,7 @@ export class RootTracker {
   /**
    * Re-solves after θ moved from `from` to `to` (or only the design changed, when they are equal), following every slot.
    * The steps are halved wherever the chosen root's match is ambiguous (threeRRRFollowRoot's rule): the root nearest its
-   * prediction must be at most a quarter as far as the second nearest, so each step stays well below the gap to the
+   * last one must be at most a quarter as far as the second nearest, so each step stays well below the gap to the
    * nearest other root and the chosen root cannot swap with a neighbour however close they come (around a cusp).
    */
   follow(g: ThreeRRRGeometry, from: Triple<number>, to: Triple<number>): void {
@@ -97,17 +95,16 @@ export class RootTracker {
       const last = next === 1;
       this.count = threeRRRForwardInto(g, last ? to[0] : from[0] + d0 * next, last ? to[1] : from[1] + d1 * next, last ? to[2] : from[2] + d2 * next, this.buffer);
       solves++;
-      const ds = (next - done) * length;
       if (this.count > 0 && this.hasSlots && length > 0) {
         // Past the budget, or where two roots truly coincide (no step makes the match unambiguous), the step is taken as is.
-        const ambiguous = this.ambiguity(ds) > AMBIGUITY;
+        const ambiguous = this.ambiguity() > AMBIGUITY;
         if (ambiguous && solves < MAX_SOLVES && (h * length) / 2 >= MIN_STEP) {
           h /= 2;
           continue;
         }
       }
       if (this.count > 0) {
-        this.match(ds);
+        this.match();
         const nowReal = this.buffer[(this.order[this.chosen] as number) * FORWARD_STRIDE + FORWARD_FIELDS.real] === 1;
         turned = !nowReal && (real || turned);
         real = nowReal;
@@ -124,14 +121,12 @@ export class RootTracker {
     const buffer = this.buffer.slice();
     const slotPhi = this.slotPhi.slice();
     const slotG = this.slotG.slice();
-    const slotRate = this.slotRate.slice();
     const order = [...this.order];
     const { count, hasSlots, chosen, roots, turnedComplex } = this;
     return () => {
       this.buffer.set(buffer);
       this.slotPhi.set(slotPhi);
       this.slotG.set(slotG);
-      this.slotRate.set(slotRate);
       order.forEach((o, s) => {
         this.order[s] = o;
       });
@@ -169,15 +164,12 @@ export class RootTracker {
     return best;
   }
 
-  /**
-   * For the chosen slot: the distance from its prediction `ds` radians on to the nearest fresh root over the distance to
-   * the second nearest (0 = unambiguous, 1 = two roots equally near).
-   */
-  private ambiguity(ds: number): number {
+  /** For the chosen slot: the distance to the nearest fresh root over that to the second nearest (0 = unambiguous, 1 = a tie). */
+  private ambiguity(): number {
     let best = Infinity;
     let second = Infinity;
     for (let j = 0; j < 6; j++) {
-      const d = this.distanceTo(this.chosen, j, ds);
+      const d = this.distanceTo(this.chosen, j);
       if (d < best) {
         second = best;
         best = d;
@@ -186,12 +178,12 @@ export class RootTracker {
     return second > 0 ? best / second : 1;
   }
 
-  /** Assigns the freshly solved roots in `buffer` to slots (predicted `ds` radians of crank motion on), the chosen slot first. */
-  private match(ds = 0): void {
+  /** Assigns the freshly solved roots in `buffer` to slots, the chosen slot first. */
+  private match(): void {
     const order = this.order;
     if (!this.hasSlots) {
       for (let s = 0; s < 6; s++) order[s] = s;
-      this.recordSlots(0);
+      this.recordSlots();
       return;
     }
     for (let s = 0; s < 6; s++) order[s] = -1;
@@ -201,7 +193,7 @@ export class RootTracker {
       let bestDistance = Infinity;
       for (let j = 0; j < 6; j++) {
         if (taken[j]) continue;
-        const d = this.distanceTo(slot, j, ds);
+        const d = this.distanceTo(slot, j);
         if (d < bestDistance) {
           bestDistance = d;
           best = j;
@@ -220,7 +212,7 @@ export class RootTracker {
         if (order[s] !== -1) continue;
         for (let j = 0; j < 6; j++) {
           if (taken[j]) continue;
-          const d = this.distanceTo(s, j, ds);
+          const d = this.distanceTo(s, j);
           if (d < bestDistance) {
             bestDistance = d;
             bestSlot = s;
@@ -231,44 +223,31 @@ export class RootTracker {
       order[bestSlot] = bestRoot;
       taken[bestRoot] = true;
     }
-    this.recordSlots(ds);
+    this.recordSlots();
   }
 
-  /** Stores each slot's root as the one to match against next, and its rate of change over a step of `ds` radians (0: no rate). */
-  private recordSlots(ds: number): void {
-    const rate = this.slotRate;
+  /** Stores each slot's root as the one to match against next. */
+  private recordSlots(): void {
     for (let s = 0; s < 6; s++) {
       const o = (this.order[s] as number) * FORWARD_STRIDE;
-      const re = this.buffer[o + FORWARD_FIELDS.phiRe] as number;
-      const im = this.buffer[o + FORWARD_FIELDS.phiIm] as number;
-      const x = this.buffer[o + FORWARD_FIELDS.x] as number;
-      const y = this.buffer[o + FORWARD_FIELDS.y] as number;
-      if (ds > 0 && this.hasSlots) {
-        rate[4 * s] = wrapAngle(re - (this.slotPhi[2 * s] as number)) / ds;
-        rate[4 * s + 1] = (im - (this.slotPhi[2 * s + 1] as number)) / ds;
-        rate[4 * s + 2] = (x - (this.slotG[2 * s] as number)) / ds;
-        rate[4 * s + 3] = (y - (this.slotG[2 * s + 1] as number)) / ds;
-      } else {
-        // A fresh solve or a change of design only: no motion to extrapolate.
-        rate.fill(0, 4 * s, 4 * s + 4);
-      }
-      this.slotPhi[2 * s] = re;
-      this.slotPhi[2 * s + 1] = im;
-      this.slotG[2 * s] = x;
-      this.slotG[2 * s + 1] = y;
+      this.slotPhi[2 * s] = this.buffer[o + FORWARD_FIELDS.phiRe] as number;
+      this.slotPhi[2 * s + 1] = this.buffer[o + FORWARD_FIELDS.phiIm] as number;
+      this.slotG[2 * s] = this.buffer[o + FORWARD_FIELDS.x] as number;
+      this.slotG[2 * s + 1] = this.buffer[o + FORWARD_FIELDS.y] as number;
     }
     this.hasSlots = true;
   }
 
-  /** Distance of fresh root j from slot's prediction `ds` radians on, in the complex φ plane (Re φ modulo 2π) and in G. */
-  private distanceTo(slot: number, j: number, ds: number): number {
+  /** Distance of fresh root j from slot's last root, in the complex φ plane (Re φ modulo 2π) and in G (over `scale`). */
+  private distanceTo(slot: number, j: number): number {
     const o = j * FORWARD_STRIDE;
-    const rate = this.slotRate;
-    const dRe = wrapAngle((this.buffer[o + FORWARD_FIELDS.phiRe] as number) - (this.slotPhi[2 * slot] as number) - (rate[4 * slot] as number) * ds);
-    const dIm = (this.buffer[o + FORWARD_FIELDS.phiIm] as number) - (this.slotPhi[2 * slot + 1] as number) - (rate[4 * slot + 1] as number) * ds;
-    const dx = (this.buffer[o + FORWARD_FIELDS.x] as number) - (this.slotG[2 * slot] as number) - (rate[4 * slot + 2] as number) * ds;
-    const dy = (this.buffer[o + FORWARD_FIELDS.y] as number) - (this.slotG[2 * slot + 1] as number) - (rate[4 * slot + 3] as number) * ds;
-    return Math.hypot(dRe, dIm, dx / this.scale, dy / this.scale);
+    const b = this.buffer;
+    return Math.hypot(
+      wrapAngle((b[o + FORWARD_FIELDS.phiRe] as number) - (this.slotPhi[2 * slot] as number)),
+      (b[o + FORWARD_FIELDS.phiIm] as number) - (this.slotPhi[2 * slot + 1] as number),
+      ((b[o + FORWARD_FIELDS.x] as number) - (this.slotG[2 * slot] as number)) / this.scale,
+      ((b[o + FORWARD_FIELDS.y] as number) - (this.slotG[2 * slot + 1] as number)) / this.scale,
+    );
   }
 
   /** Builds the slot records from the last solve: slot s is root order[s] of the buffer. */
@@ -277,7 +256,7 @@ export class RootTracker {
       this.roots = [];
       return;
     }
-    if (!this.hasSlots) this.recordSlots(0);
+    if (!this.hasSlots) this.recordSlots();
     const roots: TrackedRoot[] = [];
     for (let s = 0; s < 6; s++) {
       const o = (this.order[s] as number) * FORWARD_STRIDE;

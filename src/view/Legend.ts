@@ -4,14 +4,15 @@ import type { KinematicsMode } from '../model/labTypes';
 import type { CanvasPanel } from './CanvasPanel';
 import { AID_DASH, BROKEN_DASH, palette, SINGULAR_DASH } from './palette';
 
-export type LegendKind = 'workspace' | 'singular' | 'input' | 'geometry' | 'broken' | 'aid' | 'sliceCurve' | 'cusp' | 'regions';
+export type LegendKind = 'workspace' | 'singular' | 'input' | 'geometry' | 'broken' | 'aid';
 
 /** One row; `only` hides it in the other mode (CSS reads the lab's data-mode), e.g. p1's singular curves are drawn in inverse mode only. */
 export type LegendItem = {
   kind: LegendKind;
   only?: KinematicsMode;
-  /** Words of the row when they are not the catalogue's (a lazy part brings its own). */
+  /** Words and sample of the row when they are not the catalogue's (a lazy part brings its own). */
   label?: string;
+  sample?: () => SVGElement;
   /** The row is a switch (aria-pressed) that shows or hides what it names, e.g. the 3RRR's type-2 curves in forward mode. */
   toggle?: { label: keyof Catalogue; pressed: () => boolean; set: (on: boolean) => void };
 };
@@ -34,13 +35,6 @@ function sample(kind: LegendKind): SVGElement {
   else if (kind === 'singular') box.append(line(palette.singular, 2, SINGULAR_DASH));
   else if (kind === 'broken') box.append(line(palette.broken, 3, BROKEN_DASH));
   else if (kind === 'aid') box.append(line(palette.singularAid, 1.5, AID_DASH));
-  else if (kind === 'sliceCurve') box.append(line(palette.singular, 2, []));
-  else if (kind === 'cusp') box.append(svg('path', { d: 'M14 1 L20 7 L14 13 L8 7 Z', fill: '#000000', stroke: '#ffffff', 'stroke-width': '1.2' }));
-  else if (kind === 'regions') {
-    ['#ffffff', '#dee9f7', '#b0ccec', '#78a4de'].forEach((colour, i) => {
-      box.append(svg('rect', { x: String(i * 7), y: '1', width: '7', height: '12', fill: colour, stroke: '#767f92', 'stroke-width': '0.5' }));
-    });
-  }
   else if (kind === 'input') box.append(svg('circle', { cx: '14', cy: '7', r: '5.5', fill: palette.input, stroke: palette.inputEdge, 'stroke-width': '1.5' }));
   else box.append(svg('path', { d: 'M14 1 L20 7 L14 13 L8 7 Z', fill: palette.geometry, stroke: palette.geometryEdge, 'stroke-width': '1.2' }));
   return box;
@@ -90,7 +84,7 @@ export function addLegend(panel: CanvasPanel, text: Catalogue, items: readonly L
         button.setAttribute('aria-pressed', String(on));
       });
       row.append(button);
-    } else row.append(sample(item.kind), label);
+    } else row.append(item.sample?.() ?? sample(item.kind), label);
     list.append(row);
   }
   const show = (open: boolean): void => {

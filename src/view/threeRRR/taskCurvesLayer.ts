@@ -1,118 +1,43 @@
-// p1's type-2 singular curves of the 3RRR (issue 11 §1): where det A = 0 for the drawn φ and working modes, red dashed, computed by a lazy part and redrawn only when φ, the design or the working modes change.
-//
-// The curves live on p1's curves layer (retained SVG), never on the per-frame layer. While a drag changes φ or the design
-// they are recomputed at most every DRAFT_INTERVAL_MS (each solve is ~1 ms, the SVG rewrite is the dearer part on a
-// phone), and exactly once when the finger lifts.
-import type { Sign, ThreeRRRGeometry, Vec2 } from '../../core';
+// p1's hook for the 3RRR's type-2 singular curves (issue 11 §1): loads the lazy part taskCurves when they are first wanted (inverse mode, or the legend's switch in forward mode) and passes it every change.
 import type { ThreeRRRModel } from '../../model/ThreeRRRModel';
+import type { TaskCurves } from '../../lazy/taskCurvesPart';
 import type { CanvasPanel } from '../CanvasPanel';
-import { strokePolylines } from '../draw';
-import { loadPart, type LazyParts } from '../lazyParts';
-import { NO_DASH, palette, SINGULAR_DASH } from '../palette';
-import type { Sketch } from '../vectorSketch';
-import type { ViewTransform } from '../ViewTransform';
+import { loadPart } from '../lazyParts';
 
-const DRAFT_INTERVAL_MS = 120;
-
-type Key = { g: ThreeRRRGeometry; phi: number; wm: readonly Sign[] };
-
-export type TaskCurvesLayer = {
-  /** Draws the curves (on p1's curves layer). */
-  draw: (ctx: Sketch, t: ViewTransform) => void;
-  /** After every model change; `dragging` says whether a drag is in progress. */
-  update: (dragging: boolean) => void;
-  /** Shows or hides them in forward mode (the legend's switch); inverse mode always shows them. */
-  setShownInForward: (shown: boolean) => void;
-  readonly shownInForward: boolean;
-  /** How many polylines are drawn now (tests read it from the panel's data-task-curves). */
-  readonly count: number;
-};
+export type TaskCurvesLayer = Pick<TaskCurves, 'draw' | 'update' | 'setShownInForward'> & { readonly shownInForward: boolean };
 
 export function taskCurvesLayer(model: ThreeRRRModel, panel: CanvasPanel): TaskCurvesLayer {
-  let part: LazyParts['taskCurves'] | null = null;
+  let part: TaskCurves | null = null;
   let loading = false;
   let shownInForward = false;
-  let curves: Vec2[][] = [];
-  let key: Key | null = null;
-  let computedAt = -Infinity;
-
-  const wanted = (): boolean => model.state.mode === 'ik' || shownInForward;
-  /** φ and working modes of the drawn posture: the target in inverse mode, the chosen real root in forward mode. */
-  const current = (): Key | null => {
-    const p = model.posture;
-    if (model.state.mode === 'ik') return { g: model.state.geometry, phi: model.state.target.phi, wm: model.state.workingModes };
-    return p.pose && p.workingModes ? { g: model.state.geometry, phi: p.pose.phi, wm: p.workingModes } : null;
+  const ensure = (): void => {
+    if (part || loading || (model.state.mode !== 'ik' && !shownInForward)) return;
+    loading = true;
+    loadPart('taskCurves')
+      .then((p) => {
+        part = p.createTaskCurves(model, panel.element, () => {
+          panel.invalidateCurves();
+        });
+        part.setShownInForward(shownInForward);
+      })
+      .catch(() => {
+        // Offline before the part was cached: no curves this time; a later change tries again.
+        loading = false;
+      });
   };
-  const same = (a: Key | null, b: Key | null): boolean =>
-    a === b || (a !== null && b !== null && a.g === b.g && a.phi === b.phi && a.wm[0] === b.wm[0] && a.wm[1] === b.wm[1] && a.wm[2] === b.wm[2]);
-
-  const publish = (): void => {
-    panel.element.dataset.taskCurves = String(curves.length);
-    panel.invalidateCurves();
-  };
-  const recompute = (next: Key | null): void => {
-    key = next;
-    computedAt = performance.now();
-    const fresh = next && part ? part.threeRRRTaskSingularCurves(next.g, next.phi, [next.wm[0] ?? 1, next.wm[1] ?? 1, next.wm[2] ?? 1]) : [];
-    if (fresh.length === 0 && curves.length === 0) {
-      panel.element.dataset.taskCurves = '0';
-      return;
-    }
-    curves = fresh;
-    publish();
-  };
-
-  const update = (dragging: boolean): void => {
-    if (!wanted()) {
-      if (curves.length > 0 || key) {
-        curves = [];
-        key = null;
-        publish();
-      }
-      return;
-    }
-    if (!part) {
-      if (!loading) {
-        loading = true;
-        loadPart('taskCurves')
-          .then((loaded) => {
-            part = loaded;
-            loading = false;
-            update(false);
-          })
-          .catch(() => {
-            // Offline before the part was cached: no curves this time, a later change tries again.
-            loading = false;
-          });
-      }
-      return;
-    }
-    const next = current();
-    if (same(next, key)) return;
-    // Draft while dragging: at most one solve per interval; the drag's end calls update(false) and draws the exact curves.
-    if (dragging && performance.now() - computedAt < DRAFT_INTERVAL_MS) return;
-    recompute(next);
-  };
-
   return {
-    draw: (ctx, t) => {
-      if (curves.length === 0 || !wanted()) return;
-      ctx.lineWidth = 2;
-      ctx.strokeStyle = palette.singular;
-      ctx.setLineDash(SINGULAR_DASH);
-      strokePolylines(ctx, t, curves);
-      ctx.setLineDash(NO_DASH);
+    draw: (ctx, t) => part?.draw(ctx, t),
+    update: (dragging) => {
+      ensure();
+      part?.update(dragging);
     },
-    update,
     setShownInForward: (shown) => {
       shownInForward = shown;
-      update(false);
+      ensure();
+      part?.setShownInForward(shown);
     },
     get shownInForward() {
       return shownInForward;
-    },
-    get count() {
-      return curves.length;
     },
   };
 }
