@@ -437,12 +437,15 @@ function legendSample(kind: 'regions' | 'curve' | 'cusp'): SVGElement {
 /** Styles only the slice panel needs, added with it (kept out of the first load's stylesheet). */
 const SLICE_CSS =
   '.slice-raster{position:absolute;image-rendering:pixelated;pointer-events:none}' +
-  '.p2-switch.cusp-go{left:auto;right:6px}.p2-switch:disabled{opacity:.6;cursor:progress}.panel-slice[hidden]{display:none}';
+  '.p2-switch.cusp-go{left:auto;right:6px}.p2-switch:disabled{opacity:.6;cursor:progress}.panel-slice[hidden]{display:none}' +
+  // A phone's φ strip (2.5:1) would leave the square 150 px tall: the slice takes a little more of p1's height.
+  '@media (max-width:599px) and (min-height:641px){.panel-slice{aspect-ratio:1.6}}';
 
 /** The notice after the loop: what changed, and that the curves crossed belong to other solutions. */
 export function cuspRunMessage(words: SliceWords, run: CuspRun): string {
-  if (!run.allReal || run.startSlot === run.endSlot) return words.cuspLoopFailed;
-  return fill(words.cuspLoopDone, { from: String(run.startSlot + 1), to: String(run.endSlot + 1), phiFrom: formatDegrees(run.startPhi), phiTo: formatDegrees(run.endPhi) });
+  // The tracked root keeps its number (its slot follows it); what changed is which assembly it is: φ at the same θ.
+  if (!run.allReal || run.minType2 < 1e-3 || !(Math.abs(wrapAngle(run.endPhi - run.startPhi)) > 1e-3)) return words.cuspLoopFailed;
+  return fill(words.cuspLoopDone, { root: String(run.endSlot + 1), phiFrom: formatDegrees(run.startPhi), phiTo: formatDegrees(run.endPhi) });
 }
 
 /** The slice panel of p2: the page's CanvasPanel with this part's drawing, the (θ1, θ2) handle, its legend and buttons. */
@@ -458,7 +461,8 @@ export function createSlicePanel(deps: SlicePanelDeps): SliceParts {
     label: words.slicePanel,
     zoomable: true,
     resetLabel: deps.resetLabel,
-    home: () => ({ xMin: -PI * 1.16, xMax: PI * 1.04, yMin: -PI * 1.12, yMax: PI * 1.04 }),
+    // Room below the square for the tick labels and the two buttons.
+    home: () => ({ xMin: -PI * 1.16, xMax: PI * 1.04, yMin: -PI * 1.3, yMax: PI * 1.04 }),
     onViewChange: () => {
       holder.handle?.refresh();
     },

@@ -285,15 +285,13 @@ export class ThreeRRRLab implements LabController {
     if (p.reason === 'fk-complex') message = m.chosenTurnedComplex ? this.text.fkComplex : realCount === 0 ? this.text.fkNoReal : this.text.fkComplexChosen;
     else if (p.reason === 'fk-degenerate') message = this.text.fkDegenerate;
     else if (p.reason === 'ik-outside-workspace') message = fill(this.text.ikOutside3, { chains: this.unreachable(p.chainReaches) });
-    else if (m.singularityAid) {
+    else if (this.cuspNotice?.theta.every((v, i) => v === m.state.theta[i])) {
+      // Said while the cranks stay where the loop ended, before the singularity aid (the loop never met a singularity).
+      message = this.cuspNotice.text;
+      info = true;
+    } else if (m.singularityAid) {
       message = this.text.singularAid;
       info = true;
-    } else if (this.cuspNotice) {
-      const t = m.state.theta;
-      if (this.cuspNotice.theta.every((v, i) => v === t[i])) {
-        message = this.cuspNotice.text;
-        info = true;
-      } else this.cuspNotice = null;
     }
     showNotice(this.notice, this.robotPanel, message);
     this.notice.classList.toggle('notice-info', info);
