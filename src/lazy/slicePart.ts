@@ -224,21 +224,39 @@ export function createSliceView(deps: SliceViewDeps): SliceView {
   };
 
   let worker: Worker | null = null;
+  /** The request the worker is on (one at a time: a θ3 drag asks every frame, and only the latest matters). */
+  let inFlight = 0;
+  const ask = (): void => {
+    if (!worker || inFlight !== 0 || !key) return;
+    inFlight = nextId;
+    worker.postMessage({ id: nextId, g: key.g, theta3: key.theta3 });
+  };
   if (deps.workerUrl && typeof Worker !== 'undefined') {
     try {
       worker = new Worker(deps.workerUrl);
+      deps.element.dataset.sliceRoute = 'worker';
       worker.onmessage = (e: MessageEvent<{ id: number; coarse?: SliceCounts; slice?: SliceResult; failed?: boolean }>) => {
-        if (e.data.id !== nextId) return;
-        if (e.data.coarse && status !== 'ready') {
+        const current = e.data.id === nextId;
+        if (e.data.coarse) {
+          // A coarse picture of an older request still beats a stale fine one while θ3 is being dragged.
           paint(e.data.coarse);
-          status = 'coarse';
-          deps.element.dataset.slice = 'coarse';
-        } else if (e.data.slice) publish(e.data.slice);
+          if (current && status !== 'ready') {
+            status = 'coarse';
+            deps.element.dataset.slice = 'coarse';
+          }
+          deps.invalidateCurves();
+          return;
+        }
+        inFlight = 0;
+        if (e.data.slice && current) publish(e.data.slice);
         else if (e.data.failed) worker = null;
+        // The design or θ3 moved on meanwhile: ask again for the latest.
+        if (!current) ask();
       };
       worker.onerror = () => {
         // A worker that cannot run here (a blocked script): the main-thread slices take over.
         worker = null;
+        deps.element.dataset.sliceRoute = 'frames';
         key = null;
         update();
       };
@@ -247,6 +265,7 @@ export function createSliceView(deps: SliceViewDeps): SliceView {
       worker = null;
     }
   }
+  if (!worker) deps.element.dataset.sliceRoute = 'frames';
 
   /** Main-thread route: the coarse grid, then the fine one row by row, ≤ SLICE_BUDGET_MS per frame, then curves and cusps. */
   const sliced = (id: number, g: ThreeRRRGeometry, theta3: number): void => {
@@ -266,7 +285,9 @@ export function createSliceView(deps: SliceViewDeps): SliceView {
         row++;
       }
       if (row < SLICE_SIDE) {
-        setTimeout(() => deps.requestFrame(step), 0);
+        setTimeout(() => {
+          deps.requestFrame(step);
+        }, 0);
         return;
       }
       // The traced curves are one call (their seeding is a grid of its own): left to its own task after the raster.
@@ -285,7 +306,7 @@ export function createSliceView(deps: SliceViewDeps): SliceView {
     key = { g, theta3 };
     const id = ++nextId;
     status = status === 'ready' ? 'stale' : status;
-    if (worker) worker.postMessage({ id, g, theta3 });
+    if (worker) ask();
     else sliced(id, g, theta3);
   };
 
@@ -462,7 +483,7 @@ export function createSlicePanel(deps: SlicePanelDeps): SliceParts {
     zoomable: true,
     resetLabel: deps.resetLabel,
     // Room below the square for the tick labels and the two buttons.
-    home: () => ({ xMin: -PI * 1.16, xMax: PI * 1.04, yMin: -PI * 1.3, yMax: PI * 1.04 }),
+    home: () => ({ xMin: -PI * 1.16, xMax: PI * 1.04, yMin: -PI * 1.3, yMax: PI * 1.12 }),
     onViewChange: () => {
       holder.handle?.refresh();
     },

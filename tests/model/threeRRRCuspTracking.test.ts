@@ -64,15 +64,18 @@ describe('the model follows its root around a cusp', () => {
 
   test('the cusp preset opens inside the horn of a cusp with an 8° loop, on the loop’s start solution', () => {
     const preset = THREE_RRR_PRESETS.find((p) => p.id === 'cusp');
-    expect(preset).toBeDefined();
-    const s = preset!.state;
+    if (!preset) throw new Error('no cusp preset');
+    const s = preset.state;
     const theta3 = s.theta[2];
     const cusp = threeRRRCusps(s.geometry, theta3).find((c) => Math.hypot(wrapAngle(c.theta1 - s.theta[0]), wrapAngle(c.theta2 - s.theta[1])) < 10 * DEG);
-    expect(cusp).toBeDefined();
-    const loop = threeRRRCuspLoop(s.geometry, theta3, cusp!);
-    expect(loop?.radius).toBeCloseTo(8 * DEG, 12);
-    expect(Math.abs(wrapAngle(s.theta[0] - loop!.points[0]![0]))).toBeLessThan(1e-9);
-    expect(Math.abs(wrapAngle(s.theta[1] - loop!.points[0]![1]))).toBeLessThan(1e-9);
-    expect(Math.abs(wrapAngle(s.rootPhi.re - loop!.startPhi))).toBeLessThan(1e-6);
+    if (!cusp) throw new Error('no cusp within 10° of the preset');
+    const loop = threeRRRCuspLoop(s.geometry, theta3, cusp);
+    if (!loop) throw new Error('no loop around the cusp');
+    expect(loop.radius).toBeCloseTo(8 * DEG, 12);
+    const [start1, start2] = loop.points[0] as [number, number];
+    expect(Math.abs(wrapAngle(s.theta[0] - start1))).toBeLessThan(1e-9);
+    expect(Math.abs(wrapAngle(s.theta[1] - start2))).toBeLessThan(1e-9);
+    expect(Math.abs(wrapAngle(s.rootPhi.re - loop.startPhi))).toBeLessThan(1e-6);
+    expect(s.rootPhi.im).toBe(0);
   });
 });
