@@ -1,10 +1,11 @@
-// The 3RRR URL schema: serialise → parse round trips in both modes, φ choosing the forward root, and refused values with notices (the roots' numbers: threeRRRLinks.test.ts).
+// The 3RRR URL schema: serialise → parse round trips in both modes, φ choosing the forward root, and refused values with notices (the roots' numbers: threeRRRLinks.test.ts), and the view key.
 import { formatNotice } from '../../src/i18n';
 import { en } from '../../src/i18n/en';
 import { describe, expect, test } from 'vitest';
 import { threeRRRForward, wrapAngle } from '../../src/core';
 import { THREE_RRR_DEFAULT, ThreeRRRModel } from '../../src/model/ThreeRRRModel';
-import { parseThreeRRRQuery, threeRRRQuery } from '../../src/model/threeRRRQuery';
+import { notice, type Notice } from '../../src/model/notice';
+import { parseP2View, parseThreeRRRQuery, threeRRRQuery } from '../../src/model/threeRRRQuery';
 
 const DEG = Math.PI / 180;
 
@@ -152,5 +153,23 @@ describe('notices name only the values the link gave', () => {
     const text = notices.join('; ');
     expect(text).toContain('t1=180, t3=-90');
     expect(text).not.toContain('t2=');
+  });
+});
+
+describe('view: p2’s view in forward mode (issue 11)', () => {
+  test.each([
+    ['view=slice', 'slice'],
+    ['view=complex', 'complex'],
+    ['', undefined],
+  ] as const)('%s reads as %s with no notice', (query, view) => {
+    const notices: Notice[] = [];
+    expect(parseP2View(new URLSearchParams(query), notices)).toBe(view);
+    expect(notices).toEqual([]);
+  });
+
+  test.each(['plane', 'SLICE', ''])('view=%s is refused with a notice naming the choices', (raw) => {
+    const notices: Notice[] = [];
+    expect(parseP2View(new URLSearchParams({ view: raw }), notices)).toBeUndefined();
+    expect(notices).toEqual([notice('noticeChoice', { key: 'view', raw, choices: 'complex, slice' })]);
   });
 });
