@@ -1,8 +1,8 @@
 // The 3RRR's singularities in the browser (issue 11): p1's type-2 curves in inverse mode, p2's switch to the joint-space slice and its URL key, and the loop around a cusp that changes the assembly without a singularity, checked against the core.
 import { expect, test, type Page } from '@playwright/test';
 import { threeRRRForward, threeRRRJacobians, type ThreeRRRGeometry } from '../src/core';
-import { settle, tap } from './support/gestures';
-import { angleGap, rad, readValues, watchConsole } from './support/lab';
+import { drag, settle, tap } from './support/gestures';
+import { angleGap, handleCentre, rad, readValues, watchConsole } from './support/lab';
 
 const lab = '.lab:not([hidden])';
 const GEOMETRY_KEYS = ['Qx', 'Rx', 'Ry', 'h', 'a1', 'b1', 'a2', 'b2', 'a3', 'b3'] as const;
@@ -55,6 +55,24 @@ test('p2 switches to the slice and back; the view is in the URL (view=slice) and
   await page.goto('./?robot=3rrr&view=plane');
   await expect(page.locator('.app-notices')).toContainText('view=plane');
   await expect(page.locator(`${lab} .panel-complex:not(.panel-slice)`)).toBeVisible();
+  expect(errors).toEqual([]);
+});
+
+test('dragging the point of the slice turns both cranks, θ3 stays, and the robot follows a real forward solution', async ({ page }) => {
+  const errors = watchConsole(page);
+  await page.goto('./?robot=3rrr&view=slice');
+  await expect(page.locator(`${lab} .panel-slice`)).toHaveAttribute('data-slice', /^ready/, { timeout: 15_000 });
+  const before = await readValues(page, ['theta1', 'theta2', 'theta3']);
+  const from = await handleCentre(page, 'θ1θ2');
+  await drag(page, from, { x: from.x + 12, y: from.y + 10 }, 6);
+  const after = await readValues(page, ['theta1', 'theta2', 'theta3', 'x', 'y', 'phi']);
+  // Right in the panel is +θ1, down is −θ2.
+  expect(after.theta1).toBeGreaterThan(before.theta1 + 1);
+  expect(after.theta2).toBeLessThan(before.theta2 - 1);
+  expect(after.theta3).toBe(before.theta3);
+  const g: ThreeRRRGeometry = await readValues(page, GEOMETRY_KEYS);
+  const roots = threeRRRForward(g, [rad(after.theta1), rad(after.theta2), rad(after.theta3)]).filter((r) => r.real);
+  expect(Math.min(...roots.map((r) => Math.hypot(r.pose.x - after.x, r.pose.y - after.y) + rad(angleGap(r.pose.phi * (180 / Math.PI), after.phi))))).toBeLessThan(1e-8);
   expect(errors).toEqual([]);
 });
 

@@ -79,7 +79,8 @@ export function threeRRRSliceSwitch(model: ThreeRRRModel, text: Catalogue, compl
     },
     setView,
     update: () => {
-      if (view === 'slice') slice?.update();
+      // Hidden in inverse mode, where θ3 changes with every move of the platform: nothing to compute there.
+      if (view === 'slice' && model.state.mode === 'fk') slice?.update();
     },
   };
 }
