@@ -43,6 +43,8 @@ test('p2 switches to the slice and back; the view is in the URL (view=slice) and
   const slice = page.locator(`${lab} .panel-slice`);
   // The slice's regions are a raster of the count grid under retained curves; the default design's slice has curves.
   await expect(slice.locator('canvas.slice-raster')).toHaveAttribute('width', '128');
+  // Computed off the main thread here (a sandboxed frame, which refuses workers, computes it between frames).
+  await expect(slice).toHaveAttribute('data-slice-route', 'worker');
   expect(Number((await slice.getAttribute('data-slice'))?.split(' ')[1])).toBeGreaterThan(0);
 
   await page.reload();

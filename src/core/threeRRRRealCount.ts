@@ -41,9 +41,19 @@ function assertSide(n: number): void {
 export function realCountGrid(g: ThreeRRRGeometry, theta3: number, n: number): RealCountGrid {
   const m = memo;
   if (m && m.grid.n === n && m.theta3 === theta3 && sameGeometry(m.g, g)) return m.grid;
-  const counts = new Uint8Array(n * n);
-  const roots = new Float64Array(12 * n * n);
-  for (let j = 0; j < n; j++) {
+  const grid = { n, counts: new Uint8Array(n * n), roots: new Float64Array(12 * n * n) };
+  realCountGridRows(g, theta3, grid, 0, n);
+  realCountGridDone(g, theta3, grid);
+  return grid;
+}
+
+/**
+ * Solves rows [j0, j1) of `grid` (θ2 = angle(j)) in place: with realCountGridDone, a grid built a few rows at a time
+ * between frames (where no worker runs) is the one the curves and cusps of the slice then start from.
+ */
+export function realCountGridRows(g: ThreeRRRGeometry, theta3: number, grid: RealCountGrid, j0: number, j1: number): void {
+  const { n, counts, roots } = grid;
+  for (let j = j0; j < j1; j++) {
     const t2 = realCountGridAngle(n, j);
     for (let i = 0; i < n; i++) {
       const node = j * n + i;
@@ -64,9 +74,11 @@ export function realCountGrid(g: ThreeRRRGeometry, theta3: number, n: number): R
       counts[node] = count;
     }
   }
-  const grid = { n, counts, roots };
+}
+
+/** Records a grid whose every row realCountGridRows solved as this slice's (the one-entry memo). */
+export function realCountGridDone(g: ThreeRRRGeometry, theta3: number, grid: RealCountGrid): void {
   memo = { g: { ...g }, theta3, grid };
-  return grid;
 }
 
 /**

@@ -120,7 +120,7 @@ export const en = {
   threeRRRPresetSixReal: 'Symmetric, six real solutions',
   showSlice: 'Slice θ1θ2',
   showComplexPlane: 'φ plane',
-  legendTaskCurvesShow: 'show singular curves (det A = 0)',
+  legendTaskCurvesShow: 'show singular curves',
   threeRRRPresetCusp: 'Symmetric, next to a cusp',
   // Accessibility (issue 4 §5): legend, handle kinds, keyboard pan and zoom.
   legendTitle: 'Legend',

@@ -117,7 +117,7 @@ export const es: Partial<Catalogue> = {
   threeRRRPresetSixReal: 'Simétrico, seis soluciones reales',
   showSlice: 'Corte θ1θ2',
   showComplexPlane: 'Plano φ',
-  legendTaskCurvesShow: 'mostrar curvas singulares (det A = 0)',
+  legendTaskCurvesShow: 'mostrar curvas singulares',
   threeRRRPresetCusp: 'Simétrico, junto a una cúspide',
   legendTitle: 'Leyenda',
   legendBroken: 'barra rota: el lazo no puede cerrarse',

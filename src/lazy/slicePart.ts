@@ -7,10 +7,10 @@ import { threeRRRCuspsUnchecked, type ThreeRRRCusp } from '../core/threeRRRCusps
 import { FORWARD_FIELDS, FORWARD_STRIDE, threeRRRForwardInto } from '../core/threeRRRForward';
 import { threeRRRJacobians } from '../core/threeRRRJacobian';
 import { threeRRRJointSingularCurves } from '../core/threeRRRJointSingular';
-import { realCountGridAngle } from '../core/threeRRRRealCount';
+import { realCountGrid, realCountGridAngle, realCountGridDone, realCountGridRows, type RealCountGrid } from '../core/threeRRRRealCount';
 import type { ThreeRRRGeometry } from '../core/threeRRR';
 import { wrapAngle } from '../core/vec';
-import { fill } from '../i18n/en';
+import { fill, type Catalogue } from '../i18n/en';
 import { sliceWords, type SliceWords } from '../i18n/sliceWords';
 import type { ThreeRRRModel } from '../model/ThreeRRRModel';
 import type { CanvasPanel } from '../view/CanvasPanel';
@@ -37,29 +37,32 @@ type Request = { id: number; g: ThreeRRRGeometry; theta3: number };
 
 const buffer = new Float64Array(6 * FORWARD_STRIDE);
 
-/** Real forward solutions at the centres of rows [j0, j1) of the n × n grid (threeRRRRealCountGrid's layout), into `counts`. */
-function countRows(g: ThreeRRRGeometry, theta3: number, n: number, counts: Uint8Array, j0: number, j1: number): void {
-  for (let j = j0; j < j1; j++) {
+/** The coarse picture: real forward solutions at the centres of an n × n grid (threeRRRRealCountGrid's layout). */
+function countGrid(g: ThreeRRRGeometry, theta3: number, n: number): SliceCounts {
+  const counts = new Uint8Array(n * n);
+  for (let j = 0; j < n; j++) {
     const t2 = realCountGridAngle(n, j);
     for (let i = 0; i < n; i++) {
       const solved = threeRRRForwardInto(g, realCountGridAngle(n, i), t2, theta3, buffer);
       let count = 0;
       for (let k = 0; k < solved; k++) if (buffer[k * FORWARD_STRIDE + FORWARD_FIELDS.real] === 1) count++;
-      counts[j * n + i] = solved === 0 ? 0 : count;
+      counts[j * n + i] = count;
     }
   }
-}
-
-function countGrid(g: ThreeRRRGeometry, theta3: number, n: number): SliceCounts {
-  const counts = new Uint8Array(n * n);
-  countRows(g, theta3, n, counts, 0, n);
   return { n, counts };
 }
 
-/** The whole slice at once: counts, curves and cusps (the worker's job). */
+/** The whole slice at once (the worker's job): the fine grid is the one the curves and cusps are traced from (solved once). */
 export function computeSlice(g: ThreeRRRGeometry, theta3: number): SliceResult {
-  return { ...countGrid(g, theta3, SLICE_SIDE), curves: threeRRRJointSingularCurves(g, theta3), cusps: threeRRRCuspsUnchecked(g, theta3) };
+  const grid = realCountGrid(g, theta3, SLICE_SIDE);
+  return { n: SLICE_SIDE, counts: grid.counts.slice(), curves: threeRRRJointSingularCurves(g, theta3), cusps: threeRRRCuspsUnchecked(g, theta3) };
 }
+
+/**
+ * This part's own classic script, read while it runs (a build loads it with a script element), so the worker can run
+ * the same file; null in dev, where the part is a module (the slice is then computed between frames).
+ */
+const OWN_URL = typeof document === 'undefined' ? null : ((document.currentScript as HTMLScriptElement | null)?.src ?? null);
 
 // Run as a classic worker (no document): answer each request with the coarse counts, then the whole slice.
 const workerScope = typeof document === 'undefined' && typeof self !== 'undefined' ? (self as unknown as { onmessage: unknown; postMessage: (m: unknown) => void }) : null;
@@ -267,9 +270,12 @@ export function createSliceView(deps: SliceViewDeps): SliceView {
   }
   if (!worker) deps.element.dataset.sliceRoute = 'frames';
 
-  /** Main-thread route: the coarse grid, then the fine one row by row, ≤ SLICE_BUDGET_MS per frame, then curves and cusps. */
+  /**
+   * Main-thread route: the coarse grid, then the fine one a few rows per frame (≤ SLICE_BUDGET_MS), then the curves and
+   * cusps traced from it in one task of their own (the tracing is not split: the one step over the budget).
+   */
   const sliced = (id: number, g: ThreeRRRGeometry, theta3: number): void => {
-    const fine = new Uint8Array(SLICE_SIDE * SLICE_SIDE);
+    const fine: RealCountGrid = { n: SLICE_SIDE, counts: new Uint8Array(SLICE_SIDE * SLICE_SIDE), roots: new Float64Array(12 * SLICE_SIDE * SLICE_SIDE) };
     let row = 0;
     const step = (): void => {
       if (id !== nextId) return;
@@ -279,9 +285,11 @@ export function createSliceView(deps: SliceViewDeps): SliceView {
         status = 'coarse';
         deps.element.dataset.slice = 'coarse';
         deps.invalidateCurves();
+        deps.requestFrame(step);
+        return;
       }
       while (row < SLICE_SIDE && performance.now() - start < SLICE_BUDGET_MS) {
-        countRows(g, theta3, SLICE_SIDE, fine, row, row + 1);
+        realCountGridRows(g, theta3, fine, row, row + 1);
         row++;
       }
       if (row < SLICE_SIDE) {
@@ -290,10 +298,10 @@ export function createSliceView(deps: SliceViewDeps): SliceView {
         }, 0);
         return;
       }
-      // The traced curves are one call (their seeding is a grid of its own): left to its own task after the raster.
+      realCountGridDone(g, theta3, fine);
       setTimeout(() => {
         if (id !== nextId) return;
-        publish({ n: SLICE_SIDE, counts: fine, curves: threeRRRJointSingularCurves(g, theta3), cusps: threeRRRCuspsUnchecked(g, theta3) });
+        publish({ n: SLICE_SIDE, counts: fine.counts, curves: threeRRRJointSingularCurves(g, theta3), cusps: threeRRRCuspsUnchecked(g, theta3) });
       }, 0);
     };
     deps.requestFrame(step);
@@ -407,14 +415,12 @@ export function createSliceView(deps: SliceViewDeps): SliceView {
 export type SlicePanelDeps = {
   model: ThreeRRRModel;
   language: 'en' | 'es';
-  showComplexLabel: string;
-  resetLabel: string;
-  hintDrag: string;
+  /** The page's catalogue, for the words it already has (reset view, the drag hint, the switch back). */
+  text: Catalogue;
   CanvasPanel: typeof CanvasPanel;
   Handle: typeof Handle;
   addLegend: (panel: CanvasPanel, items: readonly LegendItem[]) => HTMLElement;
   requestFrame: (task: () => void) => void;
-  workerUrl: string | null;
   onDrag: (active: boolean) => void;
   onShowComplex: () => void;
   onCuspRun: (run: CuspRun | null, message: string) => void;
@@ -481,7 +487,7 @@ export function createSlicePanel(deps: SlicePanelDeps): SliceParts {
     className: 'panel-complex panel-slice',
     label: words.slicePanel,
     zoomable: true,
-    resetLabel: deps.resetLabel,
+    resetLabel: deps.text.resetView,
     // Room below the square for the tick labels and the two buttons.
     home: () => ({ xMin: -PI * 1.16, xMax: PI * 1.04, yMin: -PI * 1.3, yMax: PI * 1.12 }),
     onViewChange: () => {
@@ -516,7 +522,7 @@ export function createSlicePanel(deps: SlicePanelDeps): SliceParts {
       panel.invalidateDynamic();
     },
     requestFrame: deps.requestFrame,
-    workerUrl: deps.workerUrl,
+    workerUrl: OWN_URL,
     labelFont: axisFont,
   });
   holder.view = view;
@@ -524,7 +530,7 @@ export function createSlicePanel(deps: SlicePanelDeps): SliceParts {
     name: 'θ1θ2',
     position: () => ({ x: model.posture.theta[0], y: model.posture.theta[1] }),
     role: () => (model.state.mode === 'fk' ? 'drag' : 'inactive'),
-    hint: () => deps.hintDrag,
+    hint: () => deps.text.hintDragBoth,
     drag: (q) => {
       model.setTheta([clampAngle(q.x), clampAngle(q.y), model.state.theta[2]]);
     },
@@ -562,7 +568,7 @@ export function createSlicePanel(deps: SlicePanelDeps): SliceParts {
       deps.onCuspRun(run, cuspRunMessage(words, run));
     });
   });
-  panel.element.append(button(deps.showComplexLabel, 'p2-switch', deps.onShowComplex), go);
+  panel.element.append(button(deps.text.showComplexPlane, 'p2-switch', deps.onShowComplex), go);
   deps.addLegend(panel, [
     { kind: 'input', label: words.legendRegions, sample: () => legendSample('regions') },
     { kind: 'input', label: words.legendSliceCurve, sample: () => legendSample('curve') },

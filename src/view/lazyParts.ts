@@ -51,12 +51,6 @@ function loadScript<K extends PartName>(name: K): Promise<LazyParts[K]> {
   });
 }
 
-/** The URL of a built part's classic script (null in dev): the slice part also runs as a classic worker from it. */
-export function partUrl(name: PartName): string | null {
-  const file = lazyFiles[name];
-  return devSources || !file ? null : new URL(`./${file}`, document.baseURI).href;
-}
-
 /** The part's exports, loaded once; a failed load (offline before the first visit cached it) is retried next time. */
 export function loadPart<K extends PartName>(name: K): Promise<LazyParts[K]> {
   const known = loading.get(name) as Promise<LazyParts[K]> | undefined;

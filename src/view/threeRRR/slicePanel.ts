@@ -6,7 +6,7 @@ import type { CuspRun, SliceParts } from '../../lazy/slicePart';
 import { CanvasPanel } from '../CanvasPanel';
 import { requestFrame } from '../frameScheduler';
 import { Handle } from '../Handle';
-import { loadPart, partUrl } from '../lazyParts';
+import { loadPart } from '../lazyParts';
 import { addLegend } from '../Legend';
 
 export type SliceSwitch = {
@@ -43,14 +43,11 @@ export function threeRRRSliceSwitch(model: ThreeRRRModel, text: Catalogue, compl
         slice = part.createSlicePanel({
           model,
           language: hooks.language,
-          showComplexLabel: text.showComplexPlane,
-          resetLabel: text.resetView,
-          hintDrag: text.hintDragBoth,
+          text,
           CanvasPanel,
           Handle,
           addLegend: (panel, items) => addLegend(panel, text, items),
           requestFrame,
-          workerUrl: partUrl('slice'),
           onDrag: hooks.onDrag,
           onShowComplex: () => {
             setView('complex');
