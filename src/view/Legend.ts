@@ -7,7 +7,15 @@ import { AID_DASH, BROKEN_DASH, palette, SINGULAR_DASH } from './palette';
 export type LegendKind = 'workspace' | 'singular' | 'input' | 'geometry' | 'broken' | 'aid';
 
 /** One row; `only` hides it in the other mode (CSS reads the lab's data-mode), e.g. p1's singular curves are drawn in inverse mode only. */
-export type LegendItem = { kind: LegendKind; only?: KinematicsMode };
+export type LegendItem = {
+  kind: LegendKind;
+  only?: KinematicsMode;
+  /** Words and sample of the row when they are not the catalogue's (a lazy part brings its own). */
+  label?: string;
+  sample?: () => SVGElement;
+  /** The row is a switch (aria-pressed) that shows or hides what it names, e.g. the 3RRR's type-2 curves in forward mode. */
+  toggle?: { label: keyof Catalogue; pressed: () => boolean; set: (on: boolean) => void };
+};
 
 const SVG = 'http://www.w3.org/2000/svg';
 let count = 0;
@@ -32,7 +40,7 @@ function sample(kind: LegendKind): SVGElement {
   return box;
 }
 
-const LABELS: Record<LegendKind, keyof Catalogue> = {
+const LABELS: Partial<Record<LegendKind, keyof Catalogue>> = {
   workspace: 'legendWorkspace',
   singular: 'legendSingular',
   input: 'legendInput',
@@ -61,8 +69,22 @@ export function addLegend(panel: CanvasPanel, text: Catalogue, items: readonly L
     row.dataset.legend = item.kind;
     if (item.only) row.dataset.only = item.only;
     const label = document.createElement('span');
-    label.textContent = text[LABELS[item.kind]];
-    row.append(sample(item.kind), label);
+    const toggle = item.toggle;
+    const key = toggle ? toggle.label : LABELS[item.kind];
+    label.textContent = item.label ?? (key ? text[key] : '');
+    if (toggle) {
+      const button = document.createElement('button');
+      button.type = 'button';
+      button.className = 'legend-switch';
+      button.setAttribute('aria-pressed', String(toggle.pressed()));
+      button.append(sample(item.kind), label);
+      button.addEventListener('click', () => {
+        const on = !toggle.pressed();
+        toggle.set(on);
+        button.setAttribute('aria-pressed', String(on));
+      });
+      row.append(button);
+    } else row.append(item.sample?.() ?? sample(item.kind), label);
     list.append(row);
   }
   const show = (open: boolean): void => {

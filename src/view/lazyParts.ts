@@ -5,6 +5,8 @@ import type * as DexterityPart from '../lazy/dexterityPart';
 import type * as ExpressionPart from '../lazy/expressionPart';
 import type * as SharePart from '../lazy/sharePart';
 import type * as SpanishPart from '../lazy/spanishPart';
+import type * as TaskCurvesPart from '../lazy/taskCurvesPart';
+import type * as SlicePart from '../lazy/slicePart';
 
 /** Every lazy part, by name: each one's exports. The entries are listed in vite.config.ts. */
 export interface LazyParts {
@@ -12,13 +14,22 @@ export interface LazyParts {
   expression: typeof ExpressionPart;
   spanish: typeof SpanishPart;
   dexterity: typeof DexterityPart;
+  taskCurves: typeof TaskCurvesPart;
+  slice: typeof SlicePart;
 }
 
 type PartName = keyof LazyParts;
 
 // Folded away in a build (import.meta.env.DEV is false there), so the sources do not become module chunks.
 const devSources: { [K in PartName]: () => Promise<LazyParts[K]> } | null = import.meta.env.DEV
-  ? { share: () => import('../lazy/sharePart'), expression: () => import('../lazy/expressionPart'), spanish: () => import('../lazy/spanishPart'), dexterity: () => import('../lazy/dexterityPart') }
+  ? {
+      share: () => import('../lazy/sharePart'),
+      expression: () => import('../lazy/expressionPart'),
+      spanish: () => import('../lazy/spanishPart'),
+      dexterity: () => import('../lazy/dexterityPart'),
+      taskCurves: () => import('../lazy/taskCurvesPart'),
+      slice: () => import('../lazy/slicePart'),
+    }
   : null;
 
 /**

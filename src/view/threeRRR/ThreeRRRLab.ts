@@ -3,7 +3,7 @@ import type { Sign } from '../../core';
 import { fill, type Catalogue } from '../../i18n/en';
 import type { KinematicsMode, LabChange } from '../../model/labTypes';
 import { ThreeRRRModel } from '../../model/ThreeRRRModel';
-import { parseThreeRRRQuery, threeRRRQuery } from '../../model/threeRRRQuery';
+import { parseP2View, parseThreeRRRQuery, threeRRRQuery } from '../../model/threeRRRQuery';
 import { buildQuery } from '../../model/queryValues';
 import type { Triple } from '../../model/threeRRRPosture';
 import { threeRRRUnreachable } from '../chainWords';
@@ -19,6 +19,7 @@ import { Readout, type ReadoutField } from '../Readout';
 import { labLayout, showNotice } from '../labLayout';
 import { complexPlanePanel } from './complexPlanePanel';
 import { threeRRRRobotPanel } from './robotPanel';
+import { threeRRRSliceSwitch, type SliceSwitch } from './slicePanel';
 
 /** What the page gives a lab; the embedding options are optional so the lab also works on a bare page. */
 const signText = (s: Sign): string => (s === 1 ? '+' : '−');
@@ -30,6 +31,10 @@ export class ThreeRRRLab implements LabController {
   readonly element: HTMLElement;
   dragging = false;
   private readonly robotPanel;
+  private readonly taskCurves;
+  private readonly slice: SliceSwitch;
+  /** What the last cusp loop did, said while the cranks stay where it ended. */
+  private cuspNotice: { text: string; theta: readonly number[] } | null = null;
   private readonly complex;
   private readonly handles;
   private readonly rootHandles;
@@ -61,6 +66,8 @@ export class ThreeRRRLab implements LabController {
       // Names held back during the drag (root labels) catch up once it ends; undo records the drag as one step.
       if (!active) {
         this.dexterity.changed(true);
+        // The drag's end draws the exact type-2 curves (drafts only while it lasted).
+        this.taskCurves.update(false);
         requestFrame(this.refreshPosture);
         options.onStateChange();
       }
@@ -88,9 +95,21 @@ export class ThreeRRRLab implements LabController {
       },
       onStateChange: options.onStateChange,
     });
+    this.taskCurves = robot.taskCurves;
     const complex = complexPlanePanel(model, text, this.format, () => this.dragging);
     this.complex = complex.panel;
     this.rootHandles = complex.handles;
+    this.slice = threeRRRSliceSwitch(model, text, complex.panel, {
+      language: options.locale.startsWith('es') ? 'es' : 'en',
+      onDrag,
+      onViewChange: () => {
+        options.onStateChange();
+      },
+      onCuspRun: (_run, message) => {
+        this.cuspNotice = { text: message, theta: [...model.state.theta] };
+        requestFrame(this.refreshPosture);
+      },
+    });
 
     this.selector = new ModeSelector('three-rrr-mode', text.kinematics, { fk: text.forward, ik: text.inverse }, (mode) => {
       model.setMode(mode);
@@ -121,7 +140,7 @@ export class ThreeRRRLab implements LabController {
   }
 
   get presets(): readonly { id: string; label: string }[] {
-    const labels: Record<string, string> = { default: this.text.threeRRRPresetDefault, 'six-real': this.text.threeRRRPresetSixReal };
+    const labels: Record<string, string> = { default: this.text.threeRRRPresetDefault, 'six-real': this.text.threeRRRPresetSixReal, cusp: this.text.threeRRRPresetCusp };
     return THREE_RRR_PRESETS.map((p) => ({ id: p.id, label: labels[p.id] ?? p.id }));
   }
 
@@ -151,7 +170,8 @@ export class ThreeRRRLab implements LabController {
     const s = m.state;
     const forward = { roots: m.roots, chosen: m.chosenRoot };
     const lab = threeRRRQuery(s, p.theta, { x: p.G.x, y: p.G.y, phi: p.phi }, p.workingModes ?? s.workingModes, forward);
-    return [lab, buildQuery(this.dexterity.entries())].filter((q) => q !== '').join('&');
+    const view = this.slice.view === 'slice' ? 'view=slice' : '';
+    return [lab, view, buildQuery(this.dexterity.entries())].filter((q) => q !== '').join('&');
   }
 
   checkpoint(): () => void {
@@ -165,6 +185,8 @@ export class ThreeRRRLab implements LabController {
 
   applyQuery(params: URLSearchParams): Notice[] {
     const { state, notices, slotsInLinkOrder } = parseThreeRRRQuery(params, this.model.state);
+    const view = parseP2View(params, notices);
+    if (view) this.slice.setView(view);
     const fixed = this.options.fixedMode;
     if (fixed && state.mode !== fixed) {
       if (params.has('mode')) notices.push(notice('noticeModeFixed', { raw: params.get('mode') ?? '', mode: fixed }));
@@ -261,6 +283,8 @@ export class ThreeRRRLab implements LabController {
       this.selector.refresh(this.model.state.mode);
       this.element.dataset.mode = this.model.state.mode;
     }
+    this.taskCurves.update(this.dragging);
+    this.slice.update();
     this.robotPanel.invalidateDynamic();
     this.complex.invalidateDynamic();
     requestFrame(this.refreshPosture);
@@ -295,7 +319,11 @@ export class ThreeRRRLab implements LabController {
     if (p.reason === 'fk-complex') message = m.chosenTurnedComplex ? this.text.fkComplex : realCount === 0 ? this.text.fkNoReal : this.text.fkComplexChosen;
     else if (p.reason === 'fk-degenerate') message = this.text.fkDegenerate;
     else if (p.reason === 'ik-outside-workspace') message = fill(this.text.ikOutside3, { chains: this.unreachable(p.chainReaches) });
-    else if (m.singularityAid) {
+    else if (this.cuspNotice?.theta.every((v, i) => v === m.state.theta[i])) {
+      // Said while the cranks stay where the loop ended, before the singularity aid (the loop never met a singularity).
+      message = this.cuspNotice.text;
+      info = true;
+    } else if (m.singularityAid) {
       message = this.text.singularAid;
       info = true;
     }
