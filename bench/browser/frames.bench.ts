@@ -52,6 +52,11 @@ const allScenarios: Scenario[] = [
   { name: '3RRR F', kind: 'geometry', url: RRR, handle: 'F', path: loop(20, 20) },
   { name: '3RRR A', kind: 'geometry', url: RRR, handle: 'A', path: loop(20, 20) },
   { name: '3RRR root tap', kind: 'tap', url: RRR, handle: 'root', path: () => ({ dx: 0, dy: 0 }) },
+  // Issue 12: the same drags with the dexterity map shown (a geometry drag recomputes it as drafts in the worker).
+  { name: 'five-bar θ1, map', kind: 'input', url: `${FIVE}&dex=map,vel`, handle: 'θ1', path: loop(40, 30) },
+  { name: 'five-bar B1, map', kind: 'geometry', url: `${FIVE}&dex=map`, handle: 'B1', path: loop(30, 30) },
+  { name: '3RRR θ1, map', kind: 'input', url: `${RRR}&dex=map,vel`, handle: 'θ1', path: loop(30, 25) },
+  { name: '3RRR D, map', kind: 'geometry', url: `${RRR}&dex=map`, handle: 'D', path: loop(20, 20) },
 ];
 /** BENCH_ONLY=regex keeps the scenarios whose name matches (the control page always runs): for quick A/B probes. */
 const only = process.env.BENCH_ONLY ? new RegExp(process.env.BENCH_ONLY) : null;
