@@ -19,14 +19,15 @@ export default defineConfig({
   },
   projects: [
     { name: 'desktop', use: { ...devices['Desktop Chrome'], viewport: { width: 1280, height: 800 } } },
-    // Tests tagged @desktop-only check the build itself, not the device: they run once, in the desktop project.
-    { name: 'phone', grepInvert: /@desktop-only/, use: { ...devices['Pixel 7'], browserName: 'chromium' } },
-    // The tablet repeats what depends on touch and screen size (gestures, picking, layout, undo); the rest (links,
-    // sheets, accessibility scans, framing) does not change between two touch devices, and CI must stay under 20 minutes.
+    // Tests tagged @desktop-only check the build itself, not the device, and @once ones do not depend on the device
+    // (link round trips, keyboard walks): they run once, in the desktop project.
+    { name: 'phone', grepInvert: /@desktop-only|@once/, use: { ...devices['Pixel 7'], browserName: 'chromium' } },
+    // The tablet repeats what depends on its screen size (picking among close targets, layout, undo buttons); the
+    // gestures themselves are the phone's touch, and CI must stay under 20 minutes.
     {
       name: 'tablet',
-      testMatch: ['**/fiveBar.spec.ts', '**/threeRRR.spec.ts', '**/picking.spec.ts', '**/layout.spec.ts', '**/undo.spec.ts'],
-      grepInvert: /@desktop-only/,
+      testMatch: ['**/picking.spec.ts', '**/layout.spec.ts', '**/undo.spec.ts'],
+      grepInvert: /@desktop-only|@once/,
       use: { ...devices['Galaxy Tab S4'], browserName: 'chromium' },
     },
   ],

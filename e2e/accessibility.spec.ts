@@ -148,7 +148,7 @@ test.describe('axe finds no violations', () => {
   });
 });
 
-test.describe('keyboard only', () => {
+test.describe('keyboard only @once', () => {
   test('Tab goes header → tools → robot panel and its handles → side panels, and leaves the page (no trap); Shift+Tab walks it back', async ({ page }) => {
     await open(page, 'robot=five-bar');
     const order = await tabOrder(page);

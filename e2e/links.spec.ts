@@ -78,7 +78,7 @@ function expectSameScreen(before: Screen, after: Screen): void {
 }
 
 for (const start of ['?robot=3rrr', '?robot=3rrr&preset=six-real']) {
-  test.describe(`a copied link of ${start} brings back the root on screen`, () => {
+  test.describe(`a copied link of ${start} brings back the root on screen @once`, () => {
     for (const k of [1, 2, 3, 4, 5, 6]) {
       test(`root ${String(k)}`, async ({ page }) => {
         const errors = watchConsole(page);

@@ -44,10 +44,10 @@ export async function readoutTexts(page: Page): Promise<string[]> {
 }
 
 /**
- * Random gestures per fuzz test and device (E2E_FUZZ_ACTIONS, default 200, even): each project plays its own seeded
- * sequence, so a CI run covers 600 per lab; raise it locally for a longer hunt.
+ * Random gestures per fuzz test and device (E2E_FUZZ_ACTIONS, default 120, even): each project plays its own seeded
+ * sequence, so a CI run covers 240 per lab on two devices; raise it locally for a longer hunt.
  */
-export const FUZZ_ACTIONS = 2 * Math.round(Number(process.env.E2E_FUZZ_ACTIONS ?? 200) / 2);
+export const FUZZ_ACTIONS = 2 * Math.round(Number(process.env.E2E_FUZZ_ACTIONS ?? 120) / 2);
 
 /** A fixed seed per project name: the same sequence every run on one device, different ones across devices. */
 export function fuzzSeed(project: string): number {

@@ -75,7 +75,7 @@ export function addLegend(panel: CanvasPanel, text: Catalogue, items: readonly L
     if (toggle) {
       const button = document.createElement('button');
       button.type = 'button';
-      button.className = 'legend-switch';
+      button.className = 'legend-row-switch';
       button.setAttribute('aria-pressed', String(toggle.pressed()));
       button.append(sample(item.kind), label);
       button.addEventListener('click', () => {
