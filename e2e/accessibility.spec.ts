@@ -298,7 +298,7 @@ test.describe('keyboard only @once', () => {
 });
 
 test.describe('the live region says what changed', () => {
-  test('five-bar: a keyboard step, then "outside the workspace" when P leaves it', async ({ page }) => {
+  test('five-bar: a keyboard step, then "outside the workspace" when P leaves it @once', async ({ page }) => {
     await open(page, 'robot=five-bar');
     await tabTo(page, '.lab-five-bar [data-handle="θ1"]');
     await page.keyboard.press('ArrowRight');
@@ -311,7 +311,7 @@ test.describe('the live region says what changed', () => {
     await expect(announcer(page)).toContainText('Outside the workspace: no real solution.');
   });
 
-  test('3RRR: a keyboard step, then "outside the workspace" when G leaves it', async ({ page }) => {
+  test('3RRR: a keyboard step, then "outside the workspace" when G leaves it @once', async ({ page }) => {
     await open(page, 'robot=3rrr&mode=ik');
     await tabTo(page, '.lab-3rrr [data-handle="G"]');
     await page.keyboard.press('ArrowRight');

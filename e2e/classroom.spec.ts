@@ -129,7 +129,7 @@ test.afterAll(() => {
   course.stop();
 });
 
-test.describe('postMessage', () => {
+test.describe('postMessage @once', () => {
   test('a trusted parent receives the state and can set it; the reply carries refusals', async ({ page, baseURL }) => {
     await course.open(page, `${baseURL ?? ''}?robot=five-bar&embed=1&parent=${course.origin}`);
     await expect.poll(() => page.evaluate(() => (window as unknown as { received: { type: string }[] }).received.map((m) => m.type))).toContain('ready');

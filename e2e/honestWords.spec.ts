@@ -110,7 +110,7 @@ test.describe('framed by a course page on another origin (§5 sandbox, §8 postM
     await expect(lab.getByRole('dialog').locator('input, textarea').first()).toBeVisible();
   });
 
-  test.describe('postMessage', () => {
+  test.describe('postMessage @once', () => {
     const labUrl = (baseURL: string | undefined): string => `${baseURL ?? ''}?robot=five-bar&embed=1&parent=${course.origin}`;
     const result = async (page: Page, count: number): Promise<{ ok?: boolean; reachable?: boolean; notices?: string[] }> => {
       await expect.poll(async () => (await received(page)).filter((m) => m.type === 'set-state-result').length).toBe(count);

@@ -9,6 +9,9 @@ const FLAGS = [
   '--disable-component-update',
   '--disable-sync',
   '--no-first-run',
+  // Chromium 15x keeps hidden WebUI omnibox popups (chrome://omnibox-popup.top-chrome/…) in renderers of their own,
+  // which took 15–25 % of a core each during the e2e run; the lab never shows a browser UI.
+  '--disable-features=WebUIOmniboxAimPopup,WebUIOmniboxPopup,WebUIOmniboxFullPopup',
 ];
 
 export function chromiumExecutable(): string | undefined {
