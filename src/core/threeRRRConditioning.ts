@@ -8,6 +8,7 @@ import { gainEllipses, type GainEllipses } from './gainEllipse';
 import { jacobiSingularValues3 } from './singularValues';
 import { assertAngles, assertPose, assertThreeRRRGeometry, platformRadius, threeRRRInternal, type Pose, type ThreeRRRGeometry } from './threeRRR';
 import { assertPositiveLength } from './validate';
+import type { Vec2 } from './vec';
 
 /**
  * Layout of a posture's chain vectors, chain i at 6i: crank Di − Oi (x, y), distal bar wi = Vi − Di (x, y), platform
@@ -80,13 +81,21 @@ function loadChainVectors(g: ThreeRRRGeometry, theta: readonly [number, number, 
   ] as const;
   for (let i = 0; i < 3; i++) {
     const [ox, oy, d, vertex] = chains[i] as (typeof chains)[number];
-    v[6 * i] = d.x - ox;
-    v[6 * i + 1] = d.y - oy;
-    v[6 * i + 2] = vertex.x - d.x;
-    v[6 * i + 3] = vertex.y - d.y;
-    v[6 * i + 4] = vertex.x - pose.x;
-    v[6 * i + 5] = vertex.y - pose.y;
+    loadChainVector(v, i, ox, oy, d, vertex, pose);
   }
+}
+
+/**
+ * Chain i's vectors into `v` (crank, distal bar, platform arm): base (ox, oy), elbow d, platform vertex. Shared with
+ * the path measures (threeRRRPaths.ts), which must give the same numbers bit for bit.
+ */
+export function loadChainVector(v: Float64Array, i: number, ox: number, oy: number, d: Vec2, vertex: Vec2, pose: Pose): void {
+  v[6 * i] = d.x - ox;
+  v[6 * i + 1] = d.y - oy;
+  v[6 * i + 2] = vertex.x - d.x;
+  v[6 * i + 3] = vertex.y - d.y;
+  v[6 * i + 4] = vertex.x - pose.x;
+  v[6 * i + 5] = vertex.y - pose.y;
 }
 
 const chainVectors = new Float64Array(CHAIN_VECTORS_LENGTH);

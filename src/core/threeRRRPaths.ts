@@ -8,7 +8,7 @@
 // tracked posture has left the workspace), or the one nearer the last real posture when they turned real (it comes
 // back). Both choices depend on where the double root is, not on the sampling, so a finer path reaches the same root.
 import { FORWARD_FIELDS, FORWARD_STRIDE, threeRRRForwardInto } from './threeRRRForward';
-import { ADJUGATE_LENGTH, CHAIN_VECTORS_LENGTH, threeRRRAdjugateColumns, threeRRRKappaOf } from './threeRRRConditioning';
+import { ADJUGATE_LENGTH, CHAIN_VECTORS_LENGTH, loadChainVector, threeRRRAdjugateColumns, threeRRRKappaOf } from './threeRRRConditioning';
 import {
   assertAngles,
   assertPose,
@@ -31,16 +31,6 @@ type Angles = readonly [number, number, number];
 const chainVectors = new Float64Array(CHAIN_VECTORS_LENGTH);
 const adjugate = new Float64Array(ADJUGATE_LENGTH);
 
-/** Loads chain i's vectors (crank, distal bar, platform arm) as threeRRRConditioning does, the same operations. */
-function loadChain(i: number, ox: number, oy: number, d: { x: number; y: number }, v: { x: number; y: number }, pose: Pose): void {
-  chainVectors[6 * i] = d.x - ox;
-  chainVectors[6 * i + 1] = d.y - oy;
-  chainVectors[6 * i + 2] = v.x - d.x;
-  chainVectors[6 * i + 3] = v.y - d.y;
-  chainVectors[6 * i + 4] = v.x - pose.x;
-  chainVectors[6 * i + 5] = v.y - pose.y;
-}
-
 /**
  * The type1 and type2 measures of threeRRRJacobians and 1/threeRRRConditionNumber, bit for bit (the same operations on
  * the same chain vectors), from one pass over the chains: a path evaluates them at every sample and bisection step.
@@ -52,9 +42,9 @@ export function threeRRRPathMeasures(g: ThreeRRRGeometry, theta: Angles, pose: P
   const r = platformRadius(g);
   const { D, E, F } = threeRRRInternal.elbows(g, theta[0], theta[1], theta[2]);
   const { A, B, C } = threeRRRInternal.vertices(pose.x, pose.y, Math.cos(pose.phi), Math.sin(pose.phi), r);
-  loadChain(0, 0, 0, D, A, pose);
-  loadChain(1, g.Qx, 0, E, B, pose);
-  loadChain(2, g.Rx, g.Ry, F, C, pose);
+  loadChainVector(chainVectors, 0, 0, 0, D, A, pose);
+  loadChainVector(chainVectors, 1, g.Qx, 0, E, B, pose);
+  loadChainVector(chainVectors, 2, g.Rx, g.Ry, F, C, pose);
   threeRRRAdjugateColumns(chainVectors, adjugate);
   const v = chainVectors, adj = adjugate;
   // Rows (wi, cross(ρi, wi)) of A; det A with det3's operations, as threeRRRJacobians computes it (adj[9] is the same
