@@ -95,8 +95,7 @@ async function centre(page: Page, selector: string): Promise<{ x: number; y: num
   return { x: box.x + box.width / 2, y: box.y + box.height / 2 };
 }
 
-async function drag(session: CDPSession, page: Page, s: Scenario): Promise<number> {
-  const { x, y } = await centre(page, `[data-handle="${s.handle}"]`);
+async function drag(session: CDPSession, page: Page, s: Scenario, { x, y }: { x: number; y: number }): Promise<number> {
   await session.send('Input.dispatchTouchEvent', { type: 'touchStart', touchPoints: [{ x, y, id: 1 }] });
   for (let i = 1; i <= MOVES; i++) {
     const { dx, dy } = s.path(i / MOVES);
@@ -108,15 +107,21 @@ async function drag(session: CDPSession, page: Page, s: Scenario): Promise<numbe
   return MOVES;
 }
 
+/** Where the root discs are (a tap selects a root, it moves no disc). */
+async function discCentres(page: Page): Promise<{ x: number; y: number }[]> {
+  const centres: { x: number; y: number }[] = [];
+  for (let i = 0; i < TAPS; i++) centres.push(await centre(page, `[data-handle="root${(i % 6) + 1}"]`));
+  return centres;
+}
+
 /** Taps the root discs in turn (each tap selects another root), waiting until the page is idle after each. */
-async function taps(session: CDPSession, page: Page): Promise<number> {
-  for (let i = 0; i < TAPS; i++) {
-    const { x, y } = await centre(page, `[data-handle="root${(i % 6) + 1}"]`);
+async function taps(session: CDPSession, page: Page, centres: readonly { x: number; y: number }[]): Promise<number> {
+  for (const { x, y } of centres) {
     await session.send('Input.dispatchTouchEvent', { type: 'touchStart', touchPoints: [{ x, y, id: 1 }] });
     await session.send('Input.dispatchTouchEvent', { type: 'touchEnd', touchPoints: [] });
     await idle(page);
   }
-  return TAPS;
+  return centres.length;
 }
 
 type Measured = { wholeMs: number; cpuMs: number; scriptMs: number };
@@ -133,8 +138,10 @@ async function measure(browser: Browser, page: Page, s: Scenario): Promise<Measu
   await page.evaluate(() => {
     (window as unknown as { __frameWork: number[] }).__frameWork.length = 0;
   });
+  // Where the finger goes is found before the trace starts: the harness's DOM queries are not the page's work.
+  const centres = s.kind === 'tap' ? await discCentres(page) : [await centre(page, `[data-handle="${s.handle}"]`)];
   await browser.startTracing(page, { categories: ['devtools.timeline', 'disabled-by-default-devtools.timeline'] });
-  const count = s.kind === 'tap' ? await taps(session, page) : await drag(session, page, s);
+  const count = s.kind === 'tap' ? await taps(session, page, centres) : await drag(session, page, s, centres[0] as { x: number; y: number });
   const trace = await browser.stopTracing();
   const script = await page.evaluate(() => (window as unknown as { __frameWork: number[] }).__frameWork.reduce((a, b) => a + b, 0));
   await session.send('Emulation.setCPUThrottlingRate', { rate: 1 });

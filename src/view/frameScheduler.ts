@@ -7,11 +7,14 @@ let scheduled = false;
 let frameListener: ((ms: number) => void) | null = null;
 /** Main-thread time spent handling input since the last frame (counted into that frame's work). */
 let inputWork = 0;
+/** Tasks run in the frame now running: asked again during it, they wait for the next frame (an animation steps once per frame). */
+const ranThisFrame = new Set<FrameTask>();
+let inFrame = false;
 
-/** Runs `task` on the next animation frame; asking twice before it runs does it once. */
+/** Runs `task` on the next animation frame (in this one when asked by a task of this frame); asking twice before it runs does it once. */
 export function requestFrame(task: FrameTask): void {
   pending.add(task);
-  if (scheduled) return;
+  if (scheduled || inFrame) return;
   scheduled = true;
   requestAnimationFrame(runFrame);
 }
@@ -29,10 +32,30 @@ export function timedInput(handler: () => void): void {
 
 function runFrame(): void {
   scheduled = false;
+  inFrame = true;
   const start = performance.now();
-  const tasks = [...pending];
-  pending.clear();
-  for (const task of tasks) task();
+  try {
+    const tasks = [...pending];
+    pending.clear();
+    for (const task of tasks) {
+      ranThisFrame.add(task);
+      task();
+    }
+    // What those tasks asked for (the notice placed once the handles moved, a panel's view listeners) is done in this
+    // frame too, not one later: every extra frame costs its own style, layout, paint and commit (issue 9's root tap).
+    for (const task of [...pending]) {
+      if (ranThisFrame.has(task)) continue;
+      pending.delete(task);
+      task();
+    }
+  } finally {
+    ranThisFrame.clear();
+    inFrame = false;
+    if (pending.size > 0) {
+      scheduled = true;
+      requestAnimationFrame(runFrame);
+    }
+  }
   if (frameListener) {
     frameListener(performance.now() - start + inputWork);
     inputWork = 0;
