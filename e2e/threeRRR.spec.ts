@@ -91,6 +91,9 @@ test('tapping another real root in the complex plane shows that solution', async
   expect(v.y).toBeCloseTo(other.pose.y, 9);
   expect(angleGap(v.phi, deg(other.pose.phi))).toBeLessThan(1e-7);
   expect(await branch(page, 'data-root')).toBe((await control.getAttribute('data-handle'))?.replace('root', ''));
+  // The black square (drawn by the root's own disc) moved to the tapped root, and only it has one.
+  await expect(page.locator(`${lab} .panel-complex [data-handle^="root"][data-chosen]`)).toHaveCount(1);
+  await expect(control).toHaveAttribute('data-chosen', '');
   await expectPoseOnForward(page);
 });
 

@@ -13,9 +13,8 @@ const PI = Math.PI;
 /** Im φ shown over ±IM; roots beyond are pinned to the border with an arrow. */
 export const IM_RANGE = PI / 2;
 const DEG = PI / 180;
-/** Text on the root discs: black, except on the dark blue one. */
+/** Text on the root discs (drawn by the root handles): black, except on the dark blue one. */
 const NUMBER_INK = ['#000000', '#000000', '#000000', '#ffffff', '#000000', '#000000'] as const;
-const NUMBER_FONT = '700 11px system-ui, sans-serif';
 
 /** Where a root sits in the panel (model units = radians), and whether it was pinned to the border. */
 export function rootPoint(root: TrackedRoot): Vec2 & { pinned: boolean } {
@@ -88,6 +87,9 @@ export function complexPlanePanel(
     return shownCache.shown;
   };
   const names = ['', '', '', '', '', ''];
+  /** The root handles' elements, which draw the discs (styles.css: .handle-root .root-disc). */
+  const discs: HTMLElement[] = [];
+  let chosenShown: number | null = null;
   const namedAt = [0, 0, 0, 0, 0, 0];
   const panel = new CanvasPanel({
     className: 'panel-complex',
@@ -181,24 +183,14 @@ export function complexPlanePanel(
           ctx.fillStyle = rootColour(root.slot);
           ctx.fill();
         }
-        ctx.beginPath();
-        ctx.arc(v.x, v.y, 8.5, 0, 2 * PI);
-        ctx.fillStyle = rootColour(root.slot);
-        ctx.fill();
-        ctx.strokeStyle = palette.bar;
-        ctx.stroke();
-        ctx.font = NUMBER_FONT;
-        ctx.textAlign = 'center';
-        ctx.textBaseline = 'middle';
-        ctx.fillStyle = NUMBER_INK[root.slot] ?? '#000000';
-        ctx.fillText(String(root.slot + 1), v.x, v.y + 0.5);
       }
-      const current = roots[chosen];
-      if (current) {
-        const v = t.toView(places[current.slot] ?? rootPoint(current));
-        ctx.lineWidth = 2.5;
-        ctx.strokeStyle = '#000000';
-        ctx.strokeRect(v.x - 13, v.y - 13, 26, 26);
+      // The discs, their numbers and the chosen root's square are the root handles themselves (HTML moved by a
+      // transform, as the handles already were): six paths and six texts less to lay out and paint per frame (issue 9).
+      if (chosen !== chosenShown) {
+        if (chosenShown !== null) delete discs[chosenShown]?.dataset.chosen;
+        const disc = discs[chosen];
+        if (disc) disc.dataset.chosen = '';
+        chosenShown = chosen;
       }
     },
   });
@@ -228,6 +220,15 @@ export function complexPlanePanel(
         },
       }),
     );
+    const element = (handles[slot] as Handle).element;
+    const disc = document.createElement('span');
+    disc.className = 'root-disc';
+    disc.setAttribute('aria-hidden', 'true');
+    disc.textContent = String(slot + 1);
+    disc.style.setProperty('--disc', rootColour(slot));
+    disc.style.color = NUMBER_INK[slot] ?? '#000000';
+    element.append(disc);
+    discs.push(element);
   }
   return { panel, handles };
 }
