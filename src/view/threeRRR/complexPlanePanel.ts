@@ -156,22 +156,30 @@ export function complexPlanePanel(
       const chosen = model.chosenSlot;
       ctx.lineWidth = 1.5;
       const places = shown(t.scale);
+      // Fanned out roots: a leader from each disc to a dot at the root's true place, all leaders one path and all dots
+      // another (one element each to lay out per frame, not two per root).
+      const fanned = roots.map((root) => places[root.slot]).filter((q): q is ShownRoot => q?.moved === true);
+      if (fanned.length > 0) {
+        ctx.strokeStyle = palette.bar;
+        ctx.beginPath();
+        for (const q of fanned) {
+          const v = t.toView(q), at = t.toView(q.at);
+          ctx.moveTo(v.x, v.y);
+          ctx.lineTo(at.x, at.y);
+        }
+        ctx.stroke();
+        ctx.fillStyle = palette.bar;
+        ctx.beginPath();
+        for (const q of fanned) {
+          const at = t.toView(q.at);
+          ctx.moveTo(at.x + 2, at.y);
+          ctx.arc(at.x, at.y, 2, 0, 2 * PI);
+        }
+        ctx.fill();
+      }
       for (const root of roots) {
         const q: ShownRoot = places[root.slot] ?? { ...rootPoint(root), at: rootPoint(root), moved: false };
         const v = t.toView(q);
-        if (q.moved) {
-          // Fanned out: a dot at the root's true place and a leader from the disc to it.
-          const at = t.toView(q.at);
-          ctx.strokeStyle = palette.bar;
-          ctx.beginPath();
-          ctx.moveTo(v.x, v.y);
-          ctx.lineTo(at.x, at.y);
-          ctx.stroke();
-          ctx.beginPath();
-          ctx.arc(at.x, at.y, 2, 0, 2 * PI);
-          ctx.fillStyle = palette.bar;
-          ctx.fill();
-        }
         if (q.pinned) {
           // An arrow on the border: this root's Im φ is off the scale in that direction.
           const dir = root.phi.im > 0 ? -1 : 1;
