@@ -27,6 +27,9 @@ export default defineConfig({
     outDir: 'dist',
     assetsInlineLimit: 0,
     sourcemap: false,
+    // The lazy parts are classic scripts (classicChunksPlugin), never module-preloaded: the polyfill would be 0.5 KB of
+    // the first load for nothing.
+    modulePreload: { polyfill: false },
     // Building the lazy parts takes most of the build by design: no timing warning about it.
     rolldownOptions: { checks: { bundlerTimings: false } },
   },

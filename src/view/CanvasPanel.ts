@@ -87,11 +87,15 @@ export class CanvasPanel {
     const curves = document.createElementNS(SVG, 'g');
     const dynamic = document.createElementNS(SVG, 'g');
     this.vector.append(curves, dynamic);
+    // The moving layer's labels are HTML over the drawing (see VectorSketch): they move on nearly every frame.
+    const labels = document.createElement('div');
+    labels.className = 'label-layer';
+    labels.setAttribute('aria-hidden', 'true');
     this.curves = new VectorSketch(curves);
-    this.dynamic = new VectorSketch(dynamic);
+    this.dynamic = new VectorSketch(dynamic, labels);
     this.handleLayer = document.createElement('div');
     this.handleLayer.className = 'handle-layer';
-    this.element.append(this.staticCanvas, this.vector, this.handleLayer);
+    this.element.append(this.staticCanvas, this.vector, labels, this.handleLayer);
     if (options.zoomable) {
       this.addResetButton(options.resetLabel ?? 'Reset view');
       this.listenKeys();

@@ -32,6 +32,14 @@ type State = {
 /** What an element last had written, so a frame writes only what changed (a same-value write still costs style work). */
 type Written = { el: SVGElement; tag: 'path' | 'text'; attrs: Record<string, string> };
 
+/** A text of a layer whose texts are HTML (see the constructor): its span and the text and style last written to it. */
+type WrittenSpan = { el: HTMLSpanElement; text: string; style: string };
+
+/** Where a span sits from its anchor point for canvas's alignments (fractions of its own box, as CSS translate takes them). */
+const spanShift = (align: CanvasTextAlign, baseline: CanvasTextBaseline): string =>
+  `${align === 'center' ? '-50%' : align === 'end' || align === 'right' ? '-100%' : '0'},${
+    baseline === 'middle' ? '-50%' : baseline === 'bottom' || baseline === 'ideographic' ? '-100%' : baseline === 'alphabetic' ? '-80%' : '0'}`;
+
 /** Two decimals of a CSS pixel: finer than a device pixel at any pixel ratio, and short strings to build and parse. */
 const n = (v: number): string => String(Math.round(v * 100) / 100);
 const colour = (style: string | CanvasGradient | CanvasPattern): string => (typeof style === 'string' ? style : '#000');
@@ -67,11 +75,23 @@ export class VectorSketch implements Sketch {
   /** The element the current path was last filled into, so a stroke of the same path lands on the same element. */
   private filled: Written | null = null;
 
-  constructor(readonly group: SVGGElement) {}
+  private readonly spans: WrittenSpan[] = [];
+  private spanCursor = 0;
+
+  /**
+   * `textLayer`: where this layer's texts go as HTML spans placed by a CSS transform, for a layer whose labels move on
+   * every frame (a moved SVG text is laid out again, its text shaped and the SVG's bounds recomputed; a moved span is
+   * only repainted). Without it texts are SVG text elements, as an exported drawing needs them.
+   */
+  constructor(
+    readonly group: SVGGElement,
+    private readonly textLayer: HTMLElement | null = null,
+  ) {}
 
   /** Starts a frame of this layer: the elements are reused in draw order. */
   begin(): void {
     this.cursor = 0;
+    this.spanCursor = 0;
     this.beginPath();
     this.strokeStyle = '#000';
     this.fillStyle = '#000';
@@ -87,6 +107,11 @@ export class VectorSketch implements Sketch {
   end(): void {
     this.dropFill();
     for (let i = this.cursor; i < this.written.length; i++) this.set(this.written[i] as Written, 'display', 'none');
+    // An unused span is emptied (nothing to paint) rather than hidden: no state beyond its text and style to keep.
+    for (let i = this.spanCursor; i < this.spans.length; i++) {
+      const span = this.spans[i] as WrittenSpan;
+      if (span.text !== '') span.el.textContent = span.text = '';
+    }
   }
 
   beginPath(): void {
@@ -184,6 +209,10 @@ export class VectorSketch implements Sketch {
   }
 
   fillText(text: string, x: number, y: number): void {
+    if (this.textLayer) {
+      this.spanText(this.textLayer, text, x, y);
+      return;
+    }
     const el = this.next('text');
     this.write(el, {
       x: n(x),
@@ -195,6 +224,16 @@ export class VectorSketch implements Sketch {
       'dominant-baseline': BASELINE[this.textBaseline],
     });
     if (el.el.textContent !== text) el.el.textContent = text;
+  }
+
+  /** fillText into an HTML span of `layer`, reused in draw order and written only where it changed. */
+  private spanText(layer: HTMLElement, text: string, x: number, y: number): void {
+    let span = this.spans[this.spanCursor++];
+    if (!span) this.spans.push((span = { el: layer.appendChild(document.createElement('span')), text: '', style: '' }));
+    const style = `transform:translate(${n(x)}px,${n(y)}px) translate(${spanShift(this.textAlign, this.textBaseline)});font:${this.font};color:${colour(this.fillStyle)};opacity:${n(this.globalAlpha)}`;
+    // One string for the whole style: a moved label differs only in its transform, which is all the browser redoes.
+    if (span.style !== style) span.el.style.cssText = span.style = style;
+    if (span.text !== text) span.el.textContent = span.text = text;
   }
 
   setLineDash(segments: readonly number[]): void {

@@ -194,3 +194,65 @@ describe('filled then stroked', () => {
     expect(group.children.map((c) => c.attrs.get('stroke'))).toEqual(['#123', '#123']);
   });
 });
+
+describe('texts as HTML spans (a layer given a text layer)', () => {
+  /** Just enough of a span and its layer, counting writes. */
+  class FakeSpan {
+    writes = 0;
+    private content = '';
+    readonly style = { cssText: '' };
+    get textContent(): string {
+      return this.content;
+    }
+    set textContent(v: string) {
+      this.writes++;
+      this.content = v;
+    }
+  }
+  const layer = { spans: [] as FakeSpan[], appendChild(span: FakeSpan): FakeSpan { this.spans.push(span); return span; } };
+  let html: VectorSketch;
+  beforeEach(() => {
+    layer.spans.length = 0;
+    vi.stubGlobal('document', { createElementNS: (_ns: string, tag: string) => new FakeElement(tag), createElement: () => new FakeSpan() });
+    html = new VectorSketch(group as unknown as SVGGElement, layer as unknown as HTMLElement);
+  });
+  const frame = (labels: [string, number, number][]): void => {
+    html.begin();
+    html.font = '600 12px sans-serif';
+    html.textAlign = 'center';
+    html.textBaseline = 'middle';
+    for (const [t, x, y] of labels) html.fillText(t, x, y);
+    html.end();
+  };
+
+  test('a label is a span placed by a transform centred on its point, and no SVG text', () => {
+    frame([['D', 10.004, 20]]);
+    expect(group.children).toHaveLength(0);
+    const span = layer.spans[0];
+    expect(span?.textContent).toBe('D');
+    expect(span?.style.cssText).toContain('transform:translate(10px,20px) translate(-50%,-50%)');
+    expect(span?.style.cssText).toContain('font:600 12px sans-serif');
+  });
+
+  test('an unchanged frame writes nothing; a moved label rewrites only its style', () => {
+    frame([['D', 10, 20], ['E', 30, 40]]);
+    const styles = layer.spans.map((s) => s.style.cssText);
+    const writes = layer.spans.map((s) => s.writes);
+    frame([['D', 10, 20], ['E', 30, 40]]);
+    expect(layer.spans.map((s) => s.style.cssText)).toEqual(styles);
+    expect(layer.spans.map((s) => s.writes)).toEqual(writes);
+    frame([['D', 11, 20], ['E', 30, 40]]);
+    expect(layer.spans[0]?.style.cssText).toContain('translate(11px,20px)');
+    expect(layer.spans[0]?.writes).toBe(writes[0]);
+    expect(layer.spans[1]?.style.cssText).toBe(styles[1]);
+  });
+
+  test('a frame with fewer labels empties the spans it did not use, and reuses them later', () => {
+    frame([['D', 10, 20], ['E', 30, 40]]);
+    frame([['D', 10, 20]]);
+    expect(layer.spans.map((s) => s.textContent)).toEqual(['D', '']);
+    frame([['D', 10, 20], ['F', 5, 5]]);
+    expect(layer.spans).toHaveLength(2);
+    expect(layer.spans[1]?.textContent).toBe('F');
+  });
+});
