@@ -7,7 +7,8 @@ import { VectorSketch, type Sketch } from './vectorSketch';
 import { ViewTransform, type Bounds } from './ViewTransform';
 
 /** Draws one layer, in CSS px of the panel (the canvas layer is scaled to device pixels, SVG needs no scaling). */
-export type DrawLayer = (ctx: Sketch, t: ViewTransform, width: number, height: number) => void;
+/** `exported`: drawn for a file (an SVG or PNG export), so it also draws what the page shows with HTML (p2's root discs). */
+export type DrawLayer = (ctx: Sketch, t: ViewTransform, width: number, height: number, exported?: boolean) => void;
 
 /** Arrow keys move the view (the camera), so the drawing moves the other way. */
 const PAN_KEYS: Record<string, [number, number]> = {
@@ -114,6 +115,12 @@ export class CanvasPanel {
       },
       { passive: true, capture: true },
     );
+  }
+
+  /** The layers in paint order (grid, curves, moving parts), to draw the panel again into a file (see DrawLayer). */
+  get layers(): DrawLayer[] {
+    const o = this.options;
+    return o.drawCurves ? [o.drawStatic, o.drawCurves, o.drawDynamic] : [o.drawStatic, o.drawDynamic];
   }
 
   /** Puts a handle's target on this panel; presses on any of them are picked among all (see pickHandle). */
