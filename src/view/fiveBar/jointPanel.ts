@@ -82,15 +82,17 @@ export function fiveBarJointPanel(model: FiveBarModel, text: Catalogue, onDrag: 
     },
     drawDynamic: (ctx, t) => {
       if (model.state.mode === 'ik' && model.posture.closed) {
-        // The other inverse solutions of the same P, as hollow rings: the student sees all four branches.
+        // The other inverse solutions of the same P, as hollow rings: the student sees all four branches. One path
+        // for the four (one element to lay out per frame of an inverse drag, not four).
         ctx.lineWidth = 1.5;
         ctx.strokeStyle = palette.inputEdge;
+        ctx.beginPath();
         for (const [t1, t2] of model.inverseSolutions) {
           const v = t.toView({ x: t1, y: t2 });
-          ctx.beginPath();
+          ctx.moveTo(v.x + 4.5, v.y);
           ctx.arc(v.x, v.y, 4.5, 0, 2 * PI);
-          ctx.stroke();
         }
+        ctx.stroke();
       }
       if (!solved()) return;
       inputHandles(ctx, t, [point()], 8);
