@@ -18,6 +18,7 @@ export default defineConfig({
       dexterityWorker: 'src/lazy/dexterityWorker.ts',
       taskCurves: 'src/lazy/taskCurvesPart.ts',
       slice: 'src/lazy/slicePart.ts',
+      paths: 'src/lazy/pathsPart.ts',
     }),
     inlineEntryPlugin(),
     serviceWorkerPlugin(),

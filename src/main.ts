@@ -105,6 +105,9 @@ const viewOptions: LabViewOptions = {
   fixedMode: options.fixedMode,
   panels: options.panels,
   onStateChange: stateChanged,
+  notify: (messages) => {
+    shell.showNotices(messages);
+  },
 };
 
 const factories: LabFactory[] = [
@@ -206,6 +209,15 @@ sheet.element.addEventListener('sheetclose', () => {
   sheetButton.focus();
 });
 shell.tools.insertBefore(sheetButton, shell.tools.querySelector('.tool-share'));
+// Issue 13's path tool: its bar, playback, plots and files load on first use (the lazy part "paths").
+const pathButton = document.createElement('button');
+pathButton.type = 'button';
+pathButton.className = 'tool tool-path';
+pathButton.textContent = text.pathTool;
+pathButton.addEventListener('click', () => {
+  shell.active?.togglePath();
+});
+shell.tools.insertBefore(pathButton, shell.tools.querySelector('.tool-share'));
 
 /**
  * Applies a whole query (URL on load, or a trusted parent's message): robot, preset, then the lab's own keys; any other

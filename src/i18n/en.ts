@@ -11,6 +11,7 @@ export const en = {
   inverse: 'Inverse kinematics',
   resetView: 'Reset view',
   robotPanel: 'Robot in the XY plane',
+  pathTool: 'Path',
   jointPanel: 'Joint space (θ1, θ2)',
   readout: 'Values',
   assemblyMode: 'Assembly mode',

@@ -12,6 +12,7 @@ export const es: Partial<Catalogue> = {
   inverse: 'Cinemática inversa',
   resetView: 'Restablecer vista',
   robotPanel: 'Robot en el plano XY',
+  pathTool: 'Trayectoria',
   jointPanel: 'Espacio articular (θ1, θ2)',
   readout: 'Valores',
   assemblyMode: 'Modo de ensamblaje',

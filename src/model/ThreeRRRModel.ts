@@ -153,6 +153,28 @@ export class ThreeRRRModel {
     this.update({}, 'posture');
   }
 
+  /**
+   * A sample of a tracked path (issue 13): the cranks at `theta`, followed from the current angles so the slots keep
+   * their numbers, and the chosen root the one nearest the sample's φ (real and imaginary parts), so a scrub that jumps
+   * along the path shows the path's root, never a neighbour's.
+   */
+  showPathSample(theta: Triple<number>, phi: { re: number; im: number }): void {
+    if (this.inputs.mode !== 'fk' || !theta.every(Number.isFinite) || !Number.isFinite(phi.re) || !Number.isFinite(phi.im)) return;
+    const from = this.inputs.theta;
+    this.inputs = { ...this.inputs, theta: [wrapAngle(theta[0]), wrapAngle(theta[1]), wrapAngle(theta[2])] };
+    this.tracker.follow(this.inputs.geometry, from, this.inputs.theta);
+    let nearest = this.tracker.chosen, best = Infinity;
+    for (const root of this.tracker.roots) {
+      const d = Math.hypot(wrapAngle(root.phi.re - phi.re), root.phi.im - phi.im);
+      if (d < best) {
+        best = d;
+        nearest = root.slot;
+      }
+    }
+    this.tracker.choose(nearest);
+    this.update({}, 'posture');
+  }
+
   /** Shows forward root `slot` (a tap in the complex plane). */
   chooseRoot(slot: number): void {
     if (this.inputs.mode !== 'fk' || !this.tracker.choose(slot)) return;

@@ -20,6 +20,8 @@ export type LabViewOptions = {
   panels: ReadonlySet<PanelId>;
   /** Called once per frame in which the state changed (URL, announcements, embedding). */
   onStateChange: () => void;
+  /** Messages for the page's notice that arrive after applyQuery returned (a link's path, read once its part loaded). */
+  notify?: (messages: string[]) => void;
 };
 
 export interface LabController {
@@ -45,4 +47,6 @@ export interface LabController {
   readonly closed: boolean;
   /** The design parameters and the inputs of the current mode, for the parameter sheet. */
   readonly parameters: readonly ParameterSpec[];
+  /** Opens or closes the path tool (issue 13). */
+  togglePath(): void;
 }

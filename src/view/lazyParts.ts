@@ -7,6 +7,7 @@ import type * as SharePart from '../lazy/sharePart';
 import type * as SpanishPart from '../lazy/spanishPart';
 import type * as TaskCurvesPart from '../lazy/taskCurvesPart';
 import type * as SlicePart from '../lazy/slicePart';
+import type * as PathsPart from '../lazy/pathsPart';
 
 /** Every lazy part, by name: each one's exports. The entries are listed in vite.config.ts. */
 export interface LazyParts {
@@ -16,6 +17,7 @@ export interface LazyParts {
   dexterity: typeof DexterityPart;
   taskCurves: typeof TaskCurvesPart;
   slice: typeof SlicePart;
+  paths: typeof PathsPart;
 }
 
 type PartName = keyof LazyParts;
@@ -29,6 +31,7 @@ const devSources: { [K in PartName]: () => Promise<LazyParts[K]> } | null = impo
       dexterity: () => import('../lazy/dexterityPart'),
       taskCurves: () => import('../lazy/taskCurvesPart'),
       slice: () => import('../lazy/slicePart'),
+      paths: () => import('../lazy/pathsPart'),
     }
   : null;
 

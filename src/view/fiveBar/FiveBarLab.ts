@@ -7,6 +7,8 @@ import { setData } from '../domWrites';
 import { formatFixed as formatFixedLocale } from '../formatNumber';
 import { requestFrame } from '../frameScheduler';
 import { DexterityHook } from '../dexterityHook';
+import { PathHook } from '../pathHook';
+import { formatNotice } from '../../i18n';
 import { ModeSelector } from '../ModeSelector';
 import { Readout } from '../Readout';
 import { labLayout, showNotice } from '../labLayout';
@@ -48,6 +50,8 @@ export class FiveBarLab implements LabController {
   private readonly notice: HTMLElement;
   /** Issue 12: dexterity map, ellipses, load (a lazy part behind a small hook). */
   private readonly dexterity: DexterityHook;
+  /** Issue 13: the path tool (a lazy part behind a small hook). */
+  private readonly paths: PathHook;
   dragging = false;
 
   constructor(
@@ -69,10 +73,15 @@ export class FiveBarLab implements LabController {
       overlay: (ctx, t, w, h) => {
         this.dexterity.overlay(ctx, t, w, h);
       },
+      pathLayer: (ctx, t, w, h) => {
+        this.paths.drawP1(ctx, t, w, h);
+      },
     });
     this.robotPanel = robot.panel;
     this.handles = robot.handles;
-    const joint = fiveBarJointPanel(model, text, onDrag);
+    const joint = fiveBarJointPanel(model, text, onDrag, (ctx, t, w, h) => {
+      this.paths.drawP2(ctx, t, w, h);
+    });
     this.joint = joint.panel;
     this.jointHandle = joint.handle;
     this.dexterity = new DexterityHook({
@@ -125,6 +134,19 @@ export class FiveBarLab implements LabController {
       options,
     );
     this.element = layout.element;
+    this.paths = new PathHook({
+      robotPanel: this.robotPanel,
+      jointPanel: this.joint,
+      labElement: layout.element,
+      legend: robot.legend,
+      language: options.locale,
+      format: (v, digits) => formatFixedLocale(options.locale, v, digits),
+      formatNotice: (n) => formatNotice(text, n),
+      model: { robot: 'five-bar', model },
+      onDrag,
+      notify: (m) => options.notify?.(m),
+      onStateChange: options.onStateChange,
+    });
     this.branchLine = layout.branchLine;
     this.notice = layout.notice;
     if (options.fixedMode) model.setMode(options.fixedMode);
@@ -204,15 +226,19 @@ export class FiveBarLab implements LabController {
       m = new FiveBarModel(m.state);
       m.setMode(mode);
     }
-    return [fiveBarQuery(m.state, m.posture.theta), buildQuery(this.dexterity.entries())].filter((q) => q !== '').join('&');
+    // A path belongs to the mode it was made in: a link in the other mode does not carry it.
+    const path = mode === this.model.state.mode ? buildQuery(this.paths.entries()) : '';
+    return [fiveBarQuery(m.state, m.posture.theta), buildQuery(this.dexterity.entries()), path].filter((q) => q !== '').join('&');
   }
 
   checkpoint(): () => void {
     const model = this.model.checkpoint();
     const views = this.dexterity.checkpoint();
+    const path = this.paths.checkpoint();
     return () => {
       model();
       views();
+      path();
     };
   }
 
@@ -224,12 +250,18 @@ export class FiveBarLab implements LabController {
       this.model.setMode(this.options.fixedMode);
     } else this.model.apply(state);
     notices.push(...this.dexterity.applyQuery(params));
+    this.paths.applyQuery(params);
     this.resetView();
     return notices;
   }
 
+  togglePath(): void {
+    this.paths.toggle();
+  }
+
   private onChange(change: LabChange): void {
     this.dexterity.changed(change.geometry || change.mode);
+    this.paths.changed(change);
     if (change.geometry || change.mode) {
       this.robotPanel.invalidateCurves();
       this.joint.invalidateCurves();

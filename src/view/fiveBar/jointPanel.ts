@@ -1,7 +1,7 @@
 // Five-bar panel p2: the (θ1, θ2) square [−π, π]² with the red joint-space singular curves and the yellow point of the current angles.
 import { wrapAngle, type Vec2 } from '../../core';
 import type { FiveBarModel } from '../../model/FiveBarModel';
-import { CanvasPanel } from '../CanvasPanel';
+import { CanvasPanel, type DrawLayer } from '../CanvasPanel';
 import { axisFont, inputHandles, strokePolylines } from '../draw';
 import { Handle } from '../Handle';
 import { palette, SINGULAR_DASH } from '../palette';
@@ -11,7 +11,7 @@ const PI = Math.PI;
 const DEG = PI / 180;
 const clampAngle = (a: number): number => Math.max(-PI, Math.min(PI, a));
 
-export function fiveBarJointPanel(model: FiveBarModel, text: Catalogue, onDrag: (active: boolean) => void): { panel: CanvasPanel; handle: Handle } {
+export function fiveBarJointPanel(model: FiveBarModel, text: Catalogue, onDrag: (active: boolean) => void, pathLayer?: DrawLayer): { panel: CanvasPanel; handle: Handle } {
   let handle: Handle | null = null;
   /**
    * In inverse mode outside the workspace there are no angles to show: the chains keep their last ones (p1 draws them
@@ -74,11 +74,12 @@ export function fiveBarJointPanel(model: FiveBarModel, text: Catalogue, onDrag: 
       ctx.fillText('θ2', a.x - 3, t.toView({ x: 0, y: PI / 2 }).y);
     },
     // The curves lie in the square [−π, π]² (the core splits them at ±π), so they need no clip.
-    drawCurves: (ctx, t) => {
+    drawCurves: (ctx, t, w, h) => {
       ctx.strokeStyle = palette.singular;
       ctx.lineWidth = 2;
       ctx.setLineDash(SINGULAR_DASH);
       strokePolylines(ctx, t, model.jointSingularCurves.map((c) => c.points));
+      pathLayer?.(ctx, t, w, h);
     },
     drawDynamic: (ctx, t) => {
       if (model.state.mode === 'ik' && model.posture.closed) {

@@ -19,6 +19,8 @@ export type RobotPanelOptions = {
   onDrag: (active: boolean) => void;
   /** Drawn over the robot in the moving layer (issue 12's ellipses and load). */
   overlay?: DrawLayer;
+  /** Drawn over the curves (issue 13's path and its events: they change with the path, not with every frame). */
+  pathLayer?: DrawLayer;
 };
 
 /** The model rectangle that holds the reachable workspace, the robot and every handle (the gripper target too, when outside). */
@@ -46,7 +48,7 @@ export function fiveBarRobotPanel(model: FiveBarModel, text: Catalogue, options:
       for (const h of handles) h.refresh();
     },
     drawStatic: grid,
-    drawCurves: (ctx, t) => {
+    drawCurves: (ctx, t, w, h) => {
       ctx.lineWidth = 2.5;
       ctx.strokeStyle = palette.workspace;
       ctx.setLineDash(NO_DASH);
@@ -58,6 +60,7 @@ export function fiveBarRobotPanel(model: FiveBarModel, text: Catalogue, options:
         strokePolylines(ctx, t, model.taskSingularCurves.map((c) => c.points));
         ctx.setLineDash(NO_DASH);
       }
+      options.pathLayer?.(ctx, t, w, h);
     },
     drawDynamic: (ctx, t, w, h) => {
       const p = model.posture;

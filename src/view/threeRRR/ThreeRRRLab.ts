@@ -14,6 +14,8 @@ import type { LabController, LabViewOptions, ParameterSpec } from '../LabControl
 import { notice, type Notice } from '../../model/notice';
 import { THREE_RRR_PRESETS } from '../../model/threeRRRPresets';
 import { DexterityHook } from '../dexterityHook';
+import { PathHook } from '../pathHook';
+import { formatNotice } from '../../i18n';
 import { ModeSelector } from '../ModeSelector';
 import { Readout, type ReadoutField } from '../Readout';
 import { labLayout, showNotice } from '../labLayout';
@@ -45,6 +47,8 @@ export class ThreeRRRLab implements LabController {
   private readonly format: (v: number, digits: number) => string;
   /** Issue 12: dexterity map, ellipses, load (a lazy part behind a small hook). */
   private readonly dexterity: DexterityHook;
+  /** Issue 13: the path tool (a lazy part behind a small hook). */
+  private readonly paths: PathHook;
   /** Qx, Rx, Ry of the base drawn on p1's static layer. */
   private drawnBase: readonly [number, number, number] = [Number.NaN, Number.NaN, Number.NaN];
   private readonly refreshPosture = (): void => {
@@ -77,6 +81,9 @@ export class ThreeRRRLab implements LabController {
       onDrag,
       overlay: (ctx, t, w, h) => {
         this.dexterity.overlay(ctx, t, w, h);
+      },
+      pathLayer: (ctx, t, w, h) => {
+        this.paths.drawP1(ctx, t, w, h);
       },
     });
     this.robotPanel = robot.panel;
@@ -129,6 +136,19 @@ export class ThreeRRRLab implements LabController {
       options,
     );
     this.element = layout.element;
+    this.paths = new PathHook({
+      robotPanel: this.robotPanel,
+      jointPanel: null,
+      labElement: layout.element,
+      legend: robot.legend,
+      language: options.locale,
+      format: this.format,
+      formatNotice: (n) => formatNotice(text, n),
+      model: { robot: '3rrr', model },
+      onDrag,
+      notify: (m) => options.notify?.(m),
+      onStateChange: options.onStateChange,
+    });
     this.branchLine = layout.branchLine;
     this.notice = layout.notice;
     if (options.fixedMode) model.setMode(options.fixedMode);
@@ -171,15 +191,19 @@ export class ThreeRRRLab implements LabController {
     const forward = { roots: m.roots, chosen: m.chosenRoot };
     const lab = threeRRRQuery(s, p.theta, { x: p.G.x, y: p.G.y, phi: p.phi }, p.workingModes ?? s.workingModes, forward);
     const view = this.slice.view === 'slice' ? 'view=slice' : '';
-    return [lab, view, buildQuery(this.dexterity.entries())].filter((q) => q !== '').join('&');
+    // A path belongs to the mode it was made in: a link in the other mode does not carry it.
+    const path = mode === this.model.state.mode ? buildQuery(this.paths.entries()) : '';
+    return [lab, view, buildQuery(this.dexterity.entries()), path].filter((q) => q !== '').join('&');
   }
 
   checkpoint(): () => void {
     const model = this.model.checkpoint();
     const views = this.dexterity.checkpoint();
+    const path = this.paths.checkpoint();
     return () => {
       model();
       views();
+      path();
     };
   }
 
@@ -194,6 +218,7 @@ export class ThreeRRRLab implements LabController {
       this.model.setMode(fixed);
     } else this.model.apply(state, slotsInLinkOrder);
     notices.push(...this.dexterity.applyQuery(params));
+    this.paths.applyQuery(params);
     this.resetView();
     return notices;
   }
@@ -268,8 +293,13 @@ export class ThreeRRRLab implements LabController {
     ];
   }
 
+  togglePath(): void {
+    this.paths.toggle();
+  }
+
   private onChange(change: LabChange): void {
     this.dexterity.changed(change.geometry || change.mode);
+    this.paths.changed(change);
     if (change.geometry) {
       // p1's curves layer is the base triangle PQR: redrawn only when Q or R moved, not on every drag of D, E, F or A.
       const { Qx, Rx, Ry } = this.model.state.geometry;

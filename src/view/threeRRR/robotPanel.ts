@@ -19,6 +19,8 @@ export type RobotPanelOptions = {
   onDrag: (active: boolean) => void;
   /** Drawn over the robot in the moving layer (issue 12's ellipses, gauge and load). */
   overlay?: DrawLayer;
+  /** Drawn over the curves (issue 13's path and its events: they change with the path, not with every frame). */
+  pathLayer?: DrawLayer;
 };
 
 /** Points bounding an arc: its ends and the circle's extreme points that lie on it. */
@@ -77,7 +79,7 @@ export function threeRRRRobotPanel(model: ThreeRRRModel, text: Catalogue, option
     },
     drawStatic: grid,
     // The base (triangle PQR and its labels) only moves with the design: the curves layer.
-    drawCurves: (ctx, t) => {
+    drawCurves: (ctx, t, w, h) => {
       taskCurves?.draw(ctx, t);
       const p = model.posture;
       strokeSegments(ctx, t, [[p.P, p.Q], [p.Q, p.R], [p.R, p.P]], palette.axis, 2, [4, 4]);
@@ -87,6 +89,7 @@ export function threeRRRRobotPanel(model: ThreeRRRModel, text: Catalogue, option
       label(ctx, t, p.P, centre, 'P');
       label(ctx, t, p.Q, centre, 'Q');
       label(ctx, t, p.R, centre, 'R');
+      options.pathLayer?.(ctx, t, w, h);
     },
     // The workspace depends on φ, which changes on nearly every frame, so it is drawn with the robot (cleared by dirty rect).
     drawDynamic: (ctx, t, w, h) => {

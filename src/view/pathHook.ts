@@ -1,0 +1,76 @@
+// The page's small hook for issue 13's path tool: the `path` link value, undo, and the drawing layers; the tool itself (bar, handles, playback, plots, files) is the lazy part "paths", loaded on first use or when a link holds a path.
+import type { LabChange } from '../model/labTypes';
+import type { DrawLayer } from './CanvasPanel';
+import { requestFrame } from './frameScheduler';
+import { Handle } from './Handle';
+import { loadPart } from './lazyParts';
+import type { PathDeps, PathView } from './paths/types';
+
+export type PathHost = Omit<PathDeps, 'schedule' | 'Handle' | 'setValue'> & { onStateChange: () => void };
+
+export class PathHook {
+  private value: string | null = null;
+  private view: PathView | null = null;
+  readonly drawP1: DrawLayer = (ctx, t, w, h) => {
+    this.view?.drawP1(ctx, t, w, h);
+  };
+  readonly drawP2: DrawLayer = (ctx, t, w, h) => {
+    this.view?.drawP2(ctx, t, w, h);
+  };
+
+  constructor(private readonly host: PathHost) {}
+
+  /** The Path tool button. */
+  toggle(): void {
+    this.load((v) => {
+      v.toggle();
+    });
+  }
+
+  changed(change: LabChange): void {
+    this.view?.modelChanged(change);
+  }
+
+  entries(): [string, string][] {
+    return this.value === null ? [] : [['path', this.value]];
+  }
+
+  /** A link's path: read by the part (its notices reach the page through `notify` once it has loaded). */
+  applyQuery(params: URLSearchParams): void {
+    const raw = params.get('path');
+    if (raw !== null) {
+      this.load((v) => {
+        v.applyValue(raw);
+      });
+    }
+  }
+
+  checkpoint(): () => void {
+    const value = this.value;
+    const state = this.view?.snapshot() ?? null;
+    return () => {
+      this.value = value;
+      if (this.view) this.view.restore(state);
+      else if (value !== null) this.load((v) => { v.applyValue(value); });
+    };
+  }
+
+  private load(then: (view: PathView) => void): void {
+    void loadPart('paths').then(
+      (part) => {
+        this.view ??= part.createPathView({
+          ...this.host,
+          schedule: requestFrame,
+          Handle,
+          setValue: (v) => {
+            this.value = v;
+            this.host.onStateChange();
+          },
+        });
+        then(this.view);
+      },
+      // Offline before the part was cached: the next use tries again.
+      () => undefined,
+    );
+  }
+}

@@ -1,0 +1,181 @@
+// The plots view of issue 13 §3: one small canvas per series over s ∈ [0, 1] with the event markers as vertical lines, a cursor at the current s (a moved element, not a redrawn canvas), and a tap that moves the scrubber; one plot at a time on a phone (a selector), all on a desktop.
+import type { PathEvent, TrackedPath } from '../../core';
+import { plotSeries, seriesRange, type PlotSeries } from '../../model/pathSession';
+import type { PathWords } from '../../i18n/pathWords';
+import { eventGlyph, PATH_COLOUR } from './pathDraw';
+
+const PAD = { left: 44, right: 8, top: 14, bottom: 16 };
+const KIND_DASH: Record<PathEvent['kind'], number[]> = { exit: [2, 3], entry: [2, 3], type1: [6, 3], type2: [] };
+
+export type PathPlots = {
+  element: HTMLElement;
+  setPath: (path: TrackedPath | null, mode: 'ik' | 'fk') => void;
+  setS: (s: number) => void;
+  setOpen: (open: boolean) => void;
+  readonly open: boolean;
+};
+
+type Plot = { series: PlotSeries; wrap: HTMLElement; canvas: HTMLCanvasElement; cursor: HTMLElement; width: number; height: number };
+
+export function pathPlots(text: PathWords, robot: 'five-bar' | '3rrr', format: (v: number, d: number) => string, onScrub: (s: number) => void): PathPlots {
+  const element = document.createElement('section');
+  element.className = 'path-plots';
+  element.setAttribute('aria-label', text.plotPanel);
+  element.hidden = true;
+  const choice = document.createElement('select');
+  choice.className = 'path-plot-choice';
+  choice.setAttribute('aria-label', text.plotChoice);
+  const list = document.createElement('div');
+  list.className = 'path-plot-list';
+  element.append(choice, list);
+  let plots: Plot[] = [];
+  let path: TrackedPath | null = null;
+  let s = 0;
+  let open = false;
+
+  const draw = (plot: Plot): void => {
+    const r = plot.wrap.getBoundingClientRect();
+    const w = Math.max(1, Math.round(r.width)), h = Math.max(1, Math.round(r.height));
+    const dpr = window.devicePixelRatio || 1;
+    plot.width = w;
+    plot.height = h;
+    plot.canvas.width = Math.round(w * dpr);
+    plot.canvas.height = Math.round(h * dpr);
+    const ctx = plot.canvas.getContext('2d');
+    if (!ctx || !path) return;
+    ctx.setTransform(dpr, 0, 0, dpr, 0, 0);
+    ctx.clearRect(0, 0, w, h);
+    const x0 = PAD.left, x1 = w - PAD.right, y0 = PAD.top, y1 = h - PAD.bottom;
+    ctx.fillStyle = '#ffffff';
+    ctx.fillRect(x0, y0, x1 - x0, y1 - y0);
+    ctx.strokeStyle = '#b7bcc8';
+    ctx.lineWidth = 1;
+    ctx.strokeRect(x0, y0, x1 - x0, y1 - y0);
+    const range = seriesRange(plot.series.values);
+    ctx.fillStyle = '#2a2f3a';
+    ctx.font = '11px system-ui, sans-serif';
+    ctx.textBaseline = 'top';
+    ctx.textAlign = 'left';
+    const unit = plot.series.unit === 'deg' ? ' (°)' : '';
+    ctx.fillText(`${plot.series.label}${unit}`, x0 + 4, 1);
+    ctx.textAlign = 'right';
+    ctx.fillText('s', x1, y1 + 3);
+    if (range) {
+      const digits = plot.series.unit === 'deg' ? 0 : 2;
+      ctx.textBaseline = 'middle';
+      ctx.fillText(format(range.max, digits), x0 - 3, y0 + 4);
+      ctx.fillText(format(range.min, digits), x0 - 3, y1 - 4);
+    }
+    const xs = (v: number): number => x0 + v * (x1 - x0);
+    for (const e of path.events) {
+      const x = xs(e.s);
+      ctx.beginPath();
+      ctx.strokeStyle = '#1b1b1b';
+      ctx.lineWidth = 1.2;
+      ctx.setLineDash(KIND_DASH[e.kind]);
+      ctx.moveTo(x, y0);
+      ctx.lineTo(x, y1);
+      ctx.stroke();
+      ctx.setLineDash([]);
+      eventGlyph(ctx, e.kind, x, y0 + 1, 4);
+    }
+    if (!range) return;
+    const ys = (v: number): number => y1 - ((v - range.min) / (range.max - range.min)) * (y1 - y0 - 6) - 3;
+    ctx.beginPath();
+    ctx.strokeStyle = PATH_COLOUR;
+    ctx.lineWidth = 1.8;
+    let last: number | null = null;
+    const wraps = plot.series.unit === 'deg';
+    path.samples.forEach((p, k) => {
+      const v = plot.series.values[k] ?? null;
+      if (v === null) {
+        last = null;
+        return;
+      }
+      const x = xs(p.s), y = ys(v);
+      // An angle that wraps at ±180° is a break in the line, not a stroke across the plot.
+      if (last === null || (wraps && Math.abs(v - last) > 180)) ctx.moveTo(x, y);
+      else ctx.lineTo(x, y);
+      last = v;
+    });
+    ctx.stroke();
+  };
+
+  const placeCursor = (plot: Plot): void => {
+    const x = PAD.left + s * (plot.width - PAD.left - PAD.right);
+    plot.cursor.style.transform = `translateX(${x.toFixed(1)}px)`;
+  };
+
+  const redraw = (): void => {
+    if (!open) return;
+    for (const p of plots) {
+      if (p.wrap.offsetParent === null) continue;
+      draw(p);
+      placeCursor(p);
+    }
+  };
+  new ResizeObserver(redraw).observe(list);
+
+  const build = (mode: 'ik' | 'fk'): void => {
+    const series = path ? plotSeries(path.samples, mode, robot) : [];
+    const shown = choice.value;
+    choice.replaceChildren(...series.map((se) => {
+      const o = document.createElement('option');
+      o.value = se.key;
+      o.textContent = se.label;
+      return o;
+    }));
+    if (series.some((se) => se.key === shown)) choice.value = shown;
+    plots = series.map((se) => {
+      const wrap = document.createElement('div');
+      wrap.className = 'path-plot';
+      wrap.dataset.plot = se.key;
+      const canvas = document.createElement('canvas');
+      canvas.setAttribute('aria-hidden', 'true');
+      const cursor = document.createElement('div');
+      cursor.className = 'path-plot-cursor';
+      wrap.append(canvas, cursor);
+      const scrub = (e: PointerEvent): void => {
+        const r = wrap.getBoundingClientRect();
+        const v = (e.clientX - r.left - PAD.left) / (r.width - PAD.left - PAD.right);
+        onScrub(Math.min(1, Math.max(0, v)));
+      };
+      wrap.addEventListener('pointerdown', (e) => {
+        wrap.setPointerCapture(e.pointerId);
+        scrub(e);
+      });
+      wrap.addEventListener('pointermove', (e) => {
+        if (wrap.hasPointerCapture(e.pointerId)) scrub(e);
+      });
+      return { series: se, wrap, canvas, cursor, width: 0, height: 0 };
+    });
+    list.replaceChildren(...plots.map((p) => p.wrap));
+    choose();
+  };
+  const choose = (): void => {
+    for (const p of plots) p.wrap.classList.toggle('chosen', p.series.key === choice.value);
+    redraw();
+  };
+  choice.addEventListener('change', choose);
+
+  return {
+    element,
+    setPath: (next, mode) => {
+      path = next;
+      build(mode);
+    },
+    setS: (next) => {
+      s = next;
+      if (open) for (const p of plots) placeCursor(p);
+      element.dataset.s = next.toFixed(4);
+    },
+    setOpen: (next) => {
+      open = next;
+      element.hidden = !next;
+      redraw();
+    },
+    get open() {
+      return open;
+    },
+  };
+}

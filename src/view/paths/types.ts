@@ -1,0 +1,47 @@
+// What the page and the paths lazy part pass each other (issue 13): types only, so neither copies the other's code.
+import type { CanvasPanel, DrawLayer } from '../CanvasPanel';
+import type { Handle } from '../Handle';
+import type { LabChange } from '../../model/labTypes';
+import type { Notice } from '../../model/notice';
+import type { FiveBarModel } from '../../model/FiveBarModel';
+import type { ThreeRRRModel } from '../../model/ThreeRRRModel';
+
+export type PathDeps = {
+  robotPanel: CanvasPanel;
+  /** The five-bar's (θ1, θ2) panel (a forward path is drawn and edited there), or null. */
+  jointPanel: CanvasPanel | null;
+  /** The lab's element: the part puts its bar under p1 (.lab-main) and its plots in the side (.lab-side). */
+  labElement: HTMLElement;
+  /** p1's legend (the part adds the path's marks to it). */
+  legend: HTMLElement;
+  /** The page's language: the part carries its own words (src/i18n/pathWords.ts). */
+  language: string;
+  format: (v: number, digits: number) => string;
+  /** A refused value said in the page's language (the catalogue's notices). */
+  formatNotice: (n: Notice) => string;
+  /** The page's frame scheduler (one requestAnimationFrame loop for the page). */
+  schedule: (task: () => void) => void;
+  /** The page's Handle class (its picking, keys and words), bound to the page's panels. */
+  Handle: typeof Handle;
+  model: { robot: 'five-bar'; model: FiveBarModel } | { robot: '3rrr'; model: ThreeRRRModel };
+  onDrag: (active: boolean) => void;
+  /** The path's link value changed (null: no path); the page keeps it and records the change (URL, undo). */
+  setValue: (value: string | null) => void;
+  /** Messages for the page's notice (a refused `path` in a link). */
+  notify: (messages: string[]) => void;
+};
+
+export type PathView = {
+  /** Opens or closes the path bar (the Path tool). */
+  toggle: () => void;
+  /** After every model change (the part recomputes the tracked path when the design or a branch changed). */
+  modelChanged: (change: LabChange) => void;
+  /** The path and its event marks, drawn with p1's curves (and p2's for a five-bar forward path). */
+  drawP1: DrawLayer;
+  drawP2: DrawLayer;
+  /** A link's `path` value: the path it defines, or a notice and the current path kept. */
+  applyValue: (raw: string) => void;
+  /** The exact path now (undo), and back to one (null: no path). */
+  snapshot: () => unknown;
+  restore: (state: unknown) => void;
+};
