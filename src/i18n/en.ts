@@ -155,14 +155,6 @@ export const en = {
   noticeNotReal: '“{expression}” is not a real number.',
   noticeAngleForLength: '“{expression}” is an angle; this value is a length in model units.',
   noticeNotFinite: '“{expression}” is not a finite number.',
-  noticeCsvEmpty: 'the file has no rows: it needs a header row and at least one row of values',
-  noticeCsvMissingHeader: 'line 1: the header has no column {column} (a pose file needs {pose}; a joint-angle file needs {angles})',
-  noticeCsvMissingValue: 'line {line}: no value in column {column} (column {index})',
-  noticeCsvExtraValue: 'line {line}: {count} values, but the header names {columns} columns',
-  noticeCsvNotNumber: 'line {line}, column {column}: “{raw}” is not a number',
-  noticeCsvNotFinite: 'line {line}, column {column}: {raw} is not a finite number',
-  noticeCsvTooManyRows: 'line {line}: the file has more than {max} rows of values',
-  noticeCsvDecreasingS: 'line {line}, column s: {raw} is less than the s before it',
   noticePath: '{key}={raw} is not a path (such as {example})',
 } as const;
 

@@ -1,6 +1,6 @@
 // Chooses the language (lang= or the browser's) and gives its catalogue, falling back to English key by key.
 import type { Language } from '../model/pageOptions';
-import type { Notice } from '../model/notice';
+import type { Notice, NoticeId } from '../model/notice';
 import { en, fill, type Catalogue } from './en';
 import { es } from './es';
 
@@ -29,11 +29,14 @@ export function pickLanguage(explicit: Language | null, browserLanguages: readon
 const QUOTED_LENGTH = 80;
 const shortened = (value: string): string => (value.length > QUOTED_LENGTH ? `${value.slice(0, QUOTED_LENGTH - 1)}…` : value);
 
-/** A refused value in words of the catalogue (quoted values shortened: a link or a typed value may be any length). */
-export function formatNotice(text: Catalogue, n: Notice): string {
+/**
+ * A refused value in words of the catalogue, or of `words` (a lazy part's own notices, e.g. a CSV file's); quoted
+ * values shortened: a link or a typed value may be any length.
+ */
+export function formatNotice(text: Catalogue, n: Notice, words?: Readonly<Partial<Record<NoticeId, string>>>): string {
   const values: Record<string, string> = {};
   for (const [key, value] of Object.entries(n.values)) values[key] = shortened(value);
-  return fill(text[n.id], values);
+  return fill(words?.[n.id] ?? (text as Partial<Record<NoticeId, string>>)[n.id] ?? n.id, values);
 }
 
 /** Short names keep the tools row on one line on a phone; the select itself is labelled "Language". */

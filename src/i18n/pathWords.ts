@@ -15,15 +15,12 @@ export const pathWords = {
     scrubber: 'Path parameter s',
     plots: 'Plots',
     plotChoice: 'Plot',
-    exportCsv: 'CSV',
     exportCsvName: 'Export the path as CSV',
-    exportPng: 'PNG',
     exportPngName: 'Export the panels as PNG',
-    exportSvg: 'SVG',
     exportSvgName: 'Export p1 as SVG',
-    importCsv: 'Import',
-    importCsvName: 'Import a CSV of poses or joint angles',
+    importCsvName: 'Import a CSV of poses or joint angles…',
     clear: 'Clear',
+    files: 'File',
     endPhi: 'end φ°',
     endPhiName: 'Platform angle φ at the end of the path (degrees)',
     setEnd: 'Set path end',
@@ -67,15 +64,12 @@ export const pathWords = {
     scrubber: 'Parámetro s de la trayectoria',
     plots: 'Gráficas',
     plotChoice: 'Gráfica',
-    exportCsv: 'CSV',
     exportCsvName: 'Exportar la trayectoria como CSV',
-    exportPng: 'PNG',
     exportPngName: 'Exportar los paneles como PNG',
-    exportSvg: 'SVG',
     exportSvgName: 'Exportar p1 como SVG',
-    importCsv: 'Importar',
-    importCsvName: 'Importar un CSV de poses o ángulos articulares',
+    importCsvName: 'Importar un CSV de poses o ángulos articulares…',
     clear: 'Borrar',
+    files: 'Archivo',
     endPhi: 'φ final°',
     endPhiName: 'Ángulo φ de la plataforma al final de la trayectoria (grados)',
     setEnd: 'Fijar el final',
@@ -105,5 +99,31 @@ export const pathWords = {
     plotPanel: 'Gráficas a lo largo de la trayectoria: toque para llevar el control deslizante allí',
   },
 } as const;
+
+/** The refusals of a CSV file (src/model/pathCsv.ts), in both languages: only the paths part says them. */
+export const csvNoticeWords = {
+  en: {
+    noticeCsvEmpty: 'the file has no rows: it needs a header row and at least one row of values',
+    noticeCsvMissingHeader: 'line 1: the header has no column {column} (a pose file needs {pose}; a joint-angle file needs {angles})',
+    noticeCsvMissingValue: 'line {line}: no value in column {column} (column {index})',
+    noticeCsvExtraValue: 'line {line}: {count} values, but the header names {columns} columns',
+    noticeCsvNotNumber: 'line {line}, column {column}: “{raw}” is not a number',
+    noticeCsvNotFinite: 'line {line}, column {column}: {raw} is not a finite number',
+    noticeCsvTooManyRows: 'line {line}: the file has more than {max} rows of values',
+    noticeCsvDecreasingS: 'line {line}, column s: {raw} is less than the s before it',
+  },
+  es: {
+    noticeCsvEmpty: 'el archivo no tiene filas: necesita una fila de cabecera y al menos una fila de valores',
+    noticeCsvMissingHeader: 'línea 1: la cabecera no tiene la columna {column} (un archivo de poses necesita {pose}; uno de ángulos, {angles})',
+    noticeCsvMissingValue: 'línea {line}: falta el valor de la columna {column} (columna {index})',
+    noticeCsvExtraValue: 'línea {line}: {count} valores, pero la cabecera nombra {columns} columnas',
+    noticeCsvNotNumber: 'línea {line}, columna {column}: «{raw}» no es un número',
+    noticeCsvNotFinite: 'línea {line}, columna {column}: {raw} no es un número finito',
+    noticeCsvTooManyRows: 'línea {line}: el archivo tiene más de {max} filas de valores',
+    noticeCsvDecreasingS: 'línea {line}, columna s: {raw} es menor que la s anterior',
+  },
+} as const;
+
+export type CsvNoticeId = keyof (typeof csvNoticeWords)['en'];
 
 export type PathWords = { [K in keyof (typeof pathWords)['en']]: string };

@@ -1,7 +1,9 @@
 // A refused value, as a message id and its values: the model says what was refused, the view says it in the student's language.
 import type { MessageKey } from '../i18n/en';
+import type { CsvNoticeId } from '../i18n/pathWords';
 
-export type NoticeId = Extract<MessageKey, `notice${string}`>;
+/** A notice of the catalogue, or one of a CSV file (said by the paths part in its own words, out of the first load). */
+export type NoticeId = Extract<MessageKey, `notice${string}`> | CsvNoticeId;
 export type Notice = { readonly id: NoticeId; readonly values: Readonly<Record<string, string>> };
 
 export const notice = (id: NoticeId, values: Record<string, string> = {}): Notice => ({ id, values });

@@ -141,7 +141,7 @@ export class FiveBarLab implements LabController {
       legend: robot.legend,
       language: options.locale,
       format: (v, digits) => formatFixedLocale(options.locale, v, digits),
-      formatNotice: (n) => formatNotice(text, n),
+      formatNotice: (n, words) => formatNotice(text, n, words),
       model: { robot: 'five-bar', model },
       onDrag,
       notify: (m) => options.notify?.(m),

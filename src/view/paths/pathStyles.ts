@@ -11,7 +11,7 @@ export const PATH_STYLES = `
 .path-scrub { flex: 1 1 110px; min-width: 90px; min-height: 32px; margin: 0; accent-color: #7b1fa2; }
 .path-end-phi { width: 4.5rem; }
 .path-end-phi-label[hidden], .path-set-end[hidden] { display: none; }
-.path-status { margin: 0; min-height: 1.2em; font-size: 0.75rem; color: #2a2f3a; }
+.path-status { margin: 0; min-height: 1.2em; font-size: 0.75rem; line-height: 1.2; color: #2a2f3a; }
 @media (pointer: coarse) { .path-bar button, .path-bar select, .path-bar input[type='number'] { min-height: 40px; } .path-scrub { min-height: 40px; } }
 .path-plots { display: flex; flex-direction: column; gap: 4px; min-width: 0; }
 .path-plots[hidden] { display: none; }
@@ -21,8 +21,13 @@ export const PATH_STYLES = `
 .path-plot-cursor { position: absolute; top: 14px; bottom: 16px; left: 0; width: 3px; margin-left: -1.5px; background: #f5c400; box-shadow: 0 0 0 1px #4d3d00; pointer-events: none; }
 .path-plot-choice { display: none; align-self: flex-start; min-height: 32px; }
 .lab.path-plots-open .lab-side > .panel { display: none; }
+.path-files { position: relative; }
+.path-files > summary { list-style: none; min-height: 32px; display: flex; align-items: center; padding: 0 10px; border: 1px solid #8a90a0; border-radius: 6px; cursor: pointer; }
+.path-files > summary::-webkit-details-marker { display: none; }
+.path-files > summary::after { content: ' ▾'; white-space: pre; }
+.path-files-menu { position: absolute; right: 0; top: calc(100% + 4px); z-index: 5; display: flex; flex-direction: column; gap: 4px; padding: 6px; background: #fff; border: 1px solid var(--line); border-radius: 6px; box-shadow: 0 4px 14px rgba(0, 0, 0, 0.18); min-width: 8rem; }
+@media (pointer: coarse) { .path-files > summary { min-height: 40px; } }
 @media (max-width: 599px) {
-  .lab.path-plots-open .path-plots { grid-column: 1 / -1; }
   .path-plot-choice { display: block; }
   .path-plot:not(.chosen) { display: none; }
   .path-plot { height: 150px; }

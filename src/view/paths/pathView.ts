@@ -5,7 +5,7 @@
 // design or branch change (the core does 1000 samples in a few ms); a frame of playback only looks a sample up and
 // sets the model's input, as a drag would.
 import type { PathEvent, PathSample, TrackedPath, Vec2 } from '../../core';
-import { pathWords, type PathWords } from '../../i18n/pathWords';
+import { csvNoticeWords, pathWords, type PathWords } from '../../i18n/pathWords';
 import type { LabChange } from '../../model/labTypes';
 import { parsePathCsv, pathCsv, type PathCsvTable } from '../../model/pathCsv';
 import { parsePathQuery, pathQueryValue, type PathDefinition } from '../../model/pathQuery';
@@ -39,6 +39,16 @@ type Snapshot = { session: Session | null; s: number };
 
 const sessionMode = (session: Session): 'ik' | 'fk' => (session.kind === 'def' ? session.def.mode : session.tableKind === 'pose' ? 'ik' : 'fk');
 
+/** Icons of the playback buttons (text glyphs such as ⏮ are missing from many phone fonts). */
+const ICONS = {
+  back: 'M4 3v10M13 3 6 8l7 5Z',
+  forward: 'M12 3v10M3 3l7 5-7 5Z',
+  play: 'M4 2.5 13 8l-9 5.5Z',
+  pause: 'M4.5 3v10M11.5 3v10',
+} as const;
+const icon = (d: string): string =>
+  `<svg width="16" height="16" viewBox="0 0 16 16" aria-hidden="true" focusable="false" fill="currentColor" stroke="currentColor" stroke-width="2" stroke-linejoin="round"><path d="${d}"/></svg>`;
+
 function button(label: string, name: string, onClick: () => void, aria?: string): HTMLButtonElement {
   const b = document.createElement('button');
   b.type = 'button';
@@ -50,7 +60,8 @@ function button(label: string, name: string, onClick: () => void, aria?: string)
 }
 
 export function createPathView(deps: PathDeps): PathView {
-  const text: PathWords = deps.language.startsWith('es') ? pathWords.es : pathWords.en;
+  const spanish = deps.language.startsWith('es');
+  const text: PathWords = spanish ? pathWords.es : pathWords.en;
   const adapter = robotAdapter(deps.model);
   const robot = adapter.robot;
   const { robotPanel, jointPanel } = deps;
@@ -87,9 +98,11 @@ export function createPathView(deps: PathDeps): PathView {
   const shape = document.createElement('select');
   shape.className = 'path-shape';
   shape.setAttribute('aria-label', text.newPath);
-  const back = button('⏮', 'step-back', () => { step(-1); }, text.stepBack);
-  const play = button('▶', 'play', () => { if (playing) pause(); else start(); }, text.play);
-  const forward = button('⏭', 'step-forward', () => { step(1); }, text.stepForward);
+  const back = button('', 'step-back', () => { step(-1); }, text.stepBack);
+  back.innerHTML = icon(ICONS.back);
+  const play = button('', 'play', () => { if (playing) pause(); else start(); }, text.play);
+  const forward = button('', 'step-forward', () => { step(1); }, text.stepForward);
+  forward.innerHTML = icon(ICONS.forward);
   const speedSelect = document.createElement('select');
   speedSelect.className = 'path-speed';
   speedSelect.setAttribute('aria-label', text.speed);
@@ -113,16 +126,16 @@ export function createPathView(deps: PathDeps): PathView {
   scrub.setAttribute('aria-label', text.scrubber);
   const plotsButton = button(text.plots, 'plots-toggle', () => { setPlotsOpen(!plots.open); });
   plotsButton.setAttribute('aria-pressed', 'false');
-  const csvButton = button(text.exportCsv, 'export-csv', exportCsv, text.exportCsvName);
-  const pngButton = button(text.exportPng, 'export-png', () => { void exportPng(); }, text.exportPngName);
-  const svgButton = button(text.exportSvg, 'export-svg', exportSvg, text.exportSvgName);
+  const csvButton = button(text.exportCsvName, 'export-csv', exportCsv);
+  const pngButton = button(text.exportPngName, 'export-png', () => { void exportPng(); });
+  const svgButton = button(text.exportSvgName, 'export-svg', exportSvg);
   const fileInput = document.createElement('input');
   fileInput.type = 'file';
   fileInput.accept = '.csv,text/csv,text/plain';
   fileInput.hidden = true;
   fileInput.className = 'path-file';
   fileInput.setAttribute('aria-label', text.importCsvName);
-  const importButton = button(text.importCsv, 'import', () => { fileInput.click(); }, text.importCsvName);
+  const importButton = button(text.importCsvName, 'import', () => { fileInput.click(); });
   const clearButton = button(text.clear, 'clear', () => { setSession(null); });
   const endPhi = document.createElement('input');
   endPhi.type = 'number';
@@ -138,12 +151,24 @@ export function createPathView(deps: PathDeps): PathView {
   const status = document.createElement('p');
   status.className = 'path-status';
   status.setAttribute('role', 'status');
+  // Files and Clear sit in a menu, so the bar keeps to two rows on a phone and p1 keeps its room.
+  const files = document.createElement('details');
+  files.className = 'path-files';
+  const filesSummary = document.createElement('summary');
+  filesSummary.textContent = text.files;
+  const filesMenu = document.createElement('div');
+  filesMenu.className = 'path-files-menu';
+  filesMenu.append(csvButton, pngButton, svgButton, importButton, fileInput, clearButton);
+  files.append(filesSummary, filesMenu);
+  filesMenu.addEventListener('click', (e) => {
+    if ((e.target as HTMLElement).closest('button')) files.open = false;
+  });
   const row1 = document.createElement('div');
   row1.className = 'path-row';
-  row1.append(shape, back, play, forward, speedSelect, scrub);
+  row1.append(shape, back, play, forward, speedSelect, files);
   const row2 = document.createElement('div');
   row2.className = 'path-row';
-  row2.append(plotsButton, csvButton, pngButton, svgButton, importButton, fileInput, clearButton);
+  row2.append(scrub, plotsButton);
   if (robot === '3rrr') row2.append(endPhiLabel, setEnd);
   bar.append(row1, row2, status);
   const main = deps.labElement.querySelector('.lab-main');
@@ -283,7 +308,11 @@ export function createPathView(deps: PathDeps): PathView {
   function refreshBar(): void {
     const has = tracked !== null;
     for (const el of [back, play, forward, scrub, csvButton, plotsButton]) el.disabled = !has;
-    play.textContent = playing ? '⏸' : '▶';
+    const playIcon = playing ? ICONS.pause : ICONS.play;
+    if (play.dataset.icon !== playIcon) {
+      play.dataset.icon = playIcon;
+      play.innerHTML = icon(playIcon);
+    }
     play.setAttribute('aria-label', playing ? text.pause : text.play);
     const value = String(Math.round(s * SCRUB_STEPS));
     if (scrub.value !== value) scrub.value = value;
@@ -546,7 +575,7 @@ export function createPathView(deps: PathDeps): PathView {
   function importCsv(content: string): void {
     const result = parsePathCsv(content, robot);
     if (!result.ok) {
-      message = text.csvRefused.replace('{notice}', deps.formatNotice(result.notice));
+      message = text.csvRefused.replace('{notice}', deps.formatNotice(result.notice, spanish ? csvNoticeWords.es : csvNoticeWords.en));
       status.setAttribute('role', 'alert');
       refreshBar();
       return;

@@ -2,7 +2,7 @@
 import type { CanvasPanel, DrawLayer } from '../CanvasPanel';
 import type { Handle } from '../Handle';
 import type { LabChange } from '../../model/labTypes';
-import type { Notice } from '../../model/notice';
+import type { Notice, NoticeId } from '../../model/notice';
 import type { FiveBarModel } from '../../model/FiveBarModel';
 import type { ThreeRRRModel } from '../../model/ThreeRRRModel';
 
@@ -17,8 +17,8 @@ export type PathDeps = {
   /** The page's language: the part carries its own words (src/i18n/pathWords.ts). */
   language: string;
   format: (v: number, digits: number) => string;
-  /** A refused value said in the page's language (the catalogue's notices). */
-  formatNotice: (n: Notice) => string;
+  /** A refused value said in the page's language: the catalogue's notices, or those in `words` (the part's CSV notices). */
+  formatNotice: (n: Notice, words?: Readonly<Partial<Record<NoticeId, string>>>) => string;
   /** The page's frame scheduler (one requestAnimationFrame loop for the page). */
   schedule: (task: () => void) => void;
   /** The page's Handle class (its picking, keys and words), bound to the page's panels. */

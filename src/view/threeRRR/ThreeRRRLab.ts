@@ -143,7 +143,7 @@ export class ThreeRRRLab implements LabController {
       legend: robot.legend,
       language: options.locale,
       format: this.format,
-      formatNotice: (n) => formatNotice(text, n),
+      formatNotice: (n, words) => formatNotice(text, n, words),
       model: { robot: '3rrr', model },
       onDrag,
       notify: (m) => options.notify?.(m),
