@@ -481,9 +481,10 @@ export function createPathView(deps: PathDeps): PathView {
       let next = sh;
       if (sh.kind === 'segment') next = role === 'from' ? { ...sh, from: q } : { ...sh, to: q };
       else if (sh.kind === 'circle') {
-        next = role === 'from' ? { ...sh, start: q } : { ...sh, centre: q };
-        const c = next.kind === 'circle' ? next : sh;
-        if (c.start.x === c.centre.x && c.start.y === c.centre.y) return;
+        const circle = role === 'from' ? { ...sh, start: q } : { ...sh, centre: q };
+        // A circle of radius 0 is no path: the handle stops short of the other one.
+        if (circle.start.x === circle.centre.x && circle.start.y === circle.centre.y) return;
+        next = circle;
       }
       changeDef({ mode: 'ik', path: { ...def.path, shape: next } });
     };

@@ -1,0 +1,140 @@
+// The path tool's pure logic (issue 13): new paths start at the robot, s → nearest sample, steps stop at events, playback ends at s = 1, the plots' series have gaps (never NaN) where the robot cannot follow, and the 3RRR model shows a forward sample with the path's own root.
+import fc from 'fast-check';
+import { describe, expect, test } from 'vitest';
+import { fiveBarInversePath, threeRRRForwardPath, type PathEvent, type PathSample, type TrackedPath } from '../../src/core';
+import { FIVE_BAR_DEFAULT } from '../../src/model/FiveBarModel';
+import { ThreeRRRModel, THREE_RRR_DEFAULT } from '../../src/model/ThreeRRRModel';
+import { advanceS, eventNear, newJointPath, newTaskShape, PLAY_SECONDS, plotSeries, sampleIndexAt, seriesRange, STEP_S, stepS } from '../../src/model/pathSession';
+
+const samplesAt = (s: readonly number[]): { s: number }[] => s.map((v) => ({ s: v }));
+const event = (s: number, kind: PathEvent['kind'] = 'type2'): PathEvent => ({ s, kind, chain: null, sample: {} as PathSample });
+
+describe('new paths', () => {
+  test('a segment and a circle start at the gripper; the circle passes through it about a centre `size` away', () => {
+    const at = { x: 0.5, y: 1.8 };
+    expect(newTaskShape('segment', at, 0.6)).toEqual({ kind: 'segment', from: at, to: { x: 1.1, y: 1.8 } });
+    const c = newTaskShape('circle', at, 0.6);
+    expect(c).toEqual({ kind: 'circle', centre: { x: 1.1, y: 1.8 }, start: at, direction: 1 });
+  });
+
+  test('a joint segment starts at the current angles and turns them apart', () => {
+    expect(newJointPath([1, 2, 3], 0.5)).toEqual({ mode: 'fk', path: { from: [1, 2, 3], to: [1.5, 1.5, 3.5] } });
+  });
+});
+
+describe('s → sample', () => {
+  test.each([
+    [0, 0], [0.12, 0], [0.13, 1], [0.26, 1], [0.5, 2], [0.74, 3], [0.9, 4], [1, 4], [-1, 0], [2, 4],
+  ])('s = %f is nearest sample %i of 0, 0.25, …, 1', (s, index) => {
+    expect(sampleIndexAt(samplesAt([0, 0.25, 0.5, 0.75, 1]), s)).toBe(index);
+  });
+
+  test('the nearest sample of uneven s (an imported file), and none of an empty list', () => {
+    expect(sampleIndexAt(samplesAt([0, 0.1, 0.1, 0.9]), 0.6)).toBe(3);
+    // Two rows at one s are a jump: past it the later row holds (as tablePathFunction reads a file).
+    expect(sampleIndexAt(samplesAt([0, 0.1, 0.1, 0.9]), 0.3)).toBe(2);
+    expect(sampleIndexAt([], 0.3)).toBe(-1);
+  });
+
+  test('property: no other sample is nearer than the one returned', () => {
+    fc.assert(
+      fc.property(fc.array(fc.double({ min: 0, max: 1, noNaN: true }), { minLength: 1, maxLength: 40 }), fc.double({ min: -0.5, max: 1.5, noNaN: true }), (values, s) => {
+        const sorted = samplesAt([...values].sort((a, b) => a - b));
+        const i = sampleIndexAt(sorted, s);
+        const d = Math.abs((sorted[i] as { s: number }).s - s);
+        return sorted.every((p) => Math.abs(p.s - s) >= d);
+      }),
+    );
+  });
+});
+
+describe('events and steps', () => {
+  test('the event nearest s within the width, or none', () => {
+    const events = [event(0.3, 'exit'), event(0.302, 'type1')];
+    expect(eventNear(events, 0.3011, 0.002)?.kind).toBe('type1');
+    expect(eventNear(events, 0.2995, 0.002)?.kind).toBe('exit');
+    expect(eventNear(events, 0.31, 0.002)).toBeNull();
+  });
+
+  test('a step moves STEP_S, stops at an event on the way (either direction), and stays in [0, 1]', () => {
+    const events = [event(0.3054)];
+    expect(stepS(0.2, 1, events)).toBeCloseTo(0.2 + STEP_S, 12);
+    expect(stepS(0.3, 1, events)).toBe(0.3054);
+    // From the event itself the next step goes on.
+    expect(stepS(0.3054, 1, events)).toBeCloseTo(0.3054 + STEP_S, 12);
+    expect(stepS(0.31, -1, events)).toBe(0.3054);
+    expect(stepS(0.995, 1, [])).toBe(1);
+    expect(stepS(0.004, -1, [])).toBe(0);
+  });
+
+  test('playback takes PLAY_SECONDS at 1×, a quarter at 4×, and ends at exactly 1', () => {
+    expect(advanceS(0, PLAY_SECONDS * 500, 1)).toEqual({ s: 0.5, done: false });
+    expect(advanceS(0, PLAY_SECONDS * 250, 4)).toEqual({ s: 1, done: true });
+    expect(advanceS(0.9, 10_000, 0.25)).toEqual({ s: 1, done: true });
+    expect(advanceS(0.4, -5, 1)).toEqual({ s: 0.4, done: false });
+  });
+});
+
+describe('plot series', () => {
+  const g = FIVE_BAR_DEFAULT.geometry;
+  // From inside the workspace out through its boundary (x ≈ 1.534 at y = 1.846).
+  const path: TrackedPath = fiveBarInversePath(g, { shape: { kind: 'segment', from: { x: 0.5, y: 1.846 }, to: { x: 2.5, y: 1.846 } } }, FIVE_BAR_DEFAULT.workingModes, 201);
+
+  test('inverse mode plots θ1, θ2 (degrees) and 1/κ, with null where P is out of reach', () => {
+    const series = plotSeries(path.samples, 'ik', 'five-bar');
+    expect(series.map((s) => s.key)).toEqual(['theta1', 'theta2', 'inverseKappa']);
+    const theta1 = series[0]?.values ?? [];
+    expect(theta1[0]).toBeCloseTo(((path.samples[0]?.theta[0] ?? 0) * 180) / Math.PI, 12);
+    expect(theta1.at(-1)).toBeNull();
+    expect(series.every((s) => s.values.every((v) => v === null || Number.isFinite(v)))).toBe(true);
+    const reachable = path.samples.filter((p) => p.reachable).length;
+    expect(reachable).toBeGreaterThan(0);
+    expect(reachable).toBeLessThan(path.samples.length);
+    expect(theta1.filter((v) => v !== null)).toHaveLength(reachable);
+  });
+
+  test('forward mode plots x, y (and φ for the 3RRR) and 1/κ', () => {
+    const m = THREE_RRR_DEFAULT;
+    const fk = threeRRRForwardPath(m.geometry, newJointPath(m.theta, 0.3).path as { from: number[]; to: number[] }, m.rootPhi.re, 51);
+    expect(plotSeries(fk.samples, 'fk', '3rrr').map((s) => s.key)).toEqual(['x', 'y', 'phi', 'inverseKappa']);
+  });
+
+  test('a series range ignores gaps, widens a flat series, and is null without values', () => {
+    expect(seriesRange([null, 2, -1, null, 3])).toEqual({ min: -1, max: 3 });
+    expect(seriesRange([2, 2])).toEqual({ min: 1.5, max: 2.5 });
+    expect(seriesRange([null, null])).toBeNull();
+  });
+});
+
+describe('ThreeRRRModel.showPathSample', () => {
+  test('every sample of a forward path shows the path’s root (its φ), even when scrubbed to in random order', () => {
+    const m = THREE_RRR_DEFAULT;
+    const def = newJointPath(m.theta, 0.5).path as { from: number[]; to: number[] };
+    const tracked = threeRRRForwardPath(m.geometry, def, m.rootPhi.re, 101);
+    const model = new ThreeRRRModel(m);
+    const order = [100, 3, 57, 0, 99, 42, 42, 12, 80];
+    for (const k of order) {
+      const p = tracked.samples[k] as PathSample;
+      model.showPathSample([p.theta[0] as number, p.theta[1] as number, p.theta[2] as number], { re: p.pose.phi ?? 0, im: p.phiIm });
+      const root = model.chosenRoot;
+      expect(root).not.toBeNull();
+      expect(Math.abs(Math.atan2(Math.sin((root?.phi.re ?? 0) - (p.pose.phi ?? 0)), Math.cos((root?.phi.re ?? 0) - (p.pose.phi ?? 0))))).toBeLessThan(1e-6);
+      expect(Math.abs((root?.phi.im ?? 0) - p.phiIm)).toBeLessThan(1e-6);
+      if (p.reachable) {
+        expect(model.posture.pose?.x).toBeCloseTo(p.pose.x, 6);
+        expect(model.posture.pose?.y).toBeCloseTo(p.pose.y, 6);
+      }
+    }
+  });
+
+  test('is refused in inverse mode and for non-finite input (the state stays)', () => {
+    const model = new ThreeRRRModel({ ...THREE_RRR_DEFAULT, mode: 'ik' });
+    const before = model.state;
+    model.showPathSample([0, 0, 0], { re: 0, im: 0 });
+    expect(model.state).toBe(before);
+    const fk = new ThreeRRRModel(THREE_RRR_DEFAULT);
+    const theta = fk.state.theta;
+    fk.showPathSample([Number.NaN, 0, 0], { re: 0, im: 0 });
+    expect(fk.state.theta).toBe(theta);
+  });
+});
