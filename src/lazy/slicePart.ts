@@ -13,7 +13,7 @@ import { wrapAngle } from '../core/vec';
 import { fill, type Catalogue } from '../i18n/en';
 import { sliceWords, type SliceWords } from '../i18n/sliceWords';
 import type { ThreeRRRModel } from '../model/ThreeRRRModel';
-import type { CanvasPanel } from '../view/CanvasPanel';
+import type { CanvasPanel, DrawLayer } from '../view/CanvasPanel';
 import { axisFont, inputHandles } from '../view/draw';
 import type { Handle } from '../view/Handle';
 import type { LegendItem } from '../view/Legend';
@@ -424,6 +424,8 @@ export type SlicePanelDeps = {
   onDrag: (active: boolean) => void;
   onShowComplex: () => void;
   onCuspRun: (run: CuspRun | null, message: string) => void;
+  /** Drawn over the slice's moving layer: issue 13's forward path, projected on (θ1, θ2). */
+  pathLayer?: DrawLayer;
 };
 
 export type SliceParts = { element: HTMLElement; update: () => void };
@@ -510,7 +512,10 @@ export function createSlicePanel(deps: SlicePanelDeps): SliceParts {
       ctx.fillText('θ2', a.x - 3, t.toView({ x: 0, y: 90 * DEG }).y);
     },
     drawCurves: (ctx, t) => holder.view?.drawCurves(ctx, t),
-    drawDynamic: (ctx, t) => holder.view?.drawDynamic(ctx, t),
+    drawDynamic: (ctx, t, w, h) => {
+      holder.view?.drawDynamic(ctx, t);
+      deps.pathLayer?.(ctx, t, w, h);
+    },
   });
   const view = createSliceView({
     model,

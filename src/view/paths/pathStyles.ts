@@ -2,6 +2,7 @@
 export const PATH_STYLES = `
 .path-bar { display: flex; flex-direction: column; gap: 4px; padding: 4px 6px; border-bottom: 1px solid var(--line); background: #fff; font-size: 0.8rem; }
 .path-bar[hidden] { display: none; }
+.lab.path-open .notice.notice-top { transform: translateY(var(--path-bar-h, 0px)); }
 .path-row { display: flex; flex-wrap: wrap; align-items: center; gap: 4px; }
 .path-bar button, .path-bar select, .path-bar input[type='number'] { min-height: 32px; padding: 0 8px; font: inherit; border: 1px solid #8a90a0; border-radius: 6px; background: #fff; color: inherit; }
 .path-bar button[aria-pressed='true'] { background: #efe3f5; border-color: #7b1fa2; }
@@ -27,10 +28,16 @@ export const PATH_STYLES = `
 .path-files > summary::after { content: ' ▾'; white-space: pre; }
 .path-files-menu { position: absolute; right: 0; top: calc(100% + 4px); z-index: 5; display: flex; flex-direction: column; gap: 4px; padding: 6px; background: #fff; border: 1px solid var(--line); border-radius: 6px; box-shadow: 0 4px 14px rgba(0, 0, 0, 0.18); min-width: 8rem; }
 @media (pointer: coarse) { .path-files > summary { min-height: 40px; } }
+.lab-3rrr .path-plots { grid-column: 1 / -1; }
 @media (max-width: 599px) {
   .path-plot-choice { display: block; }
   .path-plot:not(.chosen) { display: none; }
-  .path-plot { height: 150px; }
+  .path-plot { height: 140px; }
+  .lab-3rrr .path-plot { height: 120px; }
+}
+/* On a phone the bar takes p1's room: p1 keeps at least ~270 px and the page scrolls to the rest while the tool is open. */
+@media (max-width: 599px) and (min-height: 641px) {
+  .lab.path-open .lab-main { min-height: 380px; }
 }
 .path-dialog { max-width: min(92vw, 640px); border: 1px solid var(--line); border-radius: 8px; }
 .path-dialog h2 { font-size: 1rem; margin: 0 0 8px; }

@@ -173,6 +173,10 @@ export function createPathView(deps: PathDeps): PathView {
   bar.append(row1, row2, status);
   const main = deps.labElement.querySelector('.lab-main');
   main?.prepend(bar);
+  // The lab's notice is placed from p1's top edge (labLayout's placeNotice): the bar above p1 shifts that edge down.
+  new ResizeObserver(() => {
+    deps.labElement.style.setProperty('--path-bar-h', `${String(bar.offsetHeight)}px`);
+  }).observe(bar);
 
   const plots = pathPlots(text, robot, deps.format, (v) => {
     pause();
@@ -631,6 +635,11 @@ export function createPathView(deps: PathDeps): PathView {
     if (def?.mode === 'fk') pathPoints(ctx, t, [{ x: def.path.from[0] as number, y: def.path.from[1] as number }, { x: def.path.to[0] as number, y: def.path.to[1] as number }]);
   };
 
+  function setBarOpen(open: boolean): void {
+    bar.hidden = !open;
+    deps.labElement.classList.toggle('path-open', open);
+  }
+
   function setPlotsOpen(open: boolean): void {
     plots.setOpen(open);
     plotsButton.setAttribute('aria-pressed', String(open));
@@ -642,7 +651,7 @@ export function createPathView(deps: PathDeps): PathView {
 
   return {
     toggle: () => {
-      bar.hidden = !bar.hidden;
+      setBarOpen(bar.hidden !== false);
       if (!bar.hidden) shape.focus();
       else if (plots.open) setPlotsOpen(false);
     },
@@ -679,7 +688,7 @@ export function createPathView(deps: PathDeps): PathView {
         applying = false;
         refreshShapes();
       }
-      bar.hidden = false;
+      setBarOpen(true);
       setSession({ kind: 'def', def, phi0: adapter.phi() });
     },
     snapshot: (): Snapshot => ({ session, s }),

@@ -116,6 +116,9 @@ export class ThreeRRRLab implements LabController {
         this.cuspNotice = { text: message, theta: [...model.state.theta] };
         requestFrame(this.refreshPosture);
       },
+      pathLayer: (ctx, t, w, h) => {
+        this.paths.drawP2(ctx, t, w, h);
+      },
     });
 
     this.selector = new ModeSelector('three-rrr-mode', text.kinematics, { fk: text.forward, ik: text.inverse }, (mode) => {

@@ -3,7 +3,7 @@ import type { Catalogue } from '../../i18n/en';
 import type { ThreeRRRModel } from '../../model/ThreeRRRModel';
 import type { P2View } from '../../model/threeRRRQuery';
 import type { CuspRun, SliceParts } from '../../lazy/slicePart';
-import { CanvasPanel } from '../CanvasPanel';
+import { CanvasPanel, type DrawLayer } from '../CanvasPanel';
 import { requestFrame } from '../frameScheduler';
 import { Handle } from '../Handle';
 import { loadPart } from '../lazyParts';
@@ -23,6 +23,8 @@ export type SliceHooks = {
   onViewChange: () => void;
   /** The cusp loop ended: the lab shows `message` in its notice. */
   onCuspRun: (run: CuspRun | null, message: string) => void;
+  /** Issue 13's forward path, drawn in the slice too. */
+  pathLayer: DrawLayer;
 };
 
 export function threeRRRSliceSwitch(model: ThreeRRRModel, text: Catalogue, complex: CanvasPanel, hooks: SliceHooks): SliceSwitch {
@@ -53,6 +55,7 @@ export function threeRRRSliceSwitch(model: ThreeRRRModel, text: Catalogue, compl
             setView('complex');
           },
           onCuspRun: hooks.onCuspRun,
+          pathLayer: hooks.pathLayer,
         });
         complex.element.after(slice.element);
         show();
