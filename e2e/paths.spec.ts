@@ -152,5 +152,9 @@ test.describe('a parent page sets and reads the path @once', () => {
     await expect
       .poll(async () => (await received(page)).filter((m) => m.type === 'state').some((m) => (m.query ?? '').includes('path=seg_0.5_1.8_1_1.6')))
       .toBe(true);
+    // Downloads are blocked in this frame: the CSV comes in a dialog, to copy.
+    await frame.locator('.path-files > summary').click();
+    await frame.locator('.path-export-csv').click();
+    await expect(frame.locator('dialog.path-dialog textarea')).toHaveValue(/^s,x,y,theta1_deg,theta2_deg,assembly_mode,working_modes,reachable,singular,inverse_kappa\n0,0\.5,1\.8,/);
   });
 });
