@@ -7,7 +7,8 @@ export const PATH_STYLES = `
 .path-bar button, .path-bar select, .path-bar input[type='number'] { min-height: 32px; padding: 0 8px; font: inherit; border: 1px solid #8a90a0; border-radius: 6px; background: #fff; color: inherit; }
 .path-bar button[aria-pressed='true'] { background: #efe3f5; border-color: #7b1fa2; }
 .path-bar button:disabled { opacity: 0.45; }
-.path-bar .path-shape { max-width: 9.5rem; }
+.path-bar .path-shape { width: 7rem; }
+.path-bar .path-speed { width: 4.2rem; padding: 0 4px; }
 .path-bar .path-play, .path-bar .path-step-back, .path-bar .path-step-forward { min-width: 36px; padding: 0 4px; }
 .path-scrub { flex: 1 1 110px; min-width: 90px; min-height: 32px; margin: 0; accent-color: #7b1fa2; }
 .path-end-phi { width: 4.5rem; }
