@@ -1,5 +1,6 @@
 // Issue 13 in the browser: a path made from the robot's posture plays to its end and moves the robot along it, its plot's cursor follows, a path that leaves the workspace is marked there, the CSV export matches the lab, a bad CSV is refused by line and column with the path kept, and a link or a parent page's message carries the path.
 import { readFileSync } from 'node:fs';
+import AxeBuilder from '@axe-core/playwright';
 import { expect, test, type Page } from '@playwright/test';
 import { CourseServer, postToLab, received } from './support/coursePage';
 import { readValue, watchConsole } from './support/lab';
@@ -131,6 +132,18 @@ test('a 3RRR joint segment plays from the current angles, each crank turning 40Â
   await expect.poll(() => readValue(page, 'theta1')).toBeCloseTo(t1 + 40, 6);
   expect(await readValue(page, 'theta2')).toBeCloseTo(t2 - 40, 6);
   await expect.poll(() => new URL(page.url()).searchParams.get('path')).toMatch(/^joint_/);
+});
+
+test('axe finds no WCAG A/AA violation with the path bar (its end Ï† field too), its plots and its File menu open @once', async ({ page }) => {
+  // One state: axe takes seconds per run, and the bar is the same code for both robots.
+  for (const query of ['robot=3rrr&mode=ik&path=circ_1.4_0.6_1_0.6_1~phi_10_60']) {
+    await page.goto(`./?${query}`);
+    await expect(page.locator(bar)).toHaveAttribute('data-samples', '1001');
+    await page.locator(`${bar} .path-plots-toggle`).click();
+    await page.locator(`${bar} .path-files > summary`).click();
+    const result = await new AxeBuilder({ page }).withTags(['wcag2a', 'wcag2aa', 'wcag21a', 'wcag21aa']).analyze();
+    expect(result.violations.map((v) => `${v.id}: ${v.nodes.map((n) => n.target.join(' ')).join(' | ')}`), query).toEqual([]);
+  }
 });
 
 test.describe('a parent page sets and reads the path @once', () => {
