@@ -8,6 +8,8 @@ export const PLAY_SECONDS = 6;
 export const STEP_S = 0.01;
 /** Samples of a tracked path (1000 intervals). */
 export const PATH_SAMPLES = 1001;
+/** Samples of the draft tracked while a drag changes the path or the design (exact again when it ends). */
+export const DRAFT_SAMPLES = 201;
 
 export type NewShape = 'segment' | 'circle';
 

@@ -31,6 +31,10 @@ export class PathHook {
     this.view?.modelChanged(change);
   }
 
+  dragEnded(): void {
+    this.view?.dragEnded();
+  }
+
   entries(): [string, string][] {
     return this.value === null ? [] : [['path', this.value]];
   }

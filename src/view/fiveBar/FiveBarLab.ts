@@ -64,6 +64,7 @@ export class FiveBarLab implements LabController {
       // The end of a gesture is a state change of its own: undo records the whole drag as one step then.
       if (!active) {
         this.dexterity.changed(true);
+        this.paths.dragEnded();
         options.onStateChange();
       }
     };
@@ -144,6 +145,7 @@ export class FiveBarLab implements LabController {
       formatNotice: (n, words) => formatNotice(text, n, words),
       model: { robot: 'five-bar', model },
       onDrag,
+      dragging: () => this.dragging,
       notify: (m) => options.notify?.(m),
       onStateChange: options.onStateChange,
     });

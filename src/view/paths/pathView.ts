@@ -9,7 +9,7 @@ import { csvNoticeWords, pathWords, type PathWords } from '../../i18n/pathWords'
 import type { LabChange } from '../../model/labTypes';
 import { parsePathCsv, pathCsv, type PathCsvTable } from '../../model/pathCsv';
 import { parsePathQuery, pathQueryValue, type PathDefinition } from '../../model/pathQuery';
-import { advanceS, eventNear, newJointPath, newTaskShape, PATH_SAMPLES, sampleIndexAt, stepS } from '../../model/pathSession';
+import { advanceS, DRAFT_SAMPLES, eventNear, newJointPath, newTaskShape, PATH_SAMPLES, sampleIndexAt, stepS } from '../../model/pathSession';
 import type { CanvasPanel } from '../CanvasPanel';
 import type { HandleSpec } from '../Handle';
 import type { Sketch } from '../vectorSketch';
@@ -245,12 +245,14 @@ export function createPathView(deps: PathDeps): PathView {
       trackedKey = [];
       return;
     }
-    const key = [session, ...adapter.key()];
+    // A drag of a path handle or of the design tracks a draft each frame; the exact path comes when the gesture ends.
+    const count = deps.dragging() && !playing && !scrubbing ? DRAFT_SAMPLES : PATH_SAMPLES;
+    const key = [session, count, ...adapter.key()];
     if (key.length === trackedKey.length && key.every((k, i) => k === trackedKey[i])) return;
     trackedKey = key;
     try {
       const start = performance.now();
-      tracked = session.kind === 'def' ? adapter.track(session.def, PATH_SAMPLES, session.phi0) : adapter.trackTable(session.table, session.tableKind, session.phi0);
+      tracked = session.kind === 'def' ? adapter.track(session.def, count, session.phi0) : adapter.trackTable(session.table, session.tableKind, session.phi0);
       bar.dataset.trackMs = (performance.now() - start).toFixed(2);
     } catch (e) {
       tracked = null;
@@ -672,6 +674,9 @@ export function createPathView(deps: PathDeps): PathView {
         }
       }
       if (session && (change.geometry || change.mode || editingEnd)) deps.schedule(refresh);
+    },
+    dragEnded: () => {
+      if (session && !playing) deps.schedule(refresh);
     },
     drawP1,
     drawP2,

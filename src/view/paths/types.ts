@@ -25,6 +25,8 @@ export type PathDeps = {
   Handle: typeof Handle;
   model: { robot: 'five-bar'; model: FiveBarModel } | { robot: '3rrr'; model: ThreeRRRModel };
   onDrag: (active: boolean) => void;
+  /** A gesture is in progress (a drag of a handle, a playback): the tracked path is a draft until it ends. */
+  dragging: () => boolean;
   /** The path's link value changed (null: no path); the page keeps it and records the change (URL, undo). */
   setValue: (value: string | null) => void;
   /** Messages for the page's notice (a refused `path` in a link). */
@@ -36,6 +38,8 @@ export type PathView = {
   toggle: () => void;
   /** After every model change (the part recomputes the tracked path when the design or a branch changed). */
   modelChanged: (change: LabChange) => void;
+  /** A gesture ended: a draft tracked path becomes exact. */
+  dragEnded: () => void;
   /** The path and its event marks, drawn with p1's curves (and p2's for a five-bar forward path). */
   drawP1: DrawLayer;
   drawP2: DrawLayer;

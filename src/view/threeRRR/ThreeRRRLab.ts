@@ -70,6 +70,7 @@ export class ThreeRRRLab implements LabController {
       // Names held back during the drag (root labels) catch up once it ends; undo records the drag as one step.
       if (!active) {
         this.dexterity.changed(true);
+        this.paths.dragEnded();
         // The drag's end draws the exact type-2 curves (drafts only while it lasted).
         this.taskCurves.update(false);
         requestFrame(this.refreshPosture);
@@ -149,6 +150,7 @@ export class ThreeRRRLab implements LabController {
       formatNotice: (n, words) => formatNotice(text, n, words),
       model: { robot: '3rrr', model },
       onDrag,
+      dragging: () => this.dragging,
       notify: (m) => options.notify?.(m),
       onStateChange: options.onStateChange,
     });
