@@ -27,9 +27,12 @@ export const PATH_STYLES = `
 .path-files > summary { list-style: none; min-height: 32px; display: flex; align-items: center; padding: 0 10px; border: 1px solid #8a90a0; border-radius: 6px; cursor: pointer; }
 .path-files > summary::-webkit-details-marker { display: none; }
 .path-files > summary::after { content: ' ▾'; white-space: pre; }
-.path-files-menu { position: absolute; right: 0; top: calc(100% + 4px); z-index: 5; display: flex; flex-direction: column; gap: 4px; padding: 6px; background: #fff; border: 1px solid var(--line); border-radius: 6px; box-shadow: 0 4px 14px rgba(0, 0, 0, 0.18); min-width: 8rem; }
+.path-files-menu { position: absolute; left: 0; top: calc(100% + 4px); z-index: 5; display: flex; flex-direction: column; gap: 4px; padding: 6px; background: #fff; border: 1px solid var(--line); border-radius: 6px; box-shadow: 0 4px 14px rgba(0, 0, 0, 0.18); width: max-content; max-width: calc(100vw - 16px); }
+.path-files.path-files-end .path-files-menu { left: auto; right: 0; }
+.path-files-menu button { text-align: start; }
 @media (pointer: coarse) { .path-files > summary { min-height: 40px; } }
 .lab-3rrr .path-plots { grid-column: 1 / -1; }
+@media (max-width: 420px) { .path-bar .path-shape { width: 6.2rem; } }
 @media (max-width: 599px) {
   .path-plot-choice { display: block; }
   .path-plot:not(.chosen) { display: none; }

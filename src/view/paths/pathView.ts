@@ -160,6 +160,12 @@ export function createPathView(deps: PathDeps): PathView {
   filesMenu.className = 'path-files-menu';
   filesMenu.append(csvButton, pngButton, svgButton, importButton, fileInput, clearButton);
   files.append(filesSummary, filesMenu);
+  // The menu opens towards the middle of the screen, so it never runs off the edge its button is near.
+  files.addEventListener('toggle', () => {
+    if (!files.open) return;
+    const r = filesSummary.getBoundingClientRect();
+    files.classList.toggle('path-files-end', r.left + r.width / 2 > window.innerWidth / 2);
+  });
   filesMenu.addEventListener('click', (e) => {
     if ((e.target as HTMLElement).closest('button')) files.open = false;
   });
