@@ -119,6 +119,13 @@ test('a bad CSV is refused with its line and column, and the path and posture ar
   await expect(page.locator(bar)).toHaveAttribute('data-samples', '2');
   await scrubTo(page, 1000);
   await expect.poll(() => readValue(page, 'x')).toBeCloseTo(0.7, 9);
+  // A joint-angle file plays in forward mode (the lab switches to it), with the solution tracked from the current one.
+  await page.locator(`${bar} .path-file`).setInputFiles({ name: 'log.csv', mimeType: 'text/csv', buffer: Buffer.from('theta1_deg,theta2_deg\n120,60\n130,50\n140,40\n') });
+  await expect(page.locator(bar)).toHaveAttribute('data-samples', '3');
+  await expect(page.locator(lab)).toHaveAttribute('data-mode', 'fk');
+  await scrubTo(page, 1000);
+  await expect.poll(() => readValue(page, 'theta1')).toBeCloseTo(140, 9);
+  expect(await readValue(page, 'theta2')).toBeCloseTo(40, 9);
 });
 
 test('a 3RRR joint segment plays from the current angles, each crank turning 40° @once', async ({ page }) => {
