@@ -39,10 +39,14 @@ export class PathHook {
     return this.value === null ? [] : [['path', this.value]];
   }
 
-  /** A link's path: read by the part (its notices reach the page through `notify` once it has loaded). */
+  /**
+   * A link's path: read by the part (its notices reach the page through `notify` once it has loaded). The value is the
+   * lab's at once, so the state undo starts from has it; a refused value is taken back by the part.
+   */
   applyQuery(params: URLSearchParams): void {
     const raw = params.get('path');
     if (raw !== null) {
+      this.value = raw;
       this.load((v) => {
         v.applyValue(raw);
       });
@@ -54,8 +58,10 @@ export class PathHook {
     const state = this.view?.snapshot() ?? null;
     return () => {
       this.value = value;
-      if (this.view) this.view.restore(state);
+      // Taken before the part had loaded: the value says it all.
+      if (state !== null) this.view?.restore(state);
       else if (value !== null) this.load((v) => { v.applyValue(value); });
+      else this.view?.restore(null);
     };
   }
 

@@ -690,6 +690,8 @@ export function createPathView(deps: PathDeps): PathView {
       const parsed = parsePathQuery(raw, robot);
       if (!parsed.ok) {
         deps.notify([deps.formatNotice(parsed.notice)]);
+        // The page took the value at once (so undo starts from it): the path kept is the link's value again.
+        deps.setValue(valueOf(session));
         return;
       }
       const def = parsed.value;
