@@ -95,10 +95,14 @@ test('a link with path= restores the path and its handles, and the lab writes it
   await expect(page.locator(bar)).toHaveAttribute('data-samples', '1001');
   await expect(page.locator(`${lab} .panel-robot [data-handle="path centre"]`)).toHaveAttribute('data-role', 'drag');
   await expect(page.locator(`${lab} .panel-robot [data-handle="path start"]`)).toHaveAttribute('data-role', 'drag');
-  // The centre handle moves with the keyboard, and the link follows.
+  // The linked path is where undo starts from: nothing to undo yet.
+  await expect(page.locator('.tool-undo')).toBeDisabled();
+  // The centre handle moves with the keyboard, and the link follows; undo takes the move back.
   await page.locator(`${lab} .panel-robot [data-handle="path centre"]`).focus();
   await page.keyboard.press('ArrowRight');
   await expect.poll(() => new URL(page.url()).searchParams.get('path')).toBe('circ_1.02_1.5_0.5_1.5_1');
+  await page.locator('.tool-undo').click();
+  await expect.poll(() => new URL(page.url()).searchParams.get('path')).toBe('circ_1_1.5_0.5_1.5_1');
   // A bad value is refused with a notice, and the path stays.
   await page.goto('./?robot=five-bar&mode=ik&path=circ_1_1.5');
   await expect(page.locator('.app-notices')).toContainText('path=circ_1_1.5 is not a path');

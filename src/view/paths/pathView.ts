@@ -224,8 +224,11 @@ export function createPathView(deps: PathDeps): PathView {
 
   const valueOf = (x: Session | null): string | null => (x?.kind === 'def' ? pathQueryValue(x.def) : null);
 
-  /** A new path (or none): the link value follows, s goes back to 0, the tracked path is recomputed. */
-  function setSession(next: Session | null, publish = true): void {
+  /**
+   * A new path (or none): s goes back to 0, the tracked path is recomputed, the robot goes to its start (`andShow`),
+   * and then the link value follows, so the page records path and posture as one step (undo).
+   */
+  function setSession(next: Session | null, andShow = false): void {
     pause();
     session = next;
     trackedKey = [];
@@ -234,15 +237,21 @@ export function createPathView(deps: PathDeps): PathView {
       freehand = null;
       if (editingEnd) toggleEditingEnd();
     }
-    if (publish) deps.setValue(valueOf(next));
     refresh();
+    if (andShow) show();
+    deps.setValue(valueOf(next));
   }
 
+  /** A moved path point: tracked, shown and published in one frame (one undo step with the robot it moves). */
+  const publishDef = (): void => {
+    refresh();
+    show();
+    deps.setValue(valueOf(session));
+  };
   const changeDef = (def: PathDefinition): void => {
     if (session?.kind !== 'def') return;
     session = { ...session, def };
-    deps.setValue(pathQueryValue(def));
-    deps.schedule(refreshAndShow);
+    deps.schedule(publishDef);
   };
 
   const compute = (): void => {
@@ -277,10 +286,6 @@ export function createPathView(deps: PathDeps): PathView {
     for (const li of legendRows) li.hidden = tracked === null;
     refreshBar();
   }
-  const refreshAndShow = (): void => {
-    refresh();
-    show();
-  };
 
   /** The sample the scrubber's s stands for: the event's own when s is at an event, else the nearest sample. */
   const sampleAt = (at: number): PathSample | null => {
@@ -605,9 +610,8 @@ export function createPathView(deps: PathDeps): PathView {
       refreshShapes();
     }
     message = '';
-    setSession({ kind: 'table', table, tableKind, phi0: adapter.phi() });
+    setSession({ kind: 'table', table, tableKind, phi0: adapter.phi() }, true);
     message = text.imported.replace('{rows}', String(table.s.length));
-    show();
     refreshBar();
   }
 
