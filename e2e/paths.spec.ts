@@ -3,6 +3,7 @@ import { readFileSync } from 'node:fs';
 import AxeBuilder from '@axe-core/playwright';
 import { expect, test, type Page } from '@playwright/test';
 import { CourseServer, postToLab, received } from './support/coursePage';
+import { drag } from './support/gestures';
 import { readValue, watchConsole } from './support/lab';
 
 const lab = '.lab:not([hidden])';
@@ -71,6 +72,27 @@ test('a segment from the gripper plays to its end: P moves along it, the plot cu
   expect(Number(first[2])).toBeCloseTo(y0, 9);
   expect(first[6]).toBe('-+');
   expect(csv.length).toBe(1001 + 2);
+});
+
+test('a five-bar joint segment has its end handle in p2: dragged, the path and the link follow, and the robot plays to it', async ({ page }) => {
+  await page.goto('./?robot=five-bar&mode=fk');
+  await openPathTool(page);
+  await page.locator(`${bar} .path-shape`).selectOption('joint');
+  const end = page.locator(`${lab} .panel-joint [data-handle="path end"]`);
+  await expect(end).toHaveAttribute('data-role', 'drag');
+  await expect.poll(() => new URL(page.url()).searchParams.get('path')).toBe('joint_120_60_160_20');
+  const box = await end.boundingBox();
+  if (!box) throw new Error('no path end handle');
+  const from = { x: box.x + box.width / 2, y: box.y + box.height / 2 };
+  // Down in p2 is a smaller θ2: the end goes to about (160°, 0°).
+  await drag(page, from, { x: from.x, y: from.y + 40 });
+  await expect.poll(() => new URL(page.url()).searchParams.get('path')).not.toBe('joint_120_60_160_20');
+  const value = new URL(page.url()).searchParams.get('path') ?? '';
+  const [, , t1End = '', t2End = ''] = value.split('_').slice(1);
+  expect(Number(t1End)).toBeCloseTo(160, 6);
+  expect(Number(t2End)).toBeLessThan(20);
+  await scrubTo(page, 1000);
+  await expect.poll(() => readValue(page, 'theta2')).toBeCloseTo(Number(t2End), 6);
 });
 
 test('a path that leaves the workspace is marked where it does, and the bar names the event there', async ({ page }) => {
