@@ -3,7 +3,7 @@ import { readFileSync } from 'node:fs';
 import AxeBuilder from '@axe-core/playwright';
 import { expect, test, type Page } from '@playwright/test';
 import { CourseServer, postToLab, received } from './support/coursePage';
-import { drag } from './support/gestures';
+import { drag, tap } from './support/gestures';
 import { readValue, watchConsole } from './support/lab';
 
 const lab = '.lab:not([hidden])';
@@ -55,9 +55,15 @@ test('a segment from the gripper plays to its end: P moves along it, the plot cu
   const after = await cursor.evaluate((el) => el.getBoundingClientRect().x);
   expect(after - before).toBeGreaterThan(50);
 
-  // Back to s = 0 by scrubbing: the robot follows the scrubber.
+  // Halfway by scrubbing: the robot follows the scrubber.
   await scrubTo(page, 500);
   await expect.poll(() => readValue(page, 'x')).toBeCloseTo(x0 + 0.3, 6);
+  // A tap on the plot a quarter of the way along its s axis (44 px left and 8 px right margins) moves the scrubber there.
+  const area = await plot.boundingBox();
+  if (!area) throw new Error('no plot');
+  await tap(page, { x: area.x + 44 + 0.25 * (area.width - 52), y: area.y + area.height / 2 });
+  await expect.poll(() => barS(page)).toBeCloseTo(0.25, 2);
+  await expect.poll(() => readValue(page, 'x')).toBeCloseTo(x0 + 0.15, 2);
 
   const download = page.waitForEvent('download');
   await page.locator(`${bar} .path-files > summary`).click();
