@@ -19,6 +19,7 @@ export default defineConfig({
       taskCurves: 'src/lazy/taskCurvesPart.ts',
       slice: 'src/lazy/slicePart.ts',
       paths: 'src/lazy/pathsPart.ts',
+      embed: 'src/lazy/embedPart.ts',
     }),
     inlineEntryPlugin(),
     serviceWorkerPlugin(),

@@ -17,7 +17,7 @@ import { UndoHistory, type Snapshot } from './model/undoHistory';
 import { Announcer } from './view/Announcer';
 import { AppShell, type LabFactory } from './view/AppShell';
 import { copyText } from './view/clipboard';
-import { EmbedBridge } from './view/embedBridge';
+import type { EmbedBridge } from './view/embedBridge';
 import { FiveBarLab } from './view/fiveBar/FiveBarLab';
 import { ThreeRRRLab } from './view/threeRRR/ThreeRRRLab';
 import { onFrameWork } from './view/frameScheduler';
@@ -239,13 +239,22 @@ function applyQuery(query: URLSearchParams, fromLink: boolean): Notice[] {
 }
 
 shell.showNotices([...page.notices, ...applyQuery(params, true)].map((n) => formatNotice(text, n)));
-bridge = new EmbedBridge(options.parents, {
-  current: () => ({ robot: shell.active?.robot ?? '', query: currentQuery() }),
-  apply: (query) => applyQuery(query, false).map((n) => formatNotice(text, n)),
-  reachable: () => shell.active?.closed ?? false,
-});
-// The bridge has just posted "ready" with this query: a first "state" would only repeat it.
-publishedQuery = `?${currentQuery()}`;
+// Only a lab in a frame has a course page to talk to: the bridge is a lazy part (it loads in sandboxed frames too).
+if (embeddedInFrame) {
+  void loadPart('embed').then(
+    (part) => {
+      bridge = new part.EmbedBridge(options.parents, {
+        current: () => ({ robot: shell.active?.robot ?? '', query: currentQuery() }),
+        apply: (query) => applyQuery(query, false).map((n) => formatNotice(text, n)),
+        reachable: () => shell.active?.closed ?? false,
+      });
+      // The bridge has just posted "ready" with this query: a first "state" would only repeat it.
+      publishedQuery = `?${currentQuery()}`;
+    },
+    // Offline before the part was cached: the lab works, unheard by its page.
+    () => undefined,
+  );
+}
 
 /** What undo goes back to: the lab on screen, exactly (its checkpoint), keyed by its link. */
 function snapshot(): Snapshot {

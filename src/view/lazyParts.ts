@@ -8,6 +8,7 @@ import type * as SpanishPart from '../lazy/spanishPart';
 import type * as TaskCurvesPart from '../lazy/taskCurvesPart';
 import type * as SlicePart from '../lazy/slicePart';
 import type * as PathsPart from '../lazy/pathsPart';
+import type * as EmbedPart from '../lazy/embedPart';
 
 /** Every lazy part, by name: each one's exports. The entries are listed in vite.config.ts. */
 export interface LazyParts {
@@ -18,6 +19,7 @@ export interface LazyParts {
   taskCurves: typeof TaskCurvesPart;
   slice: typeof SlicePart;
   paths: typeof PathsPart;
+  embed: typeof EmbedPart;
 }
 
 type PartName = keyof LazyParts;
@@ -32,6 +34,7 @@ const devSources: { [K in PartName]: () => Promise<LazyParts[K]> } | null = impo
       taskCurves: () => import('../lazy/taskCurvesPart'),
       slice: () => import('../lazy/slicePart'),
       paths: () => import('../lazy/pathsPart'),
+      embed: () => import('../lazy/embedPart'),
     }
   : null;
 

@@ -1,5 +1,6 @@
 // Files of issue 13 §4: the CSV, a PNG of the panels and an SVG of p1, downloaded, or shown in a dialog to copy where downloads are blocked (a sandboxed frame).
 import type { CanvasPanel } from '../CanvasPanel';
+import { VectorSketch } from '../vectorSketch';
 import { copyText } from '../clipboard';
 import type { PathWords } from '../../i18n/pathWords';
 
@@ -75,23 +76,25 @@ export function showCopyDialog(text: PathWords, title: string, content: { text: 
   return dialog;
 }
 
-/** A panel's SVG layers as a standalone SVG document, on a white background (`withGrid`: the canvas grid as an image under it). */
+/**
+ * A panel drawn again, every layer (grid, curves and path, robot), into a standalone SVG document on the panel's
+ * background. Not a copy of the page's SVG: on the page the moving labels and p2's root discs are HTML (issue 9).
+ */
 export function panelSvg(panel: CanvasPanel): string {
-  const source = panel.element.querySelector('svg.panel-vector');
   const w = panel.width, h = panel.height;
   const svg = document.createElementNS(SVG_NS, 'svg');
   svg.setAttribute('xmlns', SVG_NS);
   svg.setAttribute('width', String(w));
   svg.setAttribute('height', String(h));
   svg.setAttribute('viewBox', `0 0 ${String(w)} ${String(h)}`);
-  const background = document.createElementNS(SVG_NS, 'rect');
-  background.setAttribute('width', String(w));
-  background.setAttribute('height', String(h));
-  background.setAttribute('fill', '#fbfbf7');
-  svg.append(background);
-  if (source) for (const child of Array.from(source.childNodes)) svg.append(child.cloneNode(true));
-  // Elements the layers hid (kept for reuse) are dropped from the file.
-  for (const el of Array.from(svg.querySelectorAll('[style*="display: none"]'))) el.remove();
+  for (const layer of panel.layers) {
+    const group = document.createElementNS(SVG_NS, 'g');
+    svg.append(group);
+    const sketch = new VectorSketch(group);
+    sketch.begin();
+    layer(sketch, panel.transform, w, h, true);
+    sketch.end();
+  }
   return new XMLSerializer().serializeToString(svg);
 }
 
@@ -107,7 +110,7 @@ const loadImage = (src: string): Promise<HTMLImageElement> =>
     img.src = src;
   });
 
-/** The panels side by side in one PNG: each one's grid canvas, then its SVG layers over it. */
+/** The panels side by side in one PNG, each drawn again as its SVG (panelSvg). */
 export async function panelsPng(panels: readonly CanvasPanel[]): Promise<{ blob: Blob | null; dataUrl: string }> {
   const shown = panels.filter((p) => p.width > 0 && !p.element.hidden && p.element.offsetParent !== null);
   const gap = 8;
@@ -122,14 +125,11 @@ export async function panelsPng(panels: readonly CanvasPanel[]): Promise<{ blob:
   ctx.fillRect(0, 0, canvas.width, canvas.height);
   let x = 0;
   for (const p of shown) {
-    const grid = p.element.querySelector('canvas');
-    if (grid) ctx.drawImage(grid, x, 0, p.width, p.height);
-    const svg = panelSvg(p).replace('fill="#fbfbf7"', 'fill="none"');
     try {
-      const img = await loadImage(`data:image/svg+xml;charset=utf-8,${encodeURIComponent(svg)}`);
+      const img = await loadImage(`data:image/svg+xml;charset=utf-8,${encodeURIComponent(panelSvg(p))}`);
       ctx.drawImage(img, x, 0, p.width, p.height);
     } catch {
-      // A layer that does not render as an image leaves its grid alone in the file.
+      // A panel that does not render as an image stays blank in the file.
     }
     x += p.width + gap;
   }
