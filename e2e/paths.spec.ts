@@ -171,6 +171,14 @@ test('a 3RRR joint segment plays from the current angles, each crank turning 40Â
   await expect.poll(() => readValue(page, 'theta1')).toBeCloseTo(t1 + 40, 6);
   expect(await readValue(page, 'theta2')).toBeCloseTo(t2 - 40, 6);
   await expect.poll(() => new URL(page.url()).searchParams.get('path')).toMatch(/^joint_/);
+  // p1 as SVG: drawn again from its layers, so the joint labels (HTML on the page) are texts of the file, with the grid.
+  const download = page.waitForEvent('download');
+  await page.locator(`${bar} .path-files > summary`).click();
+  await page.locator(`${bar} .path-export-svg`).click();
+  const svg = readFileSync(await (await download).path(), 'utf8');
+  const texts = [...svg.matchAll(/<text[^>]*>([^<]*)<\/text>/g)].map((m) => m[1]);
+  for (const label of ['P', 'Q', 'R', 'D', 'E', 'F', 'A', 'B', 'C']) expect(texts).toContain(label);
+  expect(svg).not.toContain('NaN');
 });
 
 test('axe finds no WCAG A/AA violation with the path bar (its end Ï† field too), its plots and its File menu open @once', async ({ page }) => {
