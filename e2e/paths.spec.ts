@@ -160,6 +160,21 @@ test('a bad CSV is refused with its line and column, and the path and posture ar
   expect(await readValue(page, 'theta2')).toBeCloseTo(40, 9);
 });
 
+test('on a page fixed to one mode (modes=ik), a joint-angle file and a forward link path are refused, not switched to @once', async ({ page }) => {
+  await page.goto('./?robot=five-bar&modes=ik');
+  await openPathTool(page);
+  await page.locator(`${bar} .path-shape`).selectOption('circle');
+  await expect(page.locator(bar)).toHaveAttribute('data-samples', '1001');
+  await page.locator(`${bar} .path-file`).setInputFiles({ name: 'log.csv', mimeType: 'text/csv', buffer: Buffer.from('theta1_deg,theta2_deg\n120,60\n130,50\n') });
+  await expect(page.locator(`${bar} .path-status`)).toContainText('fixed to inverse kinematics');
+  await expect(page.locator(lab)).toHaveAttribute('data-mode', 'ik');
+  await expect(page.locator(bar)).toHaveAttribute('data-samples', '1001');
+  await page.goto('./?robot=five-bar&modes=ik&path=joint_0_90_45_45');
+  await expect(page.locator('.notices, [role="alert"]').filter({ hasText: 'fixed to inverse kinematics' }).first()).toBeVisible();
+  await expect(page.locator(lab)).toHaveAttribute('data-mode', 'ik');
+  expect(new URL(page.url()).searchParams.get('path')).toBeNull();
+});
+
 test('a 3RRR joint segment plays from the current angles, each crank turning 40° @once', async ({ page }) => {
   await page.goto('./?robot=3rrr&mode=fk');
   await openPathTool(page);

@@ -147,6 +147,7 @@ export class FiveBarLab implements LabController {
       onDrag,
       dragging: () => this.dragging,
       notify: (m) => options.notify?.(m),
+      fixedMode: options.fixedMode,
       onStateChange: options.onStateChange,
     });
     this.branchLine = layout.branchLine;

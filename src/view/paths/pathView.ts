@@ -37,6 +37,9 @@ type Session =
 
 type Snapshot = { session: Session | null; s: number };
 
+/** `template` with each {key} replaced by its word. */
+const fillWords = (template: string, words: Readonly<Record<string, string>>): string => template.replace(/\{(\w+)\}/g, (whole, key: string) => words[key] ?? whole);
+
 const sessionMode = (session: Session): 'ik' | 'fk' => (session.kind === 'def' ? session.def.mode : session.tableKind === 'pose' ? 'ik' : 'fk');
 
 /** Icons of the playback buttons (text glyphs such as ⏮ are missing from many phone fonts). */
@@ -590,6 +593,7 @@ export function createPathView(deps: PathDeps): PathView {
       importCsv(content);
     });
   });
+  const modeName = (mode: 'fk' | 'ik'): string => (mode === 'fk' ? text.modeFk : text.modeIk);
   function importCsv(content: string): void {
     const result = parsePathCsv(content, robot);
     if (!result.ok) {
@@ -603,6 +607,13 @@ export function createPathView(deps: PathDeps): PathView {
     const mode = adapter.mode();
     const tableKind: 'pose' | 'angles' = mode === 'ik' ? (table.poses ? 'pose' : 'angles') : table.angles ? 'angles' : 'pose';
     const wanted = tableKind === 'pose' ? 'ik' : 'fk';
+    if (wanted !== mode && deps.fixedMode !== null) {
+      // modes= fixes the page's mode: the file is not played in the other one behind the instructor's back.
+      message = fillWords(text.otherModeFile, { mode: modeName(deps.fixedMode), other: modeName(wanted), kind: tableKind === 'pose' ? text.kindPose : text.kindAngles });
+      status.setAttribute('role', 'alert');
+      refreshBar();
+      return;
+    }
     if (wanted !== mode) {
       applying = true;
       adapter.setMode(wanted);
@@ -699,6 +710,11 @@ export function createPathView(deps: PathDeps): PathView {
         return;
       }
       const def = parsed.value;
+      if (def.mode !== adapter.mode() && deps.fixedMode !== null) {
+        deps.notify([fillWords(text.otherModeLink, { mode: modeName(deps.fixedMode), other: modeName(def.mode) })]);
+        deps.setValue(valueOf(session));
+        return;
+      }
       if (def.mode !== adapter.mode()) {
         applying = true;
         adapter.setMode(def.mode);

@@ -31,6 +31,8 @@ export type PathDeps = {
   setValue: (value: string | null) => void;
   /** Messages for the page's notice (a refused `path` in a link). */
   notify: (messages: string[]) => void;
+  /** The one mode the page allows (modes=fk|ik), or null: a file or link path of the other mode is refused, not switched to. */
+  fixedMode: 'fk' | 'ik' | null;
 };
 
 export type PathView = {

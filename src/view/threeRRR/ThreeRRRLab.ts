@@ -152,6 +152,7 @@ export class ThreeRRRLab implements LabController {
       onDrag,
       dragging: () => this.dragging,
       notify: (m) => options.notify?.(m),
+      fixedMode: options.fixedMode,
       onStateChange: options.onStateChange,
     });
     this.branchLine = layout.branchLine;
