@@ -3,13 +3,13 @@ import { readFileSync } from 'node:fs';
 import { test, type Browser, type CDPSession, type Page } from '@playwright/test';
 import { mainThreadTaskTime } from './traceTasks';
 
-type Kind = 'control' | 'input' | 'geometry' | 'tap';
+type Kind = 'control' | 'input' | 'geometry' | 'tap' | 'play';
 type Scenario = {
   name: string;
   kind: Kind;
   url: string;
   mode?: 'Inverse kinematics';
-  /** data-handle of what the finger grabs (or taps). */
+  /** data-handle of what the finger grabs (or taps); for 'play', the CSS selector of the Play button. */
   handle: string;
   /** Finger offset in CSS px at t ∈ (0, 1]. */
   path: (t: number) => { dx: number; dy: number };
@@ -20,7 +20,7 @@ const MOVES = 40;
 const TAPS = 10;
 const ROUNDS = Number(process.env.BENCH_ROUNDS ?? 3);
 /** Targets, as a ratio to the control page's figure in the same run (issue 9 §2). */
-const TARGET: Record<Exclude<Kind, 'control'>, number> = { input: 1.25, tap: 1.25, geometry: 1.75 };
+const TARGET: Record<Exclude<Kind, 'control'>, number> = { input: 1.25, tap: 1.25, geometry: 1.75, play: 1.25 };
 
 const loop = (ax: number, ay: number) => (t: number) => ({ dx: ax * Math.sin(2 * Math.PI * t), dy: ay * Math.sin(4 * Math.PI * t) });
 const circle = (r: number) => (t: number) => ({ dx: r * Math.sin(2 * Math.PI * t), dy: r * Math.cos(2 * Math.PI * t) - r });
@@ -52,6 +52,9 @@ const allScenarios: Scenario[] = [
   { name: '3RRR F', kind: 'geometry', url: RRR, handle: 'F', path: loop(20, 20) },
   { name: '3RRR A', kind: 'geometry', url: RRR, handle: 'A', path: loop(20, 20) },
   { name: '3RRR root tap', kind: 'tap', url: RRR, handle: 'root', path: () => ({ dx: 0, dy: 0 }) },
+  // Issue 13: a path played back (a tap on Play, 80 frames, each moving the robot), per update: the target of an input drag.
+  { name: 'five-bar path playback (inverse)', kind: 'play', url: `${FIVE}&mode=ik&path=seg_0.5_1.85_1_1.2`, handle: '.path-play', path: () => ({ dx: 0, dy: 0 }) },
+  { name: '3RRR path playback (forward)', kind: 'play', url: `${RRR}&path=joint_-35_82.2_-157.2_5_42.2_-117.2`, handle: '.path-play', path: () => ({ dx: 0, dy: 0 }) },
   // Issue 12: the same drags with the dexterity map shown (a geometry drag recomputes it as drafts in the worker).
   { name: 'five-bar θ1, map', kind: 'input', url: `${FIVE}&dex=map,vel`, handle: 'θ1', path: loop(40, 30) },
   { name: 'five-bar B1, map', kind: 'geometry', url: `${FIVE}&dex=map`, handle: 'B1', path: loop(30, 30) },
@@ -124,6 +127,20 @@ async function taps(session: CDPSession, page: Page, centres: readonly { x: numb
   return centres.length;
 }
 
+/**
+ * Taps Play, lets the path play for 2·MOVES frames, then taps it again (pause). Playback moves the robot on every frame
+ * (a drag here on every other one), so its figure is per update: one draw of the lab, as the control page's per move.
+ */
+async function play(session: CDPSession, page: Page, { x, y }: { x: number; y: number }): Promise<number> {
+  await session.send('Input.dispatchTouchEvent', { type: 'touchStart', touchPoints: [{ x, y, id: 1 }] });
+  await session.send('Input.dispatchTouchEvent', { type: 'touchEnd', touchPoints: [] });
+  await frames(page, 2 * MOVES);
+  await session.send('Input.dispatchTouchEvent', { type: 'touchStart', touchPoints: [{ x, y, id: 1 }] });
+  await session.send('Input.dispatchTouchEvent', { type: 'touchEnd', touchPoints: [] });
+  await idle(page);
+  return 2 * MOVES;
+}
+
 type Measured = { wholeMs: number; cpuMs: number; scriptMs: number };
 
 async function measure(browser: Browser, page: Page, s: Scenario): Promise<Measured> {
@@ -132,6 +149,8 @@ async function measure(browser: Browser, page: Page, s: Scenario): Promise<Measu
   // Gestures start once the page has done its idle-time work (the JIT warm-up), as a student's first drag comes a
   // moment after load; every frame of the gesture itself is measured, the first ones included.
   await page.waitForFunction(() => (window as unknown as { __idleWorkDone?: boolean }).__idleWorkDone === true);
+  // A linked path opens the path bar once its lazy part is in, with the path tracked.
+  if (s.kind === 'play') await page.locator(s.handle).first().waitFor({ state: 'visible' });
   const session = await page.context().newCDPSession(page);
   await session.send('Emulation.setCPUThrottlingRate', { rate: 4 });
   await idle(page);
@@ -139,9 +158,10 @@ async function measure(browser: Browser, page: Page, s: Scenario): Promise<Measu
     (window as unknown as { __frameWork: number[] }).__frameWork.length = 0;
   });
   // Where the finger goes is found before the trace starts: the harness's DOM queries are not the page's work.
-  const centres = s.kind === 'tap' ? await discCentres(page) : [await centre(page, `[data-handle="${s.handle}"]`)];
+  const centres = s.kind === 'tap' ? await discCentres(page) : [await centre(page, s.kind === 'play' ? s.handle : `[data-handle="${s.handle}"]`)];
   await browser.startTracing(page, { categories: ['devtools.timeline', 'disabled-by-default-devtools.timeline'] });
-  const count = s.kind === 'tap' ? await taps(session, page, centres) : await drag(session, page, s, centres[0] as { x: number; y: number });
+  const start = centres[0] as { x: number; y: number };
+  const count = s.kind === 'tap' ? await taps(session, page, centres) : s.kind === 'play' ? await play(session, page, start) : await drag(session, page, s, start);
   const trace = await browser.stopTracing();
   const script = await page.evaluate(() => (window as unknown as { __frameWork: number[] }).__frameWork.reduce((a, b) => a + b, 0));
   await session.send('Emulation.setCPUThrottlingRate', { rate: 1 });

@@ -167,7 +167,8 @@ export function pathPlots(text: PathWords, robot: 'five-bar' | '3rrr', format: (
     setS: (next) => {
       s = next;
       if (open) for (const p of plots) placeCursor(p);
-      element.dataset.s = next.toFixed(4);
+      const at = next.toFixed(4);
+      if (element.dataset.s !== at) element.dataset.s = at;
     },
     setOpen: (next) => {
       open = next;

@@ -12,6 +12,7 @@ import { parsePathQuery, pathQueryValue, type PathDefinition } from '../../model
 import { advanceS, DRAFT_SAMPLES, eventNear, newJointPath, newTaskShape, PATH_SAMPLES, sampleIndexAt, stepS } from '../../model/pathSession';
 import type { CanvasPanel } from '../CanvasPanel';
 import type { HandleSpec } from '../Handle';
+import { setData } from '../domWrites';
 import type { Sketch } from '../vectorSketch';
 import type { ViewTransform } from '../ViewTransform';
 import { drawEvents, legendSample, pathPoints, strokePath, type SamplePoint } from './pathDraw';
@@ -51,6 +52,11 @@ const ICONS = {
 } as const;
 const icon = (d: string): string =>
   `<svg width="16" height="16" viewBox="0 0 16 16" aria-hidden="true" focusable="false" fill="currentColor" stroke="currentColor" stroke-width="2" stroke-linejoin="round"><path d="${d}"/></svg>`;
+
+/** Sets an attribute only when it differs. */
+const setAttr = (el: Element, name: string, value: string): void => {
+  if (el.getAttribute(name) !== value) el.setAttribute(name, value);
+};
 
 function button(label: string, name: string, onClick: () => void, aria?: string): HTMLButtonElement {
   const b = document.createElement('button');
@@ -327,31 +333,33 @@ export function createPathView(deps: PathDeps): PathView {
 
   function refreshBar(): void {
     const has = tracked !== null;
-    for (const el of [back, play, forward, scrub, csvButton, plotsButton]) el.disabled = !has;
+    // Run on every frame of a playback: only what changed is written (each write is a mutation, equal or not).
+    for (const el of [back, play, forward, scrub, csvButton, plotsButton]) if (el.disabled === has) el.disabled = !has;
     const playIcon = playing ? ICONS.pause : ICONS.play;
     if (play.dataset.icon !== playIcon) {
       play.dataset.icon = playIcon;
       play.innerHTML = icon(playIcon);
     }
-    play.setAttribute('aria-label', playing ? text.pause : text.play);
+    setAttr(play, 'aria-label', playing ? text.pause : text.play);
     const value = String(Math.round(s * SCRUB_STEPS));
     if (scrub.value !== value) scrub.value = value;
     const e = tracked ? eventNear(tracked.events, s, EVENT_WIDTH) : null;
     const sText = text.status.replace('{s}', s.toFixed(3));
-    scrub.setAttribute('aria-valuetext', e ? `${sText}, ${eventWords(e)}` : sText);
+    setAttr(scrub, 'aria-valuetext', e ? `${sText}, ${eventWords(e)}` : sText);
     let line = message;
     if (!line) line = freehand ? text.freehandArmed : !session ? text.noPath : e ? `${sText} · ${eventWords(e)}` : sText;
     if (status.textContent !== line) status.textContent = line;
-    bar.dataset.s = s.toFixed(4);
-    bar.dataset.event = e ? e.kind : '';
-    bar.dataset.events = tracked ? String(tracked.events.length) : '';
-    bar.dataset.samples = tracked ? String(tracked.samples.length) : '';
+    setData(bar, 's', s.toFixed(4));
+    setData(bar, 'event', e ? e.kind : '');
+    setData(bar, 'events', tracked ? String(tracked.events.length) : '');
+    setData(bar, 'samples', tracked ? String(tracked.samples.length) : '');
     if (robot === '3rrr' && session?.kind === 'def' && session.def.mode === 'ik') {
       const phi = session.def.path.phi?.[1] ?? 0;
       const v = String(Math.round((phi / DEG) * 10) / 10);
       if (document.activeElement !== endPhi && endPhi.value !== v) endPhi.value = v;
     }
-    endPhi.disabled = !(session?.kind === 'def' && session.def.mode === 'ik');
+    const phiOff = !(session?.kind === 'def' && session.def.mode === 'ik');
+    if (endPhi.disabled !== phiOff) endPhi.disabled = phiOff;
     plots.setS(s);
   }
 
