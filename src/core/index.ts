@@ -27,6 +27,7 @@ export * from './threeRRRClosure';
 export * from './threeRRRRealCount';
 export * from './threeRRRJointSingular';
 export * from './threeRRRCusps';
+export * from './threeRRRJointSliceTask';
 export * from './threeRRRTaskSingular';
 export * from './threeRRRRootFollow';
 export * from './threeRRRCuspLoop';

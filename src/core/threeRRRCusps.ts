@@ -3,9 +3,10 @@
 // Along a traced curve of double roots (threeRRRJointSingular.ts) ∂²f/∂φ² changes sign exactly where the curve's 3-D
 // tangent turns vertical, i.e. where its projection onto (θ1, θ2) turns back: a cusp. Newton on the three equations
 // f = ∂f/∂φ = ∂²f/∂φ² = 0 in (θ1, θ2, φ), with the exact Jacobian from the closure jet, converges there quadratically
-// (a generic cusp is a regular solution of these three equations).
+// (a generic cusp is a regular solution of these three equations). Written as steps (threeRRRJointSingular.ts) so the
+// fallback without a worker can find them a few ms at a time.
 import { threeRRRClosureJet, threeRRRClosureScale } from './threeRRRClosure';
-import { threeRRRJointBranchesUnchecked } from './threeRRRJointSingular';
+import { runJointSteps, threeRRRJointBranchSteps, type JointSteps } from './threeRRRJointSingular';
 import { assertThreeRRRGeometry, type ThreeRRRGeometry } from './threeRRR';
 import { assertFinite } from './validate';
 import { wrapAngle } from './vec';
@@ -67,8 +68,13 @@ function newtonCusp(g: ThreeRRRGeometry, theta3: number, x: number, y: number, z
 
 /** Cusps of the slice, unvalidated inputs (shared by the cusp loop). */
 export function threeRRRCuspsUnchecked(g: ThreeRRRGeometry, theta3: number): ThreeRRRCusp[] {
+  return (runJointSteps(threeRRRCuspSteps(g, theta3), g, theta3) as { done: true; value: ThreeRRRCusp[] }).value;
+}
+
+/** The steps of threeRRRCuspsUnchecked (run with runJointSteps): the slice's branches, then one Newton solve a step. */
+export function* threeRRRCuspSteps(g: ThreeRRRGeometry, theta3: number): JointSteps<ThreeRRRCusp[]> {
   const cusps: ThreeRRRCusp[] = [];
-  for (const b of threeRRRJointBranchesUnchecked(g, theta3)) {
+  for (const b of yield* threeRRRJointBranchSteps(g, theta3)) {
     const p = b.points, c = b.curvature;
     for (let k = 0; k + 1 < c.length; k++) {
       const here = c[k] as number, next = c[k + 1] as number;
@@ -76,6 +82,7 @@ export function threeRRRCuspsUnchecked(g: ThreeRRRGeometry, theta3: number): Thr
       const s = Math.abs(here) <= Math.abs(next) ? k : k + 1;
       const sx = p[3 * s] as number, sy = p[3 * s + 1] as number, sz = p[3 * s + 2] as number;
       const cusp = newtonCusp(g, theta3, sx, sy, sz);
+      yield;
       if (!cusp) continue;
       if (Math.hypot(wrapAngle(cusp.theta1 - sx), wrapAngle(cusp.theta2 - sy), wrapAngle(cusp.phi - sz)) > SEED_REACH) continue;
       const seen = cusps.some(

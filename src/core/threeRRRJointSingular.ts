@@ -13,8 +13,11 @@
 //  4. f also has double roots where two distinct assemblies share φ (the loop differences dependent, threeRRRClosureDegeneracy):
 //     curves of their own along which nothing is singular and the real count does not change; seeds on them are dropped.
 // Vertices are Newton-converged points of the curve (|f|, |∂f/∂φ| ≤ 1e-11 of max over φ of |f|), never interpolated.
+// The tracing is written as generators that pause between steps of microseconds (a grid row, a Newton-corrected vertex,
+// a seed): run to the end they are the one-shot functions below; threeRRRJointSliceSteps.ts runs them a few ms at a
+// time between frames where no worker can (issue 11 §6). Nothing in the module scratch outlives a pause.
 import { threeRRRClosureJet, threeRRRClosureDegeneracy, threeRRRClosureScale } from './threeRRRClosure';
-import { realCountGrid, realCountGridAngle } from './threeRRRRealCount';
+import { realCountGridAngle, realCountGridDone, realCountGridMemo, realCountGridRows, type RealCountGrid } from './threeRRRRealCount';
 import { assertThreeRRRGeometry, type ThreeRRRGeometry } from './threeRRR';
 import { assertFinite } from './validate';
 import { wrapAngle } from './vec';
@@ -55,8 +58,30 @@ const closureScale = threeRRRClosureScale;
 const wrap = wrapAngle;
 
 const jet = new Float64Array(12);
-/** The slice being traced. */
+/** The slice being traced: set by whoever resumes a generator of this module (runSteps), before every step. */
 const slice = { g: null as ThreeRRRGeometry | null, theta3: 0 };
+
+/** A paused computation of this module: `yield` marks the pauses, the return value is the result. */
+export type JointSteps<T> = Generator<void, T, void>;
+
+/**
+ * Resumes `steps` on the slice (g, θ3) until it returns, or until `stop()` says so (asked after each step): the
+ * module's slice is set before every step, so another slice computed during a pause cannot disturb this one. The result
+ * when it returned, else undefined.
+ */
+export function runJointSteps<T>(steps: JointSteps<T>, g: ThreeRRRGeometry, theta3: number, stop: () => boolean = () => false): { done: true; value: T } | { done: false } {
+  for (;;) {
+    slice.g = g;
+    slice.theta3 = theta3;
+    const r = steps.next();
+    slice.g = null;
+    if (r.done) return { done: true, value: r.value };
+    if (stop()) return { done: false };
+  }
+}
+
+/** Runs `steps` to the end (the one-shot functions). */
+const runAll = <T>(steps: JointSteps<T>, g: ThreeRRRGeometry, theta3: number): T => (runJointSteps(steps, g, theta3) as { done: true; value: T }).value;
 /** Corrector output: the point and the unit tangent there. */
 const point = new Float64Array(3);
 const tangent = new Float64Array(3);
@@ -159,7 +184,7 @@ const copyOf = (angle: number): number => Math.ceil((angle - Math.PI) / TWO_PI);
  * further. Appends the vertices after the start to `pts` and their curvatures to `curv`; true when it closed (the last
  * vertex appended is then the start, shifted by whole turns).
  */
-function follow(x: number, y: number, z: number, sign: 1 | -1, pts: number[], curv: number[], scaleAt: (t1: number, t2: number) => number): boolean {
+function* follow(x: number, y: number, z: number, sign: 1 | -1, pts: number[], curv: number[], scaleAt: (t1: number, t2: number) => number): JointSteps<boolean> {
   evaluate(x, y, z);
   // Direction `sign` of the raw ∇f × ∇f_φ.
   const ax = jet[4] as number, ay = jet[8] as number, az = jet[1] as number;
@@ -171,6 +196,8 @@ function follow(x: number, y: number, z: number, sign: 1 | -1, pts: number[], cu
   let h = 0.5 * STEP_MAX;
   let travelled = 0;
   for (let n = 0; n < MAX_VERTICES; ) {
+    // A pause between vertices: the state is in the locals above.
+    yield;
     // Closing: the start is ahead within a step, on the same heading.
     if (travelled > 4 * STEP_MAX) {
       const dx = wrap(sx - x), dy = wrap(sy - y), dz = wrap(sz - z);
@@ -301,13 +328,13 @@ class JointTracer {
   }
 
   /** Traces the curve through the on-curve point `point` both ways (unless it closes) and records it. */
-  trace(x: number, y: number, z: number): void {
+  *trace(x: number, y: number, z: number): JointSteps<void> {
     const g = slice.g as ThreeRRRGeometry;
     const theta3 = slice.theta3;
     const scaleAt = (t1: number, t2: number): number => closureScale(g, t1, t2, theta3) || 1;
     const forward: number[] = [];
     const forwardCurv: number[] = [];
-    const closed = follow(x, y, z, 1, forward, forwardCurv, scaleAt);
+    const closed = yield* follow(x, y, z, 1, forward, forwardCurv, scaleAt);
     evaluate(x, y, z);
     const startCurv = (jet[2] as number) / scaleAt(x, y);
     let pts: number[];
@@ -320,7 +347,7 @@ class JointTracer {
     } else {
       const backward: number[] = [];
       const backwardCurv: number[] = [];
-      follow(x, y, z, -1, backward, backwardCurv, scaleAt);
+      yield* follow(x, y, z, -1, backward, backwardCurv, scaleAt);
       pts = [];
       curv = [];
       for (let k = backward.length / 3 - 1; k >= 0; k--) {
@@ -368,7 +395,7 @@ class JointTracer {
    * Tries to land on a curve from (t1, t2) with root estimate φ; traces it when the landing point is within `reach`
    * (in θ) of the start and on no traced curve. True when a new curve was traced.
    */
-  seed(t1: number, t2: number, phi: number, reach: number): boolean {
+  *seed(t1: number, t2: number, phi: number, reach: number): JointSteps<boolean> {
     if (!Number.isFinite(phi)) return false;
     if (correct(t1, t2, phi, 0, 0, 0) < 0) return false;
     const x = point[0] as number, y = point[1] as number, z = point[2] as number;
@@ -376,7 +403,7 @@ class JointTracer {
     if (this.isTraced(x, y, z)) return false;
     // Two distinct assemblies sharing φ (the Cramer system singular) also make a double root: not a singularity.
     if (threeRRRClosureDegeneracy(slice.g as ThreeRRRGeometry, x, y, slice.theta3, z) < CROSSING) return false;
-    this.trace(x, y, z);
+    yield* this.trace(x, y, z);
     return true;
   }
 }
@@ -436,11 +463,8 @@ function closestPair(roots: Float64Array, node: number): void {
 /** One-entry memo of the traced slice: the curves, the cusps and the cusp loops of one slice all start from it. */
 let memo: { g: ThreeRRRGeometry; theta3: number; branches: ThreeRRRJointBranch[] } | null = null;
 
-/**
- * The traced curves of double roots of the slice (shared, do not modify): every curve of the torus that crosses an
- * edge of the 128² seed grid or comes near enough to a node for its roots to show it. Inputs are not validated here.
- */
-export function threeRRRJointBranchesUnchecked(g: ThreeRRRGeometry, theta3: number): ThreeRRRJointBranch[] {
+/** The traced branches of this slice if they are the last ones traced (shared, do not modify), else null. */
+function memoOf(g: ThreeRRRGeometry, theta3: number): ThreeRRRJointBranch[] | null {
   const m = memo;
   if (
     m && m.theta3 === theta3 && m.g.Qx === g.Qx && m.g.Rx === g.Rx && m.g.Ry === g.Ry && m.g.h === g.h && m.g.a1 === g.a1 &&
@@ -448,10 +472,27 @@ export function threeRRRJointBranchesUnchecked(g: ThreeRRRGeometry, theta3: numb
   ) {
     return m.branches;
   }
+  return null;
+}
+
+/**
+ * The steps of tracing the slice's curves of double roots (see threeRRRJointBranchesUnchecked): the seed grid a row at
+ * a time (unless it is already solved), then every seed and every traced vertex a step. Run with runJointSteps.
+ */
+export function* threeRRRJointBranchSteps(g: ThreeRRRGeometry, theta3: number): JointSteps<ThreeRRRJointBranch[]> {
+  const known = memoOf(g, theta3);
+  if (known) return known;
   const n = JOINT_SEED_SIDE;
-  const grid = realCountGrid(g, theta3, n);
-  slice.g = g;
-  slice.theta3 = theta3;
+  let grid: RealCountGrid | null = realCountGridMemo(g, theta3, n);
+  if (!grid) {
+    const solving: RealCountGrid = { n, counts: new Uint8Array(n * n), roots: new Float64Array(12 * n * n) };
+    for (let j = 0; j < n; j++) {
+      realCountGridRows(g, theta3, solving, j, j + 1);
+      yield;
+    }
+    realCountGridDone(g, theta3, solving);
+    grid = solving;
+  }
   const tracer = new JointTracer(n);
   const w = TWO_PI / n;
   const phis: number[] = [];
@@ -470,11 +511,12 @@ export function threeRRRJointBranchesUnchecked(g: ThreeRRRGeometry, theta3: numb
         const t1 = realCountGridAngle(n, i) + (e === 0 ? 0.5 * w : 0);
         const t2 = realCountGridAngle(n, j) + (e === 1 ? 0.5 * w : 0);
         for (const phi of phis) {
-          tracer.seed(t1, t2, phi, 1.5 * w);
+          yield* tracer.seed(t1, t2, phi, 1.5 * w);
           if ((tracer.marks[edge] as number) * 2 >= change) break;
         }
       }
     }
+    yield;
   }
   // Curves too small to change the count between nodes: where a pair of roots comes closest to merging.
   const gaps = new Float64Array(n * n);
@@ -499,12 +541,20 @@ export function threeRRRJointBranchesUnchecked(g: ThreeRRRGeometry, theta3: numb
           }
         }
       }
-      if (isMinimum) tracer.seed(realCountGridAngle(n, i), realCountGridAngle(n, j), gapPhi[node] as number, 1.5 * w);
+      if (isMinimum) yield* tracer.seed(realCountGridAngle(n, i), realCountGridAngle(n, j), gapPhi[node] as number, 1.5 * w);
     }
+    yield;
   }
-  slice.g = null;
   memo = { g: { ...g }, theta3, branches: tracer.branches };
   return tracer.branches;
+}
+
+/**
+ * The traced curves of double roots of the slice (shared, do not modify): every curve of the torus that crosses an
+ * edge of the 128² seed grid or comes near enough to a node for its roots to show it. Inputs are not validated here.
+ */
+export function threeRRRJointBranchesUnchecked(g: ThreeRRRGeometry, theta3: number): ThreeRRRJointBranch[] {
+  return memoOf(g, theta3) ?? runAll(threeRRRJointBranchSteps(g, theta3), g, theta3);
 }
 
 /** The curves of double roots of the slice in (θ1, θ2, φ), unwrapped, for views and tests that need the merged root φ too. */
@@ -619,11 +669,16 @@ function squarePolylines(b: ThreeRRRJointBranch, out: [number, number][][]): voi
 export function threeRRRJointSingularCurves(g: ThreeRRRGeometry, theta3: number): [number, number][][] {
   assertThreeRRRGeometry(g);
   assertFinite(theta3, 'theta3');
-  const branches = threeRRRJointBranchesUnchecked(g, theta3);
+  return runAll(threeRRRJointCurveSteps(g, theta3), g, theta3);
+}
+
+/** The steps of threeRRRJointSingularCurves (inputs not validated): the branches, then their polylines a branch a step. */
+export function* threeRRRJointCurveSteps(g: ThreeRRRGeometry, theta3: number): JointSteps<[number, number][][]> {
+  const branches = yield* threeRRRJointBranchSteps(g, theta3);
   const out: [number, number][][] = [];
-  slice.g = g;
-  slice.theta3 = theta3;
-  for (const b of branches) squarePolylines(b, out);
-  slice.g = null;
+  for (const b of branches) {
+    squarePolylines(b, out);
+    yield;
+  }
   return out;
 }

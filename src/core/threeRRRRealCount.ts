@@ -37,10 +37,16 @@ function assertSide(n: number): void {
   if (!Number.isInteger(n) || n < 2 || n > REAL_COUNT_MAX_SIDE) throw new RangeError(`n must be an integer from 2 to ${REAL_COUNT_MAX_SIDE} (got ${String(n)})`);
 }
 
+/** The solved grid of side n for this slice if it is the last one solved (shared, do not modify), else null. */
+export function realCountGridMemo(g: ThreeRRRGeometry, theta3: number, n: number): RealCountGrid | null {
+  const m = memo;
+  return m && m.grid.n === n && m.theta3 === theta3 && sameGeometry(m.g, g) ? m.grid : null;
+}
+
 /** The solved grid of side n for this slice (shared, do not modify); inputs are not validated here. */
 export function realCountGrid(g: ThreeRRRGeometry, theta3: number, n: number): RealCountGrid {
-  const m = memo;
-  if (m && m.grid.n === n && m.theta3 === theta3 && sameGeometry(m.g, g)) return m.grid;
+  const known = realCountGridMemo(g, theta3, n);
+  if (known) return known;
   const grid = { n, counts: new Uint8Array(n * n), roots: new Float64Array(12 * n * n) };
   realCountGridRows(g, theta3, grid, 0, n);
   realCountGridDone(g, theta3, grid);

@@ -1,4 +1,4 @@
-// Lazy part: the 3RRR joint-space slice at the current θ3 (issue 11 §2–3) — computed in a worker (this same file run as a classic worker) or in ≤ 4 ms slices between frames, drawn as a count raster plus retained curves and cusps — and the "Go around the cusp" animation.
+// Lazy part: the 3RRR joint-space slice at the current θ3 (issue 11 §2–3) — computed in a worker (this same file run as a classic worker) or, where none can run, by the core's resumable slice task in ≤ 4 ms slices between frames, drawn as a count raster plus retained curves and cusps — and the "Go around the cusp" animation.
 //
 // A lazy part has its own copy of every module it imports, so everything page-wide (the panel, the frame scheduler,
 // the words) comes in through SliceViewDeps.
@@ -7,7 +7,8 @@ import { threeRRRCuspsUnchecked, type ThreeRRRCusp } from '../core/threeRRRCusps
 import { FORWARD_FIELDS, FORWARD_STRIDE, threeRRRForwardInto } from '../core/threeRRRForward';
 import { threeRRRJacobians } from '../core/threeRRRJacobian';
 import { threeRRRJointSingularCurves } from '../core/threeRRRJointSingular';
-import { realCountGrid, realCountGridAngle, realCountGridDone, realCountGridRows, type RealCountGrid } from '../core/threeRRRRealCount';
+import { threeRRRJointSliceTask } from '../core/threeRRRJointSliceTask';
+import { realCountGrid, realCountGridAngle } from '../core/threeRRRRealCount';
 import type { ThreeRRRGeometry } from '../core/threeRRR';
 import { wrapAngle } from '../core/vec';
 import { fill, type Catalogue } from '../i18n/en';
@@ -271,37 +272,30 @@ export function createSliceView(deps: SliceViewDeps): SliceView {
   if (!worker) deps.element.dataset.sliceRoute = 'frames';
 
   /**
-   * Main-thread route: the coarse grid, then the fine one a few rows per frame (≤ SLICE_BUDGET_MS), then the curves and
-   * cusps traced from it in one task of their own (the tracing is not split: the one step over the budget).
+   * Main-thread route: the coarse grid first, then the whole slice (counts, curves, cusps) by a resumable core task,
+   * at most SLICE_BUDGET_MS of it per frame; the longest slice is kept for tests (data-slice-max-ms).
    */
+  let longestSlice = 0;
   const sliced = (id: number, g: ThreeRRRGeometry, theta3: number): void => {
-    const fine: RealCountGrid = { n: SLICE_SIDE, counts: new Uint8Array(SLICE_SIDE * SLICE_SIDE), roots: new Float64Array(12 * SLICE_SIDE * SLICE_SIDE) };
-    let row = 0;
+    const task = threeRRRJointSliceTask(g, theta3);
     const step = (): void => {
       if (id !== nextId) return;
       const start = performance.now();
-      if (row === 0 && status !== 'coarse') {
+      if (status !== 'coarse') {
         paint(countGrid(g, theta3, COARSE_SIDE));
         status = 'coarse';
         deps.element.dataset.slice = 'coarse';
         deps.invalidateCurves();
-        deps.requestFrame(step);
-        return;
+      } else {
+        // Stops after the step that reaches the budget: a step is well under a millisecond.
+        const done = task.run(() => performance.now() - start >= SLICE_BUDGET_MS - 0.5);
+        if (done) publish(done);
       }
-      while (row < SLICE_SIDE && performance.now() - start < SLICE_BUDGET_MS) {
-        realCountGridRows(g, theta3, fine, row, row + 1);
-        row++;
-      }
-      if (row < SLICE_SIDE) {
-        setTimeout(() => {
-          deps.requestFrame(step);
-        }, 0);
-        return;
-      }
-      realCountGridDone(g, theta3, fine);
+      longestSlice = Math.max(longestSlice, performance.now() - start);
+      deps.element.dataset.sliceMaxMs = longestSlice.toFixed(2);
+      if (task.done) return;
       setTimeout(() => {
-        if (id !== nextId) return;
-        publish({ n: SLICE_SIDE, counts: fine.counts, curves: threeRRRJointSingularCurves(g, theta3), cusps: threeRRRCuspsUnchecked(g, theta3) });
+        deps.requestFrame(step);
       }, 0);
     };
     deps.requestFrame(step);

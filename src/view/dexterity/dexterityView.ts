@@ -28,6 +28,18 @@ import { dexterityEs } from '../../i18n/es';
 /** Longer side of a map in cells: exact when still, a draft during a drag that changes it. */
 const FINE_SIZE = 256;
 const DRAFT_SIZE = 64;
+/**
+ * Longer side while the map is hidden, when only the GCI is wanted: 64² is within 0.6 % of the 1024² index for the
+ * tested designs (tests/view/dexterityMapJob.test.ts), a sixteenth of the 256² map's work.
+ */
+const HIDDEN_SIZE = 64;
+/**
+ * During a drag that changes the map, at most one draft per target every this many ms, and none while the last is
+ * still being computed: most drag frames leave the raster untouched (issue 12: the map may lag during a drag).
+ */
+export const DRAFT_INTERVAL_MS = 150;
+/** A draft that arrived while the finger rests (no frame to join) is drawn after this long. */
+const DRAFT_REST_MS = 250;
 /** The velocity ellipse is where the gripper goes for joint steps ‖δθ‖ ≤ this (radians). */
 export const VELOCITY_STEP = 0.25;
 /** Drawn size of a force: one force unit is this many characteristic lengths ℓ. */
@@ -96,40 +108,119 @@ export function createDexterityView(deps: DexterityDeps): DexterityView {
   const asked: Record<MapTarget, { key: string; size: number }> = { task: { key: '', size: 0 }, joint: { key: '', size: 0 } };
   let gci: number | null = null;
 
-  const client = new MapClient(deps.workerUrl, (target: MapTarget, result: MapResult | null) => {
-    const layer = layers[target];
-    if (target === 'task') {
-      gci = result ? result.gci : null;
-      scale.setGci(gci);
-      deps.schedule(deps.refreshReadout);
+  /**
+   * The maps that arrived and are not drawn yet. The worker's reply only keeps them: they are drawn in a frame, and
+   * during a drag in the next frame the drag makes anyway (a draft adds a small bitmap to that frame, not a frame of its
+   * own with its own layout and paint); if the finger rests, after DRAFT_REST_MS.
+   */
+  const arrived = new Map<MapTarget, MapResult | null>();
+  let restTimer: ReturnType<typeof setTimeout> | null = null;
+  const paintArrived = (): void => {
+    if (restTimer !== null) {
+      clearTimeout(restTimer);
+      restTimer = null;
     }
-    if (!result) layer?.clear();
-    if (result && layer) {
+    for (const target of ['task', 'joint'] as const) {
+      if (!arrived.has(target)) continue;
+      const result = arrived.get(target) ?? null;
+      arrived.delete(target);
+      if (target === 'task') {
+        const next = result ? result.gci : null;
+        if (next !== gci) {
+          gci = next;
+          scale.setGci(gci);
+          // During a drag the lab refreshes its readout with every move; else it is asked for here.
+          if (!deps.dragging()) deps.schedule(deps.refreshReadout);
+        }
+      }
+      const layer = layers[target];
+      // Hidden, only the GCI was wanted: the raster is cleared rather than left with an older design's map.
+      if (!result || !opt().map) {
+        layer?.clear();
+        // Shown again later, it asks for its exact map (this one was not drawn).
+        if (result) asked[target].size = Math.min(asked[target].size, HIDDEN_SIZE);
+        continue;
+      }
+      if (!layer) continue;
       layer.show(result);
       // For tests and the benchmark: the resolution and cost of the map on screen.
       const panel = target === 'task' ? robotPanel : jointPanel;
       if (panel) {
-        panel.element.dataset.mapCells = `${String(result.grid.columns)}x${String(result.grid.rows)}`;
-        panel.element.dataset.mapMs = result.ms.toFixed(2);
-        panel.element.dataset.mapWorker = String(client.inWorker);
+        const data = panel.element.dataset;
+        const cells = `${String(result.grid.columns)}x${String(result.grid.rows)}`;
+        if (data.mapCells !== cells) data.mapCells = cells;
+        if (data.mapWorker !== String(client.inWorker)) data.mapWorker = String(client.inWorker);
+        if (!deps.dragging()) data.mapMs = result.ms.toFixed(2);
       }
     }
+  };
+  const hasArrived = (): boolean => arrived.size > 0;
+
+  const client = new MapClient(deps.workerUrl, (target: MapTarget, result: MapResult | null) => {
+    arrived.set(target, result);
+    // A draft was refused while this one was computed: ask for it now (outside a frame: no DOM is touched).
+    if (owed) {
+      owed = false;
+      refreshMaps();
+    }
+    if (!deps.dragging()) {
+      deps.schedule(paintArrived);
+      return;
+    }
+    restTimer ??= setTimeout(() => {
+      restTimer = null;
+      deps.schedule(paintArrived);
+    }, DRAFT_REST_MS);
   });
 
-  /** Asks for the maps the state needs: the task map always (it gives the GCI), drafts only while dragging with the map shown. */
+  /** When the last drafts were asked for (performance.now()), and the one timer that asks again. */
+  let lastDraft = -Infinity;
+  let retry: ReturnType<typeof setTimeout> | null = null;
+  /** A draft was wanted while the last one was still being computed. */
+  let owed = false;
+  const retryLater = (ms: number): void => {
+    if (retry !== null) return;
+    // Outside a frame: asking the worker touches no DOM, so it needs no frame of its own.
+    retry = setTimeout(() => {
+      retry = null;
+      refreshMaps();
+    }, ms);
+  };
+
+  /**
+   * Asks for the maps the state needs: the task map always (it gives the GCI; coarse while the map is hidden), drafts
+   * only while dragging with the map shown, paced by DRAFT_INTERVAL_MS.
+   */
   const refreshMaps = (): void => {
     const dragging = deps.dragging();
-    const size = dragging ? DRAFT_SIZE : FINE_SIZE;
+    const shown = opt().map;
+    const now = performance.now();
+    if (dragging) {
+      // Nothing is drawn from a draft while the map is hidden (the GCI waits for the lift).
+      if (!shown) return;
+      // One draft at a time, asked again when the worker answers.
+      if (client.busy('task') || client.busy('joint')) {
+        owed = true;
+        return;
+      }
+      // The map lags a little; it catches up even if the finger rests, and is exact at the lift.
+      const wait = lastDraft + DRAFT_INTERVAL_MS - now;
+      if (wait > 0) {
+        retryLater(wait);
+        return;
+      }
+    }
+    const size = dragging ? DRAFT_SIZE : shown ? FINE_SIZE : HIDDEN_SIZE;
     const wanted = requests(source(), size);
     for (const target of ['task', 'joint'] as const) {
       const request = wanted[target];
       if (!request) continue;
       // p2's map only while it is shown (panels= may hide p2).
-      if (target === 'joint' && (!opt().map || !jointPanel || jointPanel.element.hidden)) continue;
-      if (dragging && !opt().map) continue;
+      if (target === 'joint' && (!shown || !jointPanel || jointPanel.element.hidden)) continue;
       const key = keyOf(request);
       const last = asked[target];
       if (key === last.key && size <= last.size) continue;
+      if (dragging) lastDraft = now;
       asked[target] = { key, size };
       client.request(target, request);
     }
@@ -289,6 +380,8 @@ export function createDexterityView(deps: DexterityDeps): DexterityView {
     update: (design) => {
       // A 3RRR posture change may change φ (forward mode) and so the map: the key comparison decides.
       if (design || s3rrr()) deps.schedule(refreshMaps);
+      // A frame is coming for this change: the maps that arrived meanwhile are drawn in it.
+      if (hasArrived()) deps.schedule(paintArrived);
       if (design) deps.schedule(refreshNote);
       deps.schedule(refreshHandles);
     },

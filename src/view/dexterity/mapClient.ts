@@ -56,6 +56,11 @@ export class MapClient {
     this.pump();
   }
 
+  /** True while a map for `target` is being computed or waits its turn. */
+  busy(target: MapTarget): boolean {
+    return this.running?.target === target || this.waiting.has(target);
+  }
+
   private pump(): void {
     if (this.running) return;
     const next = this.waiting.entries().next();

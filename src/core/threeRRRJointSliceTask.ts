@@ -1,0 +1,61 @@
+// The 3RRR joint-space slice (real-solution counts, singular curves, cusps) as a task that runs a few milliseconds at a time and keeps its state in between, for pages where no worker can run it (issue 11 §6); run to its end it gives exactly threeRRRRealCountGrid, threeRRRJointSingularCurves and threeRRRCusps.
+import { threeRRRCuspSteps, type ThreeRRRCusp } from './threeRRRCusps';
+import { JOINT_SEED_SIDE, runJointSteps, threeRRRJointCurveSteps, type JointSteps } from './threeRRRJointSingular';
+import { realCountGridDone, realCountGridMemo, realCountGridRows, type RealCountGrid } from './threeRRRRealCount';
+import { assertThreeRRRGeometry, type ThreeRRRGeometry } from './threeRRR';
+import { assertFinite } from './validate';
+
+/** What the slice is made of: counts at the centres of the JOINT_SEED_SIDE² grid (threeRRRRealCountGrid's layout), curves, cusps. */
+export type ThreeRRRJointSlice = { n: number; counts: Uint8Array; curves: [number, number][][]; cusps: ThreeRRRCusp[] };
+
+export type ThreeRRRJointSliceTask = {
+  /**
+   * Works on the slice until it is done or `stop()` returns true; `stop` is asked after every step, and a step is one
+   * row of the count grid, one Newton-corrected vertex of a curve, one seed or one cusp solve (well under a
+   * millisecond). Returns the slice once done, else null (call again later).
+   */
+  run: (stop: () => boolean) => ThreeRRRJointSlice | null;
+  readonly done: boolean;
+};
+
+function* sliceSteps(g: ThreeRRRGeometry, theta3: number): JointSteps<ThreeRRRJointSlice> {
+  const n = JOINT_SEED_SIDE;
+  let grid: RealCountGrid | null = realCountGridMemo(g, theta3, n);
+  if (!grid) {
+    const solving: RealCountGrid = { n, counts: new Uint8Array(n * n), roots: new Float64Array(12 * n * n) };
+    for (let j = 0; j < n; j++) {
+      realCountGridRows(g, theta3, solving, j, j + 1);
+      yield;
+    }
+    realCountGridDone(g, theta3, solving);
+    grid = solving;
+  }
+  const counts = grid.counts.slice();
+  // Both find the grid solved above (or solve it again, a row a step, if another slice replaced it during a pause).
+  const curves = yield* threeRRRJointCurveSteps(g, theta3);
+  const cusps = yield* threeRRRCuspSteps(g, theta3);
+  return { n, counts, curves, cusps };
+}
+
+/**
+ * The slice of the 3RRR at θ3 (geometry copied now), to be computed by calls of `run` between frames. RangeError for a
+ * bad geometry or a non-finite θ3, as the one-shot functions.
+ */
+export function threeRRRJointSliceTask(geometry: ThreeRRRGeometry, theta3: number): ThreeRRRJointSliceTask {
+  assertThreeRRRGeometry(geometry);
+  assertFinite(theta3, 'theta3');
+  const g = { ...geometry };
+  const steps = sliceSteps(g, theta3);
+  let result: ThreeRRRJointSlice | null = null;
+  return {
+    run: (stop) => {
+      if (result) return result;
+      const r = runJointSteps(steps, g, theta3, stop);
+      if (r.done) result = r.value;
+      return result;
+    },
+    get done() {
+      return result !== null;
+    },
+  };
+}
