@@ -17,7 +17,7 @@
 // a seed): run to the end they are the one-shot functions below; threeRRRJointSliceSteps.ts runs them a few ms at a
 // time between frames where no worker can (issue 11 §6). Nothing in the module scratch outlives a pause.
 import { threeRRRClosureJet, threeRRRClosureDegeneracy, threeRRRClosureScale } from './threeRRRClosure';
-import { realCountGridAngle, realCountGridDone, realCountGridMemo, realCountGridRows, type RealCountGrid } from './threeRRRRealCount';
+import { realCountGridAngle, realCountGridDone, realCountGridMemo, realCountGridNodes, GRID_STEP_NODES, type RealCountGrid } from './threeRRRRealCount';
 import { assertThreeRRRGeometry, type ThreeRRRGeometry } from './threeRRR';
 import { assertFinite } from './validate';
 import { wrapAngle } from './vec';
@@ -476,8 +476,8 @@ function memoOf(g: ThreeRRRGeometry, theta3: number): ThreeRRRJointBranch[] | nu
 }
 
 /**
- * The steps of tracing the slice's curves of double roots (see threeRRRJointBranchesUnchecked): the seed grid a row at
- * a time (unless it is already solved), then every seed and every traced vertex a step. Run with runJointSteps.
+ * The steps of tracing the slice's curves of double roots (see threeRRRJointBranchesUnchecked): the seed grid a few nodes
+ * at a time (unless it is already solved), then every seed and every traced vertex a step. Run with runJointSteps.
  */
 export function* threeRRRJointBranchSteps(g: ThreeRRRGeometry, theta3: number): JointSteps<ThreeRRRJointBranch[]> {
   const known = memoOf(g, theta3);
@@ -486,8 +486,9 @@ export function* threeRRRJointBranchSteps(g: ThreeRRRGeometry, theta3: number): 
   let grid: RealCountGrid | null = realCountGridMemo(g, theta3, n);
   if (!grid) {
     const solving: RealCountGrid = { n, counts: new Uint8Array(n * n), roots: new Float64Array(12 * n * n) };
-    for (let j = 0; j < n; j++) {
-      realCountGridRows(g, theta3, solving, j, j + 1);
+    // A few nodes a step: near a singularity a forward solve can take a while (and the first ones run before the JIT).
+    for (let k = 0; k < n * n; k += GRID_STEP_NODES) {
+      realCountGridNodes(g, theta3, solving, k, Math.min(n * n, k + GRID_STEP_NODES));
       yield;
     }
     realCountGridDone(g, theta3, solving);

@@ -1,7 +1,7 @@
 // The 3RRR joint-space slice (real-solution counts, singular curves, cusps) as a task that runs a few milliseconds at a time and keeps its state in between, for pages where no worker can run it (issue 11 §6); run to its end it gives exactly threeRRRRealCountGrid, threeRRRJointSingularCurves and threeRRRCusps.
 import { threeRRRCuspSteps, type ThreeRRRCusp } from './threeRRRCusps';
 import { JOINT_SEED_SIDE, runJointSteps, threeRRRJointCurveSteps, type JointSteps } from './threeRRRJointSingular';
-import { realCountGridDone, realCountGridMemo, realCountGridRows, type RealCountGrid } from './threeRRRRealCount';
+import { realCountGridDone, realCountGridMemo, realCountGridNodes, GRID_STEP_NODES, type RealCountGrid } from './threeRRRRealCount';
 import { assertThreeRRRGeometry, type ThreeRRRGeometry } from './threeRRR';
 import { assertFinite } from './validate';
 
@@ -10,9 +10,9 @@ export type ThreeRRRJointSlice = { n: number; counts: Uint8Array; curves: [numbe
 
 export type ThreeRRRJointSliceTask = {
   /**
-   * Works on the slice until it is done or `stop()` returns true; `stop` is asked after every step, and a step is one
-   * row of the count grid, one Newton-corrected vertex of a curve, one seed or one cusp solve (well under a
-   * millisecond). Returns the slice once done, else null (call again later).
+   * Works on the slice until it is done or `stop()` returns true; `stop` is asked after every step, and a step is a
+   * few nodes of the count grid, one Newton-corrected vertex of a curve, one seed or one cusp solve (well under a
+   * millisecond once the code is compiled). Returns the slice once done, else null (call again later).
    */
   run: (stop: () => boolean) => ThreeRRRJointSlice | null;
   readonly done: boolean;
@@ -23,8 +23,9 @@ function* sliceSteps(g: ThreeRRRGeometry, theta3: number): JointSteps<ThreeRRRJo
   let grid: RealCountGrid | null = realCountGridMemo(g, theta3, n);
   if (!grid) {
     const solving: RealCountGrid = { n, counts: new Uint8Array(n * n), roots: new Float64Array(12 * n * n) };
-    for (let j = 0; j < n; j++) {
-      realCountGridRows(g, theta3, solving, j, j + 1);
+    // A few nodes a step: near a singularity a forward solve can take a while (and the first ones run before the JIT).
+    for (let k = 0; k < n * n; k += GRID_STEP_NODES) {
+      realCountGridNodes(g, theta3, solving, k, Math.min(n * n, k + GRID_STEP_NODES));
       yield;
     }
     realCountGridDone(g, theta3, solving);

@@ -58,27 +58,33 @@ export function realCountGrid(g: ThreeRRRGeometry, theta3: number, n: number): R
  * between frames (where no worker runs) is the one the curves and cusps of the slice then start from.
  */
 export function realCountGridRows(g: ThreeRRRGeometry, theta3: number, grid: RealCountGrid, j0: number, j1: number): void {
+  realCountGridNodes(g, theta3, grid, j0 * grid.n, j1 * grid.n);
+}
+
+/** Nodes solved per step where the grid is built a step at a time (threeRRRJointSliceTask): well under a millisecond. */
+export const GRID_STEP_NODES = 4;
+
+/** Solves nodes [k0, k1) of `grid` in place (node j·n + i, row by row): a few at a time, where a row is too long a step. */
+export function realCountGridNodes(g: ThreeRRRGeometry, theta3: number, grid: RealCountGrid, k0: number, k1: number): void {
   const { n, counts, roots } = grid;
-  for (let j = j0; j < j1; j++) {
-    const t2 = realCountGridAngle(n, j);
-    for (let i = 0; i < n; i++) {
-      const node = j * n + i;
-      const solved = solve(g, realCountGridAngle(n, i), t2, theta3, out);
-      let count = 0;
-      for (let k = 0; k < 6; k++) {
-        const o = k * STRIDE;
-        if (solved === 0) {
-          roots[12 * node + 2 * k] = NaN;
-          roots[12 * node + 2 * k + 1] = NaN;
-          continue;
-        }
-        const real = out[o + REAL] === 1;
-        if (real) count++;
-        roots[12 * node + 2 * k] = out[o + PHI_RE] as number;
-        roots[12 * node + 2 * k + 1] = real ? 0 : (out[o + PHI_IM] as number);
+  for (let node = k0; node < k1; node++) {
+    const i = node % n;
+    const j = (node - i) / n;
+    const solved = solve(g, realCountGridAngle(n, i), realCountGridAngle(n, j), theta3, out);
+    let count = 0;
+    for (let k = 0; k < 6; k++) {
+      const o = k * STRIDE;
+      if (solved === 0) {
+        roots[12 * node + 2 * k] = NaN;
+        roots[12 * node + 2 * k + 1] = NaN;
+        continue;
       }
-      counts[node] = count;
+      const real = out[o + REAL] === 1;
+      if (real) count++;
+      roots[12 * node + 2 * k] = out[o + PHI_RE] as number;
+      roots[12 * node + 2 * k + 1] = real ? 0 : (out[o + PHI_IM] as number);
     }
+    counts[node] = count;
   }
 }
 

@@ -11,6 +11,8 @@ export const sliceWords = {
     legendCusp: 'cusp: three solutions meet',
     legendRegions: '0, 2, 4, 6: number of real solutions (lighter = fewer)',
     legendPoint: 'current θ1, θ2 (drag)',
+    swapBefore: 'before',
+    swapAfter: 'after',
   },
   es: {
     slicePanel: 'Corte del espacio articular (θ1, θ2) al θ3 actual: regiones numeradas según cuántas soluciones reales tienen, curvas rojas donde se juntan dos soluciones, rombos negros en las cúspides',
@@ -23,6 +25,8 @@ export const sliceWords = {
     legendCusp: 'cúspide: se juntan tres soluciones',
     legendRegions: '0, 2, 4, 6: número de soluciones reales (más claro = menos)',
     legendPoint: 'θ1, θ2 actuales (arrastre)',
+    swapBefore: 'antes',
+    swapAfter: 'después',
   },
 } as const;
 

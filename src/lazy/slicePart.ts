@@ -15,6 +15,7 @@ import { fill, type Catalogue } from '../i18n/en';
 import { sliceWords, type SliceWords } from '../i18n/sliceWords';
 import type { ThreeRRRModel } from '../model/ThreeRRRModel';
 import type { CanvasPanel } from '../view/CanvasPanel';
+import type { RootOverlay } from '../view/threeRRR/complexPlanePanel';
 import { axisFont, inputHandles } from '../view/draw';
 import type { Handle } from '../view/Handle';
 import type { LegendItem } from '../view/Legend';
@@ -38,18 +39,21 @@ type Request = { id: number; g: ThreeRRRGeometry; theta3: number };
 
 const buffer = new Float64Array(6 * FORWARD_STRIDE);
 
+/** Counts real forward solutions at nodes [k0, k1) of an n × n grid (threeRRRRealCountGrid's layout) into `counts`. */
+function countNodes(g: ThreeRRRGeometry, theta3: number, n: number, counts: Uint8Array, k0: number, k1: number): void {
+  for (let node = k0; node < k1; node++) {
+    const i = node % n;
+    const solved = threeRRRForwardInto(g, realCountGridAngle(n, i), realCountGridAngle(n, (node - i) / n), theta3, buffer);
+    let count = 0;
+    for (let k = 0; k < solved; k++) if (buffer[k * FORWARD_STRIDE + FORWARD_FIELDS.real] === 1) count++;
+    counts[node] = count;
+  }
+}
+
 /** The coarse picture: real forward solutions at the centres of an n × n grid (threeRRRRealCountGrid's layout). */
 function countGrid(g: ThreeRRRGeometry, theta3: number, n: number): SliceCounts {
   const counts = new Uint8Array(n * n);
-  for (let j = 0; j < n; j++) {
-    const t2 = realCountGridAngle(n, j);
-    for (let i = 0; i < n; i++) {
-      const solved = threeRRRForwardInto(g, realCountGridAngle(n, i), t2, theta3, buffer);
-      let count = 0;
-      for (let k = 0; k < solved; k++) if (buffer[k * FORWARD_STRIDE + FORWARD_FIELDS.real] === 1) count++;
-      counts[j * n + i] = count;
-    }
-  }
+  countNodes(g, theta3, n, counts, 0, n * n);
   return { n, counts };
 }
 
@@ -94,46 +98,53 @@ export type SliceViewDeps = {
   labelFont: () => string;
 };
 
-/** Connected regions of equal count (4-neighbours, wrapping: the slice is a torus) with the cell deepest inside each. */
-function regionLabels(s: SliceCounts): { i: number; j: number; count: number }[] {
+/**
+ * Connected regions of equal count (4-neighbours, the square's edges not joined) with the cell nearest each region's
+ * centroid. Typed arrays only and no allocation per cell: it runs on the main thread with every new slice (128² cells).
+ */
+export function regionLabels(s: SliceCounts): { i: number; j: number; count: number }[] {
   const { n, counts } = s;
-  const region = new Int32Array(n * n).fill(-1);
+  const cellsTotal = n * n;
+  const seen = new Uint8Array(cellsTotal);
+  const queue = new Int32Array(cellsTotal);
   const labels: { i: number; j: number; count: number }[] = [];
-  const queue = new Int32Array(n * n);
-  for (let start = 0; start < n * n; start++) {
-    if (region[start] !== -1) continue;
+  for (let start = 0; start < cellsTotal; start++) {
+    if (seen[start] === 1) continue;
     const count = counts[start] as number;
     let head = 0, tail = 0;
     queue[tail++] = start;
-    region[start] = labels.length;
-    let sumI = 0, sumJ = 0, size = 0;
-    const cells: number[] = [];
+    seen[start] = 1;
+    let sumI = 0, sumJ = 0;
     while (head < tail) {
       const c = queue[head++] as number;
       const i = c % n, j = (c - i) / n;
       sumI += i;
       sumJ += j;
-      size++;
-      cells.push(c);
-      for (const [di, dj] of [[1, 0], [-1, 0], [0, 1], [0, -1]] as const) {
-        const ni = i + di, nj = j + dj;
-        if (ni < 0 || nj < 0 || ni >= n || nj >= n) continue;
-        const m = nj * n + ni;
-        if (region[m] === -1 && counts[m] === count) {
-          region[m] = labels.length;
-          queue[tail++] = m;
-        }
+      if (i + 1 < n && seen[c + 1] === 0 && counts[c + 1] === count) {
+        seen[c + 1] = 1;
+        queue[tail++] = c + 1;
+      }
+      if (i > 0 && seen[c - 1] === 0 && counts[c - 1] === count) {
+        seen[c - 1] = 1;
+        queue[tail++] = c - 1;
+      }
+      if (j + 1 < n && seen[c + n] === 0 && counts[c + n] === count) {
+        seen[c + n] = 1;
+        queue[tail++] = c + n;
+      }
+      if (j > 0 && seen[c - n] === 0 && counts[c - n] === count) {
+        seen[c - n] = 1;
+        queue[tail++] = c - n;
       }
     }
     // Small regions (thin horns) are left to the legend: a number there would hide the curves.
-    if (size < (n * n) / 400) {
-      labels.push({ i: -1, j: -1, count });
-      continue;
-    }
-    // The region's cell nearest its centroid, so the number sits inside even a curved region.
+    const size = tail;
+    if (size < cellsTotal / 400) continue;
+    // The region's cell nearest its centroid (the first of equals in visiting order), so the number sits inside even a curved region.
     const ci = sumI / size, cj = sumJ / size;
-    let best = cells[0] as number, bestD = Infinity;
-    for (const c of cells) {
+    let best = start, bestD = Infinity;
+    for (let q = 0; q < size; q++) {
+      const c = queue[q] as number;
       const i = c % n, j = (c - i) / n;
       const d = (i - ci) ** 2 + (j - cj) ** 2;
       if (d < bestD) {
@@ -143,7 +154,7 @@ function regionLabels(s: SliceCounts): { i: number; j: number; count: number }[]
     }
     labels.push({ i: best % n, j: Math.floor(best / n), count });
   }
-  return labels.filter((l) => l.i >= 0);
+  return labels;
 }
 
 export type SliceView = {
@@ -278,17 +289,27 @@ export function createSliceView(deps: SliceViewDeps): SliceView {
   let longestSlice = 0;
   const sliced = (id: number, g: ThreeRRRGeometry, theta3: number): void => {
     const task = threeRRRJointSliceTask(g, theta3);
+    const coarse: SliceCounts = { n: COARSE_SIDE, counts: new Uint8Array(COARSE_SIDE * COARSE_SIDE) };
+    // A coarse picture of an older request still shown is kept while the fine one is computed.
+    let coarseAt = status === 'coarse' ? coarse.counts.length : 0;
     const step = (): void => {
       if (id !== nextId) return;
       const start = performance.now();
-      if (status !== 'coarse') {
-        paint(countGrid(g, theta3, COARSE_SIDE));
-        status = 'coarse';
-        deps.element.dataset.slice = 'coarse';
-        deps.invalidateCurves();
+      // Stops after the step that reaches the budget: a step is well under a millisecond.
+      const over = (): boolean => performance.now() - start >= SLICE_BUDGET_MS - 0.5;
+      if (coarseAt < coarse.counts.length) {
+        do {
+          countNodes(g, theta3, COARSE_SIDE, coarse.counts, coarseAt, Math.min(coarse.counts.length, coarseAt + 4));
+          coarseAt += 4;
+        } while (coarseAt < coarse.counts.length && !over());
+        if (coarseAt >= coarse.counts.length) {
+          paint(coarse);
+          status = 'coarse';
+          deps.element.dataset.slice = 'coarse';
+          deps.invalidateCurves();
+        }
       } else {
-        // Stops after the step that reaches the budget: a step is well under a millisecond.
-        const done = task.run(() => performance.now() - start >= SLICE_BUDGET_MS - 0.5);
+        const done = task.run(over);
         if (done) publish(done);
       }
       longestSlice = Math.max(longestSlice, performance.now() - start);
@@ -418,6 +439,8 @@ export type SlicePanelDeps = {
   onDrag: (active: boolean) => void;
   onShowComplex: () => void;
   onCuspRun: (run: CuspRun | null, message: string) => void;
+  /** Draws over the complex plane's roots (null: nothing). */
+  setComplexOverlay: (layer: RootOverlay | null) => void;
 };
 
 export type SliceParts = { element: HTMLElement; update: () => void };
@@ -460,13 +483,94 @@ const SLICE_CSS =
   '.slice-raster{position:absolute;image-rendering:pixelated;pointer-events:none}' +
   '.p2-switch.cusp-go{left:auto;right:6px}.p2-switch:disabled{opacity:.6;cursor:progress}.panel-slice[hidden]{display:none}' +
   // A phone's φ strip (2.5:1) would leave the square 150 px tall: the slice takes a little more of p1's height.
-  '@media (max-width:599px) and (min-height:641px){.panel-slice{aspect-ratio:1.6}}';
+  '@media (max-width:599px) and (min-height:641px){.panel-slice{aspect-ratio:1.6}}' +
+  // A desktop shows the complex plane above the slice (slicePanel.ts): a shorter strip, so the readout stays in view.
+  '@media (min-width:900px) and (min-height:700px){.panel-complex.p2-with-slice{flex:0 0 auto;min-height:0;height:max(150px,24svh)}}';
 
 /** The notice after the loop: what changed, and that the curves crossed belong to other solutions. */
 export function cuspRunMessage(words: SliceWords, run: CuspRun): string {
   // The tracked root keeps its number (its slot follows it); what changed is which assembly it is: φ at the same θ.
   if (!run.allReal || run.minType2 < 1e-3 || !(Math.abs(wrapAngle(run.endPhi - run.startPhi)) > 1e-3)) return words.cuspLoopFailed;
   return fill(words.cuspLoopDone, { root: String(run.endSlot + 1), phiFrom: formatDegrees(run.startPhi), phiTo: formatDegrees(run.endPhi) });
+}
+
+/** The cusp loop's marks on the complex plane: where the tracked root started (once known) and, at the end, the angles the loop ended at. */
+type SwapMarks = { startPhi: number | null; endTheta: number[] | null };
+
+const SWAP_COLOUR = '#b4009e';
+
+/**
+ * The before/after of the cusp loop over the complex plane's roots. While the loop runs, a dashed square where the
+ * tracked root stood; once it is over (and as long as the cranks stay where it ended), the dashed square on the disc
+ * that now stands there ("before": the tracked root was that solution) and a ring on the tracked root's disc ("after"),
+ * with an arrow from one to the other.
+ */
+function swapMarksLayer(model: ThreeRRRModel, words: SliceWords, marks: SwapMarks): RootOverlay {
+  return (ctx, t, disc) => {
+    const start = marks.startPhi;
+    const end = marks.endTheta;
+    if (start === null || !Number.isFinite(start)) return;
+    if (end && !end.every((v, i) => v === model.state.theta[i])) return;
+    const chosen = model.chosenRoot;
+    // The real root now where the tracked one started (the same angles have the same solutions).
+    let here: number | null = null;
+    if (end) {
+      let best = 1e-3;
+      for (const r of model.roots) {
+        const d = Math.abs(wrapAngle(r.phi.re - start));
+        if (r.real && r.slot !== chosen?.slot && d < best) {
+          best = d;
+          here = r.slot;
+        }
+      }
+    }
+    const a = (here !== null ? disc(here) : null) ?? t.toView({ x: wrapAngle(start), y: 0 });
+    const b = end && chosen?.real ? disc(chosen.slot) : null;
+    ctx.save();
+    ctx.strokeStyle = SWAP_COLOUR;
+    ctx.fillStyle = SWAP_COLOUR;
+    ctx.lineWidth = 2.5;
+    ctx.setLineDash([4, 3]);
+    ctx.strokeRect(a.x - 15, a.y - 15, 30, 30);
+    ctx.setLineDash(NO_DASH);
+    ctx.font = '700 12px system-ui, sans-serif';
+    ctx.textBaseline = 'bottom';
+    // Labels above, each pushed outward: the two discs may be side by side.
+    const leftFirst = !b || a.x <= b.x;
+    ctx.textAlign = b ? (leftFirst ? 'right' : 'left') : 'center';
+    ctx.fillText(words.swapBefore, a.x + (b ? (leftFirst ? 6 : -6) : 0), a.y - 18);
+    if (b) {
+      ctx.beginPath();
+      ctx.arc(b.x, b.y, 17, 0, 2 * PI);
+      ctx.stroke();
+      ctx.textAlign = leftFirst ? 'left' : 'right';
+      ctx.fillText(words.swapAfter, b.x + (leftFirst ? -6 : 6), b.y - 20);
+      // The arrow: an arc below the discs from before to after.
+      const cx = (a.x + b.x) / 2, cy = Math.max(a.y, b.y) + 34 + 0.15 * Math.abs(b.x - a.x);
+      const at = (u: number): { x: number; y: number } => ({
+        x: (1 - u) * (1 - u) * a.x + 2 * u * (1 - u) * cx + u * u * b.x,
+        y: (1 - u) * (1 - u) * (a.y + 16) + 2 * u * (1 - u) * cy + u * u * (b.y + 18),
+      });
+      ctx.lineWidth = 2;
+      ctx.beginPath();
+      for (let k = 0; k <= 16; k++) {
+        const p = at(k / 16);
+        if (k === 0) ctx.moveTo(p.x, p.y);
+        else ctx.lineTo(p.x, p.y);
+      }
+      ctx.stroke();
+      const tip = at(1), back = at(0.85);
+      const dx = tip.x - back.x, dy = tip.y - back.y, n = Math.hypot(dx, dy) || 1;
+      const ux = dx / n, uy = dy / n;
+      ctx.beginPath();
+      ctx.moveTo(tip.x, tip.y);
+      ctx.lineTo(tip.x - 9 * ux - 5 * uy, tip.y - 9 * uy + 5 * ux);
+      ctx.lineTo(tip.x - 9 * ux + 5 * uy, tip.y - 9 * uy - 5 * ux);
+      ctx.closePath();
+      ctx.fill();
+    }
+    ctx.restore();
+  };
 }
 
 /** The slice panel of p2: the page's CanvasPanel with this part's drawing, the (θ1, θ2) handle, its legend and buttons. */
@@ -541,15 +645,23 @@ export function createSlicePanel(deps: SlicePanelDeps): SliceParts {
     go.disabled = true;
     const el = panel.element;
     el.dataset.cuspRun = 'running';
-    void view.goAroundCusp(() => {
+    const marks: SwapMarks = { startPhi: null, endTheta: null };
+    deps.setComplexOverlay(swapMarksLayer(model, words, marks));
+    const running = view.goAroundCusp(() => {
       handle.refresh();
-    }).then((run) => {
+    });
+    // goAroundCusp has put the robot at the loop's start on its outer solution: the "before".
+    marks.startPhi = model.chosenRoot?.phi.re ?? null;
+    void running.then((run) => {
       go.disabled = false;
       if (!run) {
         el.dataset.cuspRun = 'none';
+        deps.setComplexOverlay(null);
         deps.onCuspRun(null, words.noCuspLoop);
         return;
       }
+      marks.startPhi = run.startPhi;
+      marks.endTheta = [...model.state.theta];
       Object.assign(el.dataset, {
         cuspRun: 'done',
         cuspStartRoot: String(run.startSlot + 1),

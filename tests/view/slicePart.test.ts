@@ -2,7 +2,7 @@
 import { describe, expect, test } from 'vitest';
 import { threeRRRCusps, threeRRRJointSingularCurves, threeRRRRealCountGrid, type ThreeRRRGeometry } from '../../src/core';
 import { realCountGridDone, realCountGridRows } from '../../src/core/threeRRRRealCount';
-import { computeSlice, SLICE_SIDE } from '../../src/lazy/slicePart';
+import { computeSlice, regionLabels, SLICE_SIDE } from '../../src/lazy/slicePart';
 
 const SIX_REAL: ThreeRRRGeometry = { Qx: 1, Rx: 0.5, Ry: 0.866025, h: 0.38, a1: 0.36, b1: 0.59, a2: 0.36, b2: 0.59, a3: 0.36, b3: 0.59 };
 const THETA3 = (130.67 * Math.PI) / 180;
@@ -29,5 +29,21 @@ describe('computeSlice', () => {
     // A different slice clears the memo; coming back solves it afresh.
     threeRRRJointSingularCurves(SIX_REAL, theta3 + 0.5);
     expect(threeRRRJointSingularCurves(SIX_REAL, theta3)).toEqual(fromRows);
+  });
+});
+
+describe('regionLabels', () => {
+  test('one number per connected region of equal count, at the cell nearest its centroid; regions under 1/400 of the square get none', () => {
+    const n = 40;
+    const counts = new Uint8Array(n * n);
+    // Left half 2, right half 4, a 2-cell island of 6 (too small for a number) in the right half.
+    for (let j = 0; j < n; j++) for (let i = 0; i < n; i++) counts[j * n + i] = i < 20 ? 2 : 4;
+    counts[10 * n + 30] = 6;
+    counts[10 * n + 31] = 6;
+    const labels = regionLabels({ n, counts });
+    expect(labels.map((l) => l.count).sort()).toEqual([2, 4]);
+    const left = labels.find((l) => l.count === 2);
+    expect(left && Math.abs(left.i - 9.5) <= 0.5 && Math.abs(left.j - 19.5) <= 0.5).toBe(true);
+    for (const l of labels) expect(counts[l.j * n + l.i]).toBe(l.count);
   });
 });

@@ -186,6 +186,11 @@ export function createDexterityView(deps: DexterityDeps): DexterityView {
       refreshMaps();
     }, ms);
   };
+  const cancelRetry = (): void => {
+    if (retry === null) return;
+    clearTimeout(retry);
+    retry = null;
+  };
 
   /**
    * Asks for the maps the state needs: the task map always (it gives the GCI; coarse while the map is hidden), drafts
@@ -204,11 +209,13 @@ export function createDexterityView(deps: DexterityDeps): DexterityView {
         return;
       }
       // The map lags a little; it catches up even if the finger rests, and is exact at the lift.
+      // The next move's frame usually asks in time; the timer serves when the finger rests.
       const wait = lastDraft + DRAFT_INTERVAL_MS - now;
       if (wait > 0) {
-        retryLater(wait);
+        retryLater(wait + DRAFT_REST_MS);
         return;
       }
+      cancelRetry();
     }
     const size = dragging ? DRAFT_SIZE : shown ? FINE_SIZE : HIDDEN_SIZE;
     const wanted = requests(source(), size);

@@ -101,6 +101,7 @@ export class ThreeRRRLab implements LabController {
     this.rootHandles = complex.handles;
     this.slice = threeRRRSliceSwitch(model, text, complex.panel, {
       language: options.locale.startsWith('es') ? 'es' : 'en',
+      setComplexOverlay: complex.setOverlay,
       onDrag,
       onViewChange: () => {
         options.onStateChange();

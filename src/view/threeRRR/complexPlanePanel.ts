@@ -3,6 +3,8 @@ import { wrapAngle, type Vec2 } from '../../core';
 import type { ThreeRRRModel } from '../../model/ThreeRRRModel';
 import type { TrackedRoot } from '../../model/threeRRRPosture';
 import { CanvasPanel } from '../CanvasPanel';
+import type { Sketch } from '../vectorSketch';
+import type { ViewTransform } from '../ViewTransform';
 import { axisFont } from '../draw';
 import { Handle } from '../Handle';
 import { palette } from '../palette';
@@ -70,6 +72,9 @@ function shownRoots(roots: readonly TrackedRoot[], scale: number): ShownRoot[] {
   return shown;
 }
 
+/** Marks drawn over the roots; `disc(slot)` is where that root's disc is drawn (view px, fanned out or not), null if none. */
+export type RootOverlay = (ctx: Sketch, t: ViewTransform, disc: (slot: number) => Vec2 | null) => void;
+
 /** While a drag runs, a root's spoken name is rebuilt at most this often (every change of its name costs accessibility work). */
 const LABEL_INTERVAL_MS = 300;
 
@@ -78,8 +83,10 @@ export function complexPlanePanel(
   text: Catalogue,
   format: (v: number, digits: number) => string,
   dragging: () => boolean,
-): { panel: CanvasPanel; handles: Handle[] } {
+): { panel: CanvasPanel; handles: Handle[]; setOverlay: (layer: RootOverlay | null) => void } {
   const handles: Handle[] = [];
+  /** Drawn over the roots when set (the slice part's before/after marks of the cusp loop). */
+  let overlay: RootOverlay | null = null;
   // The shown places, recomputed when the roots or the zoom change (the six handles and the drawing share them).
   let shownCache: { roots: readonly TrackedRoot[] | null; scale: number; shown: ShownRoot[] } = { roots: null, scale: 0, shown: [] };
   const shown = (scale: number): ShownRoot[] => {
@@ -200,6 +207,10 @@ export function complexPlanePanel(
         ctx.strokeStyle = '#000000';
         ctx.strokeRect(v.x - 13, v.y - 13, 26, 26);
       }
+      overlay?.(ctx, t, (slot) => {
+        const root = roots[slot];
+        return root ? t.toView(places[slot] ?? rootPoint(root)) : null;
+      });
     },
   });
   for (let slot = 0; slot < 6; slot++) {
@@ -229,5 +240,9 @@ export function complexPlanePanel(
       }),
     );
   }
-  return { panel, handles };
+  const setOverlay = (layer: RootOverlay | null): void => {
+    overlay = layer;
+    panel.invalidateDynamic();
+  };
+  return { panel, handles, setOverlay };
 }

@@ -1,5 +1,6 @@
-// p2's switch in forward mode between the complex φ plane and the joint-space slice (θ1, θ2) at θ3 (issue 11 §2): the slice panel, its drawing and computing are the lazy part "slice", loaded on first show; the page lends it what is page-wide.
+// p2's switch in forward mode between the complex φ plane and the joint-space slice (θ1, θ2) at θ3 (issue 11 §2), both at once where the screen has room: the slice panel, its drawing and computing are the lazy part "slice", loaded on first show; the page lends it what is page-wide.
 import type { Catalogue } from '../../i18n/en';
+import type { RootOverlay } from './complexPlanePanel';
 import type { ThreeRRRModel } from '../../model/ThreeRRRModel';
 import type { P2View } from '../../model/threeRRRQuery';
 import type { CuspRun, SliceParts } from '../../lazy/slicePart';
@@ -8,6 +9,9 @@ import { requestFrame } from '../frameScheduler';
 import { Handle } from '../Handle';
 import { loadPart } from '../lazyParts';
 import { addLegend } from '../Legend';
+
+/** Screens where p2 shows the slice and the complex plane together (the side column of a desktop, styles.css ≥ 900 px). */
+const BOTH_VIEWS = '(min-width: 900px) and (min-height: 700px)';
 
 export type SliceSwitch = {
   readonly view: P2View;
@@ -18,6 +22,8 @@ export type SliceSwitch = {
 
 export type SliceHooks = {
   language: 'en' | 'es';
+  /** Marks drawn over the complex plane's roots (the cusp loop's before and after), or null for none. */
+  setComplexOverlay: (layer: RootOverlay | null) => void;
   onDrag: (active: boolean) => void;
   /** The view changed (the URL holds it). */
   onViewChange: () => void;
@@ -29,10 +35,19 @@ export function threeRRRSliceSwitch(model: ThreeRRRModel, text: Catalogue, compl
   let view: P2View = 'complex';
   let slice: SliceParts | null = null;
   let loading = false;
+  // Where the side column is tall and wide enough (a desktop), the slice shows with the complex plane under it, so the
+  // discs show the cusp loop's swap as it happens; on a phone one view at a time (issue 11 §2–3).
+  const roomForBoth = typeof matchMedia === 'function' ? matchMedia(BOTH_VIEWS) : null;
+  const both = (): boolean => roomForBoth?.matches === true;
+  const showSliceButton = document.createElement('button');
   const show = (): void => {
-    complex.element.hidden = view === 'slice' && slice !== null;
+    const sliceShown = view === 'slice' && slice !== null;
+    complex.element.hidden = sliceShown && !both();
+    complex.element.classList.toggle('p2-with-slice', sliceShown && both());
+    showSliceButton.hidden = sliceShown;
     if (slice) slice.element.hidden = view !== 'slice';
   };
+  roomForBoth?.addEventListener('change', show);
   const setView = (next: P2View): void => {
     if (next === view || (complex.element.hidden && !slice)) return;
     view = next;
@@ -52,7 +67,12 @@ export function threeRRRSliceSwitch(model: ThreeRRRModel, text: Catalogue, compl
           onShowComplex: () => {
             setView('complex');
           },
-          onCuspRun: hooks.onCuspRun,
+          onCuspRun: (run, message) => {
+            hooks.onCuspRun(run, message);
+            // On a phone the loop ends on the complex plane, where the marks show the tracked root is another solution.
+            if (run && !both()) setView('complex');
+          },
+          setComplexOverlay: hooks.setComplexOverlay,
         });
         complex.element.after(slice.element);
         show();
@@ -61,7 +81,7 @@ export function threeRRRSliceSwitch(model: ThreeRRRModel, text: Catalogue, compl
     slice?.update();
     hooks.onViewChange();
   };
-  const button = document.createElement('button');
+  const button = showSliceButton;
   button.type = 'button';
   button.className = 'p2-switch';
   button.textContent = text.showSlice;
