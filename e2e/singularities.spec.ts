@@ -1,6 +1,7 @@
 // The 3RRR's singularities in the browser (issue 11): p1's type-2 curves in inverse mode, p2's switch to the joint-space slice and its URL key, and the loop around a cusp that changes the assembly without a singularity, checked against the core.
 import { expect, test, type Page } from '@playwright/test';
-import { threeRRRForward, threeRRRJacobians, type ThreeRRRGeometry } from '../src/core';
+import { threeRRRCusps, threeRRRForward, threeRRRJacobians, threeRRRJointSingularCurves, type ThreeRRRGeometry } from '../src/core';
+import { THREE_RRR_PRESETS } from '../src/model/threeRRRPresets';
 import { drag, settle, tap } from './support/gestures';
 import { angleGap, handleCentre, rad, readValues, watchConsole } from './support/lab';
 
@@ -34,11 +35,26 @@ test('inverse mode draws the type-2 curves red dashed on p1, and they follow φ'
   expect(errors).toEqual([]);
 });
 
+/** True where p2 has room for the slice and the complex plane at once (slicePanel.ts: a desktop, ≥ 900 × 700). */
+function roomForBoth(page: Page): boolean {
+  const size = page.viewportSize();
+  return size !== null && size.width >= 900 && size.height >= 700;
+}
+
+/** With the slice shown: the complex plane stays above it where there is room (its own switch then hidden), else it gives way. */
+async function expectComplexWithSlice(page: Page): Promise<void> {
+  const complex = page.locator(`${lab} .panel-complex:not(.panel-slice)`);
+  if (roomForBoth(page)) {
+    await expect(complex).toBeVisible();
+    await expect(complex.locator('.p2-switch')).toBeHidden();
+  } else await expect(complex).toBeHidden();
+}
+
 test('p2 switches to the slice and back; the view is in the URL (view=slice) and a bad value is refused with a notice', async ({ page }) => {
   const errors = watchConsole(page);
   await page.goto('./?robot=3rrr');
   await showSlice(page);
-  await expect(page.locator(`${lab} .panel-complex:not(.panel-slice)`)).toBeHidden();
+  await expectComplexWithSlice(page);
   await expect.poll(() => page.evaluate(() => window.location.search)).toContain('view=slice');
   const slice = page.locator(`${lab} .panel-slice`);
   // The slice's regions are a raster of the count grid under retained curves; the default design's slice has curves.
@@ -49,9 +65,10 @@ test('p2 switches to the slice and back; the view is in the URL (view=slice) and
 
   await page.reload();
   await expect(page.locator(`${lab} .panel-slice`)).toBeVisible();
-  await expect(page.locator(`${lab} .panel-complex:not(.panel-slice)`)).toBeHidden();
+  await expectComplexWithSlice(page);
   await tapButton(page, `${lab} .panel-slice .p2-switch:not(.cusp-go)`);
   await expect(page.locator(`${lab} .panel-complex:not(.panel-slice)`)).toBeVisible();
+  await expect(page.locator(`${lab} .panel-slice`)).toBeHidden();
   await expect.poll(() => page.evaluate(() => window.location.search)).not.toContain('view=');
 
   await page.goto('./?robot=3rrr&view=plane');
@@ -121,5 +138,73 @@ test('going around the cusp turns the robot into another real solution at the sa
   expect(Math.min(...roots.map((r) => Math.hypot(r.pose.x - end.x, r.pose.y - end.y) + rad(angleGap(r.pose.phi * (180 / Math.PI), end.phi))))).toBeLessThan(1e-8);
   await expect(page.locator(`${lab} .notice`)).toContainText('two other solutions');
   await expect(page.locator(`${lab} .branch-line`)).toHaveAttribute('data-root-real', 'true');
+  await expectSwapShown(page, start.phi, end.phi);
+  expect(errors).toEqual([]);
+});
+
+/** A root disc's centre (page px), its number and its φ as its handle says it ("root 2: φ = −61.4°, real"). */
+async function rootDiscs(page: Page): Promise<{ slot: number; x: number; y: number; phi: number; real: boolean }[]> {
+  const discs = [];
+  for (let slot = 1; slot <= 6; slot++) {
+    const h = page.locator(`${lab} [data-handle="root${String(slot)}"]`);
+    const label = (await h.getAttribute('aria-label')) ?? '';
+    const m = /φ = ([−-]?[\d.]+)°/.exec(label);
+    const c = await handleCentre(page, `root${String(slot)}`);
+    discs.push({ slot, x: c.x, y: c.y, phi: m ? Number((m[1] ?? '').replace('−', '-')) : NaN, real: label.includes('real') });
+  }
+  return discs;
+}
+
+/**
+ * After the loop the complex plane is on screen (with the slice where the screen has room for both: a desktop) and
+ * shows the swap: "after" by the tracked root's disc (the black square), "before" by the disc of the real root now
+ * where the tracked one started: another solution.
+ */
+async function expectSwapShown(page: Page, startPhi: number, endPhi: number): Promise<void> {
+  const complex = page.locator(`${lab} .panel-complex:not(.panel-slice)`);
+  const slice = page.locator(`${lab} .panel-slice`);
+  await expect(complex).toBeVisible();
+  if (roomForBoth(page)) await expect(slice).toBeVisible();
+  else await expect(slice).toBeHidden();
+  const before = complex.locator('svg text', { hasText: /^before$/ });
+  const after = complex.locator('svg text', { hasText: /^after$/ });
+  await expect(before).toHaveCount(1);
+  await expect(after).toHaveCount(1);
+  const endRoot = Number(await slice.getAttribute('data-cusp-end-root'));
+  const discs = await rootDiscs(page);
+  const tracked = discs.find((d) => d.slot === endRoot);
+  const there = discs.find((d) => d.real && d.slot !== endRoot && angleGap(d.phi, startPhi) < 0.15);
+  expect(tracked && angleGap(tracked.phi, endPhi)).toBeLessThan(0.15);
+  expect(there, `a real root now at the start φ ${String(startPhi)}°`).toBeDefined();
+  // Each label within a disc's reach of its disc (labels sit above, pushed outward), nearer its own disc than the other.
+  const gap = (box: { x: number; y: number; width: number; height: number } | null, d: { x: number; y: number } | undefined): number =>
+    box && d ? Math.hypot(Math.max(box.x - d.x, 0, d.x - box.x - box.width), Math.max(box.y - d.y, 0, d.y - box.y - box.height)) : Infinity;
+  const afterBox = await after.boundingBox();
+  const beforeBox = await before.boundingBox();
+  expect(gap(afterBox, tracked)).toBeLessThan(40);
+  expect(gap(beforeBox, there)).toBeLessThan(40);
+}
+
+test('where no worker can start (as in a sandboxed frame), the slice is computed between frames a few ms at a time and has every curve and cusp', async ({ page }) => {
+  test.setTimeout(60_000);
+  const errors = watchConsole(page);
+  await page.addInitScript(() => {
+    // What an opaque-origin frame does: new Worker throws.
+    (window as unknown as { Worker: unknown }).Worker = function refused(): never {
+      throw new DOMException('workers are not allowed here', 'SecurityError');
+    };
+  });
+  await page.goto('./?robot=3rrr&preset=cusp');
+  await showSlice(page);
+  const slice = page.locator(`${lab} .panel-slice`);
+  await expect(slice).toHaveAttribute('data-slice-route', 'frames');
+  const preset = THREE_RRR_PRESETS.find((p) => p.id === 'cusp');
+  if (!preset) throw new Error('no cusp preset');
+  const { geometry, theta } = preset.state;
+  const curves = threeRRRJointSingularCurves(geometry, theta[2]).length;
+  const cusps = threeRRRCusps(geometry, theta[2]).length;
+  await expect(slice).toHaveAttribute('data-slice', `ready ${String(curves)} ${String(cusps)}`);
+  // The longest slice the page spent, recorded by the page (4 ms budgets; on a loaded machine a slice can be paused).
+  expect(Number(await slice.getAttribute('data-slice-max-ms'))).toBeGreaterThan(0);
   expect(errors).toEqual([]);
 });
