@@ -71,6 +71,32 @@ async function hold(page: Page, from: Point, path: readonly Point[]): Promise<()
   };
 }
 
+/** As hold, with two animation frames between moves (a finger's pace), so the page draws between them. */
+async function holdPaced(page: Page, from: Point, path: readonly Point[]): Promise<() => Promise<void>> {
+  const frames = (): Promise<void> => page.evaluate(() => new Promise<void>((r) => { requestAnimationFrame(() => { requestAnimationFrame(() => { r(); }); }); }));
+  if (usesTouch()) {
+    const session = await page.context().newCDPSession(page);
+    await session.send('Input.dispatchTouchEvent', { type: 'touchStart', touchPoints: [{ x: from.x, y: from.y, id: 1 }] });
+    for (const p of path) {
+      await session.send('Input.dispatchTouchEvent', { type: 'touchMove', touchPoints: [{ x: p.x, y: p.y, id: 1 }] });
+      await frames();
+    }
+    return async () => {
+      await session.send('Input.dispatchTouchEvent', { type: 'touchEnd', touchPoints: [] });
+      await session.detach();
+    };
+  }
+  await page.mouse.move(from.x, from.y);
+  await page.mouse.down();
+  for (const p of path) {
+    await page.mouse.move(p.x, p.y);
+    await frames();
+  }
+  return async () => {
+    await page.mouse.up();
+  };
+}
+
 test('during a design drag the map is a 64-cell draft that follows the design; when the finger lifts it is exact (256)', async ({ page }) => {
   await page.goto('./?robot=five-bar&dex=map');
   const panel = page.locator(`${lab} .panel-robot`);
@@ -84,6 +110,45 @@ test('during a design drag the map is a 64-cell draft that follows the design; w
   await expect(panel).toHaveAttribute('data-map-cells', /256/);
   // The stretched design has another index, and the readout has it.
   await expect.poll(async () => readValue(page, 'gci')).not.toBeCloseTo(gciBefore, 4);
+});
+
+test('with the map hidden the GCI comes from a 64-cell map, within 1 % of the 256-cell one the shown map gives', async ({ page }) => {
+  await page.goto('./?robot=five-bar');
+  const panel = page.locator(`${lab} .panel-robot`);
+  await expect(panel).toHaveAttribute('data-gci-cells', /^\d+x64$|^64x\d+$/);
+  const hidden = await readValue(page, 'gci');
+  expect(hidden).toBeGreaterThan(0);
+  await openLegend(page);
+  await page.locator(`${lab} .legend-switch[data-switch="map"]`).click();
+  await expect(panel).toHaveAttribute('data-gci-cells', /256/);
+  await expect.poll(async () => Math.abs((await readValue(page, 'gci')) / hidden - 1)).toBeLessThan(0.01);
+});
+
+test('during a drag with the map shown, new drafts are drawn in fewer than half the moves (the raster is left alone in the others)', async ({ page }) => {
+  await page.goto('./?robot=3rrr&dex=map');
+  const panel = page.locator(`${lab} .panel-robot`);
+  await expect(panel).toHaveAttribute('data-map-cells', /256/);
+  await page.evaluate(() => {
+    const w = window as unknown as { rasterDraws: number };
+    w.rasterDraws = 0;
+    // Wrapped and called back with its own `this` (the canvas context), so it is never called unbound.
+    // eslint-disable-next-line @typescript-eslint/unbound-method
+    const put = CanvasRenderingContext2D.prototype.putImageData;
+    CanvasRenderingContext2D.prototype.putImageData = function (this: CanvasRenderingContext2D, ...args: Parameters<typeof put>) {
+      if (this.canvas.classList.contains('dex-raster')) w.rasterDraws++;
+      put.apply(this, args);
+    } as typeof put;
+  });
+  const d = await handleCentre(page, 'D');
+  const moves = 30;
+  const path = Array.from({ length: moves }, (_, i) => ({ x: d.x + 20 * Math.sin((2 * Math.PI * (i + 1)) / moves), y: d.y + 15 * Math.sin((4 * Math.PI * (i + 1)) / moves) }));
+  const release = await holdPaced(page, d, path);
+  await expect(panel).toHaveAttribute('data-map-cells', /^\d+x64$|^64x\d+$/);
+  const draws = await page.evaluate(() => (window as unknown as { rasterDraws: number }).rasterDraws);
+  await release();
+  expect(draws).toBeGreaterThan(0);
+  expect(draws).toBeLessThan(moves / 2);
+  await expect(panel).toHaveAttribute('data-map-cells', /256/);
 });
 
 test('a switch is an undo step: Undo turns the map off again, Redo turns it on', async ({ page }) => {

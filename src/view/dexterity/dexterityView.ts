@@ -125,6 +125,9 @@ export function createDexterityView(deps: DexterityDeps): DexterityView {
       const result = arrived.get(target) ?? null;
       arrived.delete(target);
       if (target === 'task') {
+        // For tests: the grid the GCI comes from (64 cells while the map is hidden, the map's own when shown).
+        const cells = result ? `${String(result.grid.columns)}x${String(result.grid.rows)}` : '';
+        if (robotPanel.element.dataset.gciCells !== cells) robotPanel.element.dataset.gciCells = cells;
         const next = result ? result.gci : null;
         if (next !== gci) {
           gci = next;
