@@ -1,4 +1,4 @@
-// The map job the worker and the main-thread fallback share: its grid holds the whole workspace with square cells, bands computed apart equal the whole map, and the image is viridis, flipped, transparent outside.
+// The map job the worker and the main-thread fallback share: its grid holds the whole workspace with square cells, bands computed apart equal the whole map, and the image is viridis, flipped, transparent outside; the 64-cell GCI shown while the map is hidden is within 1 % of the 1024-cell one.
 import { describe, expect, test } from 'vitest';
 import {
   arcsBounds,
@@ -10,6 +10,9 @@ import {
 } from '../../src/core';
 import { colourise, computeMap, computeRows, mapGrid, type MapRequest } from '../../src/view/dexterity/mapJob';
 import { VIRIDIS_STOPS, VIRIDIS_TABLE } from '../../src/view/dexterity/viridis';
+import { THREE_RRR_DEFAULT } from '../../src/model/ThreeRRRModel';
+import { threeRRRCases } from '../core/conditionTestUtils';
+import { namedGeometries } from '../core/fiveBarArbitraries';
 
 const fiveBar = { b: 1, L1: 1, L2: 1.4, L3: 1.4, L4: 1 };
 const threeRRR = { Qx: 2, Rx: 1, Ry: 1.75, h: 0.7, a1: 0.8, b1: 0.8, a2: 0.8, b2: 0.8, a3: 0.8, b3: 0.8 };
@@ -81,4 +84,30 @@ describe('colourise', () => {
     expect(rgba[3]).toBe(0);
     expect([rgba[4], rgba[5], rgba[6]]).toEqual([VIRIDIS_TABLE[3 * 128], VIRIDIS_TABLE[3 * 128 + 1], VIRIDIS_TABLE[3 * 128 + 2]]);
   });
+});
+
+describe('the GCI while the map is hidden (issue 12)', () => {
+  // 64 cells along the longer side (dexterityView.ts HIDDEN_SIZE) against the same job at 1024 (the core's map, checked
+  // cell by cell against the per-posture κ in tests/core/dexterityMaps.test.ts). Measured: at most 0.51 % apart.
+  const fiveBars = namedGeometries.slice(0, 4).flatMap(([name, g]) =>
+    ([[1, -1], [-1, 1]] as const).map((modes): [string, MapRequest] => [`five-bar ${name} ${modes.join('')}`, { kind: 'five-bar-task', geometry: g, workingModes: modes, size: 0 }]),
+  );
+  const threeRRRs = [0, 1, 2, 3].map((i): [string, MapRequest] => {
+    const c = threeRRRCases[i];
+    if (!c) throw new Error('fixtures');
+    return [`3RRR reference case ${String(i)}`, { kind: '3rrr-task', geometry: c.g, workingModes: [1, 1, 1], phi: c.pose.phi, size: 0 }];
+  });
+  const labs: [string, MapRequest][] = [
+    ['five-bar lab default', { kind: 'five-bar-task', geometry: fiveBar, workingModes: [-1, 1], size: 0 }],
+    ['3RRR lab default', { kind: '3rrr-task', geometry: THREE_RRR_DEFAULT.geometry, workingModes: THREE_RRR_DEFAULT.workingModes, phi: THREE_RRR_DEFAULT.rootPhi.re, size: 0 }],
+  ];
+  test.each([...fiveBars, ...threeRRRs, ...labs])('%s: the 64-cell index is within 1 percent of the 1024-cell one', (_name, request) => {
+    const coarse = computeMap({ ...request, size: 64 });
+    const fine = computeMap({ ...request, size: 1024 });
+    expect(coarse && fine).toBeTruthy();
+    if (!coarse || !fine) return;
+    expect(Math.max(coarse.grid.columns, coarse.grid.rows)).toBeLessThanOrEqual(66);
+    expect(fine.gci).toBeGreaterThan(0.05);
+    expect(Math.abs(coarse.gci / fine.gci - 1)).toBeLessThan(0.01);
+  }, 60_000);
 });
