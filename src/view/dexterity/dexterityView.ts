@@ -29,7 +29,7 @@ import { dexterityEs } from '../../i18n/es';
 const FINE_SIZE = 256;
 const DRAFT_SIZE = 64;
 /**
- * Longer side while the map is hidden, when only the GCI is wanted: 64² is within 0.6 % of the 1024² index for the
+ * Longer side while the map is hidden, when only the GCI is wanted: 64² is within 1 % of the 1024² index for the
  * tested designs (tests/view/dexterityMapJob.test.ts: at most 0.51 % apart), a sixteenth of the 256² map's work.
  */
 const HIDDEN_SIZE = 64;
