@@ -166,8 +166,8 @@ async function expectSwapShown(page: Page, startPhi: number, endPhi: number): Pr
   await expect(complex).toBeVisible();
   if (roomForBoth(page)) await expect(slice).toBeVisible();
   else await expect(slice).toBeHidden();
-  const before = complex.locator('svg text', { hasText: /^before$/ });
-  const after = complex.locator('svg text', { hasText: /^after$/ });
+  const before = complex.getByText('before', { exact: true });
+  const after = complex.getByText('after', { exact: true });
   await expect(before).toHaveCount(1);
   await expect(after).toHaveCount(1);
   const endRoot = Number(await slice.getAttribute('data-cusp-end-root'));

@@ -7,7 +7,8 @@ import { VectorSketch, type Sketch } from './vectorSketch';
 import { ViewTransform, type Bounds } from './ViewTransform';
 
 /** Draws one layer, in CSS px of the panel (the canvas layer is scaled to device pixels, SVG needs no scaling). */
-export type DrawLayer = (ctx: Sketch, t: ViewTransform, width: number, height: number) => void;
+/** `exported`: drawn for a file (an SVG or PNG export), so it also draws what the page shows with HTML (p2's root discs). */
+export type DrawLayer = (ctx: Sketch, t: ViewTransform, width: number, height: number, exported?: boolean) => void;
 
 /** Arrow keys move the view (the camera), so the drawing moves the other way. */
 const PAN_KEYS: Record<string, [number, number]> = {
@@ -87,11 +88,15 @@ export class CanvasPanel {
     const curves = document.createElementNS(SVG, 'g');
     const dynamic = document.createElementNS(SVG, 'g');
     this.vector.append(curves, dynamic);
+    // The moving layer's labels are HTML over the drawing (see VectorSketch): they move on nearly every frame.
+    const labels = document.createElement('div');
+    labels.className = 'label-layer';
+    labels.setAttribute('aria-hidden', 'true');
     this.curves = new VectorSketch(curves);
-    this.dynamic = new VectorSketch(dynamic);
+    this.dynamic = new VectorSketch(dynamic, labels);
     this.handleLayer = document.createElement('div');
     this.handleLayer.className = 'handle-layer';
-    this.element.append(this.staticCanvas, this.vector, this.handleLayer);
+    this.element.append(this.staticCanvas, this.vector, labels, this.handleLayer);
     if (options.zoomable) {
       this.addResetButton(options.resetLabel ?? 'Reset view');
       this.listenKeys();
@@ -110,6 +115,12 @@ export class CanvasPanel {
       },
       { passive: true, capture: true },
     );
+  }
+
+  /** The layers in paint order (grid, curves, moving parts), to draw the panel again into a file (see DrawLayer). */
+  get layers(): DrawLayer[] {
+    const o = this.options;
+    return o.drawCurves ? [o.drawStatic, o.drawCurves, o.drawDynamic] : [o.drawStatic, o.drawDynamic];
   }
 
   /** Puts a handle's target on this panel; presses on any of them are picked among all (see pickHandle). */

@@ -3,21 +3,20 @@ import { wrapAngle, type Vec2 } from '../../core';
 import type { ThreeRRRModel } from '../../model/ThreeRRRModel';
 import type { TrackedRoot } from '../../model/threeRRRPosture';
 import { CanvasPanel } from '../CanvasPanel';
-import type { Sketch } from '../vectorSketch';
-import type { ViewTransform } from '../ViewTransform';
 import { axisFont } from '../draw';
 import { Handle } from '../Handle';
 import { palette } from '../palette';
 import type { Catalogue } from '../../i18n/en';
 import { rootColour, rootName } from './rootStyle';
+import type { Sketch } from '../vectorSketch';
+import type { ViewTransform } from '../ViewTransform';
 
 const PI = Math.PI;
 /** Im φ shown over ±IM; roots beyond are pinned to the border with an arrow. */
 export const IM_RANGE = PI / 2;
 const DEG = PI / 180;
-/** Text on the root discs: black, except on the dark blue one. */
+/** Text on the root discs (drawn by the root handles): black, except on the dark blue one. */
 const NUMBER_INK = ['#000000', '#000000', '#000000', '#ffffff', '#000000', '#000000'] as const;
-const NUMBER_FONT = '700 11px system-ui, sans-serif';
 
 /** Where a root sits in the panel (model units = radians), and whether it was pinned to the border. */
 export function rootPoint(root: TrackedRoot): Vec2 & { pinned: boolean } {
@@ -75,6 +74,32 @@ function shownRoots(roots: readonly TrackedRoot[], scale: number): ShownRoot[] {
 /** Marks drawn over the roots; `disc(slot)` is where that root's disc is drawn (view px, fanned out or not), null if none. */
 export type RootOverlay = (ctx: Sketch, t: ViewTransform, disc: (slot: number) => Vec2 | null) => void;
 
+/** The root discs with their numbers and the chosen root's square, as the root handles show them on the page. */
+function drawDiscs(ctx: Sketch, t: ViewTransform, roots: readonly TrackedRoot[], places: readonly ShownRoot[], chosen: number): void {
+  ctx.lineWidth = 1.5;
+  ctx.font = '700 11px system-ui, sans-serif';
+  ctx.textAlign = 'center';
+  ctx.textBaseline = 'middle';
+  for (const root of roots) {
+    const v = t.toView(places[root.slot] ?? rootPoint(root));
+    ctx.beginPath();
+    ctx.arc(v.x, v.y, 8.5, 0, 2 * PI);
+    ctx.fillStyle = rootColour(root.slot);
+    ctx.fill();
+    ctx.strokeStyle = palette.bar;
+    ctx.stroke();
+    ctx.fillStyle = NUMBER_INK[root.slot] ?? '#000000';
+    ctx.fillText(String(root.slot + 1), v.x, v.y + 0.5);
+  }
+  const current = roots[chosen];
+  if (current) {
+    const v = t.toView(places[current.slot] ?? rootPoint(current));
+    ctx.lineWidth = 2.5;
+    ctx.strokeStyle = '#000000';
+    ctx.strokeRect(v.x - 13, v.y - 13, 26, 26);
+  }
+}
+
 /** While a drag runs, a root's spoken name is rebuilt at most this often (every change of its name costs accessibility work). */
 const LABEL_INTERVAL_MS = 300;
 
@@ -95,6 +120,9 @@ export function complexPlanePanel(
     return shownCache.shown;
   };
   const names = ['', '', '', '', '', ''];
+  /** The root handles' elements, which draw the discs (styles.css: .handle-root .root-disc). */
+  const discs: HTMLElement[] = [];
+  let chosenShown: number | null = null;
   const namedAt = [0, 0, 0, 0, 0, 0];
   const panel = new CanvasPanel({
     className: 'panel-complex',
@@ -156,27 +184,35 @@ export function complexPlanePanel(
       ctx.textBaseline = 'middle';
       ctx.fillText(text.imAxis, a.x - 3, t.toView({ x: 0, y: IM_RANGE / 2 }).y);
     },
-    drawDynamic: (ctx, t) => {
+    drawDynamic: (ctx, t, _w, _h, exported) => {
       const roots = model.roots;
       const chosen = model.chosenSlot;
       ctx.lineWidth = 1.5;
       const places = shown(t.scale);
+      // Fanned out roots: a leader from each disc to a dot at the root's true place, all leaders one path and all dots
+      // another (one element each to lay out per frame, not two per root).
+      const fanned = roots.map((root) => places[root.slot]).filter((q): q is ShownRoot => q?.moved === true);
+      if (fanned.length > 0) {
+        ctx.strokeStyle = palette.bar;
+        ctx.beginPath();
+        for (const q of fanned) {
+          const v = t.toView(q), at = t.toView(q.at);
+          ctx.moveTo(v.x, v.y);
+          ctx.lineTo(at.x, at.y);
+        }
+        ctx.stroke();
+        ctx.fillStyle = palette.bar;
+        ctx.beginPath();
+        for (const q of fanned) {
+          const at = t.toView(q.at);
+          ctx.moveTo(at.x + 2, at.y);
+          ctx.arc(at.x, at.y, 2, 0, 2 * PI);
+        }
+        ctx.fill();
+      }
       for (const root of roots) {
         const q: ShownRoot = places[root.slot] ?? { ...rootPoint(root), at: rootPoint(root), moved: false };
         const v = t.toView(q);
-        if (q.moved) {
-          // Fanned out: a dot at the root's true place and a leader from the disc to it.
-          const at = t.toView(q.at);
-          ctx.strokeStyle = palette.bar;
-          ctx.beginPath();
-          ctx.moveTo(v.x, v.y);
-          ctx.lineTo(at.x, at.y);
-          ctx.stroke();
-          ctx.beginPath();
-          ctx.arc(at.x, at.y, 2, 0, 2 * PI);
-          ctx.fillStyle = palette.bar;
-          ctx.fill();
-        }
         if (q.pinned) {
           // An arrow on the border: this root's Im φ is off the scale in that direction.
           const dir = root.phi.im > 0 ? -1 : 1;
@@ -188,24 +224,16 @@ export function complexPlanePanel(
           ctx.fillStyle = rootColour(root.slot);
           ctx.fill();
         }
-        ctx.beginPath();
-        ctx.arc(v.x, v.y, 8.5, 0, 2 * PI);
-        ctx.fillStyle = rootColour(root.slot);
-        ctx.fill();
-        ctx.strokeStyle = palette.bar;
-        ctx.stroke();
-        ctx.font = NUMBER_FONT;
-        ctx.textAlign = 'center';
-        ctx.textBaseline = 'middle';
-        ctx.fillStyle = NUMBER_INK[root.slot] ?? '#000000';
-        ctx.fillText(String(root.slot + 1), v.x, v.y + 0.5);
       }
-      const current = roots[chosen];
-      if (current) {
-        const v = t.toView(places[current.slot] ?? rootPoint(current));
-        ctx.lineWidth = 2.5;
-        ctx.strokeStyle = '#000000';
-        ctx.strokeRect(v.x - 13, v.y - 13, 26, 26);
+      // The discs, their numbers and the chosen root's square are the root handles themselves (HTML moved by a
+      // transform, as the handles already were): six paths and six texts less to lay out and paint per frame (issue 9).
+      // A file has no handles: there they are drawn.
+      if (exported) drawDiscs(ctx, t, roots, places, chosen);
+      else if (chosen !== chosenShown) {
+        if (chosenShown !== null) delete discs[chosenShown]?.dataset.chosen;
+        const disc = discs[chosen];
+        if (disc) disc.dataset.chosen = '';
+        chosenShown = chosen;
       }
       overlay?.(ctx, t, (slot) => {
         const root = roots[slot];
@@ -239,6 +267,15 @@ export function complexPlanePanel(
         },
       }),
     );
+    const element = (handles[slot] as Handle).element;
+    const disc = document.createElement('span');
+    disc.className = 'root-disc';
+    disc.setAttribute('aria-hidden', 'true');
+    disc.textContent = String(slot + 1);
+    disc.style.setProperty('--disc', rootColour(slot));
+    disc.style.color = NUMBER_INK[slot] ?? '#000000';
+    element.append(disc);
+    discs.push(element);
   }
   const setOverlay = (layer: RootOverlay | null): void => {
     overlay = layer;
