@@ -124,13 +124,21 @@ test('with the map hidden the GCI comes from a 64-cell map, within 1 % of the 25
   await expect.poll(async () => Math.abs((await readValue(page, 'gci')) / hidden - 1)).toBeLessThan(0.01);
 });
 
-test('during a drag with the map shown, new drafts are drawn in fewer than half the moves (the raster is left alone in the others)', async ({ page }) => {
+test('during a drag with the map shown, drafts are drawn at most one per 150 ms, and most frames leave the raster alone', async ({ page }) => {
   await page.goto('./?robot=3rrr&dex=map');
   const panel = page.locator(`${lab} .panel-robot`);
   await expect(panel).toHaveAttribute('data-map-cells', /256/);
   await page.evaluate(() => {
-    const w = window as unknown as { rasterDraws: number };
+    const w = window as unknown as { rasterDraws: number; frames: number; counting: boolean };
     w.rasterDraws = 0;
+    w.frames = 0;
+    w.counting = true;
+    const tick = (): void => {
+      if (!w.counting) return;
+      w.frames++;
+      requestAnimationFrame(tick);
+    };
+    requestAnimationFrame(tick);
     // Wrapped and called back with its own `this` (the canvas context), so it is never called unbound.
     // eslint-disable-next-line @typescript-eslint/unbound-method
     const put = CanvasRenderingContext2D.prototype.putImageData;
@@ -142,12 +150,20 @@ test('during a drag with the map shown, new drafts are drawn in fewer than half 
   const d = await handleCentre(page, 'D');
   const moves = 30;
   const path = Array.from({ length: moves }, (_, i) => ({ x: d.x + 20 * Math.sin((2 * Math.PI * (i + 1)) / moves), y: d.y + 15 * Math.sin((4 * Math.PI * (i + 1)) / moves) }));
+  const started = Date.now();
   const release = await holdPaced(page, d, path);
   await expect(panel).toHaveAttribute('data-map-cells', /^\d+x64$|^64x\d+$/);
-  const draws = await page.evaluate(() => (window as unknown as { rasterDraws: number }).rasterDraws);
+  const { draws, frames } = await page.evaluate(() => {
+    const w = window as unknown as { rasterDraws: number; frames: number; counting: boolean };
+    w.counting = false;
+    return { draws: w.rasterDraws, frames: w.frames };
+  });
+  const elapsed = Date.now() - started;
   await release();
   expect(draws).toBeGreaterThan(0);
-  expect(draws).toBeLessThan(moves / 2);
+  // DRAFT_INTERVAL_MS (dexterityView.ts) between drafts: at most one per 150 ms of the drag, plus the first.
+  expect(draws).toBeLessThanOrEqual(1 + elapsed / 150);
+  expect(draws).toBeLessThan(frames / 2);
   await expect(panel).toHaveAttribute('data-map-cells', /256/);
 });
 
