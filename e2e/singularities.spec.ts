@@ -35,7 +35,7 @@ test('inverse mode draws the type-2 curves red dashed on p1, and they follow φ'
   expect(errors).toEqual([]);
 });
 
-/** True where p2 has room for the slice and the complex plane at once (slicePanel.ts: a desktop, ≥ 900 × 700). */
+/** True where p2 has room for the slice and the complex plane at once (slicePart.ts BOTH_VIEWS: a desktop, ≥ 900 × 700). */
 function roomForBoth(page: Page): boolean {
   const size = page.viewportSize();
   return size !== null && size.width >= 900 && size.height >= 700;

@@ -14,7 +14,7 @@ import { wrapAngle } from '../core/vec';
 import { fill, type Catalogue } from '../i18n/en';
 import { sliceWords, type SliceWords } from '../i18n/sliceWords';
 import type { ThreeRRRModel } from '../model/ThreeRRRModel';
-import type { CanvasPanel } from '../view/CanvasPanel';
+import type { CanvasPanel, DrawLayer } from '../view/CanvasPanel';
 import type { RootOverlay } from '../view/threeRRR/complexPlanePanel';
 import { axisFont, inputHandles } from '../view/draw';
 import type { Handle } from '../view/Handle';
@@ -441,9 +441,17 @@ export type SlicePanelDeps = {
   onCuspRun: (run: CuspRun | null, message: string) => void;
   /** Draws over the complex plane's roots (null: nothing). */
   setComplexOverlay: (layer: RootOverlay | null) => void;
+  /** withComplex() changed (the window was resized): the page places p2's views again. */
+  onLayoutChange: () => void;
+  /** Drawn over the slice's moving layer: issue 13's forward path, projected on (θ1, θ2). */
+  pathLayer?: DrawLayer;
 };
 
-export type SliceParts = { element: HTMLElement; update: () => void };
+/** `withComplex`: the screen has room for the complex plane above the slice (a desktop's side column). */
+export type SliceParts = { element: HTMLElement; update: () => void; withComplex: () => boolean };
+
+/** Screens where p2 shows the complex plane above the slice (SLICE_CSS sizes the two there), so its discs show the cusp loop's swap as it runs. */
+const BOTH_VIEWS = '(min-width: 900px) and (min-height: 700px)';
 
 const DEG = PI / 180;
 const clampAngle = (a: number): number => Math.max(-PI, Math.min(PI, a));
@@ -581,6 +589,9 @@ export function createSlicePanel(deps: SlicePanelDeps): SliceParts {
   style.textContent = SLICE_CSS;
   document.head.append(style);
   const holder: { view: SliceView | null; handle: Handle | null } = { view: null, handle: null };
+  const roomForBoth = typeof matchMedia === 'function' ? matchMedia(BOTH_VIEWS) : null;
+  roomForBoth?.addEventListener('change', deps.onLayoutChange);
+  const withComplex = (): boolean => roomForBoth?.matches === true;
   const panel = new deps.CanvasPanel({
     className: 'panel-complex panel-slice',
     label: words.slicePanel,
@@ -608,7 +619,10 @@ export function createSlicePanel(deps: SlicePanelDeps): SliceParts {
       ctx.fillText('θ2', a.x - 3, t.toView({ x: 0, y: 90 * DEG }).y);
     },
     drawCurves: (ctx, t) => holder.view?.drawCurves(ctx, t),
-    drawDynamic: (ctx, t) => holder.view?.drawDynamic(ctx, t),
+    drawDynamic: (ctx, t, w, h) => {
+      holder.view?.drawDynamic(ctx, t);
+      deps.pathLayer?.(ctx, t, w, h);
+    },
   });
   const view = createSliceView({
     model,
@@ -672,6 +686,8 @@ export function createSlicePanel(deps: SlicePanelDeps): SliceParts {
         cuspMinType2: String(run.minType2),
       });
       deps.onCuspRun(run, cuspRunMessage(words, run));
+      // On a phone the loop ends on the complex plane, where the marks show the tracked root is another solution.
+      if (!withComplex()) deps.onShowComplex();
     });
   });
   panel.element.append(button(deps.text.showComplexPlane, 'p2-switch', deps.onShowComplex), go);
@@ -689,5 +705,6 @@ export function createSlicePanel(deps: SlicePanelDeps): SliceParts {
       panel.invalidateDynamic();
       handle.refresh();
     },
+    withComplex,
   };
 }

@@ -4,14 +4,11 @@ import type { RootOverlay } from './complexPlanePanel';
 import type { ThreeRRRModel } from '../../model/ThreeRRRModel';
 import type { P2View } from '../../model/threeRRRQuery';
 import type { CuspRun, SliceParts } from '../../lazy/slicePart';
-import { CanvasPanel } from '../CanvasPanel';
+import { CanvasPanel, type DrawLayer } from '../CanvasPanel';
 import { requestFrame } from '../frameScheduler';
 import { Handle } from '../Handle';
 import { loadPart } from '../lazyParts';
 import { addLegend } from '../Legend';
-
-/** Screens where p2 shows the slice and the complex plane together (the side column of a desktop, styles.css ≥ 900 px). */
-const BOTH_VIEWS = '(min-width: 900px) and (min-height: 700px)';
 
 export type SliceSwitch = {
   readonly view: P2View;
@@ -29,25 +26,24 @@ export type SliceHooks = {
   onViewChange: () => void;
   /** The cusp loop ended: the lab shows `message` in its notice. */
   onCuspRun: (run: CuspRun | null, message: string) => void;
+  /** Issue 13's forward path, drawn in the slice too. */
+  pathLayer: DrawLayer;
 };
 
 export function threeRRRSliceSwitch(model: ThreeRRRModel, text: Catalogue, complex: CanvasPanel, hooks: SliceHooks): SliceSwitch {
   let view: P2View = 'complex';
   let slice: SliceParts | null = null;
   let loading = false;
-  // Where the side column is tall and wide enough (a desktop), the slice shows with the complex plane under it, so the
-  // discs show the cusp loop's swap as it happens; on a phone one view at a time (issue 11 §2–3).
-  const roomForBoth = typeof matchMedia === 'function' ? matchMedia(BOTH_VIEWS) : null;
-  const both = (): boolean => roomForBoth?.matches === true;
   const showSliceButton = document.createElement('button');
   const show = (): void => {
     const sliceShown = view === 'slice' && slice !== null;
-    complex.element.hidden = sliceShown && !both();
-    complex.element.classList.toggle('p2-with-slice', sliceShown && both());
+    // Where the slice part finds room for both (a desktop), the complex plane stays above the slice (issue 11 §3).
+    const both = sliceShown && slice?.withComplex() === true;
+    complex.element.hidden = sliceShown && !both;
+    complex.element.classList.toggle('p2-with-slice', both);
     showSliceButton.hidden = sliceShown;
     if (slice) slice.element.hidden = view !== 'slice';
   };
-  roomForBoth?.addEventListener('change', show);
   const setView = (next: P2View): void => {
     if (next === view || (complex.element.hidden && !slice)) return;
     view = next;
@@ -67,12 +63,10 @@ export function threeRRRSliceSwitch(model: ThreeRRRModel, text: Catalogue, compl
           onShowComplex: () => {
             setView('complex');
           },
-          onCuspRun: (run, message) => {
-            hooks.onCuspRun(run, message);
-            // On a phone the loop ends on the complex plane, where the marks show the tracked root is another solution.
-            if (run && !both()) setView('complex');
-          },
+          onCuspRun: hooks.onCuspRun,
+          onLayoutChange: show,
           setComplexOverlay: hooks.setComplexOverlay,
+          pathLayer: hooks.pathLayer,
         });
         complex.element.after(slice.element);
         show();
