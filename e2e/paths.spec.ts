@@ -160,6 +160,21 @@ test('a bad CSV is refused with its line and column, and the path and posture ar
   expect(await readValue(page, 'theta2')).toBeCloseTo(40, 9);
 });
 
+test('on a page fixed to one mode (modes=ik), a joint-angle file and a forward link path are refused, not switched to @once', async ({ page }) => {
+  await page.goto('./?robot=five-bar&modes=ik');
+  await openPathTool(page);
+  await page.locator(`${bar} .path-shape`).selectOption('circle');
+  await expect(page.locator(bar)).toHaveAttribute('data-samples', '1001');
+  await page.locator(`${bar} .path-file`).setInputFiles({ name: 'log.csv', mimeType: 'text/csv', buffer: Buffer.from('theta1_deg,theta2_deg\n120,60\n130,50\n') });
+  await expect(page.locator(`${bar} .path-status`)).toContainText('fixed to inverse kinematics');
+  await expect(page.locator(lab)).toHaveAttribute('data-mode', 'ik');
+  await expect(page.locator(bar)).toHaveAttribute('data-samples', '1001');
+  await page.goto('./?robot=five-bar&modes=ik&path=joint_0_90_45_45');
+  await expect(page.locator('.notices, [role="alert"]').filter({ hasText: 'fixed to inverse kinematics' }).first()).toBeVisible();
+  await expect(page.locator(lab)).toHaveAttribute('data-mode', 'ik');
+  expect(new URL(page.url()).searchParams.get('path')).toBeNull();
+});
+
 test('a 3RRR joint segment plays from the current angles, each crank turning 40° @once', async ({ page }) => {
   await page.goto('./?robot=3rrr&mode=fk');
   await openPathTool(page);
@@ -171,6 +186,14 @@ test('a 3RRR joint segment plays from the current angles, each crank turning 40�
   await expect.poll(() => readValue(page, 'theta1')).toBeCloseTo(t1 + 40, 6);
   expect(await readValue(page, 'theta2')).toBeCloseTo(t2 - 40, 6);
   await expect.poll(() => new URL(page.url()).searchParams.get('path')).toMatch(/^joint_/);
+  // p1 as SVG: drawn again from its layers, so the joint labels (HTML on the page) are texts of the file, with the grid.
+  const download = page.waitForEvent('download');
+  await page.locator(`${bar} .path-files > summary`).click();
+  await page.locator(`${bar} .path-export-svg`).click();
+  const svg = readFileSync(await (await download).path(), 'utf8');
+  const texts = [...svg.matchAll(/<text[^>]*>([^<]*)<\/text>/g)].map((m) => m[1]);
+  for (const label of ['P', 'Q', 'R', 'D', 'E', 'F', 'A', 'B', 'C']) expect(texts).toContain(label);
+  expect(svg).not.toContain('NaN');
 });
 
 test('axe finds no WCAG A/AA violation with the path bar (its end φ field too), its plots and its File menu open @once', async ({ page }) => {
