@@ -71,6 +71,9 @@ function shownRoots(roots: readonly TrackedRoot[], scale: number): ShownRoot[] {
   return shown;
 }
 
+/** Marks drawn over the roots; `disc(slot)` is where that root's disc is drawn (view px, fanned out or not), null if none. */
+export type RootOverlay = (ctx: Sketch, t: ViewTransform, disc: (slot: number) => Vec2 | null) => void;
+
 /** The root discs with their numbers and the chosen root's square, as the root handles show them on the page. */
 function drawDiscs(ctx: Sketch, t: ViewTransform, roots: readonly TrackedRoot[], places: readonly ShownRoot[], chosen: number): void {
   ctx.lineWidth = 1.5;
@@ -105,8 +108,10 @@ export function complexPlanePanel(
   text: Catalogue,
   format: (v: number, digits: number) => string,
   dragging: () => boolean,
-): { panel: CanvasPanel; handles: Handle[] } {
+): { panel: CanvasPanel; handles: Handle[]; setOverlay: (layer: RootOverlay | null) => void } {
   const handles: Handle[] = [];
+  /** Drawn over the roots when set (the slice part's before/after marks of the cusp loop). */
+  let overlay: RootOverlay | null = null;
   // The shown places, recomputed when the roots or the zoom change (the six handles and the drawing share them).
   let shownCache: { roots: readonly TrackedRoot[] | null; scale: number; shown: ShownRoot[] } = { roots: null, scale: 0, shown: [] };
   const shown = (scale: number): ShownRoot[] => {
@@ -230,6 +235,10 @@ export function complexPlanePanel(
         if (disc) disc.dataset.chosen = '';
         chosenShown = chosen;
       }
+      overlay?.(ctx, t, (slot) => {
+        const root = roots[slot];
+        return root ? t.toView(places[slot] ?? rootPoint(root)) : null;
+      });
     },
   });
   for (let slot = 0; slot < 6; slot++) {
@@ -268,5 +277,9 @@ export function complexPlanePanel(
     element.append(disc);
     discs.push(element);
   }
-  return { panel, handles };
+  const setOverlay = (layer: RootOverlay | null): void => {
+    overlay = layer;
+    panel.invalidateDynamic();
+  };
+  return { panel, handles, setOverlay };
 }

@@ -1,5 +1,6 @@
-// p2's switch in forward mode between the complex φ plane and the joint-space slice (θ1, θ2) at θ3 (issue 11 §2): the slice panel, its drawing and computing are the lazy part "slice", loaded on first show; the page lends it what is page-wide.
+// p2's switch in forward mode between the complex φ plane and the joint-space slice (θ1, θ2) at θ3 (issue 11 §2), both at once where the screen has room: the slice panel, its drawing and computing are the lazy part "slice", loaded on first show; the page lends it what is page-wide.
 import type { Catalogue } from '../../i18n/en';
+import type { RootOverlay } from './complexPlanePanel';
 import type { ThreeRRRModel } from '../../model/ThreeRRRModel';
 import type { P2View } from '../../model/threeRRRQuery';
 import type { CuspRun, SliceParts } from '../../lazy/slicePart';
@@ -18,6 +19,8 @@ export type SliceSwitch = {
 
 export type SliceHooks = {
   language: 'en' | 'es';
+  /** Marks drawn over the complex plane's roots (the cusp loop's before and after), or null for none. */
+  setComplexOverlay: (layer: RootOverlay | null) => void;
   onDrag: (active: boolean) => void;
   /** The view changed (the URL holds it). */
   onViewChange: () => void;
@@ -31,8 +34,14 @@ export function threeRRRSliceSwitch(model: ThreeRRRModel, text: Catalogue, compl
   let view: P2View = 'complex';
   let slice: SliceParts | null = null;
   let loading = false;
+  const showSliceButton = document.createElement('button');
   const show = (): void => {
-    complex.element.hidden = view === 'slice' && slice !== null;
+    const sliceShown = view === 'slice' && slice !== null;
+    // Where the slice part finds room for both (a desktop), the complex plane stays above the slice (issue 11 §3).
+    const both = sliceShown && slice?.withComplex() === true;
+    complex.element.hidden = sliceShown && !both;
+    complex.element.classList.toggle('p2-with-slice', both);
+    showSliceButton.hidden = sliceShown;
     if (slice) slice.element.hidden = view !== 'slice';
   };
   const setView = (next: P2View): void => {
@@ -55,6 +64,8 @@ export function threeRRRSliceSwitch(model: ThreeRRRModel, text: Catalogue, compl
             setView('complex');
           },
           onCuspRun: hooks.onCuspRun,
+          onLayoutChange: show,
+          setComplexOverlay: hooks.setComplexOverlay,
           pathLayer: hooks.pathLayer,
         });
         complex.element.after(slice.element);
@@ -64,7 +75,7 @@ export function threeRRRSliceSwitch(model: ThreeRRRModel, text: Catalogue, compl
     slice?.update();
     hooks.onViewChange();
   };
-  const button = document.createElement('button');
+  const button = showSliceButton;
   button.type = 'button';
   button.className = 'p2-switch';
   button.textContent = text.showSlice;
