@@ -137,6 +137,11 @@ test('going around the cusp turns the robot into another real solution at the sa
   const roots = threeRRRForward(g, [rad(end.theta1), rad(end.theta2), rad(end.theta3)]).filter((r) => r.real);
   expect(Math.min(...roots.map((r) => Math.hypot(r.pose.x - end.x, r.pose.y - end.y) + rad(angleGap(r.pose.phi * (180 / Math.PI), end.phi))))).toBeLessThan(1e-8);
   await expect(page.locator(`${lab} .notice`)).toContainText('two other solutions');
+  // The whole message can be read: the notice ends inside p1, not cut off by its lower edge.
+  const noticeBox = await page.locator(`${lab} .notice`).boundingBox();
+  const p1Box = await page.locator(`${lab} .panel-robot`).boundingBox();
+  if (!noticeBox || !p1Box) throw new Error('no notice or p1');
+  expect(noticeBox.y + noticeBox.height).toBeLessThanOrEqual(p1Box.y + p1Box.height + 1);
   await expect(page.locator(`${lab} .branch-line`)).toHaveAttribute('data-root-real', 'true');
   await expectSwapShown(page, start.phi, end.phi);
   expect(errors).toEqual([]);

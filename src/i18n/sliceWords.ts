@@ -4,7 +4,7 @@ export const sliceWords = {
     slicePanel: 'Joint-space slice (θ1, θ2) at the current θ3: regions numbered by how many real solutions they have, red curves where two solutions meet, black diamonds at cusps',
     goAroundCusp: 'Go around the cusp',
     cuspLoopDone:
-      'Around the cusp and back to the same angles: the robot followed root {root} all the way and now stands as another real assembly, φ = {phiTo}° instead of {phiFrom}°, without ever passing a singularity (det A never vanished). The red curves it crossed are where two other solutions meet, not this one.',
+      'Same angles, another real assembly: root {root}, followed all the way, is at φ = {phiTo}°, not {phiFrom}°, and never met a singularity (det A ≠ 0). The red curves crossed are where two other solutions meet.',
     cuspLoopFailed: 'The loop around the cusp did not bring the robot to another real solution without a singularity here.',
     noCuspLoop: 'This slice has no cusp with a loop around it.',
     legendSliceCurve: 'two real solutions meet',
@@ -18,7 +18,7 @@ export const sliceWords = {
     slicePanel: 'Corte del espacio articular (θ1, θ2) al θ3 actual: regiones numeradas según cuántas soluciones reales tienen, curvas rojas donde se juntan dos soluciones, rombos negros en las cúspides',
     goAroundCusp: 'Rodear la cúspide',
     cuspLoopDone:
-      'Alrededor de la cúspide y de vuelta a los mismos ángulos: el robot siguió la raíz {root} todo el camino y ahora es otro montaje real, φ = {phiTo}° en lugar de {phiFrom}°, sin pasar nunca por una singularidad (det A nunca se anuló). Las curvas rojas que cruzó son donde se juntan otras dos soluciones, no esta.',
+      'Mismos ángulos, otro montaje real: la raíz {root}, seguida todo el camino, está en φ = {phiTo}°, no {phiFrom}°, y nunca pasó por una singularidad (det A ≠ 0). Las curvas rojas cruzadas son donde se juntan otras dos soluciones.',
     cuspLoopFailed: 'La vuelta alrededor de la cúspide no llevó el robot a otra solución real sin singularidad aquí.',
     noCuspLoop: 'Este corte no tiene ninguna cúspide que se pueda rodear.',
     legendSliceCurve: 'se juntan dos soluciones reales',
