@@ -158,6 +158,7 @@ test.describe('keyboard only @once', () => {
       'button Reset',
       'select Design',
       'button Values',
+      'button Path',
       'button Share',
       'select Language',
       'div Robot in the XY plane',
@@ -250,7 +251,9 @@ test.describe('keyboard only @once', () => {
     await expect(page.locator('.parameter-sheet')).toBeHidden();
     expect(await focused(page)).toBe('button Values');
 
-    // The share dialog is modal: Tab stays inside it; Escape closes it and focus returns to Share.
+    // The share dialog is modal: Tab stays inside it; Escape closes it and focus returns to Share (after the Path tool).
+    await page.keyboard.press('Tab');
+    expect(await focused(page)).toBe('button Path');
     await page.keyboard.press('Tab');
     expect(await focused(page)).toBe('button Share');
     await page.keyboard.press('Enter');
