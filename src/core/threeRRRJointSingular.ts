@@ -475,6 +475,20 @@ function memoOf(g: ThreeRRRGeometry, theta3: number): ThreeRRRJointBranch[] | nu
   return null;
 }
 
+/** The slice's n² real-count grid (memoised), solved a few nodes a step when it is not known yet. */
+export function* realCountGridSteps(g: ThreeRRRGeometry, theta3: number, n: number): JointSteps<RealCountGrid> {
+  const known = realCountGridMemo(g, theta3, n);
+  if (known) return known;
+  const solving: RealCountGrid = { n, counts: new Uint8Array(n * n), roots: new Float64Array(12 * n * n) };
+  // A few nodes a step: near a singularity a forward solve can take a while (and the first ones run before the JIT).
+  for (let k = 0; k < n * n; k += GRID_STEP_NODES) {
+    realCountGridNodes(g, theta3, solving, k, Math.min(n * n, k + GRID_STEP_NODES));
+    yield;
+  }
+  realCountGridDone(g, theta3, solving);
+  return solving;
+}
+
 /**
  * The steps of tracing the slice's curves of double roots (see threeRRRJointBranchesUnchecked): the seed grid a few nodes
  * at a time (unless it is already solved), then every seed and every traced vertex a step. Run with runJointSteps.
@@ -483,17 +497,7 @@ export function* threeRRRJointBranchSteps(g: ThreeRRRGeometry, theta3: number): 
   const known = memoOf(g, theta3);
   if (known) return known;
   const n = JOINT_SEED_SIDE;
-  let grid: RealCountGrid | null = realCountGridMemo(g, theta3, n);
-  if (!grid) {
-    const solving: RealCountGrid = { n, counts: new Uint8Array(n * n), roots: new Float64Array(12 * n * n) };
-    // A few nodes a step: near a singularity a forward solve can take a while (and the first ones run before the JIT).
-    for (let k = 0; k < n * n; k += GRID_STEP_NODES) {
-      realCountGridNodes(g, theta3, solving, k, Math.min(n * n, k + GRID_STEP_NODES));
-      yield;
-    }
-    realCountGridDone(g, theta3, solving);
-    grid = solving;
-  }
+  const grid = yield* realCountGridSteps(g, theta3, n);
   const tracer = new JointTracer(n);
   const w = TWO_PI / n;
   const phis: number[] = [];

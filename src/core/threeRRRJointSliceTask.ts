@@ -1,7 +1,6 @@
 // The 3RRR joint-space slice (real-solution counts, singular curves, cusps) as a task that runs a few milliseconds at a time and keeps its state in between, for pages where no worker can run it (issue 11 §6); run to its end it gives exactly threeRRRRealCountGrid, threeRRRJointSingularCurves and threeRRRCusps.
 import { threeRRRCuspSteps, type ThreeRRRCusp } from './threeRRRCusps';
-import { JOINT_SEED_SIDE, runJointSteps, threeRRRJointCurveSteps, type JointSteps } from './threeRRRJointSingular';
-import { realCountGridDone, realCountGridMemo, realCountGridNodes, GRID_STEP_NODES, type RealCountGrid } from './threeRRRRealCount';
+import { JOINT_SEED_SIDE, realCountGridSteps, runJointSteps, threeRRRJointCurveSteps, type JointSteps } from './threeRRRJointSingular';
 import { assertThreeRRRGeometry, type ThreeRRRGeometry } from './threeRRR';
 import { assertFinite } from './validate';
 
@@ -20,17 +19,7 @@ export type ThreeRRRJointSliceTask = {
 
 function* sliceSteps(g: ThreeRRRGeometry, theta3: number): JointSteps<ThreeRRRJointSlice> {
   const n = JOINT_SEED_SIDE;
-  let grid: RealCountGrid | null = realCountGridMemo(g, theta3, n);
-  if (!grid) {
-    const solving: RealCountGrid = { n, counts: new Uint8Array(n * n), roots: new Float64Array(12 * n * n) };
-    // A few nodes a step: near a singularity a forward solve can take a while (and the first ones run before the JIT).
-    for (let k = 0; k < n * n; k += GRID_STEP_NODES) {
-      realCountGridNodes(g, theta3, solving, k, Math.min(n * n, k + GRID_STEP_NODES));
-      yield;
-    }
-    realCountGridDone(g, theta3, solving);
-    grid = solving;
-  }
+  const grid = yield* realCountGridSteps(g, theta3, n);
   const counts = grid.counts.slice();
   // Both find the grid solved above (or solve it again, a row a step, if another slice replaced it during a pause).
   const curves = yield* threeRRRJointCurveSteps(g, theta3);
