@@ -172,7 +172,8 @@ test('on a page fixed to one mode (modes=ik), a joint-angle file and a forward l
   await page.goto('./?robot=five-bar&modes=ik&path=joint_0_90_45_45');
   await expect(page.locator('.notices, [role="alert"]').filter({ hasText: 'fixed to inverse kinematics' }).first()).toBeVisible();
   await expect(page.locator(lab)).toHaveAttribute('data-mode', 'ik');
-  expect(new URL(page.url()).searchParams.get('path')).toBeNull();
+  // The address is rewritten once the lab has settled, after the notice is shown.
+  await expect.poll(() => new URL(page.url()).searchParams.get('path')).toBeNull();
 });
 
 test('a 3RRR joint segment plays from the current angles, each crank turning 40° @once', async ({ page }) => {

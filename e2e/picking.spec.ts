@@ -133,3 +133,29 @@ for (const { url, handle } of [
     expect(errors).toEqual([]);
   });
 }
+
+test('a second finger pressed on a handle that moved under the first finger’s drag picks that handle', async ({ page }) => {
+  test.skip(!usesTouch(), 'two fingers need a touch screen');
+  await page.goto('./?robot=3rrr');
+  await settle(page);
+  // The view transform from the two base handles, which a crank drag does not move (P is the origin, Q on the x axis).
+  const [qx, rx] = [await readValue(page, 'Qx'), await readValue(page, 'Rx')];
+  const [q, r] = [await handleCentre(page, 'Q'), await handleCentre(page, 'R')];
+  const scale = (r.x - q.x) / (rx - qx);
+  const toView = (x: number, y: number): Point => ({ x: q.x + scale * (x - qx), y: q.y - scale * y });
+  const crank = await handleCentre(page, 'θ1');
+  const session = await page.context().newCDPSession(page);
+  const first = (i: number): { x: number; y: number; id: number } => ({ x: crank.x + 2 * i, y: crank.y - 4 * i, id: 1 });
+  await session.send('Input.dispatchTouchEvent', { type: 'touchStart', touchPoints: [first(0)] });
+  for (let i = 1; i <= 8; i++) await session.send('Input.dispatchTouchEvent', { type: 'touchMove', touchPoints: [first(i)] });
+  await settle(page);
+  // D, the elbow of chain 1, has moved with the crank: where it is drawn now.
+  const theta1 = (await readValue(page, 'theta1')) * (Math.PI / 180);
+  const a1 = await readValue(page, 'a1');
+  const d = toView(a1 * Math.cos(theta1), a1 * Math.sin(theta1));
+  await session.send('Input.dispatchTouchEvent', { type: 'touchStart', touchPoints: [first(8), { x: d.x, y: d.y, id: 2 }] });
+  const active = await page.locator(`${lab} .panel-robot .handle.active`).evaluateAll((els) => els.map((e) => e.getAttribute('data-handle')));
+  await session.send('Input.dispatchTouchEvent', { type: 'touchEnd', touchPoints: [] });
+  await session.detach();
+  expect(active.sort()).toEqual(['D', 'θ1']);
+});

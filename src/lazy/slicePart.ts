@@ -188,7 +188,7 @@ export function createSliceView(deps: SliceViewDeps): SliceView {
   const raster = document.createElement('canvas');
   raster.className = 'slice-raster';
   raster.setAttribute('aria-hidden', 'true');
-  deps.element.querySelector('canvas')?.after(raster);
+  deps.element.querySelector('.panel-back')?.after(raster);
   let shown: SliceCounts | null = null;
   let curves: [number, number][][] = [];
   let cusps: ThreeRRRCusp[] = [];

@@ -1,4 +1,4 @@
-// A HiDPI panel: a canvas for what only the view changes (grid), retained SVG layers for the curves and the moving robot, a handle overlay, and pan/pinch/wheel zoom.
+// A panel: retained SVG layers for what only the view changes (grid), the curves and the moving robot, a handle overlay, and pan/pinch/wheel zoom.
 import type { Vec2 } from '../core';
 import { pickHandle, type Handle } from './Handle';
 import { a11yWords } from './a11yWords';
@@ -6,7 +6,7 @@ import { requestFrame } from './frameScheduler';
 import { VectorSketch, type Sketch } from './vectorSketch';
 import { ViewTransform, type Bounds } from './ViewTransform';
 
-/** Draws one layer, in CSS px of the panel (the canvas layer is scaled to device pixels, SVG needs no scaling). */
+/** Draws one layer, in CSS px of the panel (into retained SVG on the page, into a canvas or an SVG file for an export). */
 /** `exported`: drawn for a file (an SVG or PNG export), so it also draws what the page shows with HTML (p2's root discs). */
 export type DrawLayer = (ctx: Sketch, t: ViewTransform, width: number, height: number, exported?: boolean) => void;
 
@@ -26,8 +26,9 @@ export type PanelOptions = {
   /** The model rectangle shown by default and after "reset view". */
   home: () => Bounds;
   /**
-   * What only the view changes (grid, axes, tick labels): a canvas, redrawn on pan, zoom and resize. Why the split:
-   * a changed canvas is rastered on the main thread and uploaded whole each frame, retained SVG only where it changed.
+   * What only the view changes (grid, axes, tick labels): retained SVG, redrawn on pan, zoom and resize. Not a canvas:
+   * with software compositing (CI, GPU-less phones) every canvas on the page is produced and uploaded again at each
+   * commit, changed or not, so a grid canvas cost every drag frame about a fifth of its time (issue 9).
    */
   drawStatic: DrawLayer;
   /** What the design changes (workspace, singular curves): retained SVG under the robot, redrawn on invalidateCurves. */
@@ -56,8 +57,12 @@ export class CanvasPanel {
   readonly transform = new ViewTransform();
   width = 0;
   height = 0;
-  private readonly staticCanvas: HTMLCanvasElement;
+  /** Takes the background presses (pan, p2 jumps): the drawn layers above it let them through. */
+  private readonly background: HTMLDivElement;
+  private readonly grid: VectorSketch;
   private readonly vector: SVGSVGElement;
+  /** The two SVG roots (grid; curves and moving parts), sized in px on resize. */
+  private readonly svgs: SVGSVGElement[];
   private readonly curves: VectorSketch;
   private readonly dynamic: VectorSketch;
   private readonly pointers = new Map<number, Vec2>();
@@ -65,8 +70,7 @@ export class CanvasPanel {
   private pinchDistance = 0;
   private viewTouched = false;
   private cachedRect: DOMRect | null = null;
-  private context: CanvasRenderingContext2D | null = null;
-  private readonly redrawStatic = (): void => { this.drawCanvas(); };
+  private readonly redrawStatic = (): void => { this.drawVector(this.grid, this.options.drawStatic); };
   private readonly redrawCurves = (): void => { this.drawVector(this.curves, this.options.drawCurves); };
   private readonly redrawDynamic = (): void => { this.drawVector(this.dynamic, this.options.drawDynamic); };
   private readonly viewListeners: (() => void)[] = [];
@@ -80,23 +84,31 @@ export class CanvasPanel {
     this.element.className = `panel ${options.className}`;
     this.element.setAttribute('role', 'group');
     this.element.setAttribute('aria-label', options.label);
-    this.staticCanvas = document.createElement('canvas');
-    this.staticCanvas.setAttribute('aria-hidden', 'true');
+    this.background = document.createElement('div');
+    this.background.className = 'panel-back';
     this.vector = document.createElementNS(SVG, 'svg');
     this.vector.setAttribute('class', 'panel-vector');
     this.vector.setAttribute('aria-hidden', 'true');
+    // The grid is an SVG of its own: a change of the moving layer does not repaint it.
+    const gridSvg = document.createElementNS(SVG, 'svg');
+    gridSvg.setAttribute('class', 'panel-vector');
+    gridSvg.setAttribute('aria-hidden', 'true');
+    const grid = document.createElementNS(SVG, 'g');
+    gridSvg.append(grid);
     const curves = document.createElementNS(SVG, 'g');
     const dynamic = document.createElementNS(SVG, 'g');
     this.vector.append(curves, dynamic);
+    this.svgs = [gridSvg, this.vector];
     // The moving layer's labels are HTML over the drawing (see VectorSketch): they move on nearly every frame.
     const labels = document.createElement('div');
     labels.className = 'label-layer';
     labels.setAttribute('aria-hidden', 'true');
+    this.grid = new VectorSketch(grid);
     this.curves = new VectorSketch(curves);
     this.dynamic = new VectorSketch(dynamic, labels);
     this.handleLayer = document.createElement('div');
     this.handleLayer.className = 'handle-layer';
-    this.element.append(this.staticCanvas, this.vector, labels, this.handleLayer);
+    this.element.append(this.background, gridSvg, this.vector, labels, this.handleLayer);
     if (options.zoomable) {
       this.addResetButton(options.resetLabel ?? 'Reset view');
       this.listenKeys();
@@ -129,9 +141,9 @@ export class CanvasPanel {
     this.handleLayer.append(handle.element);
   }
 
-  /** Puts `el` between the static canvas and the drawn layers (a raster under the robot, e.g. a dexterity map). */
+  /** Puts `el` under the drawn layers (a raster under the robot, e.g. a dexterity map); it should not take presses. */
   addUnderlay(el: Element): void {
-    this.staticCanvas.after(el);
+    this.background.after(el);
   }
 
   /** The handle a press at this client point means: the drawn centre nearest to it among the targets that hold it. */
@@ -247,21 +259,14 @@ export class CanvasPanel {
     }
     this.width = w;
     this.height = h;
-    const dpr = window.devicePixelRatio || 1;
-    this.staticCanvas.width = Math.max(1, Math.round(w * dpr));
-    this.staticCanvas.height = Math.max(1, Math.round(h * dpr));
+    // In px, not 100 %: a percentage-sized SVG root is laid out again (its texts too) whenever the page is, which a
+    // readout change does on every drag frame (issue 9).
+    for (const svg of this.svgs) {
+      svg.style.width = `${String(w)}px`;
+      svg.style.height = `${String(h)}px`;
+    }
     if (first || !this.viewTouched) this.fitHome();
     else this.viewChanged();
-  }
-
-  private drawCanvas(): void {
-    this.context ??= this.staticCanvas.getContext('2d');
-    const ctx = this.context;
-    if (!ctx || this.width === 0) return;
-    const dpr = this.staticCanvas.width / this.width;
-    ctx.setTransform(dpr, 0, 0, dpr, 0, 0);
-    ctx.clearRect(0, 0, this.width, this.height);
-    this.options.drawStatic(ctx, this.transform, this.width, this.height);
   }
 
   private drawVector(sketch: VectorSketch, layer: DrawLayer | undefined): void {
@@ -317,7 +322,14 @@ export class CanvasPanel {
   private listen(): void {
     const el = this.element;
     el.addEventListener('pointerdown', (e) => {
-      if (e.target !== this.staticCanvas && e.target !== this.handleLayer) return;
+      if (e.target !== this.background && e.target !== this.handleLayer) return;
+      // A press over a handle's drawn point picks it even where its target has not followed the point yet (targets
+      // stay put during another finger's drag, see Handle.refresh).
+      const picked = this.pick(e.clientX, e.clientY);
+      if (picked) {
+        picked.press(e);
+        return;
+      }
       el.setPointerCapture(e.pointerId);
       this.pointers.set(e.pointerId, this.local(e));
       if (this.pointers.size === 2) this.pinchDistance = this.pointerSpread();

@@ -61,6 +61,10 @@ export function pickHandle(handles: readonly Handle[], x: number, y: number): Ha
   return input ? input.handle : best;
 }
 
+/** Pointer drags in progress on any panel, and the handles whose target has not followed its point meanwhile. */
+let dragsHeld = 0;
+const stale = new Set<Handle>();
+
 const KEY_STEPS: Record<string, [number, number]> = {
   ArrowLeft: [-1, 0],
   ArrowRight: [1, 0],
@@ -77,6 +81,8 @@ export class Handle {
   private activePointer: number | null = null;
   private radius: number | undefined;
   private readonly shown = { x: Number.NaN, y: Number.NaN, role: '', hint: '', label: '', tabbable: null as boolean | null };
+  /** The position last written to the element's transform (tenths of a px); `shown` is where the point is drawn. */
+  private readonly placed = { x: Number.NaN, y: Number.NaN };
 
   constructor(
     private readonly panel: CanvasPanel,
@@ -115,11 +121,14 @@ export class Handle {
     const x = Math.round((inside ? v.x : -1000) * 10);
     const y = Math.round((inside ? v.y : -1000) * 10);
     // Writes only what changed: this runs every frame of a drag, and every DOM write costs style work.
-    if (x !== this.shown.x || y !== this.shown.y) {
-      this.shown.x = x;
-      this.shown.y = y;
-      this.element.style.transform = `translate(${(x / 10).toFixed(1)}px, ${(y / 10).toFixed(1)}px)`;
-    }
+    this.shown.x = x;
+    this.shown.y = y;
+    // While a finger drags, the invisible targets stay where they were (the dragged one holds the pointer capture, and
+    // picking uses the drawn centres): moving eleven transformed elements cost every drag frame style, paint and layer
+    // work (issue 9). They follow when the drag ends. A root disc is drawn by its target and a focused one shows a ring,
+    // so those always move.
+    if (dragsHeld > 0 && this.spec.kind !== 'root' && document.activeElement !== this.element) stale.add(this);
+    else this.place();
     const role = this.spec.role();
     if (role !== this.shown.role) {
       this.shown.role = role;
@@ -148,6 +157,14 @@ export class Handle {
     }
   }
 
+  private place(): void {
+    const { x, y } = this.shown;
+    if (x === this.placed.x && y === this.placed.y) return;
+    this.placed.x = x;
+    this.placed.y = y;
+    this.element.style.transform = `translate(${(x / 10).toFixed(1)}px, ${(y / 10).toFixed(1)}px)`;
+  }
+
   /** A press picked for this handle (by the panel: maybe on another handle's element). */
   press(e: PointerEvent): void {
     const role = this.spec.role();
@@ -163,7 +180,10 @@ export class Handle {
     const p = this.spec.position();
     this.grabOffset = { x: p.x - at.x, y: p.y - at.y };
     this.dragStarted = role === 'drag';
-    if (this.dragStarted) this.spec.dragState?.(true);
+    if (this.dragStarted) {
+      dragsHeld++;
+      this.spec.dragState?.(true);
+    }
     this.element.classList.add('active');
   }
 
@@ -191,7 +211,14 @@ export class Handle {
       el.classList.remove('active');
       const role = this.spec.role();
       // Ends the drag that started, even if the role changed meanwhile: the lab must never stay "dragging".
-      if (this.dragStarted) this.spec.dragState?.(false);
+      if (this.dragStarted) {
+        dragsHeld--;
+        if (dragsHeld === 0) {
+          for (const h of stale) h.place();
+          stale.clear();
+        }
+        this.spec.dragState?.(false);
+      }
       else if (role === 'tap' && !cancelled && !this.moved) this.spec.tap?.();
       this.dragStarted = false;
       this.pressStart = null;

@@ -15,10 +15,12 @@ export type ReadoutField = {
 };
 
 const DEGREE = 180 / Math.PI;
+/** The narrowest value box, in characters (a box never shrinks, so it settles after a few values). */
+const MIN_ROOM = 4;
 
 export class Readout {
   readonly element: HTMLElement;
-  private readonly cells: { field: ReadoutField; value: HTMLElement; textNode: Text; text: string; exact: number | null | undefined }[] = [];
+  private readonly cells: { field: ReadoutField; value: HTMLElement; textNode: Text; text: string; exact: number | null | undefined; room: number }[] = [];
 
   constructor(title: string, fields: readonly ReadoutField[], private readonly format: (v: number, digits: number) => string) {
     this.element = document.createElement('section');
@@ -45,7 +47,7 @@ export class Readout {
         dd.append(value, unit);
         row.append(dt, dd);
         list.append(row);
-        this.cells.push({ field, value, textNode, text: '', exact: undefined });
+        this.cells.push({ field, value, textNode, text: '', exact: undefined, room: 0 });
       }
       this.element.append(list);
     }
@@ -66,6 +68,12 @@ export class Readout {
       if (text === cell.text) continue;
       cell.text = text;
       cell.textNode.data = text;
+      // Each value is a box of fixed size and contained layout (styles.css): a changed number lays out only its box, not
+      // the page, which it did on every drag frame (issue 9). The box grows, in whole characters, when a text needs it.
+      if (text.length > cell.room) {
+        cell.room = Math.max(text.length, MIN_ROOM);
+        cell.value.style.width = `${String(cell.room + 0.5)}ch`;
+      }
     }
   }
 }

@@ -60,9 +60,18 @@ export function strokeSegments(
   ctx.stroke();
 }
 
+/**
+ * A size in CSS px for every point, or one per point: glyphs of one style but several sizes are still one path (each
+ * moving element costs the browser style, layout and paint work in every frame, issue 9).
+ */
+export type Sizes = number | readonly number[];
+const sizeAt = (sizes: Sizes, i: number): number => (typeof sizes === 'number' ? sizes : (sizes[i] ?? sizes[sizes.length - 1] ?? 0));
+
 /** Adds a circle of `radius` CSS px around each point to the current path. */
-function circles(ctx: Ctx, t: ViewTransform, points: readonly Vec2[], radius: number): void {
-  for (const p of points) {
+function circles(ctx: Ctx, t: ViewTransform, points: readonly Vec2[], radii: Sizes): void {
+  for (let i = 0; i < points.length; i++) {
+    const p = points[i] as Vec2;
+    const radius = sizeAt(radii, i);
     const x = viewX(t, p);
     const y = viewY(t, p);
     ctx.moveTo(x + radius, y);
@@ -71,7 +80,7 @@ function circles(ctx: Ctx, t: ViewTransform, points: readonly Vec2[], radius: nu
 }
 
 /** Moving joints: white discs with a dark rim, all in one path. */
-export function joints(ctx: Ctx, t: ViewTransform, points: readonly Vec2[], radius = 4.5): void {
+export function joints(ctx: Ctx, t: ViewTransform, points: readonly Vec2[], radius: Sizes = 4.5): void {
   ctx.setLineDash(NO_DASH);
   ctx.beginPath();
   circles(ctx, t, points, radius);
@@ -84,6 +93,12 @@ export function joints(ctx: Ctx, t: ViewTransform, points: readonly Vec2[], radi
 
 /** Fixed base joints: a small grounded triangle under each pivot, then the pivot. */
 export function baseJoints(ctx: Ctx, t: ViewTransform, points: readonly Vec2[]): void {
+  baseGrounds(ctx, t, points);
+  joints(ctx, t, points, 4);
+}
+
+/** The grounded triangles of base joints without their pivots (drawn with the other joints, one path). */
+export function baseGrounds(ctx: Ctx, t: ViewTransform, points: readonly Vec2[]): void {
   ctx.setLineDash(NO_DASH);
   ctx.beginPath();
   for (const p of points) {
@@ -106,11 +121,10 @@ export function baseJoints(ctx: Ctx, t: ViewTransform, points: readonly Vec2[]):
   ctx.lineWidth = 1.5;
   ctx.strokeStyle = palette.bar;
   ctx.stroke();
-  joints(ctx, t, points, 4);
 }
 
 /** Input handles: yellow discs with a dark rim (round = input). */
-export function inputHandles(ctx: Ctx, t: ViewTransform, points: readonly Vec2[], radius = 8): void {
+export function inputHandles(ctx: Ctx, t: ViewTransform, points: readonly Vec2[], radius: Sizes = 8): void {
   ctx.setLineDash(NO_DASH);
   ctx.beginPath();
   circles(ctx, t, points, radius);
@@ -122,10 +136,12 @@ export function inputHandles(ctx: Ctx, t: ViewTransform, points: readonly Vec2[]
 }
 
 /** Geometry handles: magenta diamonds (square = geometry), so the two roles differ by shape too. */
-export function geometryHandles(ctx: Ctx, t: ViewTransform, points: readonly Vec2[], half = 7): void {
+export function geometryHandles(ctx: Ctx, t: ViewTransform, points: readonly Vec2[], halves: Sizes = 7): void {
   ctx.setLineDash(NO_DASH);
   ctx.beginPath();
-  for (const p of points) {
+  for (let i = 0; i < points.length; i++) {
+    const p = points[i] as Vec2;
+    const half = sizeAt(halves, i);
     const x = viewX(t, p);
     const y = viewY(t, p);
     ctx.moveTo(x, y - half);

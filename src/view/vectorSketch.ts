@@ -33,7 +33,7 @@ type State = {
 type Written = { el: SVGElement; tag: 'path' | 'text'; attrs: Record<string, string> };
 
 /** A text of a layer whose texts are HTML (see the constructor): its span and the text and style last written to it. */
-type WrittenSpan = { el: HTMLSpanElement; text: string; style: string };
+type WrittenSpan = { el: HTMLSpanElement; text: string; transform: string; look: string };
 
 /** Where a span sits from its anchor point for canvas's alignments (fractions of its own box, as CSS translate takes them). */
 const spanShift = (align: CanvasTextAlign, baseline: CanvasTextBaseline): string =>
@@ -229,10 +229,15 @@ export class VectorSketch implements Sketch {
   /** fillText into an HTML span of `layer`, reused in draw order and written only where it changed. */
   private spanText(layer: HTMLElement, text: string, x: number, y: number): void {
     let span = this.spans[this.spanCursor++];
-    if (!span) this.spans.push((span = { el: layer.appendChild(document.createElement('span')), text: '', style: '' }));
-    const style = `transform:translate(${n(x)}px,${n(y)}px) translate(${spanShift(this.textAlign, this.textBaseline)});font:${this.font};color:${colour(this.fillStyle)};opacity:${n(this.globalAlpha)}`;
-    // One string for the whole style: a moved label differs only in its transform, which is all the browser redoes.
-    if (span.style !== style) span.el.style.cssText = span.style = style;
+    if (!span) this.spans.push((span = { el: layer.appendChild(document.createElement('span')), text: '', transform: '', look: '' }));
+    const transform = `translate(${n(x)}px,${n(y)}px) translate(${spanShift(this.textAlign, this.textBaseline)})`;
+    const look = `font:${this.font};color:${colour(this.fillStyle)};opacity:${n(this.globalAlpha)}`;
+    // A moved label differs only in its transform: only that is written (and parsed); its look is written when it changes.
+    if (span.look !== look) {
+      span.el.style.cssText = `transform:${transform};${look}`;
+      span.look = look;
+      span.transform = transform;
+    } else if (span.transform !== transform) span.el.style.transform = span.transform = transform;
     if (span.text !== text) span.el.textContent = span.text = text;
   }
 

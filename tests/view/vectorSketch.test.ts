@@ -196,11 +196,35 @@ describe('filled then stroked', () => {
 });
 
 describe('texts as HTML spans (a layer given a text layer)', () => {
+  /** Just enough of an inline style: the whole text, or one property, each write counted. */
+  class FakeStyle {
+    cssWrites = 0;
+    transformWrites = 0;
+    private readonly props = new Map<string, string>();
+    get cssText(): string {
+      return [...this.props].map(([k, v]) => `${k}:${v}`).join(';');
+    }
+    set cssText(v: string) {
+      this.cssWrites++;
+      this.props.clear();
+      for (const decl of v.split(';')) {
+        const at = decl.indexOf(':');
+        this.props.set(decl.slice(0, at), decl.slice(at + 1));
+      }
+    }
+    get transform(): string {
+      return this.props.get('transform') ?? '';
+    }
+    set transform(v: string) {
+      this.transformWrites++;
+      this.props.set('transform', v);
+    }
+  }
   /** Just enough of a span and its layer, counting writes. */
   class FakeSpan {
     writes = 0;
     private content = '';
-    readonly style = { cssText: '' };
+    readonly style = new FakeStyle();
     get textContent(): string {
       return this.content;
     }
@@ -234,17 +258,28 @@ describe('texts as HTML spans (a layer given a text layer)', () => {
     expect(span?.style.cssText).toContain('font:600 12px sans-serif');
   });
 
-  test('an unchanged frame writes nothing; a moved label rewrites only its style', () => {
+  test('an unchanged frame writes nothing; a moved label rewrites only its transform, a restyled one its whole style', () => {
     frame([['D', 10, 20], ['E', 30, 40]]);
     const styles = layer.spans.map((s) => s.style.cssText);
     const writes = layer.spans.map((s) => s.writes);
+    const cssWrites = layer.spans.map((s) => s.style.cssWrites);
     frame([['D', 10, 20], ['E', 30, 40]]);
     expect(layer.spans.map((s) => s.style.cssText)).toEqual(styles);
     expect(layer.spans.map((s) => s.writes)).toEqual(writes);
+    expect(layer.spans.map((s) => s.style.cssWrites + s.style.transformWrites)).toEqual(cssWrites);
     frame([['D', 11, 20], ['E', 30, 40]]);
-    expect(layer.spans[0]?.style.cssText).toContain('translate(11px,20px)');
+    expect(layer.spans[0]?.style.cssText).toContain('transform:translate(11px,20px) translate(-50%,-50%)');
+    expect(layer.spans[0]?.style.cssText).toContain('font:600 12px sans-serif');
+    expect(layer.spans[0]?.style.cssWrites).toBe(cssWrites[0]);
+    expect(layer.spans[0]?.style.transformWrites).toBe(1);
     expect(layer.spans[0]?.writes).toBe(writes[0]);
     expect(layer.spans[1]?.style.cssText).toBe(styles[1]);
+    html.begin();
+    html.font = '600 14px sans-serif';
+    html.fillText('D', 11, 20);
+    html.end();
+    expect(layer.spans[0]?.style.cssWrites).toBe((cssWrites[0] ?? 0) + 1);
+    expect(layer.spans[0]?.style.cssText).toContain('font:600 14px sans-serif');
   });
 
   test('a frame with fewer labels empties the spans it did not use, and reuses them later', () => {

@@ -2,7 +2,7 @@
 import { fiveBarA2, type Vec2 } from '../../core';
 import type { FiveBarModel } from '../../model/FiveBarModel';
 import { CanvasPanel, type DrawLayer } from '../CanvasPanel';
-import { baseJoints, geometryHandles, grid, inputHandles, joints, openEnds, strokeArcs, strokePolylines, strokeSegments } from '../draw';
+import { baseGrounds, geometryHandles, grid, inputHandles, joints, openEnds, strokeArcs, strokePolylines, strokeSegments } from '../draw';
 import { Handle, type HandleSpec } from '../Handle';
 import { addLegend } from '../Legend';
 import { BROKEN_DASH, NO_DASH, palette, SINGULAR_DASH } from '../palette';
@@ -79,15 +79,12 @@ export function fiveBarRobotPanel(model: FiveBarModel, text: Catalogue, options:
         strokeSegments(ctx, t, distal.filter((_, i) => reaches(i as 0 | 1)), palette.distal, 5, BROKEN_DASH);
         strokeSegments(ctx, t, distal.filter((_, i) => !reaches(i as 0 | 1)), palette.broken, 5, BROKEN_DASH);
       }
-      baseJoints(ctx, t, [p.A1, p.A2]);
-      joints(ctx, t, [p.B1, p.B2]);
+      baseGrounds(ctx, t, [p.A1, p.A2]);
+      // One path per style (the fewer moving elements, the cheaper the frame): pivots and elbows, then the handles.
+      joints(ctx, t, [p.A1, p.A2, p.B1, p.B2], [4, 4, 4.5]);
       if (!p.closed) openEnds(ctx, t, [end1, end2]);
-      inputHandles(ctx, t, [mid(p.A1, p.B1), mid(p.A2, p.B2)], 7);
-      inputHandles(ctx, t, [grip], 9);
-      if (!options.geometryLocked()) {
-        geometryHandles(ctx, t, [p.A2], 8);
-        geometryHandles(ctx, t, [p.B1, p.B2]);
-      }
+      inputHandles(ctx, t, [mid(p.A1, p.B1), mid(p.A2, p.B2), grip], [7, 7, 9]);
+      if (!options.geometryLocked()) geometryHandles(ctx, t, [p.A2, p.B1, p.B2], [8, 7]);
       options.overlay?.(ctx, t, w, h);
     },
   });

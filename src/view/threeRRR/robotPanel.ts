@@ -2,7 +2,7 @@
 import type { Arc, Vec2 } from '../../core';
 import type { ThreeRRRModel } from '../../model/ThreeRRRModel';
 import { CanvasPanel, type DrawLayer } from '../CanvasPanel';
-import { baseJoints, geometryHandles, grid, inputHandles, joints, openEnds, strokeArcs, strokeSegments } from '../draw';
+import { baseGrounds, geometryHandles, grid, inputHandles, joints, openEnds, strokeArcs, strokeSegments } from '../draw';
 import { Handle, type HandleSpec } from '../Handle';
 import { addLegend } from '../Legend';
 import { AID_DASH, BROKEN_DASH, NO_DASH, palette } from '../palette';
@@ -115,21 +115,16 @@ export function threeRRRRobotPanel(model: ThreeRRRModel, text: Catalogue, option
       strokeSegments(ctx, t, reaching, palette.distal, 5);
       strokeSegments(ctx, t, broken, palette.broken, 5, BROKEN_DASH);
       drawPlatform(ctx, t, p.A, p.B, p.C, p.closed || ik);
-      baseJoints(ctx, t, bases);
-      joints(ctx, t, elbows);
+      baseGrounds(ctx, t, bases);
       openEnds(ctx, t, p.ends.filter((_, i) => !p.chainReaches[i]));
-      joints(ctx, t, [p.A, p.B, p.C], 4);
-      if (!ik) joints(ctx, t, [p.G], 3);
+      // Every joint of one style in one path (the fewer moving elements, the cheaper the frame): pivots, elbows, A B C, G.
+      if (ik) joints(ctx, t, [...bases, ...elbows, p.A, p.B, p.C], [4, 4, 4, 4.5, 4.5, 4.5, 4]);
+      else joints(ctx, t, [...bases, ...elbows, p.A, p.B, p.C, p.G], [4, 4, 4, 4.5, 4.5, 4.5, 4, 4, 4, 3]);
 
-      inputHandles(ctx, t, [mid(p.P, p.D), mid(p.Q, p.E), mid(p.R, p.F)], 7);
-      if (ik) {
-        inputHandles(ctx, t, [p.G], 9);
-        inputHandles(ctx, t, [p.B], 7);
-      }
-      if (!options.geometryLocked()) {
-        geometryHandles(ctx, t, [p.Q, p.R], 8);
-        geometryHandles(ctx, t, [p.D, p.E, p.F, p.A]);
-      }
+      const cranks = [mid(p.P, p.D), mid(p.Q, p.E), mid(p.R, p.F)];
+      if (ik) inputHandles(ctx, t, [...cranks, p.G, p.B], [7, 7, 7, 9, 7]);
+      else inputHandles(ctx, t, cranks, 7);
+      if (!options.geometryLocked()) geometryHandles(ctx, t, [p.Q, p.R, p.D, p.E, p.F, p.A], [8, 8, 7]);
 
       labelStyle(ctx);
       label(ctx, t, p.D, p.G, 'D');
