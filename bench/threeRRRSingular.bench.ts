@@ -4,7 +4,7 @@
 // after a drag step. Targets (issue 11 §6): task curves ≤ 2 ms; the slice with regions and cusps ≤ 60 ms.
 import { bench, describe } from 'vitest';
 import cases from '../tests/fixtures/singular-cases.json';
-import { threeRRRCusps, threeRRRJointSingularCurves, threeRRRRealCountGrid, threeRRRTaskSingularCurves, type Sign } from '../src/core';
+import { threeRRRCusps, threeRRRJointSingularCurves, threeRRRJointSliceTask, threeRRRRealCountGrid, stepBudget, threeRRRTaskSingularCurves, type Sign, type ThreeRRRJointSliceTask } from '../src/core';
 
 let sink = 0;
 
@@ -28,6 +28,28 @@ for (const c of cases) {
         sink += threeRRRCusps(c.geometry, theta3).length;
       },
       { iterations: 20, warmupIterations: 3 },
+    );
+  });
+  // Where no worker can run (a sandboxed frame), the page runs the same slice a few ms per frame: each iteration here is
+  // one such run with the page's stop rule (slicePart: stepBudget(3.5), which stops before a step as long as the longest
+  // one seen would pass 3.5 ms, 0.5 ms kept for the frame), a new slice started whenever one is done. Its max is the longest a frame waits for the
+  // slice (target ≤ 4 ms).
+  let task: ThreeRRRJointSliceTask | null = null;
+  let budget = stepBudget(3.5, () => performance.now());
+  let sliceTheta3 = c.joint.theta3;
+  describe(`3RRR joint-space slice without a worker, design "${c.name}" (target ≤ 4 ms per run)`, () => {
+    bench(
+      'threeRRRJointSliceTask: one run of stepBudget(3.5)',
+      () => {
+        if (!task || task.done) {
+          sliceTheta3 = sliceTheta3 > c.joint.theta3 + 0.05 ? c.joint.theta3 - 0.05 : sliceTheta3 + 1e-3;
+          task = threeRRRJointSliceTask(c.geometry, sliceTheta3);
+          budget = stepBudget(3.5, () => performance.now());
+        }
+        budget.begin();
+        sink += task.run(budget.stop)?.curves.length ?? 0;
+      },
+      { iterations: 400, warmupIterations: 20 },
     );
   });
 }

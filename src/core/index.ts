@@ -28,6 +28,7 @@ export * from './threeRRRRealCount';
 export * from './threeRRRJointSingular';
 export * from './threeRRRCusps';
 export * from './threeRRRJointSliceTask';
+export * from './stepBudget';
 export * from './threeRRRTaskSingular';
 export * from './threeRRRRootFollow';
 export * from './threeRRRCuspLoop';

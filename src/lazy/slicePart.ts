@@ -8,6 +8,7 @@ import { FORWARD_FIELDS, FORWARD_STRIDE, threeRRRForwardInto } from '../core/thr
 import { threeRRRJacobians } from '../core/threeRRRJacobian';
 import { threeRRRJointSingularCurves } from '../core/threeRRRJointSingular';
 import { threeRRRJointSliceTask } from '../core/threeRRRJointSliceTask';
+import { stepBudget } from '../core/stepBudget';
 import { realCountGrid, realCountGridAngle } from '../core/threeRRRRealCount';
 import type { ThreeRRRGeometry } from '../core/threeRRR';
 import { wrapAngle } from '../core/vec';
@@ -292,11 +293,14 @@ export function createSliceView(deps: SliceViewDeps): SliceView {
     const coarse: SliceCounts = { n: COARSE_SIDE, counts: new Uint8Array(COARSE_SIDE * COARSE_SIDE) };
     // A coarse picture of an older request still shown is kept while the fine one is computed.
     let coarseAt = status === 'coarse' ? coarse.counts.length : 0;
+    // Stops before a step that would pass the budget (0.5 ms kept for the frame's own work), judged by the longest step
+    // of this slice so far.
+    const budget = stepBudget(SLICE_BUDGET_MS - 0.5, () => performance.now());
+    const over = budget.stop;
     const step = (): void => {
       if (id !== nextId) return;
       const start = performance.now();
-      // Stops after the step that reaches the budget: a step is well under a millisecond.
-      const over = (): boolean => performance.now() - start >= SLICE_BUDGET_MS - 0.5;
+      budget.begin();
       if (coarseAt < coarse.counts.length) {
         do {
           countNodes(g, theta3, COARSE_SIDE, coarse.counts, coarseAt, Math.min(coarse.counts.length, coarseAt + 4));
