@@ -1,7 +1,7 @@
 // Issue 12's views in the browser: the dexterity map switches from the legend and round-trips through its link key, its scale is readable on a phone, the load arrow drags by touch, and κ, 1/κ, GCI and τ are never NaN.
 import { expect, test, type Page } from '@playwright/test';
 import { drag, usesTouch, type Point } from './support/gestures';
-import { handleCentre, readValue, watchConsole } from './support/lab';
+import { differingShare, handleCentre, readValue, watchConsole } from './support/lab';
 
 const lab = '.lab:not([hidden])';
 
@@ -124,6 +124,20 @@ test('with the map hidden the GCI comes from a 64-cell map, within 1 % of the 25
   await expect.poll(async () => Math.abs((await readValue(page, 'gci')) / hidden - 1)).toBeLessThan(0.01);
 });
 
+test('the map is seen: with it, p1 and the five-bar’s p2 differ from the same panels without it over much of their area', async ({ page }) => {
+  for (const robot of ['five-bar', '3rrr'] as const) {
+    await page.goto(`./?robot=${robot}`);
+    const panels = robot === 'five-bar' ? ['.panel-robot', '.panel-joint'] : ['.panel-robot'];
+    const without = await Promise.all(panels.map((p) => page.locator(`${lab} ${p}`).screenshot()));
+    await page.goto(`./?robot=${robot}&dex=map`);
+    await expect(page.locator(`${lab} .panel-robot`)).toHaveAttribute('data-map-cells', /256/);
+    for (const [i, p] of panels.entries()) {
+      // Over the grid and under the robot: a map hidden under the grid's background would leave the panel as it was.
+      await expect.poll(async () => differingShare(page, without[i] as Buffer, await page.locator(`${lab} ${p}`).screenshot()), { message: `${robot} ${p}` }).toBeGreaterThan(0.2);
+    }
+  }
+});
+
 test('during a drag with the map shown, drafts are drawn at most one per 150 ms, and most frames leave the raster alone', async ({ page }) => {
   await page.goto('./?robot=3rrr&dex=map');
   const panel = page.locator(`${lab} .panel-robot`);
@@ -141,11 +155,12 @@ test('during a drag with the map shown, drafts are drawn at most one per 150 ms,
     requestAnimationFrame(tick);
     // Wrapped and called back with its own `this` (the canvas context), so it is never called unbound.
     // eslint-disable-next-line @typescript-eslint/unbound-method
-    const put = CanvasRenderingContext2D.prototype.putImageData;
-    CanvasRenderingContext2D.prototype.putImageData = function (this: CanvasRenderingContext2D, ...args: Parameters<typeof put>) {
-      if (this.canvas.classList.contains('dex-raster')) w.rasterDraws++;
+    const put = ImageBitmapRenderingContext.prototype.transferFromImageBitmap;
+    ImageBitmapRenderingContext.prototype.transferFromImageBitmap = function (this: ImageBitmapRenderingContext, ...args: Parameters<typeof put>) {
+      // The map's canvas is handed a whole bitmap (RasterImage): one draw.
+      if (this.canvas instanceof HTMLCanvasElement && this.canvas.classList.contains('dex-raster')) w.rasterDraws++;
       put.apply(this, args);
-    } as typeof put;
+    };
   });
   const d = await handleCentre(page, 'D');
   const moves = 30;

@@ -3,7 +3,7 @@ import { expect, test, type Page } from '@playwright/test';
 import { threeRRRCusps, threeRRRForward, threeRRRJacobians, threeRRRJointSingularCurves, type ThreeRRRGeometry } from '../src/core';
 import { THREE_RRR_PRESETS } from '../src/model/threeRRRPresets';
 import { drag, settle, tap } from './support/gestures';
-import { angleGap, handleCentre, rad, readValues, watchConsole } from './support/lab';
+import { angleGap, differingShare, handleCentre, rad, readValues, watchConsole } from './support/lab';
 
 const lab = '.lab:not([hidden])';
 const GEOMETRY_KEYS = ['Qx', 'Rx', 'Ry', 'h', 'a1', 'b1', 'a2', 'b2', 'a3', 'b3'] as const;
@@ -59,6 +59,12 @@ test('p2 switches to the slice and back; the view is in the URL (view=slice) and
   const slice = page.locator(`${lab} .panel-slice`);
   // The slice's regions are a raster of the count grid under retained curves; the default design's slice has curves.
   await expect(slice.locator('canvas.slice-raster')).toHaveAttribute('width', '128');
+  // ...and it is seen: hiding it changes the panel (its pale shades differ little from the background; a raster under
+  // the grid's background would change nothing).
+  const shown = await slice.screenshot();
+  const style = await page.addStyleTag({ content: '.slice-raster { visibility: hidden; }' });
+  expect(await differingShare(page, shown, await slice.screenshot())).toBeGreaterThan(0.02);
+  await style.evaluate((el) => { (el as HTMLElement).remove(); });
   // Computed off the main thread here (a sandboxed frame, which refuses workers, computes it between frames).
   await expect(slice).toHaveAttribute('data-slice-route', 'worker');
   expect(Number((await slice.getAttribute('data-slice'))?.split(' ')[1])).toBeGreaterThan(0);

@@ -55,3 +55,32 @@ export function fuzzSeed(project: string): number {
   for (const c of project) seed = (seed * 31 + c.charCodeAt(0)) % 2147483648;
   return seed;
 }
+
+/** The share of pixels (0…1) that differ by more than a little between two screenshots of the same size (decoded by the page). */
+export async function differingShare(page: Page, a: Buffer, b: Buffer): Promise<number> {
+  return page.evaluate(
+    async ([pa, pb]) => {
+      const pixels = async (b64: string): Promise<ImageData | null> => {
+        const img = new Image();
+        img.src = `data:image/png;base64,${b64}`;
+        await img.decode();
+        const canvas = document.createElement('canvas');
+        canvas.width = img.width;
+        canvas.height = img.height;
+        const ctx = canvas.getContext('2d');
+        if (!ctx) return null;
+        ctx.drawImage(img, 0, 0);
+        return ctx.getImageData(0, 0, img.width, img.height);
+      };
+      const [x, y] = [await pixels(pa), await pixels(pb)];
+      if (!x || !y || x.width !== y.width || x.height !== y.height) return -1;
+      let differ = 0;
+      for (let i = 0; i < x.data.length; i += 4) {
+        const d = Math.max(...[0, 1, 2].map((k) => Math.abs((x.data[i + k] ?? 0) - (y.data[i + k] ?? 0))));
+        if (d > 24) differ++;
+      }
+      return differ / (x.width * x.height);
+    },
+    [a.toString('base64'), b.toString('base64')] as const,
+  );
+}

@@ -9,6 +9,7 @@ import { threeRRRJacobians } from '../core/threeRRRJacobian';
 import { threeRRRJointSingularCurves } from '../core/threeRRRJointSingular';
 import { threeRRRJointSliceTask } from '../core/threeRRRJointSliceTask';
 import { stepBudget } from '../core/stepBudget';
+import { RasterImage } from '../view/rasterImage';
 import { realCountGrid, realCountGridAngle } from '../core/threeRRRRealCount';
 import type { ThreeRRRGeometry } from '../core/threeRRR';
 import { wrapAngle } from '../core/vec';
@@ -186,10 +187,11 @@ export type CuspRun = {
 
 export function createSliceView(deps: SliceViewDeps): SliceView {
   const { model } = deps;
-  const raster = document.createElement('canvas');
-  raster.className = 'slice-raster';
-  raster.setAttribute('aria-hidden', 'true');
-  deps.element.querySelector('.panel-back')?.after(raster);
+  // Not a 2D canvas: see RasterImage.
+  const rasterImage = new RasterImage('slice-raster');
+  const raster = rasterImage.element;
+  // Over the grid (which paints the panel's background), under the curves.
+  deps.element.querySelector('.panel-grid')?.after(raster);
   let shown: SliceCounts | null = null;
   let curves: [number, number][][] = [];
   let cusps: ThreeRRRCusp[] = [];
@@ -201,11 +203,7 @@ export function createSliceView(deps: SliceViewDeps): SliceView {
 
   const paint = (s: SliceCounts): void => {
     shown = s;
-    raster.width = s.n;
-    raster.height = s.n;
-    const ctx = raster.getContext('2d');
-    if (!ctx) return;
-    const image = ctx.createImageData(s.n, s.n);
+    const image = { data: new Uint8ClampedArray(4 * s.n * s.n) };
     for (let j = 0; j < s.n; j++) {
       for (let i = 0; i < s.n; i++) {
         const shade = SHADES[s.counts[j * s.n + i] as number] ?? ODD_SHADE;
@@ -217,7 +215,7 @@ export function createSliceView(deps: SliceViewDeps): SliceView {
         image.data[o + 3] = 255;
       }
     }
-    ctx.putImageData(image, 0, 0);
+    rasterImage.show(image.data, s.n, s.n);
     labels = regionLabels(s);
     if (lastTransform) placeRaster(lastTransform);
   };

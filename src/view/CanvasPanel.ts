@@ -91,7 +91,7 @@ export class CanvasPanel {
     this.vector.setAttribute('aria-hidden', 'true');
     // The grid is an SVG of its own: a change of the moving layer does not repaint it.
     const gridSvg = document.createElementNS(SVG, 'svg');
-    gridSvg.setAttribute('class', 'panel-vector');
+    gridSvg.setAttribute('class', 'panel-vector panel-grid');
     gridSvg.setAttribute('aria-hidden', 'true');
     const grid = document.createElementNS(SVG, 'g');
     gridSvg.append(grid);
@@ -141,9 +141,9 @@ export class CanvasPanel {
     this.handleLayer.append(handle.element);
   }
 
-  /** Puts `el` under the drawn layers (a raster under the robot, e.g. a dexterity map); it should not take presses. */
+  /** Puts `el` over the grid and under the curves (a raster under the robot, e.g. a dexterity map); it takes no presses. */
   addUnderlay(el: Element): void {
-    this.background.after(el);
+    this.svgs[0]?.after(el);
   }
 
   /** The handle a press at this client point means: the drawn centre nearest to it among the targets that hold it. */

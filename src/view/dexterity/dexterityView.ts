@@ -451,8 +451,8 @@ function addStyles(): void {
 }
 
 const STYLES = `
-.panel canvas.dex-raster { inset: auto; left: 0; top: 0; transform-origin: 0 0; pointer-events: none; }
-.panel canvas.dex-raster[hidden], .dex-scale[hidden], .legend-note[hidden] { display: none; }
+.panel .dex-raster { position: absolute; inset: auto; left: 0; top: 0; display: block; transform-origin: 0 0; pointer-events: none; }
+.panel .dex-raster[hidden], .dex-scale[hidden], .legend-note[hidden] { display: none; }
 .dex-scale {
   position: absolute; right: 8px; top: 60px; display: flex; flex-direction: column; align-items: center; gap: 3px;
   padding: 4px 6px; border: 1px solid #767f92; border-radius: 6px; background: rgb(255 255 255 / 0.92); color: var(--ink);
