@@ -109,3 +109,13 @@ export function fiveBarWorkingModes(g: FiveBarGeometry, theta1: number, theta2: 
   const w2 = cross(sub(b2, a2), sub(p, b2));
   return [w1 < 0 ? -1 : 1, w2 < 0 ? -1 : 1];
 }
+
+/**
+ * cross(c, r) for a chain with crank c = B − A and distal bar r = P − B, from whichever of r and q = P − A is shorter:
+ * c × r = c × q exactly (c × c = 0), and the shorter vector's products round less. Near a folded chain (P near A) q
+ * is the shorter one, and c × r from r lost its leading digits to cancellation (κ off by 2e-9 on a design with bars of
+ * 3 and 0.05, where issue 12 asks 1e-9).
+ */
+export function crankCross(cx: number, cy: number, rx: number, ry: number, qx: number, qy: number): number {
+  return rx * rx + ry * ry <= qx * qx + qy * qy ? cx * ry - cy * rx : cx * qy - cy * qx;
+}

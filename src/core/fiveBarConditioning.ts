@@ -5,19 +5,24 @@
 // everywhere and has J's singular values times 1/|det A|, so the same κ; det M = det A·b11·b22 is a product of
 // factors each computed directly, so σmin = |det M|/σmax keeps its relative accuracy near either singularity and is
 // exactly 0 when one factor is (type 2: det A = 0; type 1: b11 or b22 = 0).
-import { assertFiveBarGeometry, fiveBarB1, fiveBarB2, type FiveBarGeometry } from './fiveBar';
+import { assertFiveBarGeometry, crankCross, fiveBarB1, fiveBarB2, type FiveBarGeometry } from './fiveBar';
 import { gainEllipses, type GainEllipses } from './gainEllipse';
 import { gramLargestEigenvalue } from './singularValues';
 import { assertFinite } from './validate';
 import type { Vec2 } from './vec';
 
 /**
- * κ = σmax/σmin of J from ri = P − Bi and the crank vectors ci = Bi − Ai: ≥ 1, Infinity exactly when det A, b11 or
- * b22 is 0. The kernel shared by fiveBarConditionNumber and the dexterity maps (plain numbers: no allocation).
+ * κ = σmax/σmin of J from ri = P − Bi, the crank vectors ci = Bi − Ai and qi = P − Ai: ≥ 1, Infinity exactly when
+ * det A, b11 or b22 is 0. The kernel shared by fiveBarConditionNumber and the dexterity maps (plain numbers: no
+ * allocation). qi only sharpens bii (see crankCross).
  */
-export function fiveBarKappaOf(r1x: number, r1y: number, r2x: number, r2y: number, c1x: number, c1y: number, c2x: number, c2y: number): number {
-  const b11 = c1x * r1y - c1y * r1x;
-  const b22 = c2x * r2y - c2y * r2x;
+export function fiveBarKappaOf(
+  r1x: number, r1y: number, r2x: number, r2y: number,
+  c1x: number, c1y: number, c2x: number, c2y: number,
+  q1x: number, q1y: number, q2x: number, q2y: number,
+): number {
+  const b11 = crankCross(c1x, c1y, r1x, r1y, q1x, q1y);
+  const b22 = crankCross(c2x, c2y, r2x, r2y, q2x, q2y);
   const detM = (r1x * r2y - r1y * r2x) * b11 * b22;
   if (detM === 0) return Infinity;
   // Gram matrix of M's columns b11·(r2y, −r2x) and b22·(−r1y, r1x): MᵀM, the same eigenvalues as MMᵀ.
@@ -47,7 +52,7 @@ export function fiveBarConditionNumber(g: FiveBarGeometry, theta1: number, theta
   assertPosture(g, theta1, theta2, p);
   const b1 = fiveBarB1(g, theta1);
   const b2 = fiveBarB2(g, theta2);
-  return fiveBarKappaOf(p.x - b1.x, p.y - b1.y, p.x - b2.x, p.y - b2.y, b1.x, b1.y, b2.x - g.b, b2.y);
+  return fiveBarKappaOf(p.x - b1.x, p.y - b1.y, p.x - b2.x, p.y - b2.y, b1.x, b1.y, b2.x - g.b, b2.y, p.x, p.y, p.x - g.b, p.y);
 }
 
 /** The terms of a posture that the ellipses and torques use: ri = P − Bi, bii, det A. */
@@ -65,8 +70,8 @@ export function fiveBarPostureTerms(g: FiveBarGeometry, theta1: number, theta2: 
     r1y,
     r2x,
     r2y,
-    b11: b1.x * r1y - b1.y * r1x,
-    b22: (b2.x - g.b) * r2y - b2.y * r2x,
+    b11: crankCross(b1.x, b1.y, r1x, r1y, p.x, p.y),
+    b22: crankCross(b2.x - g.b, b2.y, r2x, r2y, p.x - g.b, p.y),
     detA: r1x * r2y - r1y * r2x,
   };
 }

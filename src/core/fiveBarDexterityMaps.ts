@@ -42,7 +42,7 @@ export function fiveBarDexterityMap(g: FiveBarGeometry, workingModes: WorkingMod
       }
       const b2x = points[side2] as number;
       const b2y = points[side2 + 1] as number;
-      values[k] = 1 / kappaOf(x - b1x, y - b1y, x - b2x, y - b2y, b1x, b1y, b2x - b, b2y);
+      values[k] = 1 / kappaOf(x - b1x, y - b1y, x - b2x, y - b2y, b1x, b1y, b2x - b, b2y, x, y, x - b, y);
     }
   }
   return values;
@@ -82,7 +82,7 @@ export function fiveBarJointDexterityMap(g: FiveBarGeometry, assemblyMode: Sign,
       }
       const px = points[side] as number;
       const py = points[side + 1] as number;
-      values[k] = 1 / kappaOf(px - b1x, py - b1y, px - b2x, py - c2y, b1x, b1y, c2x, c2y);
+      values[k] = 1 / kappaOf(px - b1x, py - b1y, px - b2x, py - c2y, b1x, b1y, c2x, c2y, px, py, px - b, py);
     }
   }
   return values;

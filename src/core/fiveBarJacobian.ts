@@ -1,5 +1,5 @@
 // Five-bar velocity Jacobians A·ẋ = B·θ̇ and their normalised singularity measures (DESIGN.md §3).
-import { fiveBarA2, fiveBarB1, fiveBarB2, assertFiveBarGeometry, type FiveBarGeometry } from './fiveBar';
+import { assertFiveBarGeometry, crankCross, fiveBarB1, fiveBarB2, type FiveBarGeometry } from './fiveBar';
 import { assertFinite } from './validate';
 import { cross, sub, type Vec2 } from './vec';
 
@@ -32,8 +32,9 @@ export function fiveBarJacobians(g: FiveBarGeometry, theta1: number, theta2: num
   const r1 = sub(p, b1);
   const r2 = sub(p, b2);
   const detA = cross(r1, r2);
-  const b11 = cross(b1, r1);
-  const b22 = cross(sub(b2, fiveBarA2(g)), r2);
+  // From the shorter of P − Bi and P − Ai (crankCross): the same cross product, with less cancellation near a fold.
+  const b11 = crankCross(b1.x, b1.y, r1.x, r1.y, p.x, p.y);
+  const b22 = crankCross(b2.x - g.b, b2.y, r2.x, r2.y, p.x - g.b, p.y);
   return {
     A: [
       [r1.x, r1.y],

@@ -216,11 +216,25 @@ describe('fiveBarConditionNumber', SLOW, () => {
   });
 
   test('the kernel is Infinity exactly when B1P ∥ B2P (type 2) or a crank is in line with its bar (type 1)', () => {
+    // The kernel from bars ri and cranks ci, with qi = P − Ai = ci + ri.
+    const kernel = (r1x: number, r1y: number, r2x: number, r2y: number, c1x: number, c1y: number, c2x: number, c2y: number): number =>
+      fiveBarKappaOf(r1x, r1y, r2x, r2y, c1x, c1y, c2x, c2y, c1x + r1x, c1y + r1y, c2x + r2x, c2y + r2y);
     // r1 = (1, 2), r2 = (−2, −4): det A = 0 exactly; cranks not in line with the bars.
-    expect(fiveBarKappaOf(1, 2, -2, -4, 1, 0, 0, 1)).toBe(Infinity);
-    expect(fiveBarKappaOf(1, 2, 2, -1, 0.5, 1, 0, 1)).toBe(Infinity); // crank 1 ∥ r1
-    expect(fiveBarKappaOf(1, 2, 2, -1, 1, 0, 4, -2)).toBe(Infinity); // crank 2 ∥ r2
-    expect(Number.isFinite(fiveBarKappaOf(1, 2, 2, -1, 1, 0, 0, 1))).toBe(true);
+    expect(kernel(1, 2, -2, -4, 1, 0, 0, 1)).toBe(Infinity);
+    expect(kernel(1, 2, 2, -1, 0.5, 1, 0, 1)).toBe(Infinity); // crank 1 ∥ r1
+    expect(kernel(1, 2, 2, -1, 1, 0, 4, -2)).toBe(Infinity); // crank 2 ∥ r2
+    expect(Number.isFinite(kernel(1, 2, 2, -1, 1, 0, 0, 1))).toBe(true);
+  });
+
+  test('a chain folded almost onto its base pivot keeps κ to 1e-9 (its cross product taken from P − A, not P − B)', () => {
+    // Found by the random test above: bars of 3 and 0.05, b = 0, P 2e-4 from the pivots; from P − B1 κ was off by 1.75e-9.
+    const g: FiveBarGeometry = { b: 0, L1: 2.99909061556682, L2: 2.999285241495818, L3: 0.05, L4: 0.05 };
+    const t1 = 0.41358608182897516;
+    const t2 = -1.159692840353127;
+    const p = fiveBarForwardBranch(g, t1, t2, -1);
+    if (!p) throw new Error('the posture assembles');
+    expect(Math.hypot(p.x, p.y)).toBeLessThan(1e-3);
+    expect(relativeError(fiveBarConditionNumber(g, t1, t2, p), fiveBarExactKappa(g, t1, t2, p))).toBeLessThan(1e-10);
   });
 
   const bad: [string, FiveBarGeometry, number, number, Vec2][] = [
