@@ -18,7 +18,8 @@ export default defineConfig({
     trace: 'off',
   },
   projects: [
-    { name: 'desktop', use: { ...devices['Desktop Chrome'], viewport: { width: 1280, height: 800 } } },
+    // Tests tagged @touch-only need a touch screen (two fingers at once): not the mouse's project.
+    { name: 'desktop', grepInvert: /@touch-only/, use: { ...devices['Desktop Chrome'], viewport: { width: 1280, height: 800 } } },
     // Tests tagged @desktop-only check the build itself, not the device, and @once ones do not depend on the device
     // (link round trips, keyboard walks): they run once, in the desktop project.
     { name: 'phone', grepInvert: /@desktop-only|@once/, use: { ...devices['Pixel 7'], browserName: 'chromium' } },

@@ -134,8 +134,8 @@ for (const { url, handle } of [
   });
 }
 
-test('a second finger pressed on a handle that moved under the first finger’s drag picks that handle', async ({ page }) => {
-  test.skip(!usesTouch(), 'two fingers need a touch screen');
+// Two fingers need a touch screen: @touch-only keeps it out of the desktop (mouse) project.
+test('a second finger pressed on a handle that moved under the first finger’s drag picks that handle @touch-only', async ({ page }) => {
   await page.goto('./?robot=3rrr');
   await settle(page);
   // The view transform from the two base handles, which a crank drag does not move (P is the origin, Q on the x axis).
