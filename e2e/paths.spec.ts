@@ -174,6 +174,12 @@ test('on a page fixed to one mode (modes=ik), a joint-angle file and a forward l
   await expect(page.locator(lab)).toHaveAttribute('data-mode', 'ik');
   // The address is rewritten once the lab has settled, after the notice is shown.
   await expect.poll(() => new URL(page.url()).searchParams.get('path')).toBeNull();
+  // A refused link value is corrected, not a step: there is nothing to undo on a page just opened.
+  await expect(page.getByRole('button', { name: 'Undo', exact: true })).toBeDisabled();
+  await page.goto('./?robot=five-bar&path=bogus');
+  await expect(page.locator('.notices, [role="alert"]').filter({ hasText: /path/i }).first()).toBeVisible();
+  await expect.poll(() => new URL(page.url()).searchParams.get('path')).toBeNull();
+  await expect(page.getByRole('button', { name: 'Undo', exact: true })).toBeDisabled();
 });
 
 test('a 3RRR joint segment plays from the current angles, each crank turning 40° @once', async ({ page }) => {

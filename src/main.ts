@@ -58,6 +58,17 @@ function stateChanged(): void {
   if (stateTimer === undefined) stateTimer = window.setTimeout(publishState, 200);
 }
 
+/** A correction (a link's path refused once its part loaded) is the state undo starts from, and the URL follows it. */
+function stateCorrected(): void {
+  const lab = shell.active;
+  if (!lab || lab.dragging) {
+    stateChanged();
+    return;
+  }
+  history?.corrected();
+  if (stateTimer === undefined) stateTimer = window.setTimeout(publishState, 200);
+}
+
 let publishedQuery = '';
 /** Only a lab in a frame has a parent page to tell during a drag; on its own page nothing needs the query until the finger lifts. */
 const embeddedInFrame = window.parent !== window;
@@ -105,6 +116,7 @@ const viewOptions: LabViewOptions = {
   fixedMode: options.fixedMode,
   panels: options.panels,
   onStateChange: stateChanged,
+  onStateCorrected: stateCorrected,
   notify: (messages) => {
     shell.showNotices(messages);
   },

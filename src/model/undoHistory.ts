@@ -52,6 +52,14 @@ export class UndoHistory {
     return kind;
   }
 
+  /**
+   * The state was corrected, not changed by the student (a link's value refused once the code that reads it loaded):
+   * what is on screen now is the settled state, with no step to undo back to the refused value.
+   */
+  corrected(): void {
+    if (!this.restoring) this.settled = this.take();
+  }
+
   /** Back one step; false when there is none (or a gesture is in progress). */
   undo(busy = false): boolean {
     return this.move(this.undos, this.redos, busy);

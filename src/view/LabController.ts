@@ -20,6 +20,8 @@ export type LabViewOptions = {
   panels: ReadonlySet<PanelId>;
   /** Called once per frame in which the state changed (URL, announcements, embedding). */
   onStateChange: () => void;
+  /** The state was corrected, not changed (a link's path refused once its part loaded): the URL follows, undo does not. */
+  onStateCorrected?: () => void;
   /** Messages for the page's notice that arrive after applyQuery returned (a link's path, read once its part loaded). */
   notify?: (messages: string[]) => void;
 };

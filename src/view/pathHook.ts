@@ -6,7 +6,7 @@ import { Handle } from './Handle';
 import { loadPart } from './lazyParts';
 import type { PathDeps, PathView } from './paths/types';
 
-export type PathHost = Omit<PathDeps, 'schedule' | 'Handle' | 'setValue'> & { onStateChange: () => void };
+export type PathHost = Omit<PathDeps, 'schedule' | 'Handle' | 'setValue'> & { onStateChange: () => void; onStateCorrected: (() => void) | undefined };
 
 export class PathHook {
   private value: string | null = null;
@@ -72,9 +72,10 @@ export class PathHook {
           ...this.host,
           schedule: requestFrame,
           Handle,
-          setValue: (v) => {
+          setValue: (v, corrected) => {
             this.value = v;
-            this.host.onStateChange();
+            if (corrected && this.host.onStateCorrected) this.host.onStateCorrected();
+            else this.host.onStateChange();
           },
         });
         then(this.view);

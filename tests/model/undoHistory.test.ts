@@ -22,6 +22,20 @@ function fakeLab(): { state: { value: number; mode: string }; history: UndoHisto
 }
 
 describe('UndoHistory', () => {
+  test('a correction is the new settled state, not a step: nothing to undo back to what was corrected', () => {
+    const { state, history } = fakeLab();
+    state.value = 7;
+    history.corrected();
+    expect(history.canUndo).toBe(false);
+    expect(history.changed(false)).toBe('none');
+    // Later steps undo back to the corrected state, not past it.
+    state.value = 8;
+    expect(history.changed(false)).toBe('step');
+    expect(history.undo()).toBe(true);
+    expect(state.value).toBe(7);
+    expect(history.undo()).toBe(false);
+  });
+
   test('each settled change is one step; undo and redo walk them exactly', () => {
     const { state, history } = fakeLab();
     for (const v of [1, 2, 3]) {

@@ -714,13 +714,13 @@ export function createPathView(deps: PathDeps): PathView {
       if (!parsed.ok) {
         deps.notify([deps.formatNotice(parsed.notice)]);
         // The page took the value at once (so undo starts from it): the path kept is the link's value again.
-        deps.setValue(valueOf(session));
+        deps.setValue(valueOf(session), true);
         return;
       }
       const def = parsed.value;
       if (def.mode !== adapter.mode() && deps.fixedMode !== null) {
         deps.notify([fillWords(text.otherModeLink, { mode: modeName(deps.fixedMode), other: modeName(def.mode) })]);
-        deps.setValue(valueOf(session));
+        deps.setValue(valueOf(session), true);
         return;
       }
       if (def.mode !== adapter.mode()) {

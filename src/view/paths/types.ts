@@ -27,8 +27,11 @@ export type PathDeps = {
   onDrag: (active: boolean) => void;
   /** A gesture is in progress (a drag of a handle, a playback): the tracked path is a draft until it ends. */
   dragging: () => boolean;
-  /** The path's link value changed (null: no path); the page keeps it and records the change (URL, undo). */
-  setValue: (value: string | null) => void;
+  /**
+   * The path's link value changed (null: no path); the page keeps it and records the change (URL, undo). `corrected`:
+   * a link's (or an early undo state's) value refused, which the URL follows but undo does not record as a step.
+   */
+  setValue: (value: string | null, corrected?: boolean) => void;
   /** Messages for the page's notice (a refused `path` in a link). */
   notify: (messages: string[]) => void;
   /** The one mode the page allows (modes=fk|ik), or null: a file or link path of the other mode is refused, not switched to. */

@@ -155,6 +155,7 @@ export class ThreeRRRLab implements LabController {
       notify: (m) => options.notify?.(m),
       fixedMode: options.fixedMode,
       onStateChange: options.onStateChange,
+      onStateCorrected: options.onStateCorrected,
     });
     this.branchLine = layout.branchLine;
     this.notice = layout.notice;
