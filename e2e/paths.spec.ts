@@ -240,3 +240,24 @@ test.describe('a parent page sets and reads the path @once', () => {
     await expect(frame.locator('dialog.path-dialog textarea')).toHaveValue(/^s,x,y,theta1_deg,theta2_deg,assembly_mode,working_modes,reachable,singular,inverse_kappa\n0,0\.5,1\.8,/);
   });
 });
+
+test('a link keeps the scrubber where it was (at=): reopened, the bar stands at the same s and the robot at the same posture; a bad at is said @once', async ({ page }) => {
+  await page.goto('./?robot=five-bar&mode=ik&x=0.5&y=1.85&path=seg_0.5_1.85_1_1.2');
+  await expect(page.locator(bar)).toHaveAttribute('data-samples', '1001');
+  await scrubTo(page, 500);
+  await expect.poll(() => barS(page)).toBeCloseTo(0.5, 4);
+  await expect.poll(() => new URL(page.url()).searchParams.get('at')).toBe('0.5');
+  const theta = [await readValue(page, 'theta1'), await readValue(page, 'theta2')];
+  await page.goto(page.url());
+  await expect(page.locator(bar)).toHaveAttribute('data-samples', '1001');
+  await expect.poll(() => barS(page)).toBeCloseTo(0.5, 4);
+  expect(await readValue(page, 'theta1')).toBeCloseTo(theta[0] ?? Number.NaN, 9);
+  expect(await readValue(page, 'theta2')).toBeCloseTo(theta[1] ?? Number.NaN, 9);
+  // Back to the start: the link no longer says at.
+  await scrubTo(page, 0);
+  await expect.poll(() => new URL(page.url()).searchParams.get('at')).toBeNull();
+  await page.goto('./?robot=five-bar&mode=ik&path=seg_0.5_1.85_1_1.2&at=2');
+  await expect(page.locator('.notices, [role="alert"]').filter({ hasText: 'at=2 is outside 0…1' }).first()).toBeVisible();
+  await expect(page.locator(bar)).toHaveAttribute('data-samples', '1001');
+  expect(await barS(page)).toBe(0);
+});

@@ -22,7 +22,7 @@ import {
 
 const GEOMETRY_KEYS = ['b', 'L1', 'L2', 'L3', 'L4'] as const;
 /** Every key the five-bar reads from a link (page options aside). */
-export const FIVE_BAR_KEYS = ['mode', ...GEOMETRY_KEYS, 't1', 't2', 'x', 'y', 'asm', 'wm', ...DEXTERITY_KEYS, 'path'] as const;
+export const FIVE_BAR_KEYS = ['mode', ...GEOMETRY_KEYS, 't1', 't2', 'x', 'y', 'asm', 'wm', ...DEXTERITY_KEYS, 'path', 'at'] as const;
 const ANGLE_RANGE = { min: -360, max: 360 } as const;
 
 export type QueryResult<T> = { state: T; notices: Notice[] };

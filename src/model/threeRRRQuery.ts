@@ -11,7 +11,7 @@ import type { ThreeRRRInputs, TrackedRoot, Triple } from './threeRRRPosture';
 
 export const THREE_RRR_GEOMETRY_KEYS = ['Qx', 'Rx', 'Ry', 'h', 'a1', 'b1', 'a2', 'b2', 'a3', 'b3'] as const;
 /** Every key the 3RRR reads from a link (page options aside). */
-export const THREE_RRR_KEYS = ['mode', ...THREE_RRR_GEOMETRY_KEYS, 't1', 't2', 't3', 'x', 'y', 'phi', 'phiIm', 'wm', 'roots', 'view', ...DEXTERITY_KEYS, 'path'] as const;
+export const THREE_RRR_KEYS = ['mode', ...THREE_RRR_GEOMETRY_KEYS, 't1', 't2', 't3', 'x', 'y', 'phi', 'phiIm', 'wm', 'roots', 'view', ...DEXTERITY_KEYS, 'path', 'at'] as const;
 const OFFSET_KEYS: ReadonlySet<string> = new Set(['Qx', 'Rx', 'Ry']);
 const ANGLE_RANGE = { min: -360, max: 360 } as const;
 /**

@@ -5,6 +5,9 @@ import { requestFrame } from './frameScheduler';
 import { Handle } from './Handle';
 import { loadPart } from './lazyParts';
 import type { PathDeps, PathView } from './paths/types';
+import type { Notice } from '../model/notice';
+import { PATH_AT_KEY } from '../model/pathQuery';
+import { formatQueryNumber, parseNumber } from '../model/queryValues';
 
 export type PathHost = Omit<PathDeps, 'schedule' | 'Handle' | 'setValue'> & { onStateChange: () => void; onStateCorrected: (() => void) | undefined };
 
@@ -36,21 +39,39 @@ export class PathHook {
   }
 
   entries(): [string, string][] {
-    return this.value === null ? [] : [['path', this.value]];
+    if (this.value === null) return [];
+    // Before the part has loaded, the link's own s (the path tool has not moved it).
+    const at = this.view ? this.view.at : (this.linkAt ?? 0);
+    return at > 0 ? [['path', this.value], [PATH_AT_KEY, formatQueryNumber(at)]] : [['path', this.value]];
   }
+
+  /** The link's `at`, kept until the part has read the link's path. */
+  private linkAt: number | null = null;
 
   /**
    * A link's path: read by the part (its notices reach the page through `notify` once it has loaded). The value is the
    * lab's at once, so the state undo starts from has it; a refused value is taken back by the part.
    */
-  applyQuery(params: URLSearchParams): void {
+  applyQuery(params: URLSearchParams): Notice[] {
+    const notices: Notice[] = [];
     const raw = params.get('path');
+    const atRaw = params.get(PATH_AT_KEY);
+    let at: number | undefined;
+    if (atRaw !== null) {
+      // A bad s is said and read as 0 (the path's start); the path itself is kept.
+      const parsed = parseNumber(PATH_AT_KEY, atRaw, { min: 0, max: 1 }, '');
+      if (parsed.ok) at = parsed.value;
+      else notices.push(parsed.notice);
+    }
     if (raw !== null) {
       this.value = raw;
+      this.linkAt = at ?? null;
       this.load((v) => {
-        v.applyValue(raw);
+        v.applyValue(raw, at);
+        this.linkAt = null;
       });
     }
+    return notices;
   }
 
   checkpoint(): () => void {

@@ -254,7 +254,7 @@ export class FiveBarLab implements LabController {
       this.model.setMode(this.options.fixedMode);
     } else this.model.apply(state);
     notices.push(...this.dexterity.applyQuery(params));
-    this.paths.applyQuery(params);
+    notices.push(...this.paths.applyQuery(params));
     this.resetView();
     return notices;
   }

@@ -709,7 +709,10 @@ export function createPathView(deps: PathDeps): PathView {
     },
     drawP1,
     drawP2,
-    applyValue: (raw) => {
+    get at() {
+      return session ? s : 0;
+    },
+    applyValue: (raw, at) => {
       const parsed = parsePathQuery(raw, robot);
       if (!parsed.ok) {
         deps.notify([deps.formatNotice(parsed.notice)]);
@@ -731,6 +734,8 @@ export function createPathView(deps: PathDeps): PathView {
       }
       setBarOpen(true);
       setSession({ kind: 'def', def, phi0: adapter.phi() });
+      // The scrubber where the link was made; the robot is not moved (the link's posture is that sample's).
+      if (at !== undefined && at > 0) setS(at, false);
     },
     snapshot: (): Snapshot => ({ session, s }),
     restore: (state) => {

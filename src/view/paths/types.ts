@@ -48,8 +48,13 @@ export type PathView = {
   /** The path and its event marks, drawn with p1's curves (and p2's for a five-bar forward path). */
   drawP1: DrawLayer;
   drawP2: DrawLayer;
-  /** A link's `path` value: the path it defines, or a notice and the current path kept. */
-  applyValue: (raw: string) => void;
+  /**
+   * A link's `path` value: the path it defines, or a notice and the current path kept. `at`: the link's scrubber
+   * position s (the robot already stands there: its posture is in the link too).
+   */
+  applyValue: (raw: string, at?: number) => void;
+  /** Where the scrubber is (s ∈ [0, 1]); 0 without a path. */
+  readonly at: number;
   /** The exact path now (undo), and back to one (null: no path). */
   snapshot: () => unknown;
   restore: (state: unknown) => void;

@@ -226,7 +226,7 @@ export class ThreeRRRLab implements LabController {
       this.model.setMode(fixed);
     } else this.model.apply(state, slotsInLinkOrder);
     notices.push(...this.dexterity.applyQuery(params));
-    this.paths.applyQuery(params);
+    notices.push(...this.paths.applyQuery(params));
     this.resetView();
     return notices;
   }
