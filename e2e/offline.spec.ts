@@ -1,6 +1,7 @@
 // Installable, offline-capable lab: the service worker precaches the build, the lab works offline after one visit, nothing leaves the origin.
 import { readdirSync, readFileSync } from 'node:fs';
 import { join, relative, sep } from 'node:path';
+import { gzipSync } from 'node:zlib';
 import { expect, test, type Page } from '@playwright/test';
 import { drag } from './support/gestures';
 import { angleGap, handleCentre, readValue, watchConsole } from './support/lab';
@@ -78,6 +79,14 @@ test('a visit, service worker install included, requests nothing from another or
 
 // Tagged @desktop-only: these read dist/ from disk, so once is enough (the phone and tablet projects leave them out).
 test.describe('build output @desktop-only', () => {
+  test('the first load (index.html with its inlined script and styles) is at most 50 KB gzip', () => {
+    // The same measure as scripts/report-size.mjs (npm run build prints it): gzip level 9 of the page as served.
+    const size = gzipSync(readFileSync(join(DIST, 'index.html')), { level: 9 }).length;
+    expect(size).toBeLessThanOrEqual(50 * 1024);
+    // Nothing else is needed to start: no script or style linked from it, other than the lazy parts loaded later.
+    expect(readFileSync(join(DIST, 'index.html'), 'utf8')).not.toMatch(/<script[^>]+src=|<link[^>]+stylesheet/);
+  });
+
 
   test('sw.js precaches every built file (lazy chunks, index.html, manifest, icons) and nothing else', () => {
     const list = precacheList();

@@ -6,8 +6,6 @@ import type { PathRobot } from './pathCsv';
 import { degrees, formatQueryNumber, parseNumber, radians, type Parsed } from './queryValues';
 
 export const PATH_KEY = 'path';
-/** The link key of the scrubber's position s ∈ [0, 1] along the path (written with `path`, when s > 0). */
-export const PATH_AT_KEY = 'at';
 /** A path as the lab keeps it: a task path in inverse mode, a joint segment in forward mode. */
 export type PathDefinition = { mode: 'ik'; path: TaskPath } | { mode: 'fk'; path: JointPath };
 

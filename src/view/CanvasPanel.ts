@@ -7,8 +7,7 @@ import { VectorSketch, type Sketch } from './vectorSketch';
 import { ViewTransform, type Bounds } from './ViewTransform';
 
 /** Draws one layer, in CSS px of the panel (into retained SVG on the page, into a canvas or an SVG file for an export). */
-/** `exported`: drawn for a file (an SVG or PNG export), so it also draws what the page shows with HTML (p2's root discs). */
-export type DrawLayer = (ctx: Sketch, t: ViewTransform, width: number, height: number, exported?: boolean) => void;
+export type DrawLayer = (ctx: Sketch, t: ViewTransform, width: number, height: number) => void;
 
 /** Arrow keys move the view (the camera), so the drawing moves the other way. */
 const PAN_KEYS: Record<string, [number, number]> = {

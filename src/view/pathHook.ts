@@ -5,8 +5,11 @@ import { requestFrame } from './frameScheduler';
 import { Handle } from './Handle';
 import { loadPart } from './lazyParts';
 import type { PathDeps, PathView } from './paths/types';
+
+/** The link key of the scrubber's position s ∈ [0, 1] along the path, written with `path` when s > 0. (Here, not in
+ * model/pathQuery.ts, which the first load does not carry: the path's parser comes with the path part.) */
+export const PATH_AT_KEY = 'at';
 import type { Notice } from '../model/notice';
-import { PATH_AT_KEY } from '../model/pathQuery';
 import { formatQueryNumber, parseNumber } from '../model/queryValues';
 
 export type PathHost = Omit<PathDeps, 'schedule' | 'Handle' | 'setValue'> & { onStateChange: () => void; onStateCorrected: (() => void) | undefined };

@@ -92,7 +92,7 @@ export function panelSvg(panel: CanvasPanel): string {
     svg.append(group);
     const sketch = new VectorSketch(group);
     sketch.begin();
-    layer(sketch, panel.transform, w, h, true);
+    layer(sketch, panel.transform, w, h);
     sketch.end();
   }
   return new XMLSerializer().serializeToString(svg);

@@ -75,31 +75,6 @@ function shownRoots(roots: readonly TrackedRoot[], scale: number): ShownRoot[] {
 export type RootOverlay = (ctx: Sketch, t: ViewTransform, disc: (slot: number) => Vec2 | null) => void;
 
 /** The root discs with their numbers and the chosen root's square, as the root handles show them on the page. */
-function drawDiscs(ctx: Sketch, t: ViewTransform, roots: readonly TrackedRoot[], places: readonly ShownRoot[], chosen: number): void {
-  ctx.lineWidth = 1.5;
-  ctx.font = '700 11px system-ui, sans-serif';
-  ctx.textAlign = 'center';
-  ctx.textBaseline = 'middle';
-  for (const root of roots) {
-    const v = t.toView(places[root.slot] ?? rootPoint(root));
-    ctx.beginPath();
-    ctx.arc(v.x, v.y, 8.5, 0, 2 * PI);
-    ctx.fillStyle = rootColour(root.slot);
-    ctx.fill();
-    ctx.strokeStyle = palette.bar;
-    ctx.stroke();
-    ctx.fillStyle = NUMBER_INK[root.slot] ?? '#000000';
-    ctx.fillText(String(root.slot + 1), v.x, v.y + 0.5);
-  }
-  const current = roots[chosen];
-  if (current) {
-    const v = t.toView(places[current.slot] ?? rootPoint(current));
-    ctx.lineWidth = 2.5;
-    ctx.strokeStyle = '#000000';
-    ctx.strokeRect(v.x - 13, v.y - 13, 26, 26);
-  }
-}
-
 /** While a drag runs, a root's spoken name is rebuilt at most this often (every change of its name costs accessibility work). */
 const LABEL_INTERVAL_MS = 300;
 
@@ -184,7 +159,7 @@ export function complexPlanePanel(
       ctx.textBaseline = 'middle';
       ctx.fillText(text.imAxis, a.x - 3, t.toView({ x: 0, y: IM_RANGE / 2 }).y);
     },
-    drawDynamic: (ctx, t, _w, _h, exported) => {
+    drawDynamic: (ctx, t) => {
       const roots = model.roots;
       const chosen = model.chosenSlot;
       ctx.lineWidth = 1.5;
@@ -227,9 +202,8 @@ export function complexPlanePanel(
       }
       // The discs, their numbers and the chosen root's square are the root handles themselves (HTML moved by a
       // transform, as the handles already were): six paths and six texts less to lay out and paint per frame (issue 9).
-      // A file has no handles: there they are drawn.
-      if (exported) drawDiscs(ctx, t, roots, places, chosen);
-      else if (chosen !== chosenShown) {
+      // No file export draws this panel (the path tool exports p1 and the five-bar's p2); one that did would draw them.
+      if (chosen !== chosenShown) {
         if (chosenShown !== null) delete discs[chosenShown]?.dataset.chosen;
         const disc = discs[chosen];
         if (disc) disc.dataset.chosen = '';
