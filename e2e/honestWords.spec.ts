@@ -2,7 +2,7 @@
 import { expect, test, type FrameLocator, type Locator, type Page } from '@playwright/test';
 import { CourseServer, postToLab, received } from './support/coursePage';
 import { settle, tap } from './support/gestures';
-import { handleCentre, readValue, readValues, watchConsole } from './support/lab';
+import { colourPixels, handleCentre, readValue, readValues, watchConsole } from './support/lab';
 
 let errors: string[] = [];
 test.beforeEach(({ page }) => {
@@ -149,26 +149,8 @@ test.describe('framed by a course page on another origin (§5 sandbox, §8 postM
 
 test.describe('honest pictures (§8)', () => {
   /** Pixels of the input yellow (#f5c400) in a screenshot of p2 (whatever draws it: canvas or SVG). */
-  const yellowPixels = async (page: Page): Promise<number> => {
-    const png = await page.locator('.lab:not([hidden]) .panel-joint').screenshot();
-    return page.evaluate(async (b64) => {
-      const img = new Image();
-      img.src = `data:image/png;base64,${b64}`;
-      await img.decode();
-      const canvas = document.createElement('canvas');
-      canvas.width = img.width;
-      canvas.height = img.height;
-      const ctx = canvas.getContext('2d');
-      if (!ctx) return -1;
-      ctx.drawImage(img, 0, 0);
-      const data = ctx.getImageData(0, 0, canvas.width, canvas.height).data;
-      let count = 0;
-      for (let i = 0; i < data.length; i += 4) {
-        if (Math.abs((data[i] ?? 0) - 245) < 12 && Math.abs((data[i + 1] ?? 0) - 196) < 12 && (data[i + 2] ?? 0) < 40 && (data[i + 3] ?? 0) > 200) count++;
-      }
-      return count;
-    }, png.toString('base64'));
-  };
+  const yellowPixels = async (page: Page): Promise<number> =>
+    colourPixels(page, await page.locator('.lab:not([hidden]) .panel-joint').screenshot(), [245, 196, 0], [12, 12, 40]);
 
   test('five-bar inverse mode with no solution shows no yellow point in p2', async ({ page }) => {
     await open(page, 'robot=five-bar&mode=ik');

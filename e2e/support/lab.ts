@@ -56,11 +56,15 @@ export function fuzzSeed(project: string): number {
   return seed;
 }
 
-/** The share of pixels (0…1) that differ by more than a little between two screenshots of the same size (decoded by the page). */
-export async function differingShare(page: Page, a: Buffer, b: Buffer): Promise<number> {
+/** What to measure in screenshots: pixels near one colour (per-channel tolerances), or the share of pixels two differ in. */
+type PixelMeasure = { kind: 'colour'; rgb: readonly number[]; tolerance: readonly number[] } | { kind: 'differ' };
+
+/** Decodes PNG screenshots in the page (no image library here) and measures them; -1 if they cannot be compared. */
+async function measurePixels(page: Page, pngs: readonly Buffer[], measure: PixelMeasure): Promise<number> {
   return page.evaluate(
-    async ([pa, pb]) => {
-      const pixels = async (b64: string): Promise<ImageData | null> => {
+    async ({ b64s, m }) => {
+      const images: ImageData[] = [];
+      for (const b64 of b64s) {
         const img = new Image();
         img.src = `data:image/png;base64,${b64}`;
         await img.decode();
@@ -68,19 +72,36 @@ export async function differingShare(page: Page, a: Buffer, b: Buffer): Promise<
         canvas.width = img.width;
         canvas.height = img.height;
         const ctx = canvas.getContext('2d');
-        if (!ctx) return null;
+        if (!ctx) return -1;
         ctx.drawImage(img, 0, 0);
-        return ctx.getImageData(0, 0, img.width, img.height);
-      };
-      const [x, y] = [await pixels(pa), await pixels(pb)];
-      if (!x || !y || x.width !== y.width || x.height !== y.height) return -1;
-      let differ = 0;
-      for (let i = 0; i < x.data.length; i += 4) {
-        const d = Math.max(...[0, 1, 2].map((k) => Math.abs((x.data[i + k] ?? 0) - (y.data[i + k] ?? 0))));
-        if (d > 24) differ++;
+        images.push(ctx.getImageData(0, 0, img.width, img.height));
       }
-      return differ / (x.width * x.height);
+      const [x, y] = images;
+      if (!x) return -1;
+      let count = 0;
+      if (m.kind === 'colour') {
+        for (let i = 0; i < x.data.length; i += 4) {
+          const near = [0, 1, 2].every((k) => Math.abs((x.data[i + k] ?? 0) - (m.rgb[k] ?? 0)) < (m.tolerance[k] ?? 0));
+          if (near && (x.data[i + 3] ?? 0) > 200) count++;
+        }
+        return count;
+      }
+      if (!y || x.width !== y.width || x.height !== y.height) return -1;
+      for (let i = 0; i < x.data.length; i += 4) {
+        if (Math.max(...[0, 1, 2].map((k) => Math.abs((x.data[i + k] ?? 0) - (y.data[i + k] ?? 0)))) > 24) count++;
+      }
+      return count / (x.width * x.height);
     },
-    [a.toString('base64'), b.toString('base64')] as const,
+    { b64s: pngs.map((b) => b.toString('base64')), m: measure },
   );
+}
+
+/** Pixels of a screenshot within `tolerance` of `rgb` in each channel (and nearly opaque). */
+export async function colourPixels(page: Page, png: Buffer, rgb: readonly number[], tolerance: readonly number[]): Promise<number> {
+  return measurePixels(page, [png], { kind: 'colour', rgb, tolerance });
+}
+
+/** The share of pixels (0…1) that differ by more than a little between two screenshots of the same size. */
+export async function differingShare(page: Page, a: Buffer, b: Buffer): Promise<number> {
+  return measurePixels(page, [a, b], { kind: 'differ' });
 }

@@ -203,19 +203,19 @@ export function createSliceView(deps: SliceViewDeps): SliceView {
 
   const paint = (s: SliceCounts): void => {
     shown = s;
-    const image = { data: new Uint8ClampedArray(4 * s.n * s.n) };
+    const rgba = new Uint8ClampedArray(4 * s.n * s.n);
     for (let j = 0; j < s.n; j++) {
       for (let i = 0; i < s.n; i++) {
         const shade = SHADES[s.counts[j * s.n + i] as number] ?? ODD_SHADE;
         // Row j grows upward in θ2; image rows grow downward.
         const o = 4 * ((s.n - 1 - j) * s.n + i);
-        image.data[o] = shade[0];
-        image.data[o + 1] = shade[1];
-        image.data[o + 2] = shade[2];
-        image.data[o + 3] = 255;
+        rgba[o] = shade[0];
+        rgba[o + 1] = shade[1];
+        rgba[o + 2] = shade[2];
+        rgba[o + 3] = 255;
       }
     }
-    rasterImage.show(image.data, s.n, s.n);
+    rasterImage.show(rgba, s.n, s.n);
     labels = regionLabels(s);
     if (lastTransform) placeRaster(lastTransform);
   };
@@ -292,7 +292,7 @@ export function createSliceView(deps: SliceViewDeps): SliceView {
     // A coarse picture of an older request still shown is kept while the fine one is computed.
     let coarseAt = status === 'coarse' ? coarse.counts.length : 0;
     // Stops before a step that would pass the budget (0.5 ms kept for the frame's own work), judged by the longest step
-    // of this slice so far.
+    // of the frame's run so far (see stepBudget).
     const budget = stepBudget(SLICE_BUDGET_MS - 0.5, () => performance.now());
     const over = budget.stop;
     const step = (): void => {

@@ -60,8 +60,8 @@ export class CanvasPanel {
   private readonly background: HTMLDivElement;
   private readonly grid: VectorSketch;
   private readonly vector: SVGSVGElement;
-  /** The two SVG roots (grid; curves and moving parts), sized in px on resize. */
-  private readonly svgs: SVGSVGElement[];
+  /** The grid's own SVG root (rasters go right above it, see addUnderlay). */
+  private readonly gridSvg: SVGSVGElement;
   private readonly curves: VectorSketch;
   private readonly dynamic: VectorSketch;
   private readonly pointers = new Map<number, Vec2>();
@@ -89,7 +89,7 @@ export class CanvasPanel {
     this.vector.setAttribute('class', 'panel-vector');
     this.vector.setAttribute('aria-hidden', 'true');
     // The grid is an SVG of its own: a change of the moving layer does not repaint it.
-    const gridSvg = document.createElementNS(SVG, 'svg');
+    const gridSvg = (this.gridSvg = document.createElementNS(SVG, 'svg'));
     gridSvg.setAttribute('class', 'panel-vector panel-grid');
     gridSvg.setAttribute('aria-hidden', 'true');
     const grid = document.createElementNS(SVG, 'g');
@@ -97,7 +97,6 @@ export class CanvasPanel {
     const curves = document.createElementNS(SVG, 'g');
     const dynamic = document.createElementNS(SVG, 'g');
     this.vector.append(curves, dynamic);
-    this.svgs = [gridSvg, this.vector];
     // The moving layer's labels are HTML over the drawing (see VectorSketch): they move on nearly every frame.
     const labels = document.createElement('div');
     labels.className = 'label-layer';
@@ -142,7 +141,7 @@ export class CanvasPanel {
 
   /** Puts `el` over the grid and under the curves (a raster under the robot, e.g. a dexterity map); it takes no presses. */
   addUnderlay(el: Element): void {
-    this.svgs[0]?.after(el);
+    this.gridSvg.after(el);
   }
 
   /** The handle a press at this client point means: the drawn centre nearest to it among the targets that hold it. */
@@ -260,7 +259,8 @@ export class CanvasPanel {
     this.height = h;
     // In px, not 100 %: a percentage-sized SVG root is laid out again (its texts too) whenever the page is, which a
     // readout change does on every drag frame (issue 9).
-    for (const svg of this.svgs) {
+    // Both SVG roots: the grid's and the curves' and moving parts'.
+    for (const svg of [this.gridSvg, this.vector]) {
       svg.style.width = `${String(w)}px`;
       svg.style.height = `${String(h)}px`;
     }

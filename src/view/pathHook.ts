@@ -5,17 +5,21 @@ import { requestFrame } from './frameScheduler';
 import { Handle } from './Handle';
 import { loadPart } from './lazyParts';
 import type { PathDeps, PathView } from './paths/types';
-
-/** The link key of the scrubber's position s ∈ [0, 1] along the path, written with `path` when s > 0. (Here, not in
- * model/pathQuery.ts, which the first load does not carry: the path's parser comes with the path part.) */
-export const PATH_AT_KEY = 'at';
 import type { Notice } from '../model/notice';
 import { formatQueryNumber, parseNumber } from '../model/queryValues';
+
+/**
+ * The link key of the scrubber's position s ∈ [0, 1] along the path, written with `path` when s > 0. Here, not in
+ * model/pathQuery.ts, which the first load does not carry: the path's parser comes with the path part.
+ */
+export const PATH_AT_KEY = 'at';
 
 export type PathHost = Omit<PathDeps, 'schedule' | 'Handle' | 'setValue'> & { onStateChange: () => void; onStateCorrected: (() => void) | undefined };
 
 export class PathHook {
   private value: string | null = null;
+  /** The link's `at`, kept until the part has read the link's path. */
+  private linkAt: number | null = null;
   private view: PathView | null = null;
   readonly drawP1: DrawLayer = (ctx, t, w, h) => {
     this.view?.drawP1(ctx, t, w, h);
@@ -47,9 +51,6 @@ export class PathHook {
     const at = this.view ? this.view.at : (this.linkAt ?? 0);
     return at > 0 ? [['path', this.value], [PATH_AT_KEY, formatQueryNumber(at)]] : [['path', this.value]];
   }
-
-  /** The link's `at`, kept until the part has read the link's path. */
-  private linkAt: number | null = null;
 
   /**
    * A link's path: read by the part (its notices reach the page through `notify` once it has loaded). The value is the

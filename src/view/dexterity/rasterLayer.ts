@@ -6,32 +6,28 @@ import type { MapResult } from './mapJob';
 
 export class RasterLayer {
   private readonly image = new RasterImage('dex-raster');
-  /** The grid of the map the image shows (placed by it), and of the one encoding. */
+  /** The grid of the map on the canvas (what it is placed by). */
   private grid: DexterityGrid | null = null;
   private placed = '';
 
   constructor(private readonly panel: CanvasPanel) {
-    const img = this.image.element;
-    img.hidden = true;
-    panel.addUnderlay(img);
+    const canvas = this.image.element;
+    canvas.hidden = true;
+    panel.addUnderlay(canvas);
     panel.onViewChanged(() => {
       this.place();
     });
   }
 
-  get element(): HTMLCanvasElement {
-    return this.image.element;
-  }
-
   /** Shows a new map (its RGBA image), placed once the canvas holds it, so a map is never placed over the last one's cells. */
   show(result: MapResult): void {
-    const { columns, rows } = result.grid;
     const grid = result.grid;
+    const { columns, rows } = grid;
     this.image.show(result.rgba, columns, rows, () => {
-      const img = this.image.element;
-      img.style.width = `${String(columns)}px`;
-      img.style.height = `${String(rows)}px`;
-      if (img.dataset.columns !== String(columns)) img.dataset.columns = String(columns);
+      const canvas = this.image.element;
+      canvas.style.width = `${String(columns)}px`;
+      canvas.style.height = `${String(rows)}px`;
+      if (canvas.dataset.columns !== String(columns)) canvas.dataset.columns = String(columns);
       this.grid = grid;
       this.place();
     });
@@ -45,9 +41,9 @@ export class RasterLayer {
   }
 
   setVisible(visible: boolean): void {
-    const img = this.image.element;
-    if (img.hidden === !visible) return;
-    img.hidden = !visible;
+    const canvas = this.image.element;
+    if (canvas.hidden === !visible) return;
+    canvas.hidden = !visible;
   }
 
   /** The CSS transform taking the grid's pixels to the grid's model rectangle in the panel's current view. */
