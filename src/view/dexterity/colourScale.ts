@@ -2,10 +2,14 @@
 import { fill, type DexterityWords } from '../../i18n/en';
 import { viridisGradient } from './viridis';
 
+/** The bar's inner height in CSS px (STYLES in dexterityView: a 96 px body, the bar's 1 px borders): 1/κ = 1 at its top. */
+export const BAR_PX = 94;
+
 export class ColourScale {
   readonly element: HTMLElement;
   private readonly marker: HTMLElement;
-  private readonly gciText: HTMLElement;
+  /** The value under "GCI": one text node rewritten in place, in a box of fixed size (see STYLES in dexterityView). */
+  private readonly gciValue: Text;
   private shownGci = Number.NaN;
 
   constructor(
@@ -35,9 +39,15 @@ export class ColourScale {
       ticks.append(tick);
     }
     body.append(bar, ticks);
-    this.gciText = document.createElement('span');
-    this.gciText.className = 'dex-scale-gci';
-    el.append(title, body, this.gciText);
+    // Two lines ("GCI", the value) keep the scale narrow enough to sit beside the open legend on a phone.
+    const gci = document.createElement('span');
+    gci.className = 'dex-scale-gci';
+    const gciValue = document.createElement('span');
+    gciValue.className = 'dex-scale-gci-value';
+    this.gciValue = document.createTextNode('');
+    gciValue.append(this.gciValue);
+    gci.append('GCI\n', gciValue);
+    el.append(title, body, gci);
     this.element = el;
     this.setGci(null);
   }
@@ -53,10 +63,11 @@ export class ColourScale {
     if (v === this.shownGci) return;
     this.shownGci = v;
     const shown = gci === null ? '—' : this.format(gci, 2);
-    // Two lines ("GCI", the value) keep the scale narrow enough to sit beside the open legend on a phone.
-    this.gciText.textContent = `GCI\n${shown}`;
+    // A geometry drag brings a new index with every draft of the map: the value is a text rewritten inside its fixed
+    // box and the marker moves by a transform, so neither lays out the page (issue 12: the ratios hold with the map).
+    this.gciValue.data = shown;
     this.marker.hidden = gci === null;
-    if (gci !== null) this.marker.style.bottom = `${(100 * Math.min(1, Math.max(0, gci))).toFixed(1)}%`;
+    if (gci !== null) this.marker.style.transform = `translateY(${(-BAR_PX * Math.min(1, Math.max(0, gci))).toFixed(1)}px)`;
     this.element.setAttribute('aria-label', fill(this.text.dexScaleLabel, { gci: shown }));
   }
 }

@@ -459,9 +459,10 @@ const STYLES = `
   font-size: 12px; line-height: 1.1; pointer-events: none;
 }
 .dex-scale-title, .dex-scale-gci { font-weight: 600; white-space: pre; text-align: center; }
+.dex-scale-gci-value { display: block; width: 4ch; height: 1.1em; margin: 0 auto; contain: strict; }
 .dex-scale-body { display: flex; gap: 4px; height: 96px; }
 .dex-scale-bar { position: relative; width: 12px; border: 1px solid #2a2f3a; }
-.dex-scale-marker { position: absolute; left: -5px; right: -5px; height: 0; border-top: 2px solid #fff; outline: 1px solid #2a2f3a; }
+.dex-scale-marker { position: absolute; left: -5px; right: -5px; bottom: 0; height: 0; border-top: 2px solid #fff; outline: 1px solid #2a2f3a; }
 .dex-scale-ticks { display: flex; flex-direction: column; justify-content: space-between; }
 .legend-switches { display: flex; flex-wrap: wrap; gap: 4px; padding: 4px 0 2px; pointer-events: auto; }
 .legend-switch { min-height: 32px; padding: 0 8px; border: 1px solid #767f92; border-radius: 6px; background: #fff; color: var(--ink); font: inherit; cursor: pointer; }

@@ -23,10 +23,19 @@ export class RasterLayer {
   show(result: MapResult): void {
     const grid = result.grid;
     const { columns, rows } = grid;
-    this.image.show(result.rgba, columns, rows, () => {
+    // A square image, the grid in its top left corner and the rest transparent: the map's shape follows the
+    // workspace's, but a canvas whose size changes lays out the whole page (its intrinsic size), which every draft of
+    // a geometry drag did. The longer side is the request's (even) size or one more (mapGrid's rounding): the odd one
+    // of the two serves both, so all drafts of a drag share one canvas size.
+    const side = Math.max(columns, rows) | 1;
+    const rgba = columns === side && rows === side ? result.rgba : padded(result.rgba, columns, rows, side);
+    this.image.show(rgba, side, side, () => {
       const canvas = this.image.element;
-      canvas.style.width = `${String(columns)}px`;
-      canvas.style.height = `${String(rows)}px`;
+      const px = `${String(side)}px`;
+      if (canvas.style.width !== px) {
+        canvas.style.width = px;
+        canvas.style.height = px;
+      }
       if (canvas.dataset.columns !== String(columns)) canvas.dataset.columns = String(columns);
       this.grid = grid;
       this.place();
@@ -59,4 +68,11 @@ export class RasterLayer {
     this.placed = transform;
     this.image.element.style.transform = transform;
   }
+}
+
+/** `rgba` (columns × rows) copied into the top left corner of a transparent side × side image. */
+function padded(rgba: Uint8ClampedArray, columns: number, rows: number, side: number): Uint8ClampedArray {
+  const out = new Uint8ClampedArray(4 * side * side);
+  for (let j = 0; j < rows; j++) out.set(rgba.subarray(4 * j * columns, 4 * (j + 1) * columns), 4 * j * side);
+  return out;
 }
