@@ -35,6 +35,30 @@ test('inverse mode draws the type-2 curves red dashed on p1, and they follow φ'
   expect(errors).toEqual([]);
 });
 
+test('the type-2 curves are solved in a worker, and where none can start, on the main thread: the same curves', async ({ page }) => {
+  const errors = watchConsole(page);
+  const url = './?robot=3rrr&mode=ik&phi=25';
+  const robot = page.locator(`${lab} .panel-robot`);
+  const dashed = robot.locator('svg path[stroke="#c62828"][stroke-dasharray]');
+  const drawn = async (): Promise<{ count: string | null; d: string | null }> => {
+    await expect(robot).toHaveAttribute('data-task-curves', /^[1-9]/);
+    return { count: await robot.getAttribute('data-task-curves'), d: await dashed.first().getAttribute('d') };
+  };
+  await page.goto(url);
+  await expect(robot).toHaveAttribute('data-task-curves-route', 'worker');
+  const inWorker = await drawn();
+  await page.addInitScript(() => {
+    // What an opaque-origin frame does: new Worker throws.
+    (window as unknown as { Worker: unknown }).Worker = function refused(): never {
+      throw new DOMException('workers are not allowed here', 'SecurityError');
+    };
+  });
+  await page.goto(url);
+  await expect(robot).toHaveAttribute('data-task-curves-route', 'main');
+  expect(await drawn()).toEqual(inWorker);
+  expect(errors).toEqual([]);
+});
+
 /** True where p2 has room for the slice and the complex plane at once (slicePart.ts BOTH_VIEWS: a desktop, ≥ 900 × 700). */
 function roomForBoth(page: Page): boolean {
   const size = page.viewportSize();
