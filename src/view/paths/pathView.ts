@@ -493,6 +493,20 @@ export function createPathView(deps: PathDeps): PathView {
   const taskShape = (): PathDefinition | null => (session?.kind === 'def' && session.def.mode === 'ik' && adapter.mode() === 'ik' ? session.def : null);
   const jointDef = (): PathDefinition | null => (session?.kind === 'def' && session.def.mode === 'fk' && adapter.mode() === 'fk' ? session.def : null);
   const pointStep = (fine: boolean): number => (fine ? 0.002 : 0.02);
+  /** A handle on a point of the path being defined (`get` null: no such point now), dragged or nudged by `step(fine)`. */
+  const pointHandle = (name: string, label: string, get: () => Vec2 | null, set: (q: Vec2) => void, step: (fine: boolean) => number): HandleSpec => ({
+    name,
+    label: () => label,
+    position: () => get() ?? NOWHERE,
+    role: () => (get() ? 'drag' : 'inactive'),
+    hint: () => text.hintPathHandle,
+    drag: set,
+    nudge: (dx, dy, fine) => {
+      const p = get();
+      if (p) set({ x: p.x + dx * step(fine), y: p.y + dy * step(fine) });
+    },
+    dragState: deps.onDrag,
+  });
   const taskHandle = (name: string, label: string, role: 'from' | 'to' | 'centre'): HandleSpec => {
     const get = (): Vec2 | null => {
       const def = taskShape();
@@ -516,19 +530,7 @@ export function createPathView(deps: PathDeps): PathView {
       }
       changeDef({ mode: 'ik', path: { ...def.path, shape: next } });
     };
-    return {
-      name,
-      label: () => label,
-      position: () => get() ?? NOWHERE,
-      role: () => (get() ? 'drag' : 'inactive'),
-      hint: () => text.hintPathHandle,
-      drag: set,
-      nudge: (dx, dy, fine) => {
-        const p = get();
-        if (p) set({ x: p.x + dx * pointStep(fine), y: p.y + dy * pointStep(fine) });
-      },
-      dragState: deps.onDrag,
-    };
+    return pointHandle(name, label, get, set, pointStep);
   };
   const jointHandle = (name: string, label: string, end: 'from' | 'to'): HandleSpec => {
     const get = (): Vec2 | null => {
@@ -546,19 +548,7 @@ export function createPathView(deps: PathDeps): PathView {
       t[1] = clamp(q.y);
       changeDef({ mode: 'fk', path: { ...def.path, [end]: t } });
     };
-    return {
-      name,
-      label: () => label,
-      position: () => get() ?? NOWHERE,
-      role: () => (get() ? 'drag' : 'inactive'),
-      hint: () => text.hintPathHandle,
-      drag: set,
-      nudge: (dx, dy, fine) => {
-        const p = get();
-        if (p) set({ x: p.x + dx * (fine ? 0.1 : 1) * DEG, y: p.y + dy * (fine ? 0.1 : 1) * DEG });
-      },
-      dragState: deps.onDrag,
-    };
+    return pointHandle(name, label, get, set, (fine) => (fine ? 0.1 : 1) * DEG);
   };
   const handles: { refresh: () => void }[] = [
     new deps.Handle(robotPanel, taskHandle('path start', text.handleStart, 'from')),
