@@ -172,6 +172,10 @@ test('going around the cusp turns the robot into another real solution at the sa
   const p1Box = await page.locator(`${lab} .panel-robot`).boundingBox();
   if (!noticeBox || !p1Box) throw new Error('no notice or p1');
   expect(noticeBox.y + noticeBox.height).toBeLessThanOrEqual(p1Box.y + p1Box.height + 1);
+  // Nor does it hide the platform's centre G, the new assembly the student is to look at.
+  const gripper = await handleCentre(page, 'G');
+  const underNotice = gripper.x >= noticeBox.x && gripper.x <= noticeBox.x + noticeBox.width && gripper.y >= noticeBox.y && gripper.y <= noticeBox.y + noticeBox.height;
+  expect(underNotice, 'G under the notice').toBe(false);
   await expect(page.locator(`${lab} .branch-line`)).toHaveAttribute('data-root-real', 'true');
   await expectSwapShown(page, start.phi, end.phi);
   expect(errors).toEqual([]);

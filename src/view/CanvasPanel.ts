@@ -41,6 +41,9 @@ export type PanelOptions = {
   resetLabel?: string;
 };
 
+/** A drawn point that takes no input, as counted by handlesIn: 64 of them weigh less than one handle that does. */
+const INACTIVE_WEIGHT = 1 / 64;
+
 /** Every panel, so a layout change elsewhere on the page (a notice above the panels) can drop their cached rects. */
 const panels = new Set<CanvasPanel>();
 const SVG = 'http://www.w3.org/2000/svg';
@@ -155,13 +158,16 @@ export class CanvasPanel {
     this.viewListeners.push(listener);
   }
 
-  /** How many handles that take input are drawn with their centre within [yMin, yMax] (view px), for placing an overlay. */
-  /** How many active handles have their centre inside the rectangle (CSS px, panel coordinates). */
+  /**
+   * What an overlay over the rectangle (CSS px, panel coordinates) would hide: 1 for every handle that takes input with
+   * its centre inside, and INACTIVE_WEIGHT for every other drawn handle point (the gripper in forward mode, which the
+   * student watches), so those only choose between places that hide as many handles that take input.
+   */
   handlesIn(xMin: number, xMax: number, yMin: number, yMax: number): number {
     let n = 0;
     for (const h of this.handles) {
       const c = h.centre();
-      if (c && c.x >= xMin && c.x <= xMax && c.y >= yMin && c.y <= yMax && h.spec.role() !== 'inactive') n++;
+      if (c && c.x >= xMin && c.x <= xMax && c.y >= yMin && c.y <= yMax) n += h.spec.role() === 'inactive' ? INACTIVE_WEIGHT : 1;
     }
     return n;
   }

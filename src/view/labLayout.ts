@@ -111,9 +111,11 @@ const NOTICE_SWEEP = 16;
 const noticeHeights = new WeakMap<HTMLElement, { text: string; full: number; narrow: number }>();
 
 /**
- * Shows `message` in the notice over p1 where it covers no handle (issue 10 §10): at p1's lower edge, else its upper
- * edge, else half as wide in one of the four corners, else at the first free height, else where it covers fewest. Placed on the next frame, once
- * the handles have moved there, and again after every view change (pan, zoom and the first fit move the handles).
+ * Shows `message` in the notice over p1 where it covers no handle (issue 10 §10) nor the gripper when it takes no input
+ * (forward mode: the student watches it, e.g. after the loop around a cusp): at p1's lower edge, else its upper edge,
+ * else half as wide in one of the four corners, else at the first free height, else where it covers fewest handles
+ * that take input (and then fewest others). Placed on the next frame, once the handles have moved there, and again
+ * after every view change (pan, zoom and the first fit move the handles).
  */
 export function showNotice(notice: HTMLElement, panel: CanvasPanel, message: string): void {
   if (notice.textContent !== message) notice.textContent = message;
