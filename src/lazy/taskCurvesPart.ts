@@ -69,6 +69,8 @@ export function createTaskCurves(model: ThreeRRRModel, element: HTMLElement, inv
   let inFlight = 0;
   let nextId = 0;
   let owed = false;
+  /** The timer that asks again once a throttled drag's interval is over (the finger may rest meanwhile). */
+  let retry: ReturnType<typeof setTimeout> | null = null;
 
   const wanted = (): boolean => model.state.mode === 'ik' || shownInForward;
   /** φ and working modes of the drawn posture: the target in inverse mode, the chosen real root in forward mode. */
@@ -94,19 +96,26 @@ export function createTaskCurves(model: ThreeRRRModel, element: HTMLElement, inv
   };
   const recompute = (next: Key | null): void => {
     key = next;
-    computedAt = performance.now();
     if (next && worker) {
       if (inFlight !== 0) {
         owed = true;
         return;
       }
+      computedAt = performance.now();
       inFlight = ++nextId;
       worker.postMessage({ id: inFlight, g: next.g, phi: next.phi, wm: [next.wm[0] ?? 1, next.wm[1] ?? 1, next.wm[2] ?? 1] } satisfies Request);
       return;
     }
-    show(next ? solve(next) : []);
+    computedAt = performance.now();
+    let fresh: Vec2[][] = [];
+    try {
+      fresh = next ? solve(next) : [];
+    } catch {
+      // A design the core refuses (RangeError) has no curves to draw; nothing is thrown into the page.
+    }
+    show(fresh);
   };
-  /** The worker is gone (it could not load, or refused a design): the main thread takes over from the current state. */
+  /** The worker is gone (its script could not load): the main thread takes over from the current state. */
   const dropWorker = (): void => {
     worker?.terminate();
     worker = null;
@@ -122,12 +131,9 @@ export function createTaskCurves(model: ThreeRRRModel, element: HTMLElement, inv
       worker.onmessage = (e: MessageEvent<Reply>) => {
         if (e.data.id !== inFlight) return;
         inFlight = 0;
-        if (!e.data.curves) {
-          dropWorker();
-          return;
-        }
-        // Drawn even if the state moved on meanwhile: a draft a moment old beats older curves while a finger drags.
-        if (wanted()) show(unpackPolylines(e.data.curves));
+        // Drawn even if the state moved on meanwhile (a draft a moment old beats older curves while a finger drags),
+        // but not once they were cleared (hidden, or no posture: key null). A refused design has none.
+        if (wanted() && key !== null) show(e.data.curves ? unpackPolylines(e.data.curves) : []);
         if (owed) {
           owed = false;
           key = null;
@@ -157,8 +163,16 @@ export function createTaskCurves(model: ThreeRRRModel, element: HTMLElement, inv
     }
     const next = current();
     if (same(next, key)) return;
-    // Draft while dragging: at most one solve per interval; the drag's end calls update(false) and draws the exact curves.
-    if (dragging && performance.now() - computedAt < DRAFT_INTERVAL_MS) return;
+    // Draft while dragging: at most one solve per interval, the latest state asked for when it is over even if the
+    // finger rests; the drag's end calls update(false) and draws the exact curves.
+    const wait = computedAt + DRAFT_INTERVAL_MS - performance.now();
+    if (dragging && wait > 0) {
+      retry ??= setTimeout(() => {
+        retry = null;
+        update(lastDragging);
+      }, wait);
+      return;
+    }
     recompute(next);
   }
 

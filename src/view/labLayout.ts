@@ -193,8 +193,8 @@ function placeNotice(notice: HTMLElement, panel: CanvasPanel): void {
   const classes = notice.classList;
   const top = best.top === null ? '' : `${String(Math.round(best.top))}px`;
   if (notice.style.top !== top) notice.style.top = top;
-  const placed = best.top !== null;
-  if (classes.contains('notice-top') !== placed) classes.toggle('notice-top', placed);
-  if (classes.contains('notice-narrow') !== best.narrow) classes.toggle('notice-narrow', best.narrow);
-  if (classes.contains('notice-end') !== best.end) classes.toggle('notice-end', best.end);
+  // toggle with a force that the class already agrees with changes nothing (DOM: no attribute write, no style work).
+  classes.toggle('notice-top', best.top !== null);
+  classes.toggle('notice-narrow', best.narrow);
+  classes.toggle('notice-end', best.end);
 }
