@@ -28,12 +28,7 @@ export class RasterImage {
           bitmap.close();
           return;
         }
-        const canvas = this.element;
-        // The canvas's own size is the raster's (in cells); CSS sizes and places it.
-        if (canvas.width !== width) canvas.width = width;
-        if (canvas.height !== height) canvas.height = height;
-        this.context?.transferFromImageBitmap(bitmap);
-        onShown?.();
+        this.present(bitmap, onShown);
       },
       () => {
         // No bitmap (out of memory): the last raster stays.
@@ -41,9 +36,24 @@ export class RasterImage {
     );
   }
 
+  /** Shows a bitmap made elsewhere (a worker's) now; `onShown` runs once the canvas shows it. */
+  showBitmap(bitmap: ImageBitmap, onShown?: () => void): void {
+    this.latest++;
+    this.present(bitmap, onShown);
+  }
+
   /** Shows nothing (and drops a bitmap still being made). */
   clear(): void {
     this.latest++;
     this.context?.transferFromImageBitmap(null);
+  }
+
+  private present(bitmap: ImageBitmap, onShown?: () => void): void {
+    const canvas = this.element;
+    // The canvas's own size is the raster's (in cells); CSS sizes and places it.
+    if (canvas.width !== bitmap.width) canvas.width = bitmap.width;
+    if (canvas.height !== bitmap.height) canvas.height = bitmap.height;
+    this.context?.transferFromImageBitmap(bitmap);
+    onShown?.();
   }
 }

@@ -8,7 +8,7 @@ import {
   threeRRRDexterityMap,
   type DexterityGrid,
 } from '../../src/core';
-import { colourise, computeMap, computeRows, mapGrid, type MapRequest } from '../../src/view/dexterity/mapJob';
+import { colourise, computeMap, computeRows, mapGrid, squareImage, type MapRequest } from '../../src/view/dexterity/mapJob';
 import { VIRIDIS_STOPS, VIRIDIS_TABLE } from '../../src/view/dexterity/viridis';
 import { THREE_RRR_DEFAULT } from '../../src/model/ThreeRRRModel';
 import { threeRRRCases } from '../core/conditionTestUtils';
@@ -66,6 +66,38 @@ describe('computeRows', () => {
     expect([...result.values]).toEqual([...core]);
     const inside = [...core].filter((v) => v >= 0);
     expect(result.gci).toBeCloseTo(inside.reduce((a, b) => a + b, 0) / inside.length, 6);
+  });
+});
+
+describe('squareImage', () => {
+  test('the image sits in the top left corner of a transparent square, its pixels unchanged', () => {
+    const columns = 3, rows = 2;
+    const rgba = Uint8ClampedArray.from({ length: 4 * columns * rows }, (_, i) => i + 1);
+    const { rgba: out, side } = squareImage(rgba, columns, rows);
+    expect(side).toBe(3);
+    expect(out.length).toBe(4 * side * side);
+    for (let j = 0; j < side; j++) {
+      for (let i = 0; i < side; i++) {
+        const pixel = Array.from(out.subarray(4 * (j * side + i), 4 * (j * side + i) + 4));
+        expect(pixel).toEqual(j < rows && i < columns ? Array.from(rgba.subarray(4 * (j * columns + i), 4 * (j * columns + i) + 4)) : [0, 0, 0, 0]);
+      }
+    }
+  });
+
+  test('every draft of a drag has one side: the grids of a request size are squared alike (a canvas that keeps its size lays out nothing)', () => {
+    // The longer side of mapGrid's grids is the size or one more; both give the same square.
+    const sides = new Set<number>();
+    for (let phi = -1; phi <= 1; phi += 0.05) {
+      for (const Qx of [1.6, 2, 2.4]) {
+        const grid = mapGrid({ kind: '3rrr-task', geometry: { ...threeRRR, Qx }, workingModes: [1, 1, 1], phi, size: 64 });
+        if (grid) sides.add(squareImage(new Uint8ClampedArray(4 * grid.columns * grid.rows), grid.columns, grid.rows).side);
+      }
+    }
+    for (const g of [fiveBar, { ...fiveBar, b: 1.7 }, { ...fiveBar, L2: 2 }]) {
+      const grid = mapGrid({ kind: 'five-bar-task', geometry: g, workingModes: [1, 1], size: 64 });
+      if (grid) sides.add(squareImage(new Uint8ClampedArray(4 * grid.columns * grid.rows), grid.columns, grid.rows).side);
+    }
+    expect([...sides]).toEqual([65]);
   });
 });
 

@@ -23,9 +23,10 @@ export type MapRequest =
 
 /**
  * A computed map: 1/κ per cell (OUTSIDE_WORKSPACE outside), its RGBA image (row 0 at the top, yMax, as a canvas
- * draws), the global conditioning index over the cells inside (task maps), and the compute time in ms.
+ * draws), the global conditioning index over the cells inside (task maps), and the compute time in ms. From the
+ * worker it also brings `bitmap`, the image already squared (squareImage) and decoded, so the page only shows it.
  */
-export type MapResult = { grid: DexterityGrid; values: Float32Array; rgba: Uint8ClampedArray; gci: number; ms: number };
+export type MapResult = { grid: DexterityGrid; values: Float32Array; rgba: Uint8ClampedArray; gci: number; ms: number; bitmap?: ImageBitmap };
 
 /** Opacity of the field over the grid: the grid lines still show through faintly. */
 const FIELD_ALPHA = 215;
@@ -94,4 +95,17 @@ export function computeMap(request: MapRequest): MapResult | null {
   const values = new Float32Array(grid.columns * grid.rows);
   computeRows(request, grid, values, 0, grid.rows);
   return finishMap(grid, values, performance.now() - start);
+}
+
+/**
+ * The map's image in the top left corner of a transparent square of odd side `max(columns, rows) | 1`. Why square:
+ * the map's shape follows the workspace's, but a canvas whose size changes lays out the whole page (its intrinsic
+ * size), which every draft of a geometry drag did. Why that side: the longer side is the request's (even) size or one
+ * more (mapGrid's rounding), and the odd one of the two serves both, so all drafts of a drag share one canvas size.
+ */
+export function squareImage(rgba: Uint8ClampedArray, columns: number, rows: number): { rgba: Uint8ClampedArray; side: number } {
+  const side = Math.max(columns, rows) | 1;
+  const out = new Uint8ClampedArray(4 * side * side);
+  for (let j = 0; j < rows; j++) out.set(rgba.subarray(4 * j * columns, 4 * (j + 1) * columns), 4 * j * side);
+  return { rgba: out, side };
 }

@@ -2,7 +2,7 @@
 import type { DexterityGrid } from '../../core';
 import type { CanvasPanel } from '../CanvasPanel';
 import { RasterImage } from '../rasterImage';
-import type { MapResult } from './mapJob';
+import { squareImage, type MapResult } from './mapJob';
 
 export class RasterLayer {
   private readonly image = new RasterImage('dex-raster');
@@ -23,13 +23,7 @@ export class RasterLayer {
   show(result: MapResult): void {
     const grid = result.grid;
     const { columns, rows } = grid;
-    // A square image, the grid in its top left corner and the rest transparent: the map's shape follows the
-    // workspace's, but a canvas whose size changes lays out the whole page (its intrinsic size), which every draft of
-    // a geometry drag did. The longer side is the request's (even) size or one more (mapGrid's rounding): the odd one
-    // of the two serves both, so all drafts of a drag share one canvas size.
-    const side = Math.max(columns, rows) | 1;
-    const rgba = columns === side && rows === side ? result.rgba : padded(result.rgba, columns, rows, side);
-    this.image.show(rgba, side, side, () => {
+    const sizeAndPlace = (side: number) => (): void => {
       const canvas = this.image.element;
       const px = `${String(side)}px`;
       if (canvas.style.width !== px) {
@@ -39,7 +33,14 @@ export class RasterLayer {
       if (canvas.dataset.columns !== String(columns)) canvas.dataset.columns = String(columns);
       this.grid = grid;
       this.place();
-    });
+    };
+    // The worker's bitmap is shown at once; the main-thread fallback squares and decodes its image here.
+    if (result.bitmap) {
+      this.image.showBitmap(result.bitmap, sizeAndPlace(result.bitmap.width));
+      return;
+    }
+    const square = squareImage(result.rgba, columns, rows);
+    this.image.show(square.rgba, square.side, square.side, sizeAndPlace(square.side));
   }
 
   /** No map (the workspace is empty): nothing drawn, rather than the last design's map. */
@@ -70,9 +71,3 @@ export class RasterLayer {
   }
 }
 
-/** `rgba` (columns × rows) copied into the top left corner of a transparent side × side image. */
-function padded(rgba: Uint8ClampedArray, columns: number, rows: number, side: number): Uint8ClampedArray {
-  const out = new Uint8ClampedArray(4 * side * side);
-  for (let j = 0; j < rows; j++) out.set(rgba.subarray(4 * j * columns, 4 * (j + 1) * columns), 4 * j * side);
-  return out;
-}
