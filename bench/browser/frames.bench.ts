@@ -65,6 +65,23 @@ const allScenarios: Scenario[] = [
 const only = process.env.BENCH_ONLY ? new RegExp(process.env.BENCH_ONLY) : null;
 const scenarios = allScenarios.filter((s) => s.kind === 'control' || !only || only.test(s.name));
 
+/**
+ * The paired ratio: each scenario's figure over the control page measured around it in the same round (every
+ * PAIR_EVERY scenarios), interpolated to its place, then the median over rounds. A column beside the issue's ratio
+ * (medians over rounds, one control per round): this machine's speed drifts within a round, and the neighbouring
+ * control drifts with it.
+ */
+const PAIR_EVERY = 5;
+
+/** The control page's figure at a scenario's place in the round, linear between the nearest measurements around it. */
+function yardstickAt(yardsticks: readonly { at: number; ms: number }[], at: number): number {
+  const before = [...yardsticks].reverse().find((y) => y.at <= at) ?? yardsticks[0];
+  const after = yardsticks.find((y) => y.at > at) ?? before;
+  if (!before || !after) return Number.NaN;
+  if (after.at === before.at) return before.ms;
+  return before.ms + ((after.ms - before.ms) * (at - before.at)) / (after.at - before.at);
+}
+
 const median = (xs: number[]): number => {
   const s = [...xs].sort((a, b) => a - b);
   const m = s.length >> 1;
@@ -180,21 +197,31 @@ test('whole-frame cost per move, as a ratio to the control page', async ({ page,
   const whole = new Map<string, number[]>(scenarios.map((s) => [s.name, []]));
   const script = new Map<string, number[]>(scenarios.map((s) => [s.name, []]));
   const cpu = new Map<string, number[]>(scenarios.map((s) => [s.name, []]));
+  const paired = new Map<string, number[]>(scenarios.map((s) => [s.name, []]));
+  const controlScenario = scenarios.find((s) => s.kind === 'control');
   for (let round = 0; round < ROUNDS; round++) {
-    for (const s of scenarios) {
+    // The control page again every PAIR_EVERY scenarios and at the round's end, for the paired ratio (not the median).
+    const yardsticks: { at: number; ms: number }[] = [];
+    const measured: { name: string; at: number; ms: number }[] = [];
+    for (const [at, s] of scenarios.entries()) {
+      if (controlScenario && s !== controlScenario && at % PAIR_EVERY === 0) yardsticks.push({ at, ms: (await measure(browser, page, controlScenario)).wholeMs });
       const m = await measure(browser, page, s);
       whole.get(s.name)?.push(m.wholeMs);
       script.get(s.name)?.push(m.scriptMs);
       cpu.get(s.name)?.push(m.cpuMs);
+      if (s === controlScenario) yardsticks.push({ at, ms: m.wholeMs });
+      else measured.push({ name: s.name, at, ms: m.wholeMs });
       if (process.env.BENCH_VERBOSE) console.log(`  ${s.name}: ${m.wholeMs.toFixed(2)} ms (cpu ${m.cpuMs.toFixed(2)}, script ${m.scriptMs.toFixed(2)})`);
     }
+    if (controlScenario) yardsticks.push({ at: scenarios.length, ms: (await measure(browser, page, controlScenario)).wholeMs });
+    for (const m of measured) paired.get(m.name)?.push(m.ms / yardstickAt(yardsticks, m.at));
     console.log(`round ${String(round + 1)} of ${String(ROUNDS)} done`);
   }
   const control = median(whole.get('control page') ?? []);
   const controlCpu = median(cpu.get('control page') ?? []);
   const lines = [
     `Whole frame: renderer main thread, top-level tasks per move (per tap), median of ${ROUNDS} interleaved rounds; CPU 4×, ${MOVES} moves / ${TAPS} taps`,
-    `${'scenario'.padEnd(22)} ${'ms/move'.padStart(8)} ${'× control'.padStart(10)} ${'target'.padStart(7)}    ${'cpu ×'.padStart(6)} ${'script ms'.padStart(9)}  rounds (ms)`,
+    `${'scenario'.padEnd(22)} ${'ms/move'.padStart(8)} ${'× control'.padStart(10)} ${'target'.padStart(7)}    ${'cpu ×'.padStart(6)} ${'paired ×'.padStart(8)} ${'script ms'.padStart(9)}  rounds (ms)`,
   ];
   let misses = 0;
   for (const s of scenarios) {
@@ -204,7 +231,7 @@ test('whole-frame cost per move, as a ratio to the control page', async ({ page,
     const ok = target === undefined || ratio <= target;
     if (!ok) misses++;
     lines.push(
-      `${s.name.padEnd(22)} ${w.toFixed(2).padStart(8)} ${ratio.toFixed(2).padStart(10)} ${(target ? `≤ ${target.toFixed(2)}` : '').padStart(7)} ${ok ? ' ok' : ' --'} ${(median(cpu.get(s.name) ?? []) / controlCpu).toFixed(2).padStart(6)} ${median(script.get(s.name) ?? []).toFixed(2).padStart(9)}  ${(whole.get(s.name) ?? []).map((v) => v.toFixed(1)).join(' ')}`,
+      `${s.name.padEnd(22)} ${w.toFixed(2).padStart(8)} ${ratio.toFixed(2).padStart(10)} ${(target ? `≤ ${target.toFixed(2)}` : '').padStart(7)} ${ok ? ' ok' : ' --'} ${(median(cpu.get(s.name) ?? []) / controlCpu).toFixed(2).padStart(6)} ${(s.kind === 'control' ? '' : median(paired.get(s.name) ?? []).toFixed(2)).padStart(8)} ${median(script.get(s.name) ?? []).toFixed(2).padStart(9)}  ${(whole.get(s.name) ?? []).map((v) => v.toFixed(1)).join(' ')}`,
     );
   }
   lines.push(misses === 0 ? 'every scenario meets its target' : `${misses} scenario(s) over target`);
