@@ -87,7 +87,6 @@ test.describe('build output @desktop-only', () => {
     expect(readFileSync(join(DIST, 'index.html'), 'utf8')).not.toMatch(/<script[^>]+src=|<link[^>]+stylesheet/);
   });
 
-
   test('sw.js precaches every built file (lazy chunks, index.html, manifest, icons) and nothing else', () => {
     const list = precacheList();
     const all = readdirSync(DIST, { recursive: true, withFileTypes: true })

@@ -55,6 +55,11 @@ function stateChanged(): void {
   if (lab) sheet.refresh(lab);
   if (history && lab && history.changed(lab.dragging) === 'discrete') pushEntry = true;
   if (history) shell.setUndoable(history.canUndo, history.canRedo);
+  publishSoon();
+}
+
+/** The URL (and a parent page) hear of the state 200 ms after the first change of a burst. */
+function publishSoon(): void {
   if (stateTimer === undefined) stateTimer = window.setTimeout(publishState, 200);
 }
 
@@ -66,7 +71,7 @@ function stateCorrected(): void {
     return;
   }
   history?.corrected();
-  if (stateTimer === undefined) stateTimer = window.setTimeout(publishState, 200);
+  publishSoon();
 }
 
 let publishedQuery = '';
@@ -76,7 +81,7 @@ const embeddedInFrame = window.parent !== window;
 function publishState(): void {
   stateTimer = undefined;
   if (shell.active?.dragging && !embeddedInFrame) {
-    stateTimer = window.setTimeout(publishState, 200);
+    publishSoon();
     return;
   }
   const query = `?${currentQuery()}`;
@@ -86,7 +91,7 @@ function publishState(): void {
   }
   if (shell.active?.dragging) {
     // Look again shortly: the URL is written once the finger lifts.
-    stateTimer = window.setTimeout(publishState, 200);
+    publishSoon();
     return;
   }
   try {

@@ -41,7 +41,7 @@ export type PanelOptions = {
   resetLabel?: string;
 };
 
-/** A drawn point that takes no input, as counted by handlesIn: 64 of them weigh less than one handle that does. */
+/** A drawn point that takes no input, as weighed by handleWeightIn: 64 of them weigh less than one handle that does. */
 const INACTIVE_WEIGHT = 1 / 64;
 
 /** Every panel, so a layout change elsewhere on the page (a notice above the panels) can drop their cached rects. */
@@ -163,7 +163,7 @@ export class CanvasPanel {
    * its centre inside, and INACTIVE_WEIGHT for every other drawn handle point (the gripper in forward mode, which the
    * student watches), so those only choose between places that hide as many handles that take input.
    */
-  handlesIn(xMin: number, xMax: number, yMin: number, yMax: number): number {
+  handleWeightIn(xMin: number, xMax: number, yMin: number, yMax: number): number {
     let n = 0;
     for (const h of this.handles) {
       const c = h.centre();
@@ -263,9 +263,8 @@ export class CanvasPanel {
     }
     this.width = w;
     this.height = h;
-    // In px, not 100 %: a percentage-sized SVG root is laid out again (its texts too) whenever the page is, which a
-    // readout change does on every drag frame (issue 9).
-    // Both SVG roots: the grid's and the curves' and moving parts'.
+    // Both SVG roots (the grid's, and the curves' and moving parts') in px, not 100 %: a percentage-sized SVG root is
+    // laid out again (its texts too) whenever the page is, which a readout change did on every drag frame (issue 9).
     for (const svg of [this.gridSvg, this.vector]) {
       svg.style.width = `${String(w)}px`;
       svg.style.height = `${String(h)}px`;

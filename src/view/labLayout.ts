@@ -183,7 +183,7 @@ function placeNotice(notice: HTMLElement, panel: CanvasPanel): void {
     const x0 = place.narrow && place.end ? fullRight - narrowWidth : NOTICE_MARGIN;
     const x1 = place.narrow && !place.end ? NOTICE_MARGIN + narrowWidth : fullRight;
     const y0 = place.top ?? panel.height - NOTICE_MARGIN - height;
-    const covered = panel.handlesIn(x0 - HANDLE_ROOM, x1 + HANDLE_ROOM, y0 - HANDLE_ROOM, y0 + height + HANDLE_ROOM);
+    const covered = panel.handleWeightIn(x0 - HANDLE_ROOM, x1 + HANDLE_ROOM, y0 - HANDLE_ROOM, y0 + height + HANDLE_ROOM);
     if (covered < fewest) {
       fewest = covered;
       best = place;

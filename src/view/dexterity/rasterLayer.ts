@@ -1,4 +1,4 @@
-// The dexterity map's raster under a panel's robot: one small canvas the size of the map's grid (see RasterImage), placed and scaled by a CSS transform, so pan and zoom move it without redrawing and it changes only when a new map arrives (issue 9's frame cost).
+// The dexterity map's raster under a panel's robot: one small square canvas holding the map's grid in its corner (see RasterImage, squareImage), placed and scaled by a CSS transform, so pan and zoom move it without redrawing and it changes only when a new map arrives (issue 9's frame cost).
 import type { DexterityGrid } from '../../core';
 import type { CanvasPanel } from '../CanvasPanel';
 import { RasterImage } from '../rasterImage';
@@ -70,4 +70,3 @@ export class RasterLayer {
     this.image.element.style.transform = transform;
   }
 }
-

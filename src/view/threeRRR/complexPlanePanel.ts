@@ -74,7 +74,6 @@ function shownRoots(roots: readonly TrackedRoot[], scale: number): ShownRoot[] {
 /** Marks drawn over the roots; `disc(slot)` is where that root's disc is drawn (view px, fanned out or not), null if none. */
 export type RootOverlay = (ctx: Sketch, t: ViewTransform, disc: (slot: number) => Vec2 | null) => void;
 
-/** The root discs with their numbers and the chosen root's square, as the root handles show them on the page. */
 /** While a drag runs, a root's spoken name is rebuilt at most this often (every change of its name costs accessibility work). */
 const LABEL_INTERVAL_MS = 300;
 
