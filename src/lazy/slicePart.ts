@@ -1,11 +1,9 @@
-// Lazy part: the 3RRR joint-space slice at the current θ3 (issue 11 §2–3) — computed in a worker (this same file run as a classic worker) or, where none can run, by the core's resumable slice task in ≤ 4 ms slices between frames, drawn as a count raster plus retained curves and cusps — and the "Go around the cusp" animation.
+// Lazy part: the 3RRR joint-space slice at the current θ3 (issue 11 §2–3) — computed in a worker (this same file run as a classic worker) or, where none can run, by the core's resumable slice task in ≤ 4 ms slices between frames, drawn as a count raster plus retained curves and cusps — and the "Go around the cusp" control (planned in cuspPlan.ts, run by cuspRun.ts, told by cuspMessage.ts; issue 20 §1).
 //
 // A lazy part has its own copy of every module it imports, so everything page-wide (the panel, the frame scheduler,
 // the words) comes in through SliceViewDeps.
-import { threeRRRCuspLoop, threeRRRNearestCusp, type ThreeRRRCuspLoop } from '../core/threeRRRCuspLoop';
 import { threeRRRCuspsUnchecked, type ThreeRRRCusp } from '../core/threeRRRCusps';
 import { FORWARD_FIELDS, FORWARD_STRIDE, threeRRRForwardInto } from '../core/threeRRRForward';
-import { threeRRRJacobians } from '../core/threeRRRJacobian';
 import { threeRRRJointSingularCurves } from '../core/threeRRRJointSingular';
 import { threeRRRJointSliceTask } from '../core/threeRRRJointSliceTask';
 import { stepBudget } from '../core/stepBudget';
@@ -13,7 +11,7 @@ import { RasterImage } from '../view/rasterImage';
 import { realCountGrid, realCountGridAngle } from '../core/threeRRRRealCount';
 import type { ThreeRRRGeometry } from '../core/threeRRR';
 import { wrapAngle } from '../core/vec';
-import { fill, type Catalogue } from '../i18n/en';
+import type { Catalogue } from '../i18n/en';
 import { sliceWords, type SliceWords } from '../i18n/sliceWords';
 import type { ThreeRRRModel } from '../model/ThreeRRRModel';
 import type { CanvasPanel, DrawLayer } from '../view/CanvasPanel';
@@ -24,6 +22,9 @@ import type { LegendItem } from '../view/Legend';
 import { NO_DASH, palette } from '../view/palette';
 import type { Sketch } from '../view/vectorSketch';
 import type { ViewTransform } from '../view/ViewTransform';
+import { cuspRefusalMessage, cuspRunMessage, type CuspSpeech, type ExchangedRoots } from './cuspMessage';
+import { planCuspRun, type Angles, type CuspPlan } from './cuspPlan';
+import { runCuspPlan, type CuspRunResult } from './cuspRun';
 
 const PI = Math.PI;
 /** The fine grid of the count raster, and the coarse one shown first. */
@@ -168,22 +169,98 @@ export type SliceView = {
   placeRaster: (t: ViewTransform) => void;
   /** After a model change: recomputes the slice when the design or θ3 changed. */
   update: () => void;
-  /** Runs the cusp loop; resolves with what happened, or null when there is no cusp with a loop. */
-  goAroundCusp: (onStep: () => void) => Promise<CuspRun | null>;
+  /** Draws the cusp loop planned, running or run (null: none), until the design or θ3 changes. */
+  setLoopMark: (mark: LoopMark | null) => void;
   /** The state for tests: "coarse", "ready", and the slice's counts of curves and cusps. */
   readonly status: string;
   readonly cusps: readonly ThreeRRRCusp[];
 };
 
-export type CuspRun = {
-  loop: ThreeRRRCuspLoop;
-  startSlot: number;
-  endSlot: number;
-  startPhi: number;
-  endPhi: number;
-  allReal: boolean;
-  minType2: number;
+/** The cusp loop as the slice draws it: the circle in the sense it is (or would be) gone round, the move to its start, where that move fails. */
+export type LoopMark = {
+  /** The loop's vertices in the sense it is gone round, first = last = its start. */
+  loop: readonly Angles[];
+  /** The straight move from the press to the loop's start, or null when there is none. */
+  approach: readonly Angles[] | null;
+  /** Where the shown solution fails on that move (null: it does not). */
+  failAt: Angles | null;
+  /** The start's label. */
+  label: string;
 };
+
+/** The colour of the cusp loop's marks, on the slice and on the complex plane. */
+const SWAP_COLOUR = '#b4009e';
+
+/** Angles in (−π, π], and a polyline broken where it wraps, so no line crosses the whole square. */
+function polyline(ctx: Sketch, t: ViewTransform, points: readonly Angles[]): void {
+  let last: Angles | null = null;
+  for (const p of points) {
+    const a: Angles = [wrapAngle(p[0]), wrapAngle(p[1])];
+    const v = t.toView({ x: a[0], y: a[1] });
+    if (!last || Math.abs(a[0] - last[0]) > PI || Math.abs(a[1] - last[1]) > PI) ctx.moveTo(v.x, v.y);
+    else ctx.lineTo(v.x, v.y);
+    last = a;
+  }
+}
+
+/** An arrowhead at view point (x, y) pointing along (dx, dy). */
+function arrowhead(ctx: Sketch, x: number, y: number, dx: number, dy: number, size: number): void {
+  const n = Math.hypot(dx, dy) || 1;
+  const ux = dx / n, uy = dy / n;
+  ctx.beginPath();
+  ctx.moveTo(x + size * ux, y + size * uy);
+  ctx.lineTo(x - size * ux - 0.6 * size * uy, y - size * uy + 0.6 * size * ux);
+  ctx.lineTo(x - size * ux + 0.6 * size * uy, y - size * uy - 0.6 * size * ux);
+  ctx.closePath();
+  ctx.fill();
+}
+
+/** The loop on the slice: its circle with two arrows in its sense, a ring at its start (around the yellow point there), the move to it dashed, a cross where that move fails. */
+function drawLoopMark(ctx: Sketch, t: ViewTransform, mark: LoopMark): void {
+  ctx.save();
+  ctx.strokeStyle = SWAP_COLOUR;
+  ctx.fillStyle = SWAP_COLOUR;
+  ctx.lineWidth = 2;
+  if (mark.approach) {
+    ctx.setLineDash([5, 4]);
+    ctx.beginPath();
+    polyline(ctx, t, mark.approach);
+    ctx.stroke();
+  }
+  ctx.setLineDash(NO_DASH);
+  ctx.beginPath();
+  polyline(ctx, t, mark.loop);
+  ctx.stroke();
+  const n = mark.loop.length - 1;
+  for (const f of [0.3, 0.8]) {
+    const k = Math.min(n - 1, Math.round(f * n));
+    const a = mark.loop[k] as Angles, b = mark.loop[k + 1] as Angles;
+    // No arrow on a step that wraps round the square.
+    if (Math.abs(b[0] - a[0]) > PI || Math.abs(b[1] - a[1]) > PI) continue;
+    const va = t.toView({ x: a[0], y: a[1] }), vb = t.toView({ x: b[0], y: b[1] });
+    arrowhead(ctx, (va.x + vb.x) / 2, (va.y + vb.y) / 2, vb.x - va.x, vb.y - va.y, 7);
+  }
+  const start = mark.loop[0] as Angles;
+  const s = t.toView({ x: start[0], y: start[1] });
+  ctx.beginPath();
+  ctx.arc(s.x, s.y, 12, 0, 2 * PI);
+  ctx.stroke();
+  ctx.font = '700 12px system-ui, sans-serif';
+  ctx.textAlign = 'left';
+  ctx.textBaseline = 'bottom';
+  ctx.fillText(mark.label, s.x + 10, s.y - 10);
+  if (mark.failAt) {
+    const f = t.toView({ x: wrapAngle(mark.failAt[0]), y: wrapAngle(mark.failAt[1]) });
+    ctx.lineWidth = 3;
+    ctx.beginPath();
+    ctx.moveTo(f.x - 6, f.y - 6);
+    ctx.lineTo(f.x + 6, f.y + 6);
+    ctx.moveTo(f.x + 6, f.y - 6);
+    ctx.lineTo(f.x - 6, f.y + 6);
+    ctx.stroke();
+  }
+  ctx.restore();
+}
 
 export function createSliceView(deps: SliceViewDeps): SliceView {
   const { model } = deps;
@@ -200,6 +277,7 @@ export function createSliceView(deps: SliceViewDeps): SliceView {
   let key: { g: ThreeRRRGeometry; theta3: number } | null = null;
   let nextId = 0;
   let lastTransform: ViewTransform | null = null;
+  let loopMark: LoopMark | null = null;
 
   const paint = (s: SliceCounts): void => {
     shown = s;
@@ -329,44 +407,12 @@ export function createSliceView(deps: SliceViewDeps): SliceView {
     const theta3 = model.posture.theta[2];
     if (key && key.g === g && key.theta3 === theta3) return;
     key = { g, theta3 };
+    // Another slice: the loop drawn belongs to the old one.
+    loopMark = null;
     const id = ++nextId;
     status = status === 'ready' ? 'stale' : status;
     if (worker) ask();
     else sliced(id, g, theta3);
-  };
-
-  const goAroundCusp = (onStep: () => void): Promise<CuspRun | null> => {
-    const g = model.state.geometry;
-    const [t1, t2, theta3] = model.posture.theta;
-    const cusp = threeRRRNearestCusp(g, theta3, t1, t2);
-    const loop = cusp ? threeRRRCuspLoop(g, theta3, cusp) : null;
-    if (!loop) return Promise.resolve(null);
-    const start = loop.points[0] as [number, number];
-    const root = model.chosenRoot;
-    // Not already at the loop's start on its outer solution: go there first (a fresh solve, nearest that solution).
-    const atStart = Math.hypot(wrapAngle(start[0] - t1), wrapAngle(start[1] - t2)) < 1e-9 && root?.real === true && Math.abs(root.phi.re - loop.startPhi) < 1e-6;
-    if (!atStart) model.apply({ theta: [start[0], start[1], theta3], rootPhi: { re: loop.startPhi, im: 0 } });
-    const startSlot = model.chosenSlot;
-    const startPhi = model.chosenRoot?.phi.re ?? NaN;
-    let allReal = true;
-    let minType2 = Infinity;
-    let k = 0;
-    // About 2.5 s whatever the loop's length: two or three vertices (≤ 0.5° each) a frame.
-    const perFrame = Math.max(1, Math.round(loop.points.length / 150));
-    return new Promise((resolve) => {
-      const frame = (): void => {
-        k = Math.min(loop.points.length - 1, k + perFrame);
-        const [a, b] = loop.points[k] as [number, number];
-        model.setTheta([a, b, theta3]);
-        const p = model.posture;
-        if (model.chosenRoot?.real !== true || !p.pose) allReal = false;
-        else minType2 = Math.min(minType2, Math.abs(threeRRRJacobians(g, p.theta, p.pose).type2));
-        onStep();
-        if (k < loop.points.length - 1) requestAnimationFrame(frame);
-        else resolve({ loop, startSlot, endSlot: model.chosenSlot, startPhi, endPhi: model.chosenRoot?.phi.re ?? NaN, allReal, minType2 });
-      };
-      requestAnimationFrame(frame);
-    });
   };
 
   return {
@@ -411,6 +457,7 @@ export function createSliceView(deps: SliceViewDeps): SliceView {
         ctx.fill();
         ctx.stroke();
       }
+      if (loopMark) drawLoopMark(ctx, t, loopMark);
     },
     drawDynamic: (ctx, t) => {
       const [t1, t2] = model.posture.theta;
@@ -418,7 +465,10 @@ export function createSliceView(deps: SliceViewDeps): SliceView {
     },
     placeRaster,
     update,
-    goAroundCusp,
+    setLoopMark: (mark) => {
+      loopMark = mark;
+      deps.invalidateCurves();
+    },
     get status() {
       return status;
     },
@@ -440,7 +490,8 @@ export type SlicePanelDeps = {
   requestFrame: (task: () => void) => void;
   onDrag: (active: boolean) => void;
   onShowComplex: () => void;
-  onCuspRun: (run: CuspRun | null, message: string) => void;
+  /** The notice the cusp loop leaves (null: none), said while `holds()` (the state is still the one it speaks of). */
+  onCuspRun: (notice: CuspNotice | null) => void;
   /** Draws over the complex plane's roots (null: nothing). */
   setComplexOverlay: (layer: RootOverlay | null) => void;
   /** withComplex() changed (the window was resized): the page places p2's views again. */
@@ -448,6 +499,8 @@ export type SlicePanelDeps = {
   /** Drawn over the slice's moving layer: issue 13's forward path, projected on (θ1, θ2). */
   pathLayer?: DrawLayer;
 };
+
+export type CuspNotice = { text: string; holds: () => boolean };
 
 /** `withComplex`: the screen has room for the complex plane above the slice (a desktop's side column). */
 export type SliceParts = { element: HTMLElement; update: () => void; withComplex: () => boolean };
@@ -457,7 +510,6 @@ const BOTH_VIEWS = '(min-width: 900px) and (min-height: 700px)';
 
 const DEG = PI / 180;
 const clampAngle = (a: number): number => Math.max(-PI, Math.min(PI, a));
-const formatDegrees = (r: number): string => (r / DEG).toFixed(1).replace('-', '−');
 
 function button(label: string, className: string, onClick: () => void): HTMLButtonElement {
   const b = document.createElement('button');
@@ -471,7 +523,7 @@ function button(label: string, className: string, onClick: () => void): HTMLButt
 const SVG = 'http://www.w3.org/2000/svg';
 
 /** A 28×14 legend sample drawn as the panel draws it: the four shades, a curve, a cusp. */
-function legendSample(kind: 'regions' | 'curve' | 'cusp'): SVGElement {
+function legendSample(kind: 'regions' | 'curve' | 'cusp' | 'loop'): SVGElement {
   const el = (name: string, attrs: Record<string, string>): SVGElement => {
     const e = document.createElementNS(SVG, name);
     for (const [k, v] of Object.entries(attrs)) e.setAttribute(k, v);
@@ -484,6 +536,13 @@ function legendSample(kind: 'regions' | 'curve' | 'cusp'): SVGElement {
       box.append(el('rect', { x: String(i * 7), y: '1', width: '7', height: '12', fill: `rgb(${String(r)},${String(g)},${String(b)})`, stroke: '#767f92', 'stroke-width': '0.5' }));
     });
   } else if (kind === 'curve') box.append(el('line', { x1: '2', y1: '7', x2: '26', y2: '7', stroke: palette.singular, 'stroke-width': '2' }));
+  else if (kind === 'loop') {
+    box.append(
+      el('path', { d: 'M6 9 L3 7 L3 11 Z', fill: SWAP_COLOUR }),
+      el('circle', { cx: '14', cy: '7', r: '5', fill: 'none', stroke: SWAP_COLOUR, 'stroke-width': '1.6' }),
+      el('line', { x1: '19', y1: '7', x2: '27', y2: '7', stroke: SWAP_COLOUR, 'stroke-width': '1.6', 'stroke-dasharray': '2 1.5' }),
+    );
+  }
   else box.append(el('path', { d: 'M14 1 L20 7 L14 13 L8 7 Z', fill: '#000000', stroke: '#ffffff', 'stroke-width': '1.2' }));
   return box;
 }
@@ -497,17 +556,11 @@ const SLICE_CSS =
   // A desktop shows the complex plane above the slice (slicePanel.ts): a shorter strip, so the readout stays in view.
   '@media (min-width:900px) and (min-height:700px){.panel-complex.p2-with-slice{flex:0 0 auto;min-height:0;height:max(150px,24svh)}}';
 
-/** The notice after the loop: what changed, and that the curves crossed belong to other solutions. */
-export function cuspRunMessage(words: SliceWords, run: CuspRun): string {
-  // The tracked root keeps its number (its slot follows it); what changed is which assembly it is: φ at the same θ.
-  if (!run.allReal || run.minType2 < 1e-3 || !(Math.abs(wrapAngle(run.endPhi - run.startPhi)) > 1e-3)) return words.cuspLoopFailed;
-  return fill(words.cuspLoopDone, { root: String(run.endSlot + 1), phiFrom: formatDegrees(run.startPhi), phiTo: formatDegrees(run.endPhi) });
-}
-
-/** The cusp loop's marks on the complex plane: where the tracked root started (once known) and, at the end, the angles the loop ended at. */
-type SwapMarks = { startPhi: number | null; endTheta: number[] | null };
-
-const SWAP_COLOUR = '#b4009e';
+/**
+ * The cusp loop's marks on the complex plane: where the tracked root started (once the loop's start is reached) and,
+ * once the loop is over, whether the state is still its end (the marks are drawn only while it is).
+ */
+type SwapMarks = { startPhi: number | null; ended: (() => boolean) | null };
 
 /**
  * The before/after of the cusp loop over the complex plane's roots. While the loop runs, a dashed square where the
@@ -518,9 +571,9 @@ const SWAP_COLOUR = '#b4009e';
 function swapMarksLayer(model: ThreeRRRModel, words: SliceWords, marks: SwapMarks): RootOverlay {
   return (ctx, t, disc) => {
     const start = marks.startPhi;
-    const end = marks.endTheta;
+    const end = marks.ended;
     if (start === null || !Number.isFinite(start)) return;
-    if (end && !end.every((v, i) => v === model.state.theta[i])) return;
+    if (end && !end()) return;
     const chosen = model.chosenRoot;
     // The real root now where the tracked one started (the same angles have the same solutions).
     let here: number | null = null;
@@ -657,47 +710,16 @@ export function createSlicePanel(deps: SlicePanelDeps): SliceParts {
   });
   holder.handle = handle;
   const go = button(words.goAroundCusp, 'p2-switch cusp-go', () => {
-    if (go.disabled) return;
-    go.disabled = true;
-    const el = panel.element;
-    el.dataset.cuspRun = 'running';
-    const marks: SwapMarks = { startPhi: null, endTheta: null };
-    deps.setComplexOverlay(swapMarksLayer(model, words, marks));
-    const running = view.goAroundCusp(() => {
-      handle.refresh();
-    });
-    // goAroundCusp has put the robot at the loop's start on its outer solution: the "before".
-    marks.startPhi = model.chosenRoot?.phi.re ?? null;
-    void running.then((run) => {
-      go.disabled = false;
-      if (!run) {
-        el.dataset.cuspRun = 'none';
-        deps.setComplexOverlay(null);
-        deps.onCuspRun(null, words.noCuspLoop);
-        return;
-      }
-      marks.startPhi = run.startPhi;
-      marks.endTheta = [...model.state.theta];
-      Object.assign(el.dataset, {
-        cuspRun: 'done',
-        cuspStartRoot: String(run.startSlot + 1),
-        cuspEndRoot: String(run.endSlot + 1),
-        cuspStartPhi: String(run.startPhi),
-        cuspEndPhi: String(run.endPhi),
-        cuspAllReal: String(run.allReal),
-        cuspMinType2: String(run.minType2),
-      });
-      deps.onCuspRun(run, cuspRunMessage(words, run));
-      // On a phone the loop ends on the complex plane, where the marks show the tracked root is another solution.
-      if (!withComplex()) deps.onShowComplex();
-    });
+    cusp.press();
   });
+  const cusp = cuspControl({ model, words, language: deps.language, element: panel.element, go, view, handle, deps, withComplex });
   panel.element.append(button(deps.text.showComplexPlane, 'p2-switch', deps.onShowComplex), go);
   deps.addLegend(panel, [
     { kind: 'input', label: words.legendRegions, sample: () => legendSample('regions') },
     { kind: 'input', label: words.legendSliceCurve, sample: () => legendSample('curve') },
     { kind: 'input', label: words.legendCusp, sample: () => legendSample('cusp') },
     { kind: 'input', label: words.legendPoint },
+    { kind: 'input', label: words.legendLoop, sample: () => legendSample('loop') },
   ]);
   view.update();
   return {
@@ -709,4 +731,168 @@ export function createSlicePanel(deps: SlicePanelDeps): SliceParts {
     },
     withComplex,
   };
+}
+
+/** Keys that alone are not input (Ctrl of Ctrl+Z is, with its Z). */
+const MODIFIER_KEYS = new Set(['Shift', 'Control', 'Alt', 'Meta', 'AltGraph', 'CapsLock']);
+
+/** data-* of the slice that a press of "Go around the cusp" writes afresh (the meaning of each: see cuspControl). */
+const CUSP_DATA = [
+  'cuspRun', 'cuspRefused', 'cuspDirection', 'cuspOutcome', 'cuspPressRoot', 'cuspPressPhi', 'cuspStartRoot', 'cuspEndRoot', 'cuspStartPhi',
+  'cuspEndPhi', 'cuspAllReal', 'cuspMinType2', 'cuspMinInverseKappa', 'cuspSignKept', 'cuspApproach',
+] as const;
+
+type CuspControlDeps = {
+  model: ThreeRRRModel;
+  words: SliceWords;
+  language: 'en' | 'es';
+  element: HTMLElement;
+  go: HTMLButtonElement;
+  view: SliceView;
+  handle: Handle;
+  deps: SlicePanelDeps;
+  withComplex: () => boolean;
+};
+
+/**
+ * "Go around the cusp" (issue 20 §1): a press plans the loop for the solution on screen (cuspPlan.ts) and either says
+ * why it cannot be made, changing nothing, or runs it (cuspRun.ts) as one gesture — the lab is "dragging" all along, so
+ * the whole run is one undo step — with the button as its Stop. Any other input (a press anywhere, a key, a change of
+ * the model not made by the run) stops it where it is. The slice's data-* say what happened: data-cusp-run is
+ * `running`, `done` (the loop was completed), `stopped`, `refused` (data-cusp-refused: `complex`, `unreachable`,
+ * `middle`) or `none` (no cusp with a loop); data-cusp-outcome `other`, `itself` or `failed` (what the measured run did);
+ * data-cusp-press-root / -press-phi, -start-root / -start-phi (at the loop's start), -end-root / -end-phi (φ in radians),
+ * -all-real, -min-type2, -min-inverse-kappa, -sign-kept, -direction (`ccw`, `cw`), -approach (vertices of the move).
+ */
+function cuspControl(c: CuspControlDeps): { press: () => void } {
+  const { model, words, element: el, go, view, deps } = c;
+  const say: CuspSpeech = { words, locale: c.language };
+  let running: { stop: () => void } | null = null;
+  /** A test of whether the lab is still exactly as it is now: cranks, shown root and its φ (what a notice speaks of). */
+  const stillAsNow = (): (() => boolean) => {
+    const theta = [...model.state.theta];
+    const slot = model.chosenSlot;
+    const re = model.chosenRoot?.phi.re, im = model.chosenRoot?.phi.im;
+    return () => model.chosenSlot === slot && model.chosenRoot?.phi.re === re && model.chosenRoot?.phi.im === im && model.state.theta.every((v, i) => v === theta[i]);
+  };
+  /** The real roots now nearest the two solutions the loop exchanges, by number. */
+  const exchangedRoots = (plan: Extract<CuspPlan, { kind: 'run' }>): ExchangedRoots => {
+    const near = (phi: number): number => {
+      let best = -1, gap = 1e-3;
+      for (const r of model.roots) {
+        const d = Math.abs(wrapAngle(r.phi.re - phi));
+        if (r.real && d < gap) {
+          gap = d;
+          best = r.slot;
+        }
+      }
+      return best;
+    };
+    return { a: near(plan.loop.startPhi), phiA: plan.loop.startPhi, b: near(plan.loop.endPhi), phiB: plan.loop.endPhi };
+  };
+  const press = (): void => {
+    if (running) {
+      running.stop();
+      return;
+    }
+    if (model.state.mode !== 'fk') return;
+    for (const k of CUSP_DATA) el.removeAttribute(`data-${k.replace(/[A-Z]/g, (u) => `-${u.toLowerCase()}`)}`);
+    const root = model.chosenRoot;
+    const pressSlot = model.chosenSlot;
+    const pressPhi = root?.phi.re ?? Number.NaN;
+    const plan = planCuspRun(model.state.geometry, model.state.theta, pressPhi, root?.real === true);
+    el.dataset.cuspPressRoot = String(pressSlot + 1);
+    el.dataset.cuspPressPhi = String(pressPhi);
+    deps.setComplexOverlay(null);
+    if (plan.kind === 'none') {
+      el.dataset.cuspRun = 'none';
+      c.view.setLoopMark(null);
+      deps.onCuspRun({ text: words.noCuspLoop, holds: stillAsNow() });
+      return;
+    }
+    const label = words.loopStart;
+    if (plan.kind !== 'run') {
+      // Planned, not run: the loop and the way to it are drawn, nothing moves, the notice says why.
+      el.dataset.cuspRun = 'refused';
+      el.dataset.cuspRefused = plan.kind;
+      const approach = plan.kind === 'complex' ? null : plan.approach.length > 1 ? plan.approach : null;
+      view.setLoopMark({ loop: plan.loop.points, approach, failAt: plan.kind === 'unreachable' ? plan.failAt : null, label });
+      deps.onCuspRun({ text: cuspRefusalMessage(say, plan, pressSlot, pressPhi), holds: stillAsNow() });
+      return;
+    }
+    view.setLoopMark({ loop: plan.path.slice(plan.loopFrom), approach: plan.loopFrom > 0 ? plan.path.slice(0, plan.loopFrom + 1) : null, failAt: null, label });
+    const marks: SwapMarks = { startPhi: null, ended: null };
+    deps.setComplexOverlay(swapMarksLayer(model, words, marks));
+    deps.onCuspRun(null);
+    Object.assign(el.dataset, { cuspRun: 'running', cuspDirection: plan.direction === 1 ? 'ccw' : 'cw', cuspApproach: String(plan.loopFrom) });
+    go.textContent = words.stopLoop;
+    let driving = false;
+    const stop = (): void => {
+      running?.stop();
+    };
+    const onInput = (e: Event): void => {
+      // The button's own press is its click (Stop); a modifier alone is not input yet.
+      if (e.target instanceof Node && go.contains(e.target)) return;
+      if (e instanceof KeyboardEvent && MODIFIER_KEYS.has(e.key)) return;
+      stop();
+    };
+    const unsubscribe = model.changed.subscribe(() => {
+      if (!driving) stop();
+    });
+    window.addEventListener('pointerdown', onInput, true);
+    window.addEventListener('keydown', onInput, true);
+    // One gesture from here to the end: nothing is recorded for undo until it is over.
+    deps.onDrag(true);
+    const end = (run: CuspRunResult): void => {
+      running = null;
+      unsubscribe();
+      window.removeEventListener('pointerdown', onInput, true);
+      window.removeEventListener('keydown', onInput, true);
+      go.textContent = words.goAroundCusp;
+      const turned = Math.abs(wrapAngle(run.endPhi - run.startPhi));
+      const honest = run.allReal && run.signKept && run.minType2 >= 1e-3 && run.endSlot === run.startSlot;
+      const outcome = run.outcome === 'stopped' ? 'stopped' : !honest ? 'failed' : turned > 1e-3 ? 'other' : 'itself';
+      Object.assign(el.dataset, {
+        cuspRun: run.outcome,
+        cuspOutcome: outcome,
+        cuspStartRoot: run.startSlot >= 0 ? String(run.startSlot + 1) : '',
+        cuspEndRoot: String(run.endSlot + 1),
+        cuspStartPhi: String(run.startPhi),
+        cuspEndPhi: String(run.endPhi),
+        cuspAllReal: String(run.allReal),
+        cuspMinType2: String(run.minType2),
+        cuspMinInverseKappa: String(run.minInverseKappa),
+        cuspSignKept: String(run.signKept),
+      });
+      const holds = stillAsNow();
+      // The before/after marks only where the loop made another solution of the tracked one.
+      if (outcome === 'other') marks.ended = holds;
+      else deps.setComplexOverlay(null);
+      deps.onCuspRun({ text: cuspRunMessage(say, plan, run, exchangedRoots(plan)), holds });
+      // On a phone the loop ends on the complex plane, where the marks show the tracked root is another solution
+      // (switched before the gesture ends, so the switch is part of the loop's one undo step).
+      if (run.outcome === 'done' && !c.withComplex()) deps.onShowComplex();
+      deps.onDrag(false);
+    };
+    running = runCuspPlan(plan, {
+      model,
+      frame: (task) => requestAnimationFrame(task),
+      move: (theta) => {
+        driving = true;
+        try {
+          model.setTheta(theta);
+        } finally {
+          driving = false;
+        }
+      },
+      onStep: () => {
+        c.handle.refresh();
+      },
+      onLoopStart: () => {
+        marks.startPhi = model.chosenRoot?.phi.re ?? null;
+      },
+      onEnd: end,
+    });
+  };
+  return { press };
 }

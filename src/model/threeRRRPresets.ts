@@ -34,7 +34,7 @@ export const THREE_RRR_PRESETS: readonly Preset<ThreeRRRInputs>[] = [
   {
     // The six-real design at θ3 = 130.67°: its slice has a cusp at (θ1, θ2) ≈ (7.47°, −153.82°). The cranks start inside
     // the cusp's horn, 8° from it along the horn's axis, on the outer solution φ ≈ −61.4° that "Go around the cusp"
-    // (threeRRRCuspLoop) brings back as the other outer one, φ ≈ −22.6°, without a singularity (issue 11 §3).
+    // (threeRRRCuspLoop) brings back as the other outer one, φ ≈ −22.55°, without a singularity (issue 11 §3).
     id: 'cusp',
     state: closedAt(SIX_REAL_DESIGN, [13.508967079386178, -159.06711765358088, 130.67], -61.40170544329945),
   },

@@ -22,6 +22,7 @@ import { labLayout, showNotice } from '../labLayout';
 import { complexPlanePanel } from './complexPlanePanel';
 import { threeRRRRobotPanel } from './robotPanel';
 import { threeRRRSliceSwitch, type SliceSwitch } from './slicePanel';
+import type { CuspNotice } from '../../lazy/slicePart';
 
 /** What the page gives a lab; the embedding options are optional so the lab also works on a bare page. */
 const signText = (s: Sign): string => (s === 1 ? '+' : '−');
@@ -36,7 +37,7 @@ export class ThreeRRRLab implements LabController {
   private readonly taskCurves;
   private readonly slice: SliceSwitch;
   /** What the last cusp loop did, said while the cranks stay where it ended. */
-  private cuspNotice: { text: string; theta: readonly number[] } | null = null;
+  private cuspNotice: CuspNotice | null = null;
   private readonly complex;
   private readonly handles;
   private readonly rootHandles;
@@ -114,8 +115,8 @@ export class ThreeRRRLab implements LabController {
       onViewChange: () => {
         options.onStateChange();
       },
-      onCuspRun: (_run, message) => {
-        this.cuspNotice = { text: message, theta: [...model.state.theta] };
+      onCuspRun: (notice) => {
+        this.cuspNotice = notice;
         requestFrame(this.refreshPosture);
       },
       pathLayer: (ctx, t, w, h) => {
@@ -353,15 +354,16 @@ export class ThreeRRRLab implements LabController {
 
     let message = '';
     let info = false;
-    // "Met another one at a singularity" only when it did; a root tapped or loaded complex is said to be complex.
-    if (p.reason === 'fk-complex') message = m.chosenTurnedComplex ? this.text.fkComplex : realCount === 0 ? this.text.fkNoReal : this.text.fkComplexChosen;
-    else if (p.reason === 'fk-degenerate') message = this.text.fkDegenerate;
-    else if (p.reason === 'ik-outside-workspace') message = fill(this.text.ikOutside3, { chains: this.unreachable(p.chainReaches) });
-    else if (this.cuspNotice?.theta.every((v, i) => v === m.state.theta[i])) {
-      // Said while the cranks stay where the loop ended, before the singularity aid (the loop never met a singularity).
+    if (this.cuspNotice?.holds()) {
+      // The cusp loop's word, while the lab is as it left it (also why a complex root was not taken round).
       message = this.cuspNotice.text;
       info = true;
-    } else if (m.singularityAid) {
+    }
+    // "Met another one at a singularity" only when it did; a root tapped or loaded complex is said to be complex.
+    else if (p.reason === 'fk-complex') message = m.chosenTurnedComplex ? this.text.fkComplex : realCount === 0 ? this.text.fkNoReal : this.text.fkComplexChosen;
+    else if (p.reason === 'fk-degenerate') message = this.text.fkDegenerate;
+    else if (p.reason === 'ik-outside-workspace') message = fill(this.text.ikOutside3, { chains: this.unreachable(p.chainReaches) });
+    else if (m.singularityAid) {
       message = this.text.singularAid;
       info = true;
     }

@@ -3,7 +3,7 @@ import type { Catalogue } from '../../i18n/en';
 import type { RootOverlay } from './complexPlanePanel';
 import type { ThreeRRRModel } from '../../model/ThreeRRRModel';
 import type { P2View } from '../../model/threeRRRQuery';
-import type { CuspRun, SliceParts } from '../../lazy/slicePart';
+import type { CuspNotice, SliceParts } from '../../lazy/slicePart';
 import { CanvasPanel, type DrawLayer } from '../CanvasPanel';
 import { requestFrame } from '../frameScheduler';
 import { Handle } from '../Handle';
@@ -24,8 +24,8 @@ export type SliceHooks = {
   onDrag: (active: boolean) => void;
   /** The view changed (the URL holds it). */
   onViewChange: () => void;
-  /** The cusp loop ended: the lab shows `message` in its notice. */
-  onCuspRun: (run: CuspRun | null, message: string) => void;
+  /** The cusp loop's notice (null: none), shown while it holds. */
+  onCuspRun: (notice: CuspNotice | null) => void;
   /** Issue 13's forward path, drawn in the slice too. */
   pathLayer: DrawLayer;
 };
