@@ -36,7 +36,7 @@ type Moved = { theta: Triple<number>; phi: number; slot: number };
 function runToEnd(m: ThreeRRRModel, plan: CuspRunPlan, stopAfterMs = Infinity): { run: CuspRunResult; moves: Moved[]; frames: number } {
   const queue: ((now: number) => void)[] = [];
   const moves: Moved[] = [];
-  let result: CuspRunResult | null = null;
+  const ended: { result: CuspRunResult | null } = { result: null };
   const run = runCuspPlan(plan, {
     model: m,
     frame: (task) => queue.push(task),
@@ -47,7 +47,7 @@ function runToEnd(m: ThreeRRRModel, plan: CuspRunPlan, stopAfterMs = Infinity): 
     onStep: () => undefined,
     onLoopStart: () => undefined,
     onEnd: (r) => {
-      result = r;
+      ended.result = r;
     },
   });
   let now = 1000, frames = 0;
@@ -63,8 +63,8 @@ function runToEnd(m: ThreeRRRModel, plan: CuspRunPlan, stopAfterMs = Infinity): 
     now += 1000 / 60;
     frames++;
   }
-  if (!result) throw new Error('the run did not end');
-  return { run: result, moves, frames };
+  if (!ended.result) throw new Error('the run did not end');
+  return { run: ended.result, moves, frames };
 }
 
 /**
