@@ -4,11 +4,11 @@ export const sliceWords = {
     slicePanel: 'Joint-space slice (θ1, θ2) at the current θ3: regions numbered by how many real solutions they have, red curves where two solutions meet, black diamonds at cusps',
     goAroundCusp: 'Go around the cusp',
     stopLoop: 'Stop',
-    cuspApproach: 'θ1, θ2 moved straight to the loop’s start ({t1}°, {t2}°); root {root} followed from φ = {phiPress}°. ',
-    cuspLoopDone:
-      'Same cranks, another real assembly: root {root}, followed round the cusp, is at φ = {phiTo}°, not {phiFrom}°. det A kept its sign ({sign}); closest approach to a singularity: 1/κ = {inverseKappa} (κ ≈ {kappa}). The red curves crossed are where two other solutions meet.',
-    cuspLoopItself:
-      'Root {root} went round the cusp and came back as itself (φ = {phiTo}° at the same cranks). det A kept its sign ({sign}); closest approach to a singularity: 1/κ = {inverseKappa} (κ ≈ {kappa}). This cusp exchanges roots {a} (φ = {phiA}°) and {b} (φ = {phiB}°): tap one in the φ plane and go round again.',
+    cuspApproach: 'From φ = {phiPress}° straight to the loop’s start, then round. ',
+    cuspLoopDone: 
+      'Same cranks, another real assembly: root {root} is at φ = {phiTo}°, not {phiFrom}°. det A kept its sign, closest approach to a singularity 1/κ = {inverseKappa} (κ ≈ {kappa}). The red curves are where two other solutions meet.',
+    cuspLoopItself: 
+      'Root {root} came back as itself (φ = {phiTo}° at the same cranks). det A kept its sign, closest approach to a singularity 1/κ = {inverseKappa} (κ ≈ {kappa}). The cusp exchanges roots {a} (φ = {phiA}°) and {b} (φ = {phiB}°): tap one in the φ plane, go round again.',
     cuspLoopFailed: 'The loop around the cusp did not bring the robot to another real solution without a singularity here.',
     cuspStopped: 'Stopped before the loop was complete: root {root} is at φ = {phi}°.',
     cuspComplex: 'Root {root} is complex here: there is no real robot to take round the cusp. Nothing was changed. Tap a real root in the φ plane, or drag the point of the slice into a shaded region.',
@@ -36,11 +36,11 @@ export const sliceWords = {
     slicePanel: 'Corte del espacio articular (θ1, θ2) al θ3 actual: regiones numeradas según cuántas soluciones reales tienen, curvas rojas donde se juntan dos soluciones, rombos negros en las cúspides',
     goAroundCusp: 'Rodear la cúspide',
     stopLoop: 'Detener',
-    cuspApproach: 'θ1, θ2 se movieron en línea recta hasta el inicio de la vuelta ({t1}°, {t2}°); la raíz {root} siguió desde φ = {phiPress}°. ',
-    cuspLoopDone:
-      'Mismas manivelas, otro montaje real: la raíz {root}, seguida alrededor de la cúspide, está en φ = {phiTo}°, no {phiFrom}°. det A conservó su signo ({sign}); máxima cercanía a una singularidad: 1/κ = {inverseKappa} (κ ≈ {kappa}). Las curvas rojas cruzadas son donde se juntan otras dos soluciones.',
-    cuspLoopItself:
-      'La raíz {root} dio la vuelta a la cúspide y volvió como ella misma (φ = {phiTo}° con las mismas manivelas). det A conservó su signo ({sign}); máxima cercanía a una singularidad: 1/κ = {inverseKappa} (κ ≈ {kappa}). Esta cúspide intercambia las raíces {a} (φ = {phiA}°) y {b} (φ = {phiB}°): toque una en el plano φ y dé la vuelta otra vez.',
+    cuspApproach: 'Desde φ = {phiPress}° en línea recta al inicio de la vuelta, y alrededor. ',
+    cuspLoopDone: 
+      'Mismas manivelas, otro montaje real: la raíz {root} está en φ = {phiTo}°, no {phiFrom}°. det A conservó su signo, máxima cercanía a una singularidad 1/κ = {inverseKappa} (κ ≈ {kappa}). Las curvas rojas son donde se juntan otras dos soluciones.',
+    cuspLoopItself: 
+      'La raíz {root} volvió como ella misma (φ = {phiTo}° con las mismas manivelas). det A conservó su signo, máxima cercanía a una singularidad 1/κ = {inverseKappa} (κ ≈ {kappa}). La cúspide intercambia las raíces {a} (φ = {phiA}°) y {b} (φ = {phiB}°): toque una en el plano φ y dé otra vuelta.',
     cuspLoopFailed: 'La vuelta alrededor de la cúspide no llevó el robot a otra solución real sin singularidad aquí.',
     cuspStopped: 'Detenido antes de completar la vuelta: la raíz {root} está en φ = {phi}°.',
     cuspComplex: 'La raíz {root} es compleja aquí: no hay un robot real que llevar alrededor de la cúspide. No se cambió nada. Toque una raíz real en el plano φ, o arrastre el punto del corte a una región sombreada.',

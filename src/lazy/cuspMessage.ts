@@ -55,7 +55,7 @@ export function cuspRunMessage(say: CuspSpeech, plan: CuspRunPlan, run: CuspRunR
   if (!run.allReal || !run.signKept || !(run.minType2 >= CUSP_LOOP_MIN_TYPE2) || !Number.isFinite(turned) || run.endSlot !== run.startSlot) return words.cuspLoopFailed;
   const start = plan.path[plan.loopFrom] as readonly [number, number];
   const approach = plan.loopFrom > 0 ? fill(words.cuspApproach, { root: String(run.pressSlot + 1), phiPress: d(run.pressPhi), t1: d(start[0]), t2: d(start[1]) }) : '';
-  const common = { root: String(run.endSlot + 1), phiFrom: d(run.startPhi), phiTo: d(run.endPhi), sign: run.type2Sign > 0 ? '+' : '−', ...closest(locale, run.minInverseKappa) };
+  const common = { root: String(run.endSlot + 1), phiFrom: d(run.startPhi), phiTo: d(run.endPhi), ...closest(locale, run.minInverseKappa) };
   if (turned > SAME_SOLUTION) return approach + fill(words.cuspLoopDone, common);
   const slot = (s: number): string => (s >= 0 ? String(s + 1) : '?');
   return approach + fill(words.cuspLoopItself, { ...common, a: slot(exchanged.a), phiA: d(exchanged.phiA), b: slot(exchanged.b), phiB: d(exchanged.phiB) });

@@ -21,7 +21,7 @@ import type { Handle } from '../view/Handle';
 import type { LegendItem } from '../view/Legend';
 import { NO_DASH, palette } from '../view/palette';
 import type { Sketch } from '../view/vectorSketch';
-import type { ViewTransform } from '../view/ViewTransform';
+import type { Bounds, ViewTransform } from '../view/ViewTransform';
 import { cuspRefusalMessage, cuspRunMessage, type CuspSpeech, type ExchangedRoots } from './cuspMessage';
 import { planCuspRun, type Angles, type CuspPlan } from './cuspPlan';
 import { runCuspPlan, type CuspRunResult } from './cuspRun';
@@ -643,7 +643,7 @@ export function createSlicePanel(deps: SlicePanelDeps): SliceParts {
   const style = document.createElement('style');
   style.textContent = SLICE_CSS;
   document.head.append(style);
-  const holder: { view: SliceView | null; handle: Handle | null } = { view: null, handle: null };
+  const holder: { view: SliceView | null; handle: Handle | null; focus: Bounds | null } = { view: null, handle: null, focus: null };
   const roomForBoth = typeof matchMedia === 'function' ? matchMedia(BOTH_VIEWS) : null;
   roomForBoth?.addEventListener('change', deps.onLayoutChange);
   const withComplex = (): boolean => roomForBoth?.matches === true;
@@ -652,8 +652,8 @@ export function createSlicePanel(deps: SlicePanelDeps): SliceParts {
     label: words.slicePanel,
     zoomable: true,
     resetLabel: deps.text.resetView,
-    // Room below the square for the tick labels and the two buttons.
-    home: () => ({ xMin: -PI * 1.16, xMax: PI * 1.04, yMin: -PI * 1.3, yMax: PI * 1.12 }),
+    // Room below the square for the tick labels and the two buttons; the cusp loop's window when it is being shown.
+    home: () => holder.focus ?? { xMin: -PI * 1.16, xMax: PI * 1.04, yMin: -PI * 1.3, yMax: PI * 1.12 },
     onViewChange: () => {
       holder.handle?.refresh();
     },
@@ -712,7 +712,31 @@ export function createSlicePanel(deps: SlicePanelDeps): SliceParts {
   const go = button(words.goAroundCusp, 'p2-switch cusp-go', () => {
     cusp.press();
   });
-  const cusp = cuspControl({ model, words, language: deps.language, element: panel.element, go, view, handle, deps, withComplex });
+  /**
+   * Brings the cusp loop into view when it is drawn small (a whole slice shows an 8° loop a few px across) or off
+   * screen: the panel fits a window about it once (a fit, as the reset-view button does; the button then shows the whole
+   * slice again).
+   */
+  const showLoop = (points: readonly Angles[], radius: number): void => {
+    const t = panel.transform;
+    const seen = t.visible(panel.width, panel.height);
+    let xMin = Infinity, xMax = -Infinity, yMin = Infinity, yMax = -Infinity;
+    for (const [a, b] of points) {
+      xMin = Math.min(xMin, a);
+      xMax = Math.max(xMax, a);
+      yMin = Math.min(yMin, b);
+      yMax = Math.max(yMax, b);
+    }
+    const inView = xMin >= seen.xMin && xMax <= seen.xMax && yMin >= seen.yMin && yMax <= seen.yMax;
+    if (inView && radius * t.scale >= LOOP_MIN_PX) return;
+    // At least three loop diameters across, so the horn and the curves crossed show; more room below for the buttons.
+    const side = Math.max(xMax - xMin, yMax - yMin, 6 * radius);
+    const cx = (xMin + xMax) / 2, cy = (yMin + yMax) / 2;
+    holder.focus = { xMin: cx - 0.7 * side, xMax: cx + 0.7 * side, yMin: cy - 0.95 * side, yMax: cy + 0.7 * side };
+    panel.resetView();
+    holder.focus = null;
+  };
+  const cusp = cuspControl({ model, words, language: deps.language, element: panel.element, go, view, handle, deps, withComplex, showLoop });
   panel.element.append(button(deps.text.showComplexPlane, 'p2-switch', deps.onShowComplex), go);
   deps.addLegend(panel, [
     { kind: 'input', label: words.legendRegions, sample: () => legendSample('regions') },
@@ -733,13 +757,16 @@ export function createSlicePanel(deps: SlicePanelDeps): SliceParts {
   };
 }
 
+/** A loop drawn with a smaller radius (CSS px) is brought into view larger when it starts. */
+const LOOP_MIN_PX = 30;
+
 /** Keys that alone are not input (Ctrl of Ctrl+Z is, with its Z). */
 const MODIFIER_KEYS = new Set(['Shift', 'Control', 'Alt', 'Meta', 'AltGraph', 'CapsLock']);
 
 /** data-* of the slice that a press of "Go around the cusp" writes afresh (the meaning of each: see cuspControl). */
 const CUSP_DATA = [
   'cuspRun', 'cuspRefused', 'cuspDirection', 'cuspOutcome', 'cuspPressRoot', 'cuspPressPhi', 'cuspStartRoot', 'cuspEndRoot', 'cuspStartPhi',
-  'cuspEndPhi', 'cuspAllReal', 'cuspMinType2', 'cuspMinInverseKappa', 'cuspSignKept', 'cuspApproach',
+  'cuspEndPhi', 'cuspEndTheta', 'cuspAllReal', 'cuspMinType2', 'cuspMinInverseKappa', 'cuspSignKept', 'cuspApproach',
 ] as const;
 
 type CuspControlDeps = {
@@ -752,6 +779,8 @@ type CuspControlDeps = {
   handle: Handle;
   deps: SlicePanelDeps;
   withComplex: () => boolean;
+  /** Brings the loop (and the way to it) into view. */
+  showLoop: (points: readonly Angles[], radius: number) => void;
 };
 
 /**
@@ -762,7 +791,7 @@ type CuspControlDeps = {
  * `running`, `done` (the loop was completed), `stopped`, `refused` (data-cusp-refused: `complex`, `unreachable`,
  * `middle`) or `none` (no cusp with a loop); data-cusp-outcome `other`, `itself` or `failed` (what the measured run did);
  * data-cusp-press-root / -press-phi, -start-root / -start-phi (at the loop's start), -end-root / -end-phi (φ in radians),
- * -all-real, -min-type2, -min-inverse-kappa, -sign-kept, -direction (`ccw`, `cw`), -approach (vertices of the move).
+ * -end-theta (θ1,θ2 in radians where the run ended or was stopped), -all-real, -min-type2, -min-inverse-kappa, -sign-kept, -direction (`ccw`, `cw`), -approach (vertices of the move).
  */
 function cuspControl(c: CuspControlDeps): { press: () => void } {
   const { model, words, element: el, go, view, deps } = c;
@@ -817,10 +846,12 @@ function cuspControl(c: CuspControlDeps): { press: () => void } {
       el.dataset.cuspRefused = plan.kind;
       const approach = plan.kind === 'complex' ? null : plan.approach.length > 1 ? plan.approach : null;
       view.setLoopMark({ loop: plan.loop.points, approach, failAt: plan.kind === 'unreachable' ? plan.failAt : null, label });
+      c.showLoop(approach ? [...plan.loop.points, ...approach] : plan.loop.points, plan.loop.radius);
       deps.onCuspRun({ text: cuspRefusalMessage(say, plan, pressSlot, pressPhi), holds: stillAsNow() });
       return;
     }
     view.setLoopMark({ loop: plan.path.slice(plan.loopFrom), approach: plan.loopFrom > 0 ? plan.path.slice(0, plan.loopFrom + 1) : null, failAt: null, label });
+    c.showLoop(plan.path, plan.loop.radius);
     const marks: SwapMarks = { startPhi: null, ended: null };
     deps.setComplexOverlay(swapMarksLayer(model, words, marks));
     deps.onCuspRun(null);
@@ -831,9 +862,10 @@ function cuspControl(c: CuspControlDeps): { press: () => void } {
       running?.stop();
     };
     const onInput = (e: Event): void => {
-      // The button's own press is its click (Stop); a modifier alone is not input yet.
-      if (e.target instanceof Node && go.contains(e.target)) return;
-      if (e instanceof KeyboardEvent && MODIFIER_KEYS.has(e.key)) return;
+      // A press of the button itself (pointer, Enter or Space) is its click, Stop; a modifier alone is not input yet.
+      const key = e instanceof KeyboardEvent ? e.key : null;
+      if (e.target === go && (key === null || key === 'Enter' || key === ' ')) return;
+      if (key !== null && MODIFIER_KEYS.has(key)) return;
       stop();
     };
     const unsubscribe = model.changed.subscribe(() => {
@@ -859,6 +891,7 @@ function cuspControl(c: CuspControlDeps): { press: () => void } {
         cuspEndRoot: String(run.endSlot + 1),
         cuspStartPhi: String(run.startPhi),
         cuspEndPhi: String(run.endPhi),
+        cuspEndTheta: `${String(model.state.theta[0])},${String(model.state.theta[1])}`,
         cuspAllReal: String(run.allReal),
         cuspMinType2: String(run.minType2),
         cuspMinInverseKappa: String(run.minInverseKappa),

@@ -255,17 +255,16 @@ describe('the notice', () => {
   const en = { words: sliceWords.en, locale: 'en' };
   const es = { words: sliceWords.es, locale: 'es' };
 
-  test('after the loop: the root, φ before and after at the same cranks, det A’s sign, and 1/κ with κ', () => {
+  test('after the loop: the root, φ before and after at the same cranks, that det A kept its sign, and 1/κ with κ', () => {
     const m = new ThreeRRRModel(CUSP);
     const plan = expectRun(planFor(m));
     const { run } = runToEnd(m, plan);
     const exchanged = { a: 0, phiA: plan.loop.startPhi, b: 3, phiB: plan.loop.endPhi };
     const text = cuspRunMessage(en, plan, run, exchanged);
-    expect(text).toContain(`root ${String(run.endSlot + 1)}`);
+    expect(text).toContain(`root ${String(run.endSlot + 1)} is at`);
     expect(text).toContain(`φ = ${(run.endPhi / DEG).toFixed(1).replace('-', '−')}°, not ${(run.startPhi / DEG).toFixed(1).replace('-', '−')}°`);
-    expect(text).toContain(`det A kept its sign (${run.type2Sign > 0 ? '+' : '−'})`);
     const kappa = 1 / run.minInverseKappa;
-    expect(text).toContain(`1/κ = ${twoDigits('en', run.minInverseKappa)} (κ ≈ ${kappa >= 10 ? kappa.toFixed(0) : kappa.toFixed(1)})`);
+    expect(text).toContain(`det A kept its sign, closest approach to a singularity 1/κ = ${twoDigits('en', run.minInverseKappa)} (κ ≈ ${kappa >= 10 ? kappa.toFixed(0) : kappa.toFixed(1)})`);
     expect(text).toContain('two other solutions');
     const spanish = cuspRunMessage(es, plan, run, exchanged);
     expect(spanish).toContain(`${(run.endPhi / DEG).toFixed(1).replace('-', '−').replace('.', ',')}°`);
@@ -290,7 +289,7 @@ describe('the notice', () => {
     const plan = expectRun(planFor(m));
     const { run } = runToEnd(m, plan);
     const text = cuspRunMessage(en, plan, run, { a: 1, phiA: plan.loop.startPhi, b: 4, phiB: plan.loop.endPhi });
-    expect(text).toMatch(/^θ1, θ2 moved straight to the loop’s start \(−?[\d.]+°, −?[\d.]+°\); root \d followed from φ = −?[\d.]+°\. /);
+    expect(text).toMatch(/^From φ = −?[\d.]+° straight to the loop’s start, then round\. Root \d came back as itself/);
     expect(text).toContain('came back as itself');
     expect(text).toContain(`roots 2 (φ = ${(plan.loop.startPhi / DEG).toFixed(1).replace('-', '−')}°) and 5 (φ = ${(plan.loop.endPhi / DEG).toFixed(1).replace('-', '−')}°)`);
 
