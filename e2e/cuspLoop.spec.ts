@@ -162,8 +162,7 @@ test('away from the loop’s start, the shown root is followed by continuity on 
   await expect(page.locator(slice)).toHaveAttribute('data-cusp-outcome', 'itself');
   const end = await readValues(page, POSTURE_KEYS);
   expect(angleGap(end.phi, deg(atStart))).toBeLessThan(1e-6);
-  await expect(page.locator(`${lab} .notice`)).toContainText(`From φ = ${before.phi.toFixed(1).replace('-', '−')}° straight to the loop’s start, then round.`);
-  await expect(page.locator(`${lab} .notice`)).toContainText('came back as itself');
+  await expect(page.locator(`${lab} .notice`)).toContainText(`from φ = ${before.phi.toFixed(1).replace('-', '−')}° straight to the ring and round, came back as itself`);
   await expect(page.locator(`${lab} .notice`)).toContainText(/The cusp exchanges roots \d \(φ = −61\.4°\) and \d \(φ = −22\.5°\)/);
   expect(errors).toEqual([]);
 });
@@ -302,9 +301,9 @@ test('the Stop button stops the loop where it is; a solution that cannot reach t
   expect(await labState(page)).toEqual(before);
   await expect(undo(page)).toBeDisabled();
   const notice = page.locator(`${lab} .notice`);
-  await expect(notice).toContainText('cannot reach this cusp’s loop by continuity');
-  await expect(notice).toContainText('Nothing was changed.');
-  // The planned loop and the way to it are drawn.
-  await expect(page.locator(`${slice} svg path[stroke="#b4009e"]`).first()).toBeAttached();
+  await expect(notice).toContainText(/^Nothing moved: root \d would meet another solution \(det A = 0\) at the cross/);
+  // The planned loop, the way to it (dashed) and the cross where it fails are drawn.
+  await expect(page.locator(`${slice} svg path[stroke="#b4009e"][stroke-dasharray="5 4"]`)).toHaveCount(1);
+  await expect(page.locator(`${slice} svg path[stroke="#b4009e"][stroke-width="3"]`)).toHaveCount(1);
   expect(errors).toEqual([]);
 });

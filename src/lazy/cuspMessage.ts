@@ -29,8 +29,8 @@ function closest(locale: string, inverseKappa: number): { inverseKappa: string; 
 
 type Refusal = Extract<CuspPlan, { kind: 'complex' | 'unreachable' | 'middle' }>;
 
-/** Why nothing moved: the shown root (slot `pressSlot`, φ `pressPhi`) cannot be taken round this cusp. */
-export function cuspRefusalMessage(say: CuspSpeech, plan: Refusal, pressSlot: number, pressPhi: number): string {
+/** Why nothing moved: the shown root (slot `pressSlot`) cannot be taken round this cusp (the slice draws the loop, the way to it and where that fails). */
+export function cuspRefusalMessage(say: CuspSpeech, plan: Refusal, pressSlot: number): string {
   const { words, locale } = say;
   const d = (r: number): string => degreesText(locale, r);
   const root = String(pressSlot + 1);
@@ -40,7 +40,7 @@ export function cuspRefusalMessage(say: CuspSpeech, plan: Refusal, pressSlot: nu
   const at = { t1: d(start[0]), t2: d(start[1]) };
   const detour = plan.detour === 'theta1-first' ? words.cuspDetourTheta1 : plan.detour === 'theta2-first' ? words.cuspDetourTheta2 : words.cuspDetourNone;
   const failure = plan.failure === 'meets' ? words.cuspFailureMeets : plan.failure === 'complex' ? words.cuspFailureComplex : words.cuspFailureNear;
-  return fill(words.cuspUnreachable, { root, phi: d(pressPhi), ...at, failure, f1: d(plan.failAt[0]), f2: d(plan.failAt[1]), detour: fill(detour, at) });
+  return fill(words.cuspUnreachable, { root, failure, detour: fill(detour, at) });
 }
 
 /** The two solutions the cusp exchanges, as numbered on screen at the loop's start (slot −1 where none is found). */
@@ -53,10 +53,10 @@ export function cuspRunMessage(say: CuspSpeech, plan: CuspRunPlan, run: CuspRunR
   if (run.outcome === 'stopped') return fill(words.cuspStopped, { root: String(run.endSlot + 1), phi: d(run.endPhi) });
   const turned = Math.abs(wrapAngle(run.endPhi - run.startPhi));
   if (!run.allReal || !run.signKept || !(run.minType2 >= CUSP_LOOP_MIN_TYPE2) || !Number.isFinite(turned) || run.endSlot !== run.startSlot) return words.cuspLoopFailed;
-  const start = plan.path[plan.loopFrom] as readonly [number, number];
-  const approach = plan.loopFrom > 0 ? fill(words.cuspApproach, { root: String(run.pressSlot + 1), phiPress: d(run.pressPhi), t1: d(start[0]), t2: d(start[1]) }) : '';
-  const common = { root: String(run.endSlot + 1), phiFrom: d(run.startPhi), phiTo: d(run.endPhi), ...closest(locale, run.minInverseKappa) };
-  if (turned > SAME_SOLUTION) return approach + fill(words.cuspLoopDone, common);
+  // After a straight move to the loop's start the notice also gives φ where the student pressed.
+  const moved = plan.loopFrom > 0;
+  const common = { root: String(run.endSlot + 1), phiPress: d(run.pressPhi), phiFrom: d(run.startPhi), phiTo: d(run.endPhi), ...closest(locale, run.minInverseKappa) };
+  if (turned > SAME_SOLUTION) return fill(moved ? words.cuspLoopDoneMoved : words.cuspLoopDone, common);
   const slot = (s: number): string => (s >= 0 ? String(s + 1) : '?');
-  return approach + fill(words.cuspLoopItself, { ...common, a: slot(exchanged.a), phiA: d(exchanged.phiA), b: slot(exchanged.b), phiB: d(exchanged.phiB) });
+  return fill(moved ? words.cuspLoopItselfMoved : words.cuspLoopItself, { ...common, a: slot(exchanged.a), phiA: d(exchanged.phiA), b: slot(exchanged.b), phiB: d(exchanged.phiB) });
 }

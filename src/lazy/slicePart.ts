@@ -847,7 +847,7 @@ function cuspControl(c: CuspControlDeps): { press: () => void } {
       const approach = plan.kind === 'complex' ? null : plan.approach.length > 1 ? plan.approach : null;
       view.setLoopMark({ loop: plan.loop.points, approach, failAt: plan.kind === 'unreachable' ? plan.failAt : null, label });
       c.showLoop(approach ? [...plan.loop.points, ...approach] : plan.loop.points, plan.loop.radius);
-      deps.onCuspRun({ text: cuspRefusalMessage(say, plan, pressSlot, pressPhi), holds: stillAsNow() });
+      deps.onCuspRun({ text: cuspRefusalMessage(say, plan, pressSlot), holds: stillAsNow() });
       return;
     }
     view.setLoopMark({ loop: plan.path.slice(plan.loopFrom), approach: plan.loopFrom > 0 ? plan.path.slice(0, plan.loopFrom + 1) : null, failAt: null, label });

@@ -289,19 +289,18 @@ describe('the notice', () => {
     const plan = expectRun(planFor(m));
     const { run } = runToEnd(m, plan);
     const text = cuspRunMessage(en, plan, run, { a: 1, phiA: plan.loop.startPhi, b: 4, phiB: plan.loop.endPhi });
-    expect(text).toMatch(/^From φ = −?[\d.]+° straight to the loop’s start, then round\. Root \d came back as itself/);
-    expect(text).toContain('came back as itself');
+    expect(text).toMatch(/^Root \d, from φ = −?[\d.]+° straight to the ring and round, came back as itself \(φ = −?[\d.]+°\): det A kept its sign, 1\/κ ≥ [\d.]+ \(κ ≤ \d+\)\./);
     expect(text).toContain(`roots 2 (φ = ${(plan.loop.startPhi / DEG).toFixed(1).replace('-', '−')}°) and 5 (φ = ${(plan.loop.endPhi / DEG).toFixed(1).replace('-', '−')}°)`);
 
     const far = modelAt(-130 * DEG, 120 * DEG, -17.9);
     const refused = planFor(far);
     if (refused.kind !== 'unreachable') throw new Error(refused.kind);
-    const words = cuspRefusalMessage(en, refused, far.chosenSlot, far.chosenRoot?.phi.re ?? NaN);
-    expect(words).toContain('cannot reach this cusp’s loop by continuity');
-    expect(words).toContain('meets another solution');
-    expect(words).toContain('Nothing was changed.');
-    expect(words).toContain(`(${(refused.failAt[0] / DEG).toFixed(1).replace('-', '−')}°, ${(refused.failAt[1] / DEG).toFixed(1).replace('-', '−')}°)`);
-    expect(cuspRefusalMessage(es, refused, far.chosenSlot, far.chosenRoot?.phi.re ?? NaN)).toContain('No se cambió nada.');
+    const words = cuspRefusalMessage(en, refused, far.chosenSlot);
+    expect(words).toMatch(/^Nothing moved: root \d would meet another solution \(det A = 0\) at the cross, on the straight way \(dashed\) to the loop’s start\. /);
+    // Neither one-crank-first drag gets there from here: the drag to try goes round the curve.
+    expect(refused.detour).toBeNull();
+    expect(words).toContain(sliceWords.en.cuspDetourNone);
+    expect(cuspRefusalMessage(es, refused, far.chosenSlot)).toMatch(/^No se movió nada: /);
   });
 
   test('twoDigits gives two significant digits in the lab’s format', () => {
