@@ -46,17 +46,29 @@ export function cuspRefusalMessage(say: CuspSpeech, plan: Refusal, pressSlot: nu
 /** The two solutions the cusp exchanges, as numbered on screen at the loop's start (slot −1 where none is found). */
 export type ExchangedRoots = { a: number; phiA: number; b: number; phiB: number };
 
-/** What the run did, from what was measured on the way (not from the plan): a loop is claimed only when one was made. */
+/**
+ * What the run did, from what was measured on the way (not from the plan): stopped; failed (the followed root turned
+ * complex, det A changed sign or came below 0.001, or it lost its number); or a loop that brought it back as another
+ * solution or as itself.
+ */
+export function cuspOutcome(run: CuspRunResult): 'stopped' | 'failed' | 'other' | 'itself' {
+  if (run.outcome === 'stopped') return 'stopped';
+  const turned = Math.abs(wrapAngle(run.endPhi - run.startPhi));
+  if (!run.allReal || !run.signKept || !(run.minType2 >= CUSP_LOOP_MIN_TYPE2) || !Number.isFinite(turned) || run.endSlot !== run.startSlot) return 'failed';
+  return turned > SAME_SOLUTION ? 'other' : 'itself';
+}
+
+/** The notice for a run: a loop is claimed only when one was made (cuspOutcome). */
 export function cuspRunMessage(say: CuspSpeech, plan: CuspRunPlan, run: CuspRunResult, exchanged: ExchangedRoots): string {
   const { words, locale } = say;
   const d = (r: number): string => degreesText(locale, r);
-  if (run.outcome === 'stopped') return fill(words.cuspStopped, { root: String(run.endSlot + 1), phi: d(run.endPhi) });
-  const turned = Math.abs(wrapAngle(run.endPhi - run.startPhi));
-  if (!run.allReal || !run.signKept || !(run.minType2 >= CUSP_LOOP_MIN_TYPE2) || !Number.isFinite(turned) || run.endSlot !== run.startSlot) return words.cuspLoopFailed;
+  const outcome = cuspOutcome(run);
+  if (outcome === 'stopped') return fill(words.cuspStopped, { root: String(run.endSlot + 1), phi: d(run.endPhi) });
+  if (outcome === 'failed') return words.cuspLoopFailed;
   // After a straight move to the loop's start the notice also gives φ where the student pressed.
   const moved = plan.loopFrom > 0;
   const common = { root: String(run.endSlot + 1), phiPress: d(run.pressPhi), phiFrom: d(run.startPhi), phiTo: d(run.endPhi), ...closest(locale, run.minInverseKappa) };
-  if (turned > SAME_SOLUTION) return fill(moved ? words.cuspLoopDoneMoved : words.cuspLoopDone, common);
+  if (outcome === 'other') return fill(moved ? words.cuspLoopDoneMoved : words.cuspLoopDone, common);
   const slot = (s: number): string => (s >= 0 ? String(s + 1) : '?');
   return fill(moved ? words.cuspLoopItselfMoved : words.cuspLoopItself, { ...common, a: slot(exchanged.a), phiA: d(exchanged.phiA), b: slot(exchanged.b), phiB: d(exchanged.phiB) });
 }

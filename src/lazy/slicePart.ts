@@ -22,7 +22,7 @@ import type { LegendItem } from '../view/Legend';
 import { NO_DASH, palette } from '../view/palette';
 import type { Sketch } from '../view/vectorSketch';
 import type { Bounds, ViewTransform } from '../view/ViewTransform';
-import { cuspRefusalMessage, cuspRunMessage, type CuspSpeech, type ExchangedRoots } from './cuspMessage';
+import { cuspOutcome, cuspRefusalMessage, cuspRunMessage, type CuspSpeech, type ExchangedRoots } from './cuspMessage';
 import { planCuspRun, type Angles, type CuspPlan } from './cuspPlan';
 import { runCuspPlan, type CuspRunResult } from './cuspRun';
 
@@ -791,7 +791,8 @@ type CuspControlDeps = {
  * `running`, `done` (the loop was completed), `stopped`, `refused` (data-cusp-refused: `complex`, `unreachable`,
  * `middle`) or `none` (no cusp with a loop); data-cusp-outcome `other`, `itself` or `failed` (what the measured run did);
  * data-cusp-press-root / -press-phi, -start-root / -start-phi (at the loop's start), -end-root / -end-phi (φ in radians),
- * -end-theta (θ1,θ2 in radians where the run ended or was stopped), -all-real, -min-type2, -min-inverse-kappa, -sign-kept, -direction (`ccw`, `cw`), -approach (vertices of the move).
+ * -end-theta (θ1,θ2 in radians where the run ended or was stopped), -all-real, -min-type2, -min-inverse-kappa,
+ * -sign-kept, -direction (`ccw`, `cw`), -approach (the index of the loop's start in the run's vertices: 0, no move).
  */
 function cuspControl(c: CuspControlDeps): { press: () => void } {
   const { model, words, element: el, go, view, deps } = c;
@@ -881,9 +882,7 @@ function cuspControl(c: CuspControlDeps): { press: () => void } {
       window.removeEventListener('pointerdown', onInput, true);
       window.removeEventListener('keydown', onInput, true);
       go.textContent = words.goAroundCusp;
-      const turned = Math.abs(wrapAngle(run.endPhi - run.startPhi));
-      const honest = run.allReal && run.signKept && run.minType2 >= 1e-3 && run.endSlot === run.startSlot;
-      const outcome = run.outcome === 'stopped' ? 'stopped' : !honest ? 'failed' : turned > 1e-3 ? 'other' : 'itself';
+      const outcome = cuspOutcome(run);
       Object.assign(el.dataset, {
         cuspRun: run.outcome,
         cuspOutcome: outcome,
