@@ -41,8 +41,8 @@ export const sliceWords = {
     stopLoop: 'Detener',
     cuspLoopDoneMoved:
       'La raíz {root}, desde φ = {phiPress}° en línea recta al anillo y alrededor: mismas manivelas, otro montaje real, φ = {phiTo}°, no {phiFrom}°. det A conservó su signo, máxima cercanía a una singularidad 1/κ = {inverseKappa} (κ ≈ {kappa}).',
-    cuspLoopDone:
-      'Mismas manivelas, otro montaje real: la raíz {root} está en φ = {phiTo}°, no {phiFrom}°. det A conservó su signo, máxima cercanía a una singularidad 1/κ = {inverseKappa} (κ ≈ {kappa}). Las curvas rojas son donde se juntan otras dos soluciones.',
+    cuspLoopDone: 
+      'Mismas manivelas, otro montaje real: raíz {root} en φ = {phiTo}°, no {phiFrom}°. det A conservó su signo, máxima cercanía a una singularidad 1/κ = {inverseKappa} (κ ≈ {kappa}). En las curvas rojas se juntan otras dos soluciones.',
     cuspLoopItself: 
       'La raíz {root} volvió como ella misma (φ = {phiTo}°): det A conservó su signo, máxima cercanía a una singularidad 1/κ = {inverseKappa} (κ ≈ {kappa}). La cúspide intercambia las raíces {a} (φ = {phiA}°) y {b} (φ = {phiB}°): toque una y dé otra vuelta.',
     cuspLoopItselfMoved:
