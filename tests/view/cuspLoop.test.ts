@@ -70,13 +70,13 @@ function runToEnd(m: ThreeRRRModel, plan: CuspRunPlan, stopAfterMs = Infinity): 
 /**
  * The test's own continuation on the forward solver: from the real root nearest φ0 at `from`, small steps along the
  * straight line to `to`, each step to the root nearest the last one in φ (complex plane) and G, halved until that
- * root is at most a fifth as far as the next nearest.
+ * root is at most a fifth as far as the next nearest; `real`: real at every step.
  */
 function followLine(g: ThreeRRRGeometry, theta3: number, from: Angles, to: Angles, phi0: number): { phi: number; x: number; y: number; real: boolean } {
   const roots = (t: Angles) => threeRRRForward(g, [t[0], t[1], theta3]);
   let last = roots(from).filter((r) => r.real).reduce((a, b) => (Math.abs(wrapAngle(b.phi.re - phi0)) < Math.abs(wrapAngle(a.phi.re - phi0)) ? b : a));
   const scale = Math.max(g.h, g.b1, g.b2, g.b3);
-  let done = 0, h = 0.02;
+  let done = 0, h = 0.02, allReal = last.real;
   while (done < 1) {
     const next = Math.min(1, done + h);
     const at: Angles = [from[0] + next * (to[0] - from[0]), from[1] + next * (to[1] - from[1])];
@@ -89,10 +89,11 @@ function followLine(g: ThreeRRRGeometry, theta3: number, from: Angles, to: Angle
       continue;
     }
     last = best.r;
+    allReal &&= last.real;
     done = next;
     h = Math.min(0.02, 2 * h);
   }
-  return { phi: last.phi.re, x: last.pose.x, y: last.pose.y, real: last.real };
+  return { phi: last.phi.re, x: last.pose.x, y: last.pose.y, real: allReal };
 }
 
 describe('the plan', () => {
@@ -178,6 +179,23 @@ describe('the plan', () => {
     // Where it fails, the number of real solutions drops: the followed one met another and the pair left the real line.
     const realCount = (p: Angles): number => threeRRRForward(G, [p[0], p[1], THETA3]).filter((r) => r.real).length;
     expect(realCount(plan.approach[k] as Angles)).toBeLessThan(realCount(plan.approach[k - 1] as Angles));
+  });
+
+  test('where one crank first, then the other, does get there, the refusal suggests that drag (checked by the test’s own continuation)', () => {
+    const m = modelAt(-130 * DEG, 100 * DEG, -12.04);
+    const plan = planFor(m);
+    if (plan.kind !== 'unreachable') throw new Error(`planned ${plan.kind}`);
+    expect(plan.detour).toBe('theta1-first');
+    const start = plan.loop.points[0] as Angles;
+    const corner: Angles = [start[0], plan.press[1]];
+    const leg1 = followLine(G, THETA3, plan.press, corner, m.chosenRoot?.phi.re ?? NaN);
+    expect(leg1.real).toBe(true);
+    const leg2 = followLine(G, THETA3, corner, start, leg1.phi);
+    expect(leg2.real).toBe(true);
+    const exchanged = [plan.loop.startPhi, plan.loop.endPhi].map((p) => Math.abs(wrapAngle(leg2.phi - p)));
+    expect(Math.min(...exchanged)).toBeLessThan(1e-6);
+    const text = cuspRefusalMessage({ words: sliceWords.en, locale: 'en' }, plan, m.chosenSlot);
+    expect(text).toContain(`Drag θ1 to ${(start[0] / DEG).toFixed(1).replace('-', '−')}° first, then θ2 to ${(start[1] / DEG).toFixed(1).replace('-', '−')}°.`);
   });
 });
 
