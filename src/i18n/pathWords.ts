@@ -115,8 +115,12 @@ export const pathWords = {
 /** The refusals of a CSV file (src/model/pathCsv.ts), in both languages: only the paths part says them. */
 export const csvNoticeWords = {
   en: {
-    noticeCsvEmpty: 'the file has no rows: it needs a header row and at least one row of values',
-    noticeCsvMissingHeader: 'line 1: the header has no column {column} (a pose file needs {pose}; a joint-angle file needs {angles})',
+    noticeCsvEmpty: 'the file has no rows: it needs a header row and at least two rows of values',
+    noticeCsvMissingHeader: 'line {line}: the header has no column {column} (a pose file needs {pose}; a joint-angle file needs {angles})',
+    noticeCsvNoSeparator: 'line {line}: the header has no column separator: separate the columns with commas (and “.” decimals) or with semicolons (and “,” or “.” decimals), as spreadsheets write them',
+    noticeCsvMixedSeparators: 'line {line}: the header has two separators ({found}): the columns are separated by commas or by semicolons, one of them for the whole file',
+    noticeCsvRowSeparator: 'line {line}: the values are separated by “{found}” but the header by “{expected}”: one separator for the whole file',
+    noticeCsvOneRow: 'line {line}: the file has one row of values, and a path needs at least two rows',
     noticeCsvMissingValue: 'line {line}: no value in column {column} (column {index})',
     noticeCsvExtraValue: 'line {line}: {count} values, but the header names {columns} columns',
     noticeCsvNotNumber: 'line {line}, column {column}: “{raw}” is not a number',
@@ -125,8 +129,12 @@ export const csvNoticeWords = {
     noticeCsvDecreasingS: 'line {line}, column s: {raw} is less than the s before it',
   },
   es: {
-    noticeCsvEmpty: 'el archivo no tiene filas: necesita una fila de cabecera y al menos una fila de valores',
-    noticeCsvMissingHeader: 'línea 1: la cabecera no tiene la columna {column} (un archivo de poses necesita {pose}; uno de ángulos, {angles})',
+    noticeCsvEmpty: 'el archivo no tiene filas: necesita una fila de cabecera y al menos dos filas de valores',
+    noticeCsvMissingHeader: 'línea {line}: la cabecera no tiene la columna {column} (un archivo de poses necesita {pose}; uno de ángulos, {angles})',
+    noticeCsvNoSeparator: 'línea {line}: la cabecera no tiene separador de columnas: separe las columnas con comas (y decimales con «.») o con punto y coma (y decimales con «,» o «.»), como las escriben las hojas de cálculo',
+    noticeCsvMixedSeparators: 'línea {line}: la cabecera tiene dos separadores ({found}): las columnas se separan con comas o con punto y coma, uno solo para todo el archivo',
+    noticeCsvRowSeparator: 'línea {line}: los valores están separados por «{found}» y la cabecera por «{expected}»: un solo separador para todo el archivo',
+    noticeCsvOneRow: 'línea {line}: el archivo tiene una sola fila de valores, y una trayectoria necesita al menos dos filas',
     noticeCsvMissingValue: 'línea {line}: falta el valor de la columna {column} (columna {index})',
     noticeCsvExtraValue: 'línea {line}: {count} valores, pero la cabecera nombra {columns} columnas',
     noticeCsvNotNumber: 'línea {line}, columna {column}: «{raw}» no es un número',

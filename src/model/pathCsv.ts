@@ -1,4 +1,4 @@
-// CSV of a tracked path (issue 13 §4): export with a header naming each column and unit, '.' decimals and ',' separators in every language, 12 significant digits; import of poses or joint angles, refused with the line and column.
+// CSV of a tracked path (issue 13 §4): export with a header naming each column and unit, '.' decimals and ',' separators in every language, 12 significant digits; import of poses or joint angles, also as comma-decimal spreadsheets write them (';' separators, ',' decimals; issue 20 §5), refused with the line and column.
 import type { PathEvent, PathSample, Sign, TrackedPath } from '../core';
 import { MAX_PATH_SAMPLES } from '../core';
 import { notice, type Notice } from './notice';
@@ -75,21 +75,75 @@ export type PathCsvResult = { ok: true; table: PathCsvTable } | { ok: false; not
 const DECIMAL = /^[+-]?(\d+\.?\d*|\.\d+)(e[+-]?\d+)?$/i;
 const NON_FINITE = /^[+-]?(nan|inf|infinity)$/i;
 
+/**
+ * The column separators a file may use: ',' (with '.' decimals, as the lab writes it), and ';', which spreadsheets
+ * write in comma-decimal locales (Spanish, French, German…), where a value may have ',' or '.' decimals.
+ */
+const SEPARATORS = [',', ';'] as const;
+type Separator = (typeof SEPARATORS)[number];
+
+/** Excel's first line naming the separator ("sep=;"), which it reads and writes. */
+const SEP_LINE = /^sep=([,;])$/i;
+
+/**
+ * The cells of one line: split at `sep` outside double quotes (a spreadsheet quotes a cell it thinks needs it, "" for a
+ * quote inside), each trimmed.
+ */
+export function csvCells(line: string, sep: Separator): string[] {
+  if (!line.includes('"')) return line.split(sep).map((c) => c.trim());
+  const cells: string[] = [];
+  let cell = '';
+  let quoted = false;
+  for (let i = 0; i < line.length; i++) {
+    const c = line[i] as string;
+    if (quoted) {
+      if (c !== '"') cell += c;
+      else if (line[i + 1] === '"') {
+        cell += '"';
+        i++;
+      } else quoted = false;
+    } else if (c === '"') quoted = true;
+    else if (c === sep) {
+      cells.push(cell.trim());
+      cell = '';
+    } else cell += c;
+  }
+  cells.push(cell.trim());
+  return cells;
+}
+
 const refuse = (line: number, column: string | null, n: Notice): PathCsvResult => ({ ok: false, notice: n, line, column });
 
-/** Parses an exported (or hand-made) file of `robot`: the header names the columns, in any order; other columns are ignored. */
+/**
+ * Parses an exported (or hand-made, or spreadsheet-written) file of `robot`: the header names the columns, in any
+ * order, other columns ignored; its separator (',' or ';') is the one the header line uses.
+ */
 export function parsePathCsv(text: string, robot: PathRobot): PathCsvResult {
   const lines = text.replace(/^\uFEFF/, '').split(/\r?\n/);
-  const header = (lines[0] ?? '').split(',').map((c) => c.trim());
-  // Blank lines (a final newline, say) are skipped; every other line is a row, numbered as an editor numbers it.
+  const sepLine = SEP_LINE.exec((lines[0] ?? '').trim());
+  // Lines are numbered as an editor numbers them: the header is line 1, or 2 after a "sep=" line.
+  const headerLine = sepLine ? 2 : 1;
+  const headerText = lines[headerLine - 1] ?? '';
+  const found = SEPARATORS.filter((c) => headerText.includes(c));
+  const sep: Separator | undefined = sepLine ? (sepLine[1] as Separator) : found.length === 1 ? found[0] : undefined;
+  if (!sep) {
+    const id = found.length === 0 ? 'noticeCsvNoSeparator' : 'noticeCsvMixedSeparators';
+    return refuse(headerLine, null, notice(id, { line: String(headerLine), found: found.join(' ') }));
+  }
+  const header = csvCells(headerText, sep);
+  // Blank lines (a final newline, or a spreadsheet's empty row of separators) are skipped; every other line is a row.
   const rows: { line: number; cells: string[] }[] = [];
-  for (let i = 1; i < lines.length; i++) {
+  for (let i = headerLine; i < lines.length; i++) {
     const raw = lines[i] as string;
     if (raw.trim() === '') continue;
+    const cells = csvCells(raw, sep);
+    if (cells.every((c) => c === '')) continue;
     if (rows.length === MAX_PATH_SAMPLES) return refuse(i + 1, null, notice('noticeCsvTooManyRows', { line: String(i + 1), max: String(MAX_PATH_SAMPLES) }));
-    rows.push({ line: i + 1, cells: raw.split(',').map((c) => c.trim()) });
+    // Empty cells past the header's columns are a spreadsheet's padding, not values.
+    while (cells.length > header.length && cells[cells.length - 1] === '') cells.pop();
+    rows.push({ line: i + 1, cells });
   }
-  if (rows.length === 0) return refuse(1, null, notice('noticeCsvEmpty'));
+  if (rows.length === 0) return refuse(headerLine, null, notice('noticeCsvEmpty'));
   const at = (name: string): number => header.indexOf(name);
   const poseColumns = PATH_CSV_POSE_COLUMNS[robot], angleColumns = PATH_CSV_ANGLE_COLUMNS[robot];
   const hasPose = poseColumns.every((c) => at(c) >= 0), hasAngles = angleColumns.every((c) => at(c) >= 0);
@@ -97,11 +151,16 @@ export function parsePathCsv(text: string, robot: PathRobot): PathCsvResult {
     // Name the first missing column of the set the header began (x → poses), else of the joint angles.
     const wanted = poseColumns.some((c) => at(c) >= 0) ? poseColumns : angleColumns;
     const missing = wanted.find((c) => at(c) < 0) ?? '';
-    return refuse(1, missing, notice('noticeCsvMissingHeader', { column: missing, pose: poseColumns.join(', '), angles: angleColumns.join(', ') }));
+    return refuse(headerLine, missing, notice('noticeCsvMissingHeader', { line: String(headerLine), column: missing, pose: poseColumns.join(', '), angles: angleColumns.join(', ') }));
   }
   const used = ['s', ...(hasPose ? poseColumns : []), ...(hasAngles ? angleColumns : [])].filter((c) => at(c) >= 0);
   const values: number[][] = [];
   for (const { line, cells } of rows) {
+    // A row split by another separator than the header's is one cell holding it: say so, not "no value in column x".
+    const other = SEPARATORS.find((c) => c !== sep && cells.length === 1 && (cells[0] as string).includes(c));
+    if (other !== undefined && header.length > 1) {
+      return refuse(line, null, notice('noticeCsvRowSeparator', { line: String(line), found: other, expected: sep }));
+    }
     if (cells.length > header.length) {
       return refuse(line, null, notice('noticeCsvExtraValue', { line: String(line), count: String(cells.length), columns: String(header.length) }));
     }
@@ -111,12 +170,16 @@ export function parsePathCsv(text: string, robot: PathRobot): PathCsvResult {
       const cell = cells[index];
       if (cell === undefined || cell === '') return refuse(line, name, notice('noticeCsvMissingValue', { line: String(line), column: name, index: String(index + 1) }));
       if (NON_FINITE.test(cell)) return refuse(line, name, notice('noticeCsvNotFinite', { line: String(line), column: name, raw: cell }));
-      const v = DECIMAL.test(cell) ? Number(cell) : Number.NaN;
-      if (!Number.isFinite(v)) return refuse(line, name, notice(DECIMAL.test(cell) ? 'noticeCsvNotFinite' : 'noticeCsvNotNumber', { line: String(line), column: name, raw: cell }));
+      // Where ',' does not separate columns it is a decimal comma (0,5), as a comma-decimal spreadsheet writes it.
+      const decimal = sep === ',' ? cell : cell.replace(',', '.');
+      const v = DECIMAL.test(decimal) ? Number(decimal) : Number.NaN;
+      if (!Number.isFinite(v)) return refuse(line, name, notice(DECIMAL.test(decimal) ? 'noticeCsvNotFinite' : 'noticeCsvNotNumber', { line: String(line), column: name, raw: cell }));
       row.push(v);
     }
     values.push(row);
   }
+  // One posture is not a path: there is nothing to play between.
+  if (values.length === 1) return refuse((rows[0] as { line: number }).line, null, notice('noticeCsvOneRow', { line: String((rows[0] as { line: number }).line) }));
   const column = (name: string): number[] => values.map((r) => r[used.indexOf(name)] as number);
   let s: number[];
   if (at('s') >= 0) {
@@ -124,7 +187,7 @@ export function parsePathCsv(text: string, robot: PathRobot): PathCsvResult {
     for (let k = 1; k < s.length; k++) {
       if ((s[k] as number) < (s[k - 1] as number)) return refuse((rows[k] as { line: number }).line, 's', notice('noticeCsvDecreasingS', { line: String((rows[k] as { line: number }).line), raw: (rows[k] as { cells: string[] }).cells[at('s')] ?? '' }));
     }
-  } else s = values.map((_, k) => (values.length === 1 ? 0 : k / (values.length - 1)));
+  } else s = values.map((_, k) => k / (values.length - 1));
   const xs = hasPose ? column('x') : [], ys = hasPose ? column('y') : [];
   const phis = hasPose && robot === '3rrr' ? column('phi_deg') : [];
   const angleValues = hasAngles ? angleColumns.map(column) : [];

@@ -60,9 +60,27 @@ describe('export', () => {
   });
 });
 
+/**
+ * The file as a spreadsheet in a comma-decimal locale (LibreOffice or Excel in Spanish) saves it: ';' between cells,
+ * ',' decimals, text cells quoted, CRLF line ends and a byte-order mark. Built here from the lab's own file, cell by cell.
+ */
+function asSpreadsheetWrites(csv: string): string {
+  const lines = csv.trimEnd().split('\n').map((line) =>
+    line
+      .split(',')
+      .map((cell) => (cell === '' ? '' : DECIMAL.test(cell) ? cell.replace('.', ',') : `"${cell}"`))
+      .join(';'),
+  );
+  return `\uFEFF${lines.join('\r\n')}\r\n`;
+}
+
 describe('export → import', () => {
-  test.each(paths)('%s (%s): the same samples to 1e-10', (robot, _name, path) => {
-    const parsed = parsePathCsv(pathCsv(robot, path), robot);
+  const forms = paths.flatMap(([robot, name, path]) => [
+    [robot, name, 'as the lab writes it', path, pathCsv(robot, path)] as const,
+    [robot, name, 'as a comma-decimal spreadsheet saves it', path, asSpreadsheetWrites(pathCsv(robot, path))] as const,
+  ]);
+  test.each(forms)('%s (%s), %s: the same samples to 1e-10', (robot, _name, _form, path, text) => {
+    const parsed = parsePathCsv(text, robot);
     expect(parsed.ok).toBe(true);
     if (!parsed.ok) return;
     const rows = pathCsvRows(path);
@@ -78,6 +96,15 @@ describe('export → import', () => {
         expect(Math.abs(angleDiff(theta?.[i] ?? NaN, t))).toBeLessThan(1e-10);
       });
     });
+  });
+
+  test('the spreadsheet form really is the other separator: no "," between cells, a "," in every decimal', () => {
+    const text = asSpreadsheetWrites(pathCsv('five-bar', paths[0]?.[2] as TrackedPath));
+    const second = text.split('\r\n')[1] ?? '';
+    expect(second.split(';').length).toBe(pathCsvColumns('five-bar').length);
+    expect(second).toMatch(/;-?\d+,\d+;/);
+    expect(second).not.toContain('.');
+    expect(text.split('\r\n')[0]).toBe(`\uFEFF${pathCsvColumns('five-bar').map((c) => `"${c}"`).join(';')}`);
   });
 
   test('a joint-angle file played back with the forward solver gives the exported postures', () => {
@@ -104,7 +131,17 @@ describe('bad files are refused with the line and column', () => {
     ['an empty value', file(['0,0.5,,10,20', ...good(2)]), 2, 'y', 'noticeCsvMissingValue'],
     ['NaN', file([...good(1), '0.5,NaN,1,10,20', '1,0,0,0,0']), 3, 'x', 'noticeCsvNotFinite'],
     ['Infinity', file([...good(4), '1,0,0,-Infinity,0']), 6, 'theta1_deg', 'noticeCsvNotFinite'],
-    ['a decimal comma (semicolon file)', 's;x;y;theta1_deg;theta2_deg\n0;0,5;1;2;3', 1, 'theta1_deg', 'noticeCsvMissingHeader'],
+    // Issue 20 §5: a semicolon file is read now (this case was refused for its header before); one row is not a path.
+    ['one row (of a semicolon file)', 's;x;y;theta1_deg;theta2_deg\n0;0,5;1;2;3', 2, null, 'noticeCsvOneRow'],
+    ['one row (of a comma file)', file(good(1)), 2, null, 'noticeCsvOneRow'],
+    ['one row among blank lines', `${header}\n\n${good(1)[0] ?? ''}\n\n`, 3, null, 'noticeCsvOneRow'],
+    ['a header with both separators', 's;x,y;theta1_deg;theta2_deg\n0;0,5;1;2;3\n1;1;1;1;1', 1, null, 'noticeCsvMixedSeparators'],
+    ['a header without a separator (tabs)', 's\tx\ty\n0\t0.5\t1\n1\t0.5\t1', 1, null, 'noticeCsvNoSeparator'],
+    ['a row with commas in a semicolon file', 's;x;y\n0;0,5;1,5\n1,0.5,1.5', 3, null, 'noticeCsvRowSeparator'],
+    ['a row with semicolons in a comma file', `${header}\n${good(1)[0] ?? ''}\n1;0.5;1.5;10;20`, 3, null, 'noticeCsvRowSeparator'],
+    ['a grouped thousand in a semicolon file', 's;x;y\n0;0,5;1,5\n1;1.000,5;1', 3, 'x', 'noticeCsvNotNumber'],
+    ['decimal commas in a comma file (too many cells)', `${header}\n0,0,5,1,5,10,20`, 2, null, 'noticeCsvExtraValue'],
+    ['an error after a sep= line, on its editor line', 'sep=;\ns;x;y\n0;0,5;1\n1;abc;1', 4, 'x', 'noticeCsvNotNumber'],
     ['a header without the angle or pose columns', file(good(2), 's,X,Y,theta1_deg,theta2_dg'), 1, 'theta2_deg', 'noticeCsvMissingHeader'],
     ['a header with x but no y', file(good(2), 's,x,why,t1,t2'), 1, 'y', 'noticeCsvMissingHeader'],
     ['s going back', file(['0,0,0,0,0', '0.5,0,0,0,0', '0.25,0,0,0,0']), 4, 's', 'noticeCsvDecreasingS'],
@@ -117,7 +154,7 @@ describe('bad files are refused with the line and column', () => {
     expect(parsed.line).toBe(line);
     expect(parsed.column).toBe(column);
     expect(parsed.notice.id).toBe(id);
-    if (parsed.notice.id !== 'noticeCsvEmpty' && parsed.notice.id !== 'noticeCsvMissingHeader') expect(parsed.notice.values.line).toBe(String(line));
+    if (parsed.notice.id !== 'noticeCsvEmpty') expect(parsed.notice.values.line).toBe(String(line));
   });
 
   test('too many rows: the first row past 100 000 is named', () => {
@@ -147,6 +184,64 @@ describe('bad files are refused with the line and column', () => {
         if (!parsed.ok) expect(parsed.line).toBeGreaterThanOrEqual(1);
       }),
       { seed: 1315, numRuns: 500 },
+    );
+  });
+});
+
+describe('separators and quotes, as spreadsheets write them', () => {
+  const table = (text: string, robot: PathRobot = 'five-bar') => {
+    const parsed = parsePathCsv(text, robot);
+    if (!parsed.ok) throw new Error(`refused: ${parsed.notice.id} ${JSON.stringify(parsed.notice.values)}`);
+    return parsed.table;
+  };
+
+  test('the separator comes from the header: the same poses from a comma file and a semicolon file', () => {
+    const comma = table('s,x,y\n0,0.5,1.5\n1,-0.25,2e-3\n');
+    const semicolon = table('s;x;y\n0;0,5;1,5\n1;-0,25;2e-3\n');
+    expect(semicolon).toEqual(comma);
+    expect(comma.poses?.[1]).toEqual({ x: -0.25, y: 0.002, phi: 0 });
+  });
+
+  test('a semicolon file may have "." decimals, or both in different cells: neither is ambiguous there', () => {
+    expect(table('x;y\n0.5;1,5\n0,75;1.25').poses).toEqual([{ x: 0.5, y: 1.5, phi: 0 }, { x: 0.75, y: 1.25, phi: 0 }]);
+  });
+
+  test('quoted cells: the quotes go, "" is a quote, a separator inside quotes does not split', () => {
+    const t = table('"s";"x";"y";"note"\n"0";"0,5";"1,5";"a ""quoted"" word; and a semicolon"\n"1";"0,75";"1";""');
+    expect(t.s).toEqual([0, 1]);
+    expect(t.poses?.map((p) => p.x)).toEqual([0.5, 0.75]);
+    const c = table('s,x,y,note\n0,"0.5",1.5,"1,2,3"\n1,0.75,1,x');
+    expect(c.poses?.map((p) => p.x)).toEqual([0.5, 0.75]);
+  });
+
+  test("a spreadsheet's padding is not a row or a value: empty rows of separators and empty cells past the header", () => {
+    const t = table('x;y;\n0,5;1;\n;;\n0,75;1;;;\n');
+    expect(t.poses?.map((p) => p.x)).toEqual([0.5, 0.75]);
+  });
+
+  test('Excel\'s "sep=;" first line names the separator, and the header is the line after it', () => {
+    const t = table('sep=;\r\ntheta1_deg;theta2_deg\r\n120;60\r\n130,5;50\r\n');
+    const degrees = t.angles?.map((a) => (a[0] as number) * (180 / Math.PI)) ?? [];
+    expect(degrees).toHaveLength(2);
+    expect(degrees[0]).toBeCloseTo(120, 12);
+    expect(degrees[1]).toBeCloseTo(130.5, 12);
+  });
+
+  test('a 3RRR file in a semicolon spreadsheet: poses with φ in degrees', () => {
+    const t = table('x;y;phi_deg\n1;0,6;10\n1,1;0,6;-12,5', '3rrr');
+    expect(t.poses?.[1]?.x).toBe(1.1);
+    expect(t.poses?.[1]?.phi).toBeCloseTo((-12.5 * Math.PI) / 180, 15);
+  });
+
+  test('any text after a semicolon header gives a result record, never an exception', () => {
+    fc.assert(
+      fc.property(fc.string({ unit: fc.constantFrom('0', '1', '.', ',', ';', '"', '\n', 'x', 'e', '-', ' ', '\r'), maxLength: 80 }), (text) => {
+        const parsed = parsePathCsv(`s;x;y\n${text}`, 'five-bar');
+        expect(typeof parsed.ok).toBe('boolean');
+        if (!parsed.ok) expect(parsed.line).toBeGreaterThanOrEqual(1);
+        else expect(parsed.table.s.length).toBeGreaterThanOrEqual(2);
+      }),
+      { seed: 2005, numRuns: 500 },
     );
   });
 });
