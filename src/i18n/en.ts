@@ -2,6 +2,8 @@
 
 export const en = {
   appTitle: 'm-PaRoLa',
+  /** The language's decimal mark: the lab's own numbers in notices and the Values sheet are written with it. */
+  decimalMark: '.',
   appSubtitle: 'Planar parallel robot lab',
   robotSwitcher: 'Robot',
   fiveBar: 'Five-bar',
@@ -62,18 +64,7 @@ export const en = {
   presetAsymmetric: 'Asymmetric',
   language: 'Language',
   share: 'Share',
-  shareTitle: 'Share or embed this lab',
   shareLink: 'Link',
-  shareEmbed: 'Embed code',
-  shareLock: 'Lock the geometry (no magenta handles)',
-  shareModes: 'Modes',
-  shareModesBoth: 'Forward and inverse',
-  shareModesFk: 'Forward only',
-  shareModesIk: 'Inverse only',
-  sharePanels: 'Panels',
-  shareEmbedOnly: 'Lab alone (for an iframe)',
-  shareParent: 'Trusted parent origins (for postMessage), comma-separated',
-  shareParentDropped: 'Left out of the link, not an origin: {list}. An origin is a scheme and a host, such as https://course.example.edu (no path, no trailing slash).',
   close: 'Close',
   copy: 'Copy',
   copied: 'Copied',
@@ -111,7 +102,6 @@ export const en = {
   announceThreeRRR: 'θ1 {t1}°, θ2 {t2}°, θ3 {t3}°, platform at ({x}, {y}), φ {phi}°, root {root}, working modes {wm}.',
   openSheet: 'Values',
   sheetTitle: 'Exact values',
-  sheetHint: 'Type a number or an expression, one value at a time: 1.2, pi/4, sqrt(2)/2, 30 deg. Angles are in degrees; in radians when the expression mentions pi or tau or calls asin, acos, atan or atan2 (acos(0.5) is 60°), or when it says rad.',
   sheetSet: 'Set',
   sheetLoading: 'Loading the expression parser…',
   sheetLoadFailed: 'The expression parser could not be loaded here; plain numbers (and “30 deg”) still work.',
@@ -175,6 +165,29 @@ export const dexterityEn = {
   hintDragMoment: 'Drag around the dial to set the moment',
 } as const;
 export type DexterityWords = Record<keyof typeof dexterityEn, string>;
+
+/** The Share dialog's words: apart from the catalogue so that only the share lazy part carries them; es.ts has them as `shareEs`. */
+export const shareEn = {
+  shareTitle: 'Share or embed this lab',
+  shareEmbed: 'Embed code',
+  shareLock: 'Lock the geometry (no magenta handles)',
+  shareModes: 'Modes',
+  shareModesBoth: 'Forward and inverse',
+  shareModesFk: 'Forward only',
+  shareModesIk: 'Inverse only',
+  sharePanels: 'Panels',
+  shareEmbedOnly: 'Lab alone (for an iframe)',
+  shareParent: 'Trusted parent origins (for postMessage), comma-separated',
+  shareParentDropped: 'Left out of the link, not an origin: {list}. An origin is a scheme and a host, such as https://course.example.edu (no path, no trailing slash).',
+} as const;
+export type ShareWords = Record<keyof typeof shareEn, string>;
+
+/**
+ * The Values sheet's hint on what it reads (issue 20 §5: plain numbers either way, '.' and ',' in an expression): the
+ * expression lazy part carries it, and the sheet shows it once expressions work.
+ */
+export const sheetHintEn =
+  'Type a number or an expression, one value at a time: 1.2, pi/4, sqrt(2)/2, 30 deg. A plain number may also be written with a decimal comma (1,2); in an expression “.” is the decimal mark and “,” separates arguments: atan2(1, 0.5). Angles are in degrees; in radians when the expression mentions pi or tau or calls asin, acos, atan or atan2 (acos(0.5) is 60°), or when it says rad.';
 export type Catalogue = Record<MessageKey, string>;
 
 /** Fills `{name}` placeholders. */

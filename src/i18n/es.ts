@@ -1,8 +1,9 @@
 // Spanish message catalogue (es): the same keys as the English one; a missing key falls back to English and fails a unit test.
-import type { Catalogue, DexterityWords } from './en';
+import type { Catalogue, DexterityWords, ShareWords } from './en';
 
 export const es: Partial<Catalogue> = {
   appTitle: 'm-PaRoLa',
+  decimalMark: ',',
   appSubtitle: 'Laboratorio de robots paralelos planos',
   robotSwitcher: 'Robot',
   fiveBar: 'Cinco barras',
@@ -61,18 +62,7 @@ export const es: Partial<Catalogue> = {
   presetAsymmetric: 'Asimétrico',
   language: 'Idioma',
   share: 'Compartir',
-  shareTitle: 'Compartir o insertar este laboratorio',
   shareLink: 'Enlace',
-  shareEmbed: 'Código para insertar',
-  shareLock: 'Bloquear la geometría (sin asas magenta)',
-  shareModes: 'Modos',
-  shareModesBoth: 'Directa e inversa',
-  shareModesFk: 'Solo directa',
-  shareModesIk: 'Solo inversa',
-  sharePanels: 'Paneles',
-  shareEmbedOnly: 'Solo el laboratorio (para un iframe)',
-  shareParent: 'Orígenes de la página contenedora de confianza (para postMessage), separados por comas',
-  shareParentDropped: 'Se dejó fuera del enlace, no es un origen: {list}. Un origen es un esquema y un host, como https://course.example.edu (sin ruta ni barra final).',
   close: 'Cerrar',
   copy: 'Copiar',
   copied: 'Copiado',
@@ -84,10 +74,9 @@ export const es: Partial<Catalogue> = {
   modeFixed: 'Este laboratorio está fijado en {mode}.',
   openSheet: 'Valores',
   sheetTitle: 'Valores exactos',
-  sheetHint: 'Escriba un número o una expresión, un valor cada vez: 1,2; pi/4; sqrt(2)/2; 30 deg. Los ángulos van en grados; en radianes cuando la expresión menciona pi o tau o usa asin, acos, atan o atan2 (acos(1/2) son 60°), o cuando dice rad.',
   sheetSet: 'Aplicar',
   sheetLoading: 'Cargando el intérprete de expresiones…',
-  sheetLoadFailed: 'No se pudo cargar el intérprete de expresiones aquí; los números simples (y «30 deg») siguen funcionando.',
+  sheetLoadFailed: 'No se pudo cargar el intérprete de expresiones aquí; los números simples (3,1416 o 3.1416) y «30 deg» siguen funcionando.',
   sheetImpossible: 'Imposible: con {key} = {value} el robot no puede cerrarse en esta postura. No se cambió nada.',
   sheetDone: '{key} vale ahora {value}.',
   sheetRefused: 'No aplicado: {reason}. No se cambió nada.',
@@ -165,3 +154,22 @@ export const dexterityEs: DexterityWords = {
   hintDragLoad: 'Arrastra para fijar la carga sobre la pinza',
   hintDragMoment: 'Arrastra alrededor del dial para fijar el momento',
 };
+
+/** The Share dialog's words (see shareEn). */
+export const shareEs: ShareWords = {
+  shareTitle: 'Compartir o insertar este laboratorio',
+  shareEmbed: 'Código para insertar',
+  shareLock: 'Bloquear la geometría (sin asas magenta)',
+  shareModes: 'Modos',
+  shareModesBoth: 'Directa e inversa',
+  shareModesFk: 'Solo directa',
+  shareModesIk: 'Solo inversa',
+  sharePanels: 'Paneles',
+  shareEmbedOnly: 'Solo el laboratorio (para un iframe)',
+  shareParent: 'Orígenes de la página contenedora de confianza (para postMessage), separados por comas',
+  shareParentDropped: 'Se dejó fuera del enlace, no es un origen: {list}. Un origen es un esquema y un host, como https://course.example.edu (sin ruta ni barra final).',
+};
+
+/** The Values sheet's hint (see sheetHintEn). */
+export const sheetHintEs =
+  'Escriba un número o una expresión, un valor cada vez: 1,2; pi/4; sqrt(2)/2; 30 deg. Un número sin más se puede escribir con coma o con punto decimal (3,1416 o 3.1416); dentro de una expresión el punto es el separador decimal y la coma separa argumentos: atan2(1, 0.5). Los ángulos van en grados; en radianes cuando la expresión menciona pi o tau o usa asin, acos, atan o atan2 (acos(1/2) son 60°), o cuando dice rad.';

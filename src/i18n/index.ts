@@ -31,11 +31,12 @@ const shortened = (value: string): string => (value.length > QUOTED_LENGTH ? `${
 
 /**
  * A refused value in words of the catalogue, or of `words` (a lazy part's own notices, e.g. a CSV file's); quoted
- * values shortened: a link or a typed value may be any length.
+ * values shortened: a link or a typed value may be any length. A quote stays as it was written (a link's "L1=0.01");
+ * the lab's own numbers, the range's ends, take the language's decimal mark ("0,05…10").
  */
 export function formatNotice(text: Catalogue, n: Notice, words?: Readonly<Partial<Record<NoticeId, string>>>): string {
   const values: Record<string, string> = {};
-  for (const [key, value] of Object.entries(n.values)) values[key] = shortened(value);
+  for (const [key, value] of Object.entries(n.values)) values[key] = shortened(key === 'min' || key === 'max' ? value.replace('.', text.decimalMark) : value);
   return fill(words?.[n.id] ?? (text as Partial<Record<NoticeId, string>>)[n.id] ?? n.id, values);
 }
 

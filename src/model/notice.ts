@@ -10,11 +10,15 @@ export const notice = (id: NoticeId, values: Record<string, string> = {}): Notic
 
 /**
  * The notice with the link key `key` said as `label`: the parameter sheet names its rows θ2 and φ, not t2 and phi.
- * A value that is the key, or lists it ("t1=30, t2=400"), is rewritten; nothing else is.
+ * A value that is the key, or lists it ("t1=30, t2=400"), is rewritten; nothing else is. With `typed`, the value the
+ * sheet sent for that key is quoted as the student typed it ("0,01", "pi/100"), not as the number it sent ("0.01").
  */
-export function relabelled(n: Notice, key: string, label: string): Notice {
-  const listed = new RegExp(`(^|, )${key.replace(/[.*+?^${}()|[\]\\]/g, '\\$&')}=`, 'g');
+export function relabelled(n: Notice, key: string, label: string, typed?: string): Notice {
+  const listed = new RegExp(`(^|, )${key.replace(/[.*+?^${}()|[\]\\]/g, '\\$&')}=([^,]*)`, 'g');
+  const ours = typed !== undefined && n.values.key === key;
   const values: Record<string, string> = {};
-  for (const [name, value] of Object.entries(n.values)) values[name] = value === key ? label : value.replace(listed, `$1${label}=`);
+  for (const [name, value] of Object.entries(n.values)) {
+    values[name] = value === key ? label : name === 'raw' && ours ? typed : value.replace(listed, (_, before: string, v: string) => `${before}${label}=${typed ?? v}`);
+  }
   return { id: n.id, values };
 }

@@ -89,15 +89,66 @@ export function plotSeries(samples: readonly PathSample[], mode: 'ik' | 'fk', ro
   return series;
 }
 
-/** The finite range of a series (a flat one widened so it has height), or null when it has no value at all. */
-export function seriesRange(values: readonly (number | null)[]): { min: number; max: number } | null {
+/** The least and greatest finite values of a series, or null when it has none. */
+function finiteRange(values: readonly (number | null)[]): { min: number; max: number } | null {
   let min = Infinity, max = -Infinity;
   for (const v of values) {
     if (v === null || !Number.isFinite(v)) continue;
     if (v < min) min = v;
     if (v > max) max = v;
   }
-  if (min > max) return null;
-  if (max - min < 1e-9) return { min: min - 0.5, max: max + 0.5 };
-  return { min, max };
+  return min > max ? null : { min, max };
 }
+
+/** The finite range of a series (a flat one widened so it has height), or null when it has no value at all. */
+export function seriesRange(values: readonly (number | null)[]): { min: number; max: number } | null {
+  const range = finiteRange(values);
+  if (!range) return null;
+  if (range.max - range.min < 1e-9) return { min: range.min - 0.5, max: range.max + 0.5 };
+  return range;
+}
+
+/** An axis of a plot: its range [min, max] (holding every value drawn), its tick values, and the decimals they need. */
+export type PlotAxis = { min: number; max: number; ticks: number[]; digits: number };
+
+/** Steps of 1, 2, 2.5 and 5 times a power of ten: ticks a reader adds up at a glance. */
+const NICE_STEPS = [1, 2, 2.5, 5, 10];
+/** Angle steps past 5°, so ±180° and the right angles are ticks. */
+const DEGREE_STEPS = [10, 15, 30, 45, 90, 180, 360];
+
+/** The tick step for `raw` units per interval, and the decimals its ticks need (2.5 → 1, 0.25 → 2, 20 → 0). */
+function niceStep(raw: number, unit: PlotSeries['unit']): { step: number; digits: number } {
+  if (unit === 'deg' && raw > 5) return { step: DEGREE_STEPS.find((k) => k >= raw) ?? 360, digits: 0 };
+  const power = 10 ** Math.floor(Math.log10(raw));
+  const k = NICE_STEPS.find((n) => n * power >= raw * (1 - 1e-12)) ?? 10;
+  const step = k * power;
+  return { step, digits: Math.max(0, (k === 2.5 ? 1 : 0) - Math.floor(Math.log10(step) + 1e-9)) };
+}
+
+/**
+ * The value axis of a plot (issue 20 §5): every finite value lies inside [min, max], whose ends are ticks about
+ * `intervals` steps of 1, 2, 2.5 or 5 (of 10°…90° for angles) apart; 1/κ (`ratio`) starts at 0, and ends at 1 at most
+ * when its values do. Null when the series has no value at all.
+ */
+export function plotAxis(values: readonly (number | null)[], unit: PlotSeries['unit'], intervals = 3): PlotAxis | null {
+  // 1/κ is measured from 0 (a singularity) up: a plot starting elsewhere would make a dip look like a singularity.
+  const range = unit === 'ratio' ? finiteRange(values) : seriesRange(values);
+  if (!range) return null;
+  let { min: lo, max: hi } = range;
+  if (unit === 'ratio') {
+    lo = Math.min(0, lo);
+    if (hi - lo < 1e-9) hi = lo + 1;
+  }
+  const { step, digits } = niceStep((hi - lo) / intervals, unit);
+  // A value a rounding error past a tick (0.30000000000000004 for 0.3) does not add a step; the ends still hold it.
+  const first = Math.floor(lo / step + 1e-9), last = Math.ceil(hi / step - 1e-9);
+  const ticks = Array.from({ length: last - first + 1 }, (_, k) => (first + k) * step);
+  if (unit === 'ratio' && hi <= 1) while ((ticks.at(-1) as number) > 1 + 1e-12) ticks.pop();
+  const min = Math.min(lo, ticks[0] as number), max = Math.max(hi, ticks.at(-1) as number);
+  ticks[0] = min;
+  ticks[ticks.length - 1] = max;
+  return { min, max, ticks: ticks.map((t) => (Math.abs(t) < step * 1e-9 ? 0 : t)), digits };
+}
+
+/** The s axis of every plot: s ∈ [0, 1] in quarters where the plot is wide enough for five labels, else halves. */
+export const sTicks = (width: number): number[] => (width >= 200 ? [0, 0.25, 0.5, 0.75, 1] : [0, 0.5, 1]);

@@ -17,21 +17,16 @@ function snap(v: number): number {
   return Math.abs(r - v) <= 1e-12 * Math.max(1, Math.abs(v)) ? r : v;
 }
 
+/** A plain number with a decimal comma, optionally signed, with an exponent and an angle unit: "3,1416", "-0,5 deg". */
+const PLAIN_DECIMAL_COMMA = /^([+-]?\d*),(\d+(?:e[+-]?\d+)?\s*(?:deg|rad)?)$/i;
+
 /**
- * A comma between digits is a decimal comma ("1,5") outside brackets only: inside them it separates arguments, so
- * max(1,2) stays the larger of 1 and 2 in every language.
+ * A plain number may be written with a decimal comma (3,1416 as well as 3.1416), in every language. In an expression
+ * '.' is the decimal mark and ',' separates arguments, so atan2(1, 1) and max(1,5) keep their meaning and 2*1,5 is
+ * refused rather than guessed (the sheet's hint says so).
  */
 export function decimalCommas(text: string): string {
-  let depth = 0;
-  let out = '';
-  for (let i = 0; i < text.length; i++) {
-    const c = text[i] as string;
-    if (c === '(' || c === '[' || c === '{') depth++;
-    else if (c === ')' || c === ']' || c === '}') depth = Math.max(0, depth - 1);
-    const decimal = c === ',' && depth === 0 && /\d/.test(text[i - 1] ?? '') && /\d/.test(text[i + 1] ?? '');
-    out += decimal ? '.' : c;
-  }
-  return out;
+  return text.replace(PLAIN_DECIMAL_COMMA, '$1.$2');
 }
 
 /**

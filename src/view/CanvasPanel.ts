@@ -44,13 +44,16 @@ export type PanelOptions = {
 /** A drawn point that takes no input, as weighed by handleWeightIn: 64 of them weigh less than one handle that does. */
 const INACTIVE_WEIGHT = 1 / 64;
 
-/** Every panel, so a layout change elsewhere on the page (a notice above the panels) can drop their cached rects. */
-const panels = new Set<CanvasPanel>();
+/**
+ * Every panel, so a layout change elsewhere on the page (a notice above the panels) can drop their cached rects, and
+ * the path tool's PNG finds p2's panels (the 3RRR's complex plane and slice).
+ */
+export const allPanels = new Set<CanvasPanel>();
 const SVG = 'http://www.w3.org/2000/svg';
 
 /** Forgets every panel's cached page rectangle: call when something above or beside the panels changed size. */
 export function forgetPanelRects(): void {
-  for (const panel of panels) panel.forgetCachedRect();
+  for (const panel of allPanels) panel.forgetCachedRect();
 }
 
 export class CanvasPanel {
@@ -115,7 +118,7 @@ export class CanvasPanel {
       this.listenKeys();
     }
     this.listen();
-    panels.add(this);
+    allPanels.add(this);
     new ResizeObserver(() => {
       this.cachedRect = null;
       this.resize();

@@ -25,6 +25,8 @@ export class ParameterSheet {
   readonly element: HTMLElement;
   private readonly list: HTMLElement;
   private readonly status: HTMLElement;
+  /** What the sheet reads (the expression part's words: shown once expressions work). */
+  private readonly hint: HTMLElement;
   private evaluate: ((text: string) => Evaluated) | null = null;
   private loading: Promise<void> | null = null;
   private rows: Row[] = [];
@@ -53,9 +55,8 @@ export class ParameterSheet {
       this.close();
     });
     head.append(title, close);
-    const hint = document.createElement('p');
+    const hint = (this.hint = document.createElement('p'));
     hint.className = 'sheet-hint';
-    hint.textContent = text.sheetHint;
     this.status = document.createElement('p');
     this.status.className = 'sheet-status';
     this.status.setAttribute('role', 'status');
@@ -84,6 +85,7 @@ export class ParameterSheet {
       this.loading = loadPart('expression')
         .then((m) => {
           this.evaluate = m.evaluateTyped;
+          this.hint.textContent = m.sheetHint(this.locale);
           this.status.textContent = '';
         })
         .catch(() => {
@@ -108,7 +110,8 @@ export class ParameterSheet {
     for (const row of this.rows) {
       if (document.activeElement === row.input || row.input.dataset.dirty === 'true') continue;
       const v = row.spec.value();
-      row.input.value = v === null ? '' : formatQueryNumber(v);
+      // Every digit the link keeps, with the language's decimal mark (3,1415926536): the sheet reads it back either way.
+      row.input.value = v === null ? '' : formatQueryNumber(v).replace('.', this.text.decimalMark);
     }
   }
 
@@ -178,7 +181,7 @@ export class ParameterSheet {
       // Nothing was taken, but applying the query re-solved the lab (3RRR roots numbered afresh): put it back as it was.
       restore();
       // Said with the row's name (θ2, φ), not the link key (t2, phi) the value went through.
-      const reason = notices.map((n) => formatNotice(this.text, relabelled(n, row.spec.key, row.spec.label))).join('; ');
+      const reason = notices.map((n) => formatNotice(this.text, relabelled(n, row.spec.key, row.spec.label, row.input.value.trim()))).join('; ');
       this.report(row, fill(this.text.sheetRefused, { reason }), false);
     } else if (wasClosed && !isClosed()) {
       restore();

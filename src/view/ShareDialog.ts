@@ -1,5 +1,6 @@
 // The share/embed dialog: every page-level URL option (embed, lock, modes, panels, parent) as a control, with the link and a copy-ready iframe snippet.
-import { fill, type Catalogue } from '../i18n/en';
+import { fill, shareEn, type Catalogue, type ShareWords } from '../i18n/en';
+import { shareEs } from '../i18n/es';
 import { isOrigin, PANEL_IDS, type PageOptions, type PanelId } from '../model/pageOptions';
 import { copyText } from './clipboard';
 
@@ -17,29 +18,34 @@ export class ShareDialog {
   /** Names what the parent field holds that is not an origin (left out of the link). */
   private readonly parentWarning: HTMLElement;
 
+  /** The dialog's own words (out of the page's catalogue: only this lazy part carries them). */
+  private readonly words: ShareWords;
+
   constructor(
     private readonly text: Catalogue,
+    language: string,
     /** Builds the URL of the current state with these page options. */
     private readonly urlFor: (choice: ShareChoice) => string,
   ) {
+    const words = (this.words = language === 'es' ? shareEs : shareEn);
     const d = document.createElement('dialog');
     d.className = 'share-dialog';
     d.setAttribute('aria-labelledby', 'share-title');
     const title = document.createElement('h2');
     title.id = 'share-title';
-    title.textContent = text.shareTitle;
+    title.textContent = words.shareTitle;
     const form = document.createElement('form');
     // Enter in the text field would submit the form (and close the dialog); nothing here is submitted.
     form.addEventListener('submit', (e) => {
       e.preventDefault();
     });
-    this.embed = this.checkbox(form, text.shareEmbedOnly, 'share-embed');
-    this.lock = this.checkbox(form, text.shareLock, 'share-lock');
+    this.embed = this.checkbox(form, words.shareEmbedOnly, 'share-embed');
+    this.lock = this.checkbox(form, words.shareLock, 'share-lock');
     const modesLabel = document.createElement('label');
     modesLabel.className = 'share-row';
-    modesLabel.textContent = `${text.shareModes} `;
+    modesLabel.textContent = `${words.shareModes} `;
     this.modes = document.createElement('select');
-    for (const [value, label] of [['both', text.shareModesBoth], ['fk', text.shareModesFk], ['ik', text.shareModesIk]] as const) {
+    for (const [value, label] of [['both', words.shareModesBoth], ['fk', words.shareModesFk], ['ik', words.shareModesIk]] as const) {
       const o = document.createElement('option');
       o.value = value;
       o.textContent = label;
@@ -50,7 +56,7 @@ export class ShareDialog {
     const panels = document.createElement('fieldset');
     panels.className = 'share-panels';
     const legend = document.createElement('legend');
-    legend.textContent = text.sharePanels;
+    legend.textContent = words.sharePanels;
     panels.append(legend);
     const panelNames: Record<PanelId, string> = { p1: 'p1', p2: text.panelP2, p3: text.panelP3, p4: text.panelP4 };
     for (const id of PANEL_IDS.filter((p) => p !== 'p1')) {
@@ -59,7 +65,7 @@ export class ShareDialog {
     form.append(panels);
     const parentLabel = document.createElement('label');
     parentLabel.className = 'share-row share-column';
-    parentLabel.textContent = text.shareParent;
+    parentLabel.textContent = words.shareParent;
     this.parent = document.createElement('input');
     this.parent.type = 'text';
     this.parent.placeholder = 'https://course.example.edu';
@@ -76,7 +82,7 @@ export class ShareDialog {
     this.snippet = document.createElement('textarea');
     this.snippet.readOnly = true;
     this.snippet.rows = 3;
-    form.append(this.output(text.shareLink, this.link), this.output(text.shareEmbed, this.snippet));
+    form.append(this.output(text.shareLink, this.link), this.output(words.shareEmbed, this.snippet));
     // A plain button, not a form submission: a frame sandboxed without allow-forms blocks even method="dialog".
     const close = document.createElement('button');
     close.type = 'button';
@@ -119,7 +125,7 @@ export class ShareDialog {
 
   private update(): void {
     const { dropped } = this.parentEntries();
-    const warning = dropped.length > 0 ? fill(this.text.shareParentDropped, { list: dropped.join(', ') }) : '';
+    const warning = dropped.length > 0 ? fill(this.words.shareParentDropped, { list: dropped.join(', ') }) : '';
     if (this.parentWarning.textContent !== warning) this.parentWarning.textContent = warning;
     this.parentWarning.hidden = warning === '';
     const url = this.urlFor(this.choice());

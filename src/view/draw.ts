@@ -1,5 +1,6 @@
 // Drawing primitives shared by every panel (on a canvas or a retained SVG layer, through Sketch): arcs, polylines, bars, joints, and the two kinds of handle glyphs.
 import type { Arc, Vec2 } from '../core';
+import { formatFixed } from './formatNumber';
 import { NO_DASH, palette } from './palette';
 import type { Sketch } from './vectorSketch';
 import type { ViewTransform } from './ViewTransform';
@@ -175,11 +176,9 @@ export function axisFont(): string {
   return `${window.innerWidth >= 900 ? 14 : 11}px system-ui, sans-serif`;
 }
 
-/** Tick values of the grid, as short as their step allows (0.25 → "0.25", 2 → "2"). */
+/** Tick values of the grid, as short as their step allows (0.25 → "0.25", 2 → "2"), in the page's language (0,25). */
 function tickText(v: number, step: number): string {
-  const digits = step >= 1 ? 0 : step >= 0.5 ? 1 : 2;
-  const text = (Math.abs(v) < step / 1e6 ? 0 : v).toFixed(digits);
-  return text.replace('-', '−');
+  return formatFixed(document.documentElement.lang || 'en', v, step >= 1 ? 0 : step >= 0.5 ? 1 : 2).replace('-', '−');
 }
 
 /** Light grid with unit spacing chosen from the zoom, the x and y axes, and coordinate labels along the bottom and left edges. */

@@ -1,6 +1,6 @@
 // The page's small hook for issue 13's path tool: the `path` link value, undo, and the drawing layers; the tool itself (bar, handles, playback, plots, files) is the lazy part "paths", loaded on first use or when a link holds a path.
 import type { LabChange } from '../model/labTypes';
-import type { DrawLayer } from './CanvasPanel';
+import { allPanels, type DrawLayer } from './CanvasPanel';
 import { requestFrame } from './frameScheduler';
 import { Handle } from './Handle';
 import { loadPart } from './lazyParts';
@@ -14,7 +14,7 @@ import { formatQueryNumber, parseNumber } from '../model/queryValues';
  */
 export const PATH_AT_KEY = 'at';
 
-export type PathHost = Omit<PathDeps, 'schedule' | 'Handle' | 'setValue'> & { onStateChange: () => void; onStateCorrected: (() => void) | undefined };
+export type PathHost = Omit<PathDeps, 'schedule' | 'Handle' | 'setValue' | 'panels'> & { onStateChange: () => void; onStateCorrected: (() => void) | undefined };
 
 export class PathHook {
   private value: string | null = null;
@@ -97,6 +97,7 @@ export class PathHook {
           ...this.host,
           schedule: requestFrame,
           Handle,
+          panels: allPanels,
           setValue: (v, corrected) => {
             this.value = v;
             if (corrected && this.host.onStateCorrected) this.host.onStateCorrected();

@@ -1,10 +1,13 @@
 // The plots view of issue 13 §3: one small canvas per series over s ∈ [0, 1] with the event markers as vertical lines, a cursor at the current s (a moved element, not a redrawn canvas), and a tap that moves the scrubber; one plot at a time on a phone (a selector), all on a desktop.
 import type { PathEvent, TrackedPath } from '../../core';
-import { plotSeries, seriesRange, type PlotSeries } from '../../model/pathSession';
+import { plotAxis, plotSeries, sTicks, type PlotSeries } from '../../model/pathSession';
 import type { PathWords } from '../../i18n/pathWords';
 import { eventGlyph, PATH_COLOUR } from './pathDraw';
 
-const PAD = { left: 44, right: 8, top: 14, bottom: 16 };
+/** Room around the plot area for the title (top), the value ticks (left) and the s ticks (bottom), in CSS px (pathStyles' cursor agrees). */
+const PAD = { left: 44, right: 8, top: 18, bottom: 18 };
+/** Every text of a plot, at least 12 CSS px (issue 20 §5). */
+export const PLOT_FONT = '12px system-ui, sans-serif';
 const KIND_DASH: Record<PathEvent['kind'], number[]> = { exit: [2, 3], entry: [2, 3], type1: [6, 3], type2: [] };
 
 export type PathPlots = {
@@ -48,25 +51,43 @@ export function pathPlots(text: PathWords, robot: 'five-bar' | '3rrr', format: (
     const x0 = PAD.left, x1 = w - PAD.right, y0 = PAD.top, y1 = h - PAD.bottom;
     ctx.fillStyle = '#ffffff';
     ctx.fillRect(x0, y0, x1 - x0, y1 - y0);
-    ctx.strokeStyle = '#b7bcc8';
     ctx.lineWidth = 1;
+    const axis = plotAxis(plot.series.values, plot.series.unit);
+    const xs = (v: number): number => x0 + v * (x1 - x0);
+    // The value axis holds every value drawn (1/κ from 0), its ends and steps labelled; s has its ticks below.
+    const ys = (v: number): number => (axis ? y1 - ((v - axis.min) / (axis.max - axis.min)) * (y1 - y0) : y1);
+    ctx.strokeStyle = '#e3e5ea';
+    ctx.beginPath();
+    const sAt = sTicks(x1 - x0);
+    for (const t of sAt.slice(1, -1)) {
+      ctx.moveTo(Math.round(xs(t)) + 0.5, y0);
+      ctx.lineTo(Math.round(xs(t)) + 0.5, y1);
+    }
+    for (const t of axis ? axis.ticks.slice(1, -1) : []) {
+      ctx.moveTo(x0, Math.round(ys(t)) + 0.5);
+      ctx.lineTo(x1, Math.round(ys(t)) + 0.5);
+    }
+    ctx.stroke();
+    ctx.strokeStyle = '#b7bcc8';
     ctx.strokeRect(x0, y0, x1 - x0, y1 - y0);
-    const range = seriesRange(plot.series.values);
     ctx.fillStyle = '#2a2f3a';
-    ctx.font = '11px system-ui, sans-serif';
+    ctx.font = PLOT_FONT;
     ctx.textBaseline = 'top';
     ctx.textAlign = 'left';
     const unit = plot.series.unit === 'deg' ? ' (°)' : '';
-    ctx.fillText(`${plot.series.label}${unit}`, x0 + 4, 1);
+    ctx.fillText(`${plot.series.label}${unit}`, x0 + 4, 2);
+    ctx.textAlign = 'center';
+    for (const t of sAt) ctx.fillText(format(t, t === 0 || t === 1 ? 0 : t === 0.5 ? 1 : 2), xs(t), y1 + 3);
     ctx.textAlign = 'right';
-    ctx.fillText('s', x1, y1 + 3);
-    if (range) {
-      const digits = plot.series.unit === 'deg' ? 0 : 2;
+    ctx.fillText('s', x0 - 4, y1 + 3);
+    if (axis) {
       ctx.textBaseline = 'middle';
-      ctx.fillText(format(range.max, digits), x0 - 3, y0 + 4);
-      ctx.fillText(format(range.min, digits), x0 - 3, y1 - 4);
+      axis.ticks.forEach((t, k) => {
+        // The end labels sit inside the frame's height so they are never cut off.
+        const y = k === 0 ? Math.min(ys(t), y1 - 6) : k === axis.ticks.length - 1 ? Math.max(ys(t), y0 + 6) : ys(t);
+        ctx.fillText(format(t, axis.digits).replace('-', '−'), x0 - 4, y);
+      });
     }
-    const xs = (v: number): number => x0 + v * (x1 - x0);
     for (const e of path.events) {
       const x = xs(e.s);
       ctx.beginPath();
@@ -79,8 +100,7 @@ export function pathPlots(text: PathWords, robot: 'five-bar' | '3rrr', format: (
       ctx.setLineDash([]);
       eventGlyph(ctx, e.kind, x, y0 + 1, 4);
     }
-    if (!range) return;
-    const ys = (v: number): number => y1 - ((v - range.min) / (range.max - range.min)) * (y1 - y0 - 6) - 3;
+    if (!axis) return;
     ctx.beginPath();
     ctx.strokeStyle = PATH_COLOUR;
     ctx.lineWidth = 1.8;

@@ -18,9 +18,9 @@ export const PATH_STYLES = `
 .path-plots { display: flex; flex-direction: column; gap: 4px; min-width: 0; }
 .path-plots[hidden] { display: none; }
 .path-plot-list { display: flex; flex-direction: column; gap: 4px; }
-.path-plot { position: relative; height: 104px; border: 1px solid var(--line); border-radius: 6px; background: #fbfbf7; touch-action: none; cursor: crosshair; }
+.path-plot { position: relative; height: 116px; border: 1px solid var(--line); border-radius: 6px; background: #fbfbf7; touch-action: none; cursor: crosshair; }
 .path-plot canvas { position: absolute; inset: 0; width: 100%; height: 100%; }
-.path-plot-cursor { position: absolute; top: 14px; bottom: 16px; left: 0; width: 3px; margin-left: -1.5px; background: #f5c400; box-shadow: 0 0 0 1px #4d3d00; pointer-events: none; }
+.path-plot-cursor { position: absolute; top: 18px; bottom: 18px; left: 0; width: 3px; margin-left: -1.5px; background: #f5c400; box-shadow: 0 0 0 1px #4d3d00; pointer-events: none; }
 .path-plot-choice { display: none; align-self: flex-start; min-height: 32px; }
 .lab.path-plots-open .lab-side > .panel { display: none; }
 .path-files { position: relative; }

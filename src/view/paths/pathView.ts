@@ -10,7 +10,6 @@ import type { LabChange } from '../../model/labTypes';
 import { parsePathCsv, pathCsv, type PathCsvTable } from '../../model/pathCsv';
 import { parsePathQuery, pathQueryValue, type PathDefinition } from '../../model/pathQuery';
 import { advanceS, DRAFT_SAMPLES, eventNear, newJointPath, newTaskShape, PATH_SAMPLES, sampleIndexAt, stepS } from '../../model/pathSession';
-import type { CanvasPanel } from '../CanvasPanel';
 import type { HandleSpec } from '../Handle';
 import { setData } from '../domWrites';
 import type { Sketch } from '../vectorSketch';
@@ -118,7 +117,7 @@ export function createPathView(deps: PathDeps): PathView {
   for (const v of [0.25, 1, 4]) {
     const o = document.createElement('option');
     o.value = String(v);
-    o.textContent = `${String(v)}×`;
+    o.textContent = `${deps.format(v, v === 0.25 ? 2 : 0)}×`;
     speedSelect.append(o);
   }
   speedSelect.value = '1';
@@ -344,7 +343,7 @@ export function createPathView(deps: PathDeps): PathView {
     const value = String(Math.round(s * SCRUB_STEPS));
     if (scrub.value !== value) scrub.value = value;
     const e = tracked ? eventNear(tracked.events, s, EVENT_WIDTH) : null;
-    const sText = text.status.replace('{s}', s.toFixed(3));
+    const sText = text.status.replace('{s}', deps.format(s, 3));
     setAttr(scrub, 'aria-valuetext', e ? `${sText}, ${eventWords(e)}` : sText);
     let line = message;
     if (!line) line = freehand ? text.freehandArmed : !session ? text.noPath : e ? `${sText} · ${eventWords(e)}` : sText;
@@ -577,10 +576,12 @@ export function createPathView(deps: PathDeps): PathView {
     if (!download(fileName('svg'), new Blob([svg], { type: 'image/svg+xml' }))) showCopyDialog(text, text.copyTitle, { text: svg });
   }
   async function exportPng(): Promise<void> {
-    const others = Array.from(deps.labElement.querySelectorAll<HTMLElement>('.lab-side > .panel'));
-    const panels: CanvasPanel[] = [robotPanel];
-    if (jointPanel && others.includes(jointPanel.element)) panels.push(jointPanel);
-    const { blob, dataUrl } = await panelsPng(panels);
+    // p1, and beside it p2 as the side column shows it: the five-bar's (θ1, θ2) plane, the 3RRR's complex φ plane and/or slice.
+    const side = deps.labElement.querySelector('.lab-side');
+    const p2 = [...deps.panels]
+      .filter((p) => p !== robotPanel && p.element.isConnected && side?.contains(p.element) === true)
+      .sort((a, b) => (a.element.compareDocumentPosition(b.element) & Node.DOCUMENT_POSITION_FOLLOWING ? -1 : 1));
+    const { blob, dataUrl } = await panelsPng([[robotPanel], p2]);
     if (!blob || !download(fileName('png'), blob)) showCopyDialog(text, text.pngTitle, { image: dataUrl });
   }
   fileInput.addEventListener('change', () => {

@@ -12,6 +12,8 @@ export type PathDeps = {
   jointPanel: CanvasPanel | null;
   /** The lab's element: the part puts its bar under p1 (.lab-main) and its plots in the side (.lab-side). */
   labElement: HTMLElement;
+  /** Every panel of the page: the PNG export draws p1 and the side column's panels that are on screen. */
+  panels: ReadonlySet<CanvasPanel>;
   /** p1's legend (the part adds the path's marks to it). */
   legend: HTMLElement;
   /** The page's language: the part carries its own words (src/i18n/pathWords.ts). */

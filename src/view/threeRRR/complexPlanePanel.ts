@@ -201,7 +201,7 @@ export function complexPlanePanel(
       }
       // The discs, their numbers and the chosen root's square are the root handles themselves (HTML moved by a
       // transform, as the handles already were): six paths and six texts less to lay out and paint per frame (issue 9).
-      // No file export draws this panel (the path tool exports p1 and the five-bar's p2); one that did would draw them.
+      // The path tool's PNG draws them from these elements (pathFiles.ts, drawRootDiscs).
       if (chosen !== chosenShown) {
         if (chosenShown !== null) delete discs[chosenShown]?.dataset.chosen;
         const disc = discs[chosen];
