@@ -100,11 +100,14 @@ function finiteRange(values: readonly (number | null)[]): { min: number; max: nu
   return min > max ? null : { min, max };
 }
 
-/** The finite range of a series (a flat one widened so it has height), or null when it has no value at all. */
+/**
+ * The finite range of a series, or null when it has no value at all. A flat one (varying by less than a millionth of
+ * its size: rounding noise, no line could show it) is widened by ½ each way so it has height.
+ */
 export function seriesRange(values: readonly (number | null)[]): { min: number; max: number } | null {
   const range = finiteRange(values);
   if (!range) return null;
-  if (range.max - range.min < 1e-9) return { min: range.min - 0.5, max: range.max + 0.5 };
+  if (range.max - range.min < 1e-6 * Math.max(1, Math.abs(range.min), Math.abs(range.max))) return { min: range.min - 0.5, max: range.max + 0.5 };
   return range;
 }
 
@@ -147,7 +150,7 @@ export function plotAxis(values: readonly (number | null)[], unit: PlotSeries['u
   const min = Math.min(lo, ticks[0] as number), max = Math.max(hi, ticks.at(-1) as number);
   ticks[0] = min;
   ticks[ticks.length - 1] = max;
-  return { min, max, ticks: ticks.map((t) => (Math.abs(t) < step * 1e-9 ? 0 : t)), digits };
+  return { min, max, ticks, digits };
 }
 
 /** The s axis of every plot: s ∈ [0, 1] in quarters where the plot is wide enough for five labels, else halves. */

@@ -16,3 +16,16 @@ describe('relabelled', () => {
     expect(formatNotice(en, relabelled(n, key, label))).toContain(text);
   });
 });
+
+describe('relabelled with what the student typed', () => {
+  test.each([
+    // The sheet sent String(value); the refusal quotes the row's own text.
+    [notice('noticeOutOfRange', { key: 'L1', raw: '0.01', min: '0.05', max: '10', unit: '' }), 'L1', 'L₁', '0,01', 'L₁=0,01 is outside 0.05…10'],
+    [notice('noticeOutOfRange', { key: 'L1', raw: '0.0314159', min: '0.05', max: '10', unit: '' }), 'L1', 'L₁', 'pi/100', 'L₁=pi/100 is outside'],
+    [notice('noticeNoRealPosture', { angles: 't2=400.5' }), 't2', 'θ2', '400,5', 'the angles θ2=400,5 give no real posture'],
+    // A notice about another key keeps its own value.
+    [notice('noticeOutOfRange', { key: 'b1', raw: '-1', min: '0.05', max: '10', unit: '' }), 'b', 'β', '2', 'b1=-1 is outside'],
+  ])('%j for %s typed as %s', (n, key, label, typed, text) => {
+    expect(formatNotice(en, relabelled(n, key, label, typed))).toContain(text);
+  });
+});

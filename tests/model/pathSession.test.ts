@@ -4,7 +4,7 @@ import { describe, expect, test } from 'vitest';
 import { fiveBarInversePath, threeRRRForwardPath, type PathEvent, type PathSample, type TrackedPath } from '../../src/core';
 import { FIVE_BAR_DEFAULT } from '../../src/model/FiveBarModel';
 import { ThreeRRRModel, THREE_RRR_DEFAULT } from '../../src/model/ThreeRRRModel';
-import { advanceS, eventNear, newJointPath, newTaskShape, PLAY_SECONDS, plotSeries, sampleIndexAt, seriesRange, STEP_S, stepS } from '../../src/model/pathSession';
+import { advanceS, eventNear, newJointPath, newTaskShape, PLAY_SECONDS, plotAxis, plotSeries, sampleIndexAt, seriesRange, STEP_S, stepS, sTicks } from '../../src/model/pathSession';
 
 const samplesAt = (s: readonly number[]): { s: number }[] => s.map((v) => ({ s: v }));
 const event = (s: number, kind: PathEvent['kind'] = 'type2'): PathEvent => ({ s, kind, chain: null, sample: {} as PathSample });
@@ -103,6 +103,78 @@ describe('plot series', () => {
     expect(seriesRange([null, 2, -1, null, 3])).toEqual({ min: -1, max: 3 });
     expect(seriesRange([2, 2])).toEqual({ min: 1.5, max: 2.5 });
     expect(seriesRange([null, null])).toBeNull();
+  });
+});
+
+describe('plot axes (issue 20 §5)', () => {
+  /** Is the step 1, 2, 2.5 or 5 times a power of ten (or, for angles past 5°, 10, 15, 30, 45, 90 or 180°)? */
+  const nice = (step: number, unit: string): boolean => {
+    if (unit === 'deg' && step > 5) return [10, 15, 30, 45, 90, 180, 360].includes(step);
+    const m = step / 10 ** Math.floor(Math.log10(step) + 1e-12);
+    return [1, 2, 2.5, 5].some((k) => Math.abs(m - k) < 1e-9);
+  };
+  const series = fc.tuple(
+    fc.constantFrom('deg', 'length', 'ratio'),
+    fc.array(fc.option(fc.double({ min: -1, max: 1, noNaN: true }), { nil: null }), { minLength: 1, maxLength: 60 }),
+    fc.double({ min: -3, max: 3, noNaN: true }),
+    fc.double({ min: 0, max: 1e3, noNaN: true }),
+  );
+
+  test('every value drawn lies inside the axis; the ends are ticks, the ticks evenly spaced by a round step, and their labels tell them apart', () => {
+    fc.assert(
+      fc.property(series, ([unit, raw, offset, spread]) => {
+        // Angles within ±180° (the plots wrap them), 1/κ within [0, 1], lengths anywhere.
+        const values = raw.map((v) => (v === null ? null : unit === 'deg' ? v * 180 : unit === 'ratio' ? Math.abs(v) : offset * 10 + v * spread));
+        const axis = plotAxis(values, unit);
+        if (values.every((v) => v === null)) {
+          expect(axis).toBeNull();
+          return;
+        }
+        if (!axis) throw new Error('no axis');
+        for (const v of values) if (v !== null) expect(v >= axis.min && v <= axis.max).toBe(true);
+        if (unit === 'ratio') {
+          expect(axis.min).toBe(0);
+          expect(axis.max).toBeLessThanOrEqual(1);
+        }
+        const { ticks } = axis;
+        expect(ticks[0]).toBe(axis.min);
+        expect(ticks.at(-1)).toBe(axis.max);
+        expect(ticks.length).toBeGreaterThanOrEqual(2);
+        expect(ticks.length).toBeLessThanOrEqual(7);
+        // The end ticks may be moved by a rounding error (at most 1e-9 of a step) so they hold every value.
+        const step = (ticks[1] as number) - (ticks[0] as number);
+        expect(nice(Number(step.toPrecision(8)), unit)).toBe(true);
+        ticks.forEach((t, k) => {
+          if (k > 0) expect(Math.abs(t - (ticks[k - 1] as number) - step)).toBeLessThanOrEqual(step * 1e-8);
+        });
+        const labels = ticks.map((t) => t.toFixed(axis.digits));
+        expect(new Set(labels).size).toBe(ticks.length);
+        labels.forEach((l, k) => {
+          expect(Math.abs(Number(l) - (ticks[k] as number))).toBeLessThan(step * 1e-6 + 1e-12);
+        });
+      }),
+      { seed: 2005, numRuns: 1000 },
+    );
+  });
+
+  test.each([
+    // 1/κ from 0 even when the path never comes near a singularity, and up to 1 at most.
+    [[0.31, 0.92], 'ratio', 0, 1],
+    [[0.62, 0.7], 'ratio', 0, 0.75],
+    [[0.001, 0.004], 'ratio', 0, 0.004],
+    [[0, 0], 'ratio', 0, 1],
+    [[-170, 175], 'deg', -180, 180],
+    [[20, 80], 'deg', 0, 90],
+    [[0.3, 0.7], 'length', 0.2, 0.8],
+  ] as const)('%j (%s) is drawn over [%f, %f]', (values, unit, min, max) => {
+    const axis = plotAxis(values, unit);
+    expect(axis?.min).toBeCloseTo(min, 12);
+    expect(axis?.max).toBeCloseTo(max, 12);
+  });
+
+  test('s has ticks from 0 to 1: quarters on a wide plot, halves on a narrow one', () => {
+    expect(sTicks(300)).toEqual([0, 0.25, 0.5, 0.75, 1]);
+    expect(sTicks(150)).toEqual([0, 0.5, 1]);
   });
 });
 

@@ -4,6 +4,8 @@ import { formatNotice } from '../../src/i18n';
 import { en } from '../../src/i18n/en';
 import { catalogue } from '../../src/i18n';
 import { evaluateTyped } from '../../src/model/mathEvaluator';
+import fc from 'fast-check';
+import { formatQueryNumber } from '../../src/model/queryValues';
 import { decimalCommas, MAX_EXPRESSION_LENGTH, readTypedValue } from '../../src/model/typedValue';
 
 describe('readTypedValue', () => {
@@ -13,6 +15,14 @@ describe('readTypedValue', () => {
     ['2*0.35 + 0.1', 'position', 0.8],
     ['-0.25', 'position', -0.25],
     ['1,5', 'length', 1.5],
+    // Issue 20 §5: a plain number either way, signed, with an exponent or a unit.
+    ['3,1416', 'length', 3.1416],
+    ['3.1416', 'length', 3.1416],
+    ['-0,25', 'position', -0.25],
+    ['\u22120,25', 'position', -0.25],
+    ['1,5e-1', 'length', 0.15],
+    ['30,5°', 'angle', 30.5],
+    ['0,5 rad', 'angle', (0.5 * 180) / Math.PI],
     ['30', 'angle', 30],
     ['30 deg', 'angle', 30],
     ['30°', 'angle', 30],
@@ -75,6 +85,10 @@ describe('readTypedValue', () => {
     ['1; 2', 'length', 'not an expression'],
     ['max(1,2)[1]', 'length', 'not an expression'],
     ['pi.name', 'length', 'not an expression'],
+    // In an expression "," separates arguments and "." is the decimal mark: a decimal comma there is not guessed.
+    ['2*1,5', 'length', 'not an expression'],
+    ['1,5 + 1', 'length', 'not an expression'],
+    ['sqrt(2,5)', 'length', 'not an expression'],
   ] as const)('%s as a %s is refused (%s)', (expression, kind, message) => {
     const r = readTypedValue(expression, kind, evaluateTyped);
     expect(r.ok).toBe(false);
@@ -137,7 +151,27 @@ describe('decimalCommas', () => {
     ['max(1,5, 2)', 'max(1,5, 2)'],
     ['2*(1,5)', '2*(1,5)'],
     ['1, 5', '1, 5'],
+    ['3,1415926536', '3.1415926536'],
+    [',5', '.5'],
+    ['+1,5e-3', '+1.5e-3'],
+    ['0,5 rad', '0.5 rad'],
+    // Not a plain number: left to the expression parser, where "," separates arguments.
+    ['2*1,5', '2*1,5'],
+    ['1,5*2', '1,5*2'],
+    ['1,2,3', '1,2,3'],
+    ['atan2(1,1)', 'atan2(1,1)'],
   ])('%s → %s', (typed, expected) => {
     expect(decimalCommas(typed)).toBe(expected);
+  });
+
+  test('every number as the Spanish sheet shows it (the link\'s digits, "," for ".") reads back as that number', () => {
+    fc.assert(
+      fc.property(fc.double({ min: -1e6, max: 1e6, noNaN: true }), (v) => {
+        const shown = formatQueryNumber(v);
+        const r = readTypedValue(shown.replace('.', ','), 'position', evaluateTyped);
+        expect(r).toEqual({ ok: true, value: Number(shown) });
+      }),
+      { seed: 2020, numRuns: 300 },
+    );
   });
 });

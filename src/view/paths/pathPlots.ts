@@ -18,7 +18,8 @@ export type PathPlots = {
   readonly open: boolean;
 };
 
-type Plot = { series: PlotSeries; wrap: HTMLElement; canvas: HTMLCanvasElement; cursor: HTMLElement; width: number; height: number };
+/** `left`: where the plot area starts, PAD.left or more when a value label is wider (the cursor and a tap follow it). */
+type Plot = { series: PlotSeries; wrap: HTMLElement; canvas: HTMLCanvasElement; cursor: HTMLElement; width: number; height: number; left: number };
 
 export function pathPlots(text: PathWords, robot: 'five-bar' | '3rrr', format: (v: number, d: number) => string, onScrub: (s: number) => void): PathPlots {
   const element = document.createElement('section');
@@ -37,22 +38,27 @@ export function pathPlots(text: PathWords, robot: 'five-bar' | '3rrr', format: (
   let open = false;
 
   const draw = (plot: Plot): void => {
-    const r = plot.wrap.getBoundingClientRect();
-    const w = Math.max(1, Math.round(r.width)), h = Math.max(1, Math.round(r.height));
+    // The canvas fills the plot inside its border: its own box is the drawing's size.
+    const r = plot.canvas.getBoundingClientRect();
+    const w = Math.max(1, r.width), h = Math.max(1, r.height);
     const dpr = window.devicePixelRatio || 1;
     plot.width = w;
     plot.height = h;
-    plot.canvas.width = Math.round(w * dpr);
-    plot.canvas.height = Math.round(h * dpr);
+    plot.canvas.width = Math.max(1, Math.round(w * dpr));
+    plot.canvas.height = Math.max(1, Math.round(h * dpr));
     const ctx = plot.canvas.getContext('2d');
     if (!ctx || !path) return;
-    ctx.setTransform(dpr, 0, 0, dpr, 0, 0);
+    // Drawing units are the plot's CSS px exactly (the canvas's whole pixels over its fractional CSS size), so 12 px text is 12 CSS px.
+    ctx.setTransform(plot.canvas.width / w, 0, 0, plot.canvas.height / h, 0, 0);
     ctx.clearRect(0, 0, w, h);
-    const x0 = PAD.left, x1 = w - PAD.right, y0 = PAD.top, y1 = h - PAD.bottom;
+    const axis = plotAxis(plot.series.values, plot.series.unit);
+    ctx.font = PLOT_FONT;
+    const tickLabels = axis ? axis.ticks.map((t) => format(t, axis.digits).replace('-', '−')) : [];
+    plot.left = Math.max(PAD.left, ...tickLabels.map((l) => Math.ceil(ctx.measureText(l).width) + 8));
+    const x0 = plot.left, x1 = w - PAD.right, y0 = PAD.top, y1 = h - PAD.bottom;
     ctx.fillStyle = '#ffffff';
     ctx.fillRect(x0, y0, x1 - x0, y1 - y0);
     ctx.lineWidth = 1;
-    const axis = plotAxis(plot.series.values, plot.series.unit);
     const xs = (v: number): number => x0 + v * (x1 - x0);
     // The value axis holds every value drawn (1/κ from 0), its ends and steps labelled; s has its ticks below.
     const ys = (v: number): number => (axis ? y1 - ((v - axis.min) / (axis.max - axis.min)) * (y1 - y0) : y1);
@@ -71,21 +77,22 @@ export function pathPlots(text: PathWords, robot: 'five-bar' | '3rrr', format: (
     ctx.strokeStyle = '#b7bcc8';
     ctx.strokeRect(x0, y0, x1 - x0, y1 - y0);
     ctx.fillStyle = '#2a2f3a';
-    ctx.font = PLOT_FONT;
     ctx.textBaseline = 'top';
     ctx.textAlign = 'left';
     const unit = plot.series.unit === 'deg' ? ' (°)' : '';
     ctx.fillText(`${plot.series.label}${unit}`, x0 + 4, 2);
     ctx.textAlign = 'center';
     for (const t of sAt) ctx.fillText(format(t, t === 0 || t === 1 ? 0 : t === 0.5 ? 1 : 2), xs(t), y1 + 3);
+    // The s axis is named at the left end of its tick row, clear of the 0 below the plot's corner.
+    ctx.textAlign = 'left';
+    ctx.fillText('s', 4, y1 + 3);
     ctx.textAlign = 'right';
-    ctx.fillText('s', x0 - 4, y1 + 3);
     if (axis) {
       ctx.textBaseline = 'middle';
       axis.ticks.forEach((t, k) => {
         // The end labels sit inside the frame's height so they are never cut off.
         const y = k === 0 ? Math.min(ys(t), y1 - 6) : k === axis.ticks.length - 1 ? Math.max(ys(t), y0 + 6) : ys(t);
-        ctx.fillText(format(t, axis.digits).replace('-', '−'), x0 - 4, y);
+        ctx.fillText(tickLabels[k] ?? '', x0 - 4, y);
       });
     }
     for (const e of path.events) {
@@ -122,7 +129,7 @@ export function pathPlots(text: PathWords, robot: 'five-bar' | '3rrr', format: (
   };
 
   const placeCursor = (plot: Plot): void => {
-    const x = PAD.left + s * (plot.width - PAD.left - PAD.right);
+    const x = plot.left + s * (plot.width - plot.left - PAD.right);
     plot.cursor.style.transform = `translateX(${x.toFixed(1)}px)`;
   };
 
@@ -156,8 +163,8 @@ export function pathPlots(text: PathWords, robot: 'five-bar' | '3rrr', format: (
       cursor.className = 'path-plot-cursor';
       wrap.append(canvas, cursor);
       const scrub = (e: PointerEvent): void => {
-        const r = wrap.getBoundingClientRect();
-        const v = (e.clientX - r.left - PAD.left) / (r.width - PAD.left - PAD.right);
+        const r = canvas.getBoundingClientRect();
+        const v = (e.clientX - r.left - plot.left) / (r.width - plot.left - PAD.right);
         onScrub(Math.min(1, Math.max(0, v)));
       };
       wrap.addEventListener('pointerdown', (e) => {
@@ -167,7 +174,8 @@ export function pathPlots(text: PathWords, robot: 'five-bar' | '3rrr', format: (
       wrap.addEventListener('pointermove', (e) => {
         if (wrap.hasPointerCapture(e.pointerId)) scrub(e);
       });
-      return { series: se, wrap, canvas, cursor, width: 0, height: 0 };
+      const plot: Plot = { series: se, wrap, canvas, cursor, width: 0, height: 0, left: PAD.left };
+      return plot;
     });
     list.replaceChildren(...plots.map((p) => p.wrap));
     choose();
