@@ -229,7 +229,8 @@ async function recordCanvasText(page: Page): Promise<void> {
   await page.addInitScript(() => {
     const drawn: { text: string; px: number; plot: string }[] = [];
     (window as unknown as { drawnTexts: typeof drawn }).drawnTexts = drawn;
-    const fillText = CanvasRenderingContext2D.prototype.fillText;
+    type FillText = (this: CanvasRenderingContext2D, text: string, x: number, y: number, maxWidth?: number) => void;
+    const fillText = Object.getOwnPropertyDescriptor(CanvasRenderingContext2D.prototype, 'fillText')?.value as FillText;
     CanvasRenderingContext2D.prototype.fillText = function (this: CanvasRenderingContext2D, text: string, x: number, y: number, maxWidth?: number) {
       const size = /(\d+(?:\.\d+)?)px/.exec(this.font);
       const m = this.getTransform();
