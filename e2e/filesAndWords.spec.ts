@@ -313,6 +313,25 @@ test.describe('Spanish decimals', () => {
   });
 });
 
+test("Spanish decimals: the 3RRR's end φ field shows a comma and reads one, whatever the browser's language", async ({ page }) => {
+  await open(page, 'robot=3rrr&mode=ik&lang=es');
+  await openPathTool(page, 'Trayectoria');
+  await page.locator(`${bar} .path-shape`).selectOption('segment');
+  await expect(page.locator(bar)).toHaveAttribute('data-samples', '1001');
+  const field = page.locator(`${bar} .path-end-phi`);
+  await expect(field).toHaveValue('10');
+  await field.fill('12,5');
+  await field.press('Tab');
+  await page.locator(`${bar} .path-scrub`).fill('1000');
+  await expect.poll(() => readValue(page, 'phi')).toBeCloseTo(12.5, 9);
+  await expect(field).toHaveValue('12,5');
+  // Something that is not a number changes nothing, and the field shows the end φ again.
+  await field.fill('doce');
+  await field.press('Tab');
+  await expect(field).toHaveValue('12,5');
+  expect(await readValue(page, 'phi')).toBeCloseTo(12.5, 9);
+});
+
 test('path plots: s has tick values, 1/κ is drawn from 0, and every text is at least 12 CSS px', async ({ page }) => {
   await recordCanvasText(page);
   await open(page, 'robot=3rrr&mode=ik');

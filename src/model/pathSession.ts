@@ -155,3 +155,9 @@ export function plotAxis(values: readonly (number | null)[], unit: PlotSeries['u
 
 /** The s axis of every plot: s ∈ [0, 1] in quarters where the plot is wide enough for five labels, else halves. */
 export const sTicks = (width: number): number[] => (width >= 200 ? [0, 0.25, 0.5, 0.75, 1] : [0, 0.5, 1]);
+
+/** A typed end φ in degrees, with either decimal mark ("12,5", "−30"), or null when it is not a plain number. */
+export function readEndPhi(text: string): number | null {
+  const t = text.trim().replace('\u2212', '-').replace(',', '.');
+  return /^[+-]?(\d+\.?\d*|\.\d+)$/.test(t) ? Number(t) : null;
+}

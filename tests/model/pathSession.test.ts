@@ -4,7 +4,7 @@ import { describe, expect, test } from 'vitest';
 import { fiveBarInversePath, threeRRRForwardPath, type PathEvent, type PathSample, type TrackedPath } from '../../src/core';
 import { FIVE_BAR_DEFAULT } from '../../src/model/FiveBarModel';
 import { ThreeRRRModel, THREE_RRR_DEFAULT } from '../../src/model/ThreeRRRModel';
-import { advanceS, eventNear, newJointPath, newTaskShape, PLAY_SECONDS, plotAxis, plotSeries, sampleIndexAt, seriesRange, STEP_S, stepS, sTicks } from '../../src/model/pathSession';
+import { advanceS, eventNear, newJointPath, newTaskShape, PLAY_SECONDS, plotAxis, plotSeries, readEndPhi, sampleIndexAt, seriesRange, STEP_S, stepS, sTicks } from '../../src/model/pathSession';
 
 const samplesAt = (s: readonly number[]): { s: number }[] => s.map((v) => ({ s: v }));
 const event = (s: number, kind: PathEvent['kind'] = 'type2'): PathEvent => ({ s, kind, chain: null, sample: {} as PathSample });
@@ -175,6 +175,23 @@ describe('plot axes (issue 20 §5)', () => {
   test('s has ticks from 0 to 1: quarters on a wide plot, halves on a narrow one', () => {
     expect(sTicks(300)).toEqual([0, 0.25, 0.5, 0.75, 1]);
     expect(sTicks(150)).toEqual([0, 0.5, 1]);
+  });
+});
+
+describe('the end φ field', () => {
+  test.each([
+    ['12,5', 12.5],
+    ['12.5', 12.5],
+    [' -30 ', -30],
+    ['\u221245', -45],
+    [',5', 0.5],
+    ['', null],
+    ['1,2,3', null],
+    ['12.5.1', null],
+    ['pi', null],
+    ['1e3', null],
+  ] as const)('"%s" is %s', (typed, degrees) => {
+    expect(readEndPhi(typed)).toBe(degrees);
   });
 });
 

@@ -9,7 +9,7 @@ import { csvNoticeWords, pathWords, type PathWords } from '../../i18n/pathWords'
 import type { LabChange } from '../../model/labTypes';
 import { parsePathCsv, pathCsv, type PathCsvTable } from '../../model/pathCsv';
 import { parsePathQuery, pathQueryValue, type PathDefinition } from '../../model/pathQuery';
-import { advanceS, DRAFT_SAMPLES, eventNear, newJointPath, newTaskShape, PATH_SAMPLES, sampleIndexAt, stepS } from '../../model/pathSession';
+import { advanceS, DRAFT_SAMPLES, eventNear, newJointPath, newTaskShape, PATH_SAMPLES, readEndPhi, sampleIndexAt, stepS } from '../../model/pathSession';
 import type { HandleSpec } from '../Handle';
 import { setData } from '../domWrites';
 import type { Sketch } from '../vectorSketch';
@@ -71,6 +71,11 @@ export function createPathView(deps: PathDeps): PathView {
   const spanish = deps.language.startsWith('es');
   const text: PathWords = spanish ? pathWords.es : pathWords.en;
   const adapter = robotAdapter(deps.model);
+  /** The end φ (degrees) as the field shows it: to 0.1°, with the page's decimal mark. */
+  const endPhiText = (degrees: number): string => {
+    const v = Math.round(degrees * 10) / 10;
+    return deps.format(v, Number.isInteger(v) ? 0 : 1);
+  };
   const robot = adapter.robot;
   const { robotPanel, jointPanel } = deps;
   if (!document.getElementById('path-styles')) {
@@ -145,9 +150,13 @@ export function createPathView(deps: PathDeps): PathView {
   fileInput.setAttribute('aria-label', text.importCsvName);
   const importButton = button(text.importCsvName, 'import', () => { fileInput.click(); });
   const clearButton = button(text.clear, 'clear', () => { setSession(null); });
+  // A text field, not type=number: that shows and reads the browser's decimal mark, not the page's (12.5 on a Spanish
+  // page in an English browser); this one shows the page's and reads either (a Spanish phone keyboard types ',').
   const endPhi = document.createElement('input');
-  endPhi.type = 'number';
-  endPhi.step = '5';
+  endPhi.type = 'text';
+  endPhi.inputMode = 'decimal';
+  endPhi.autocomplete = 'off';
+  endPhi.spellcheck = false;
   endPhi.className = 'path-end-phi';
   endPhi.setAttribute('aria-label', text.endPhiName);
   const endPhiLabel = document.createElement('label');
@@ -354,7 +363,7 @@ export function createPathView(deps: PathDeps): PathView {
     setData(bar, 'samples', tracked ? String(tracked.samples.length) : '');
     if (robot === '3rrr' && session?.kind === 'def' && session.def.mode === 'ik') {
       const phi = session.def.path.phi?.[1] ?? 0;
-      const v = String(Math.round((phi / DEG) * 10) / 10);
+      const v = endPhiText(phi / DEG);
       if (document.activeElement !== endPhi && endPhi.value !== v) endPhi.value = v;
     }
     const phiOff = !(session?.kind === 'def' && session.def.mode === 'ik');
@@ -426,12 +435,25 @@ export function createPathView(deps: PathDeps): PathView {
       setSession({ kind: 'def', def: newJointPath(adapter.theta(), JOINT_DELTA), phi0: adapter.phi() });
     }
   });
-  endPhi.addEventListener('change', () => {
-    const v = Number(endPhi.value);
+  const setEndPhi = (v: number): void => {
     if (session?.kind !== 'def' || session.def.mode !== 'ik' || !Number.isFinite(v) || Math.abs(v) > 3600) return;
     const path = session.def.path;
     const phi0 = path.phi?.[0] ?? adapter.phi();
     changeDef({ mode: 'ik', path: { ...path, phi: [phi0, v * DEG] } });
+  };
+  endPhi.addEventListener('change', () => {
+    const v = readEndPhi(endPhi.value);
+    // Not a number (or empty): the field shows the path's end φ again, and nothing changes.
+    if (v === null) endPhi.value = session?.kind === 'def' && session.def.mode === 'ik' ? endPhiText((session.def.path.phi?.[1] ?? 0) / DEG) : '';
+    else setEndPhi(v);
+  });
+  // The arrow keys step by 5°, as the number field they replace did.
+  endPhi.addEventListener('keydown', (e) => {
+    if (e.key !== 'ArrowUp' && e.key !== 'ArrowDown') return;
+    e.preventDefault();
+    const now = session?.kind === 'def' && session.def.mode === 'ik' ? (session.def.path.phi?.[1] ?? 0) / DEG : 0;
+    setEndPhi(Math.round(now / 5) * 5 + (e.key === 'ArrowUp' ? 5 : -5));
+    endPhi.value = endPhiText(session?.kind === 'def' && session.def.mode === 'ik' ? (session.def.path.phi?.[1] ?? 0) / DEG : 0);
   });
   function toggleEditingEnd(): void {
     editingEnd = !editingEnd;
