@@ -252,8 +252,8 @@ test.describe('Spanish decimals', () => {
     await open(page, 'robot=five-bar&lang=es');
     await page.getByRole('button', { name: 'Valores', exact: true }).click();
     await expect(page.locator('.sheet-status')).toHaveText('');
-    await expect(page.locator('.sheet-hint')).toContainText('3,1416 o 3.1416');
-    await expect(page.locator('.sheet-hint')).toContainText('dentro de una expresión el punto es el separador decimal y la coma separa argumentos: atan2(1, 0.5)');
+    await expect(page.locator('.sheet-hint')).toContainText('con coma o con punto (1,2 o 3.1416)');
+    await expect(page.locator('.sheet-hint')).toContainText('en una expresión el punto es el separador decimal y la coma separa argumentos');
     await expect(page.locator('.parameter-sheet input[data-param="L2"]')).toHaveValue('1,4');
     const type = async (key: string, text: string): Promise<string> => {
       const input = page.locator(`.parameter-sheet input[data-param="${key}"]`);

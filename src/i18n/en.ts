@@ -187,7 +187,7 @@ export type ShareWords = Record<keyof typeof shareEn, string>;
  * expression lazy part carries it, and the sheet shows it once expressions work.
  */
 export const sheetHintEn =
-  'Type a number or an expression, one value at a time: 1.2, pi/4, sqrt(2)/2, 30 deg. A plain number may also be written with a decimal comma (1,2); in an expression “.” is the decimal mark and “,” separates arguments: atan2(1, 0.5). Angles are in degrees; in radians when the expression mentions pi or tau or calls asin, acos, atan or atan2 (acos(0.5) is 60°), or when it says rad.';
+  'A number (1.2, or 1,2) or an expression: pi/4, sqrt(2)/2, 30 deg, atan2(1, 0.5); in an expression “.” is the decimal mark and “,” separates arguments. Angles are in degrees; in radians when the expression mentions pi or tau, calls asin, acos, atan or atan2, or says rad.';
 export type Catalogue = Record<MessageKey, string>;
 
 /** Fills `{name}` placeholders. */

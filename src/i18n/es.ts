@@ -172,4 +172,4 @@ export const shareEs: ShareWords = {
 
 /** The Values sheet's hint (see sheetHintEn). */
 export const sheetHintEs =
-  'Escriba un número o una expresión, un valor cada vez: 1,2; pi/4; sqrt(2)/2; 30 deg. Un número sin más se puede escribir con coma o con punto decimal (3,1416 o 3.1416); dentro de una expresión el punto es el separador decimal y la coma separa argumentos: atan2(1, 0.5). Los ángulos van en grados; en radianes cuando la expresión menciona pi o tau o usa asin, acos, atan o atan2 (acos(1/2) son 60°), o cuando dice rad.';
+  'Un número, con coma o con punto (1,2 o 3.1416), o una expresión: pi/4, sqrt(2)/2, 30 deg, atan2(1, 0.5); en una expresión el punto es el separador decimal y la coma separa argumentos. Los ángulos van en grados; en radianes si la expresión menciona pi o tau, usa asin, acos, atan o atan2, o dice rad.';

@@ -20,7 +20,7 @@ const MIN_ROOM = 4;
 
 export class Readout {
   readonly element: HTMLElement;
-  private readonly cells: { field: ReadoutField; value: HTMLElement; textNode: Text; text: string; exact: number | null | undefined; room: number }[] = [];
+  private readonly cells: { field: ReadoutField; value: HTMLElement; unit: HTMLElement; textNode: Text; text: string; exact: number | null | undefined; room: number }[] = [];
 
   constructor(title: string, fields: readonly ReadoutField[], private readonly format: (v: number, digits: number) => string) {
     this.element = document.createElement('section');
@@ -47,7 +47,7 @@ export class Readout {
         dd.append(value, unit);
         row.append(dt, dd);
         list.append(row);
-        this.cells.push({ field, value, textNode, text: '', exact: undefined, room: 0 });
+        this.cells.push({ field, value, unit, textNode, text: '', exact: undefined, room: 0 });
       }
       this.element.append(list);
     }
@@ -59,6 +59,8 @@ export class Readout {
       const infinite = cell.field.infinite !== undefined && (v === Infinity || v === -Infinity);
       const shown = infinite ? v : v === null || !Number.isFinite(v) ? null : cell.field.kind === 'angle' ? v * DEGREE : v;
       if (shown === cell.exact) continue;
+      // A missing value reads "—", not "—°": its unit is hidden, written only when a value goes missing or comes back.
+      if ((shown === null) !== (cell.exact === null)) cell.unit.hidden = shown === null;
       cell.exact = shown;
       // The exact value (degrees for angles) lets tests and scripts check the kinematics without rounding; it must follow
       // every change, even one too small to change the rounded text.

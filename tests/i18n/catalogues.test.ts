@@ -37,11 +37,12 @@ describe('Spanish words of the share part', () => {
 
 describe('decimal marks (issue 20 §5)', () => {
   test('the Values sheet hint says how a plain number and an expression write decimals, in both languages', () => {
-    expect(sheetHintEn).toContain('1,2');
-    expect(sheetHintEn).toContain('atan2(1, 0.5)');
-    expect(sheetHintEs).toContain('3,1416 o 3.1416');
-    expect(sheetHintEs).toContain('atan2(1, 0.5)');
-    expect(sheetHintEs).toMatch(/expresión el punto es el separador decimal y la coma separa argumentos/);
+    expect(sheetHintEn).toContain('(1.2, or 1,2)');
+    expect(sheetHintEn).toContain('in an expression “.” is the decimal mark and “,” separates arguments');
+    expect(sheetHintEs).toContain('con coma o con punto (1,2 o 3.1416)');
+    expect(sheetHintEs).toContain('en una expresión el punto es el separador decimal y la coma separa argumentos');
+    // Both still say how angles are read.
+    for (const hint of [sheetHintEn, sheetHintEs]) expect(hint).toContain('atan2');
   });
 
   test("a range's ends take the language's decimal mark; the link's own text is quoted as it was written", () => {
