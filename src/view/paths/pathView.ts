@@ -9,8 +9,7 @@ import { csvNoticeWords, pathWords, type PathWords } from '../../i18n/pathWords'
 import type { LabChange } from '../../model/labTypes';
 import { parsePathCsv, pathCsv, type PathCsvTable } from '../../model/pathCsv';
 import { parsePathQuery, pathQueryValue, type PathDefinition } from '../../model/pathQuery';
-import { advanceS, DRAFT_SAMPLES, eventNear, newJointPath, newTaskShape, PATH_SAMPLES, sampleIndexAt, stepS } from '../../model/pathSession';
-import type { CanvasPanel } from '../CanvasPanel';
+import { advanceS, DRAFT_SAMPLES, eventNear, newJointPath, newTaskShape, PATH_SAMPLES, readEndPhi, sampleIndexAt, stepS } from '../../model/pathSession';
 import type { HandleSpec } from '../Handle';
 import { setData } from '../domWrites';
 import type { Sketch } from '../vectorSketch';
@@ -72,6 +71,11 @@ export function createPathView(deps: PathDeps): PathView {
   const spanish = deps.language.startsWith('es');
   const text: PathWords = spanish ? pathWords.es : pathWords.en;
   const adapter = robotAdapter(deps.model);
+  /** The end φ (degrees) as the field shows it: to 0.1°, with the page's decimal mark. */
+  const endPhiText = (degrees: number): string => {
+    const v = Math.round(degrees * 10) / 10;
+    return deps.format(v, Number.isInteger(v) ? 0 : 1);
+  };
   const robot = adapter.robot;
   const { robotPanel, jointPanel } = deps;
   if (!document.getElementById('path-styles')) {
@@ -118,7 +122,7 @@ export function createPathView(deps: PathDeps): PathView {
   for (const v of [0.25, 1, 4]) {
     const o = document.createElement('option');
     o.value = String(v);
-    o.textContent = `${String(v)}×`;
+    o.textContent = `${deps.format(v, v === 0.25 ? 2 : 0)}×`;
     speedSelect.append(o);
   }
   speedSelect.value = '1';
@@ -146,9 +150,13 @@ export function createPathView(deps: PathDeps): PathView {
   fileInput.setAttribute('aria-label', text.importCsvName);
   const importButton = button(text.importCsvName, 'import', () => { fileInput.click(); });
   const clearButton = button(text.clear, 'clear', () => { setSession(null); });
+  // A text field, not type=number: that shows and reads the browser's decimal mark, not the page's (12.5 on a Spanish
+  // page in an English browser); this one shows the page's and reads either (a Spanish phone keyboard types ',').
   const endPhi = document.createElement('input');
-  endPhi.type = 'number';
-  endPhi.step = '5';
+  endPhi.type = 'text';
+  endPhi.inputMode = 'decimal';
+  endPhi.autocomplete = 'off';
+  endPhi.spellcheck = false;
   endPhi.className = 'path-end-phi';
   endPhi.setAttribute('aria-label', text.endPhiName);
   const endPhiLabel = document.createElement('label');
@@ -344,7 +352,7 @@ export function createPathView(deps: PathDeps): PathView {
     const value = String(Math.round(s * SCRUB_STEPS));
     if (scrub.value !== value) scrub.value = value;
     const e = tracked ? eventNear(tracked.events, s, EVENT_WIDTH) : null;
-    const sText = text.status.replace('{s}', s.toFixed(3));
+    const sText = text.status.replace('{s}', deps.format(s, 3));
     setAttr(scrub, 'aria-valuetext', e ? `${sText}, ${eventWords(e)}` : sText);
     let line = message;
     if (!line) line = freehand ? text.freehandArmed : !session ? text.noPath : e ? `${sText} · ${eventWords(e)}` : sText;
@@ -355,7 +363,7 @@ export function createPathView(deps: PathDeps): PathView {
     setData(bar, 'samples', tracked ? String(tracked.samples.length) : '');
     if (robot === '3rrr' && session?.kind === 'def' && session.def.mode === 'ik') {
       const phi = session.def.path.phi?.[1] ?? 0;
-      const v = String(Math.round((phi / DEG) * 10) / 10);
+      const v = endPhiText(phi / DEG);
       if (document.activeElement !== endPhi && endPhi.value !== v) endPhi.value = v;
     }
     const phiOff = !(session?.kind === 'def' && session.def.mode === 'ik');
@@ -427,12 +435,25 @@ export function createPathView(deps: PathDeps): PathView {
       setSession({ kind: 'def', def: newJointPath(adapter.theta(), JOINT_DELTA), phi0: adapter.phi() });
     }
   });
-  endPhi.addEventListener('change', () => {
-    const v = Number(endPhi.value);
+  const setEndPhi = (v: number): void => {
     if (session?.kind !== 'def' || session.def.mode !== 'ik' || !Number.isFinite(v) || Math.abs(v) > 3600) return;
     const path = session.def.path;
     const phi0 = path.phi?.[0] ?? adapter.phi();
     changeDef({ mode: 'ik', path: { ...path, phi: [phi0, v * DEG] } });
+  };
+  endPhi.addEventListener('change', () => {
+    const v = readEndPhi(endPhi.value);
+    // Not a number (or empty): the field shows the path's end φ again, and nothing changes.
+    if (v === null) endPhi.value = session?.kind === 'def' && session.def.mode === 'ik' ? endPhiText((session.def.path.phi?.[1] ?? 0) / DEG) : '';
+    else setEndPhi(v);
+  });
+  // The arrow keys step by 5°, as the number field they replace did.
+  endPhi.addEventListener('keydown', (e) => {
+    if (e.key !== 'ArrowUp' && e.key !== 'ArrowDown') return;
+    e.preventDefault();
+    const now = session?.kind === 'def' && session.def.mode === 'ik' ? (session.def.path.phi?.[1] ?? 0) / DEG : 0;
+    setEndPhi(Math.round(now / 5) * 5 + (e.key === 'ArrowUp' ? 5 : -5));
+    endPhi.value = endPhiText(session?.kind === 'def' && session.def.mode === 'ik' ? (session.def.path.phi?.[1] ?? 0) / DEG : 0);
   });
   function toggleEditingEnd(): void {
     editingEnd = !editingEnd;
@@ -577,10 +598,12 @@ export function createPathView(deps: PathDeps): PathView {
     if (!download(fileName('svg'), new Blob([svg], { type: 'image/svg+xml' }))) showCopyDialog(text, text.copyTitle, { text: svg });
   }
   async function exportPng(): Promise<void> {
-    const others = Array.from(deps.labElement.querySelectorAll<HTMLElement>('.lab-side > .panel'));
-    const panels: CanvasPanel[] = [robotPanel];
-    if (jointPanel && others.includes(jointPanel.element)) panels.push(jointPanel);
-    const { blob, dataUrl } = await panelsPng(panels);
+    // p1, and beside it p2 as the side column shows it: the five-bar's (θ1, θ2) plane, the 3RRR's complex φ plane and/or slice.
+    const side = deps.labElement.querySelector('.lab-side');
+    const p2 = [...deps.panels]
+      .filter((p) => p !== robotPanel && p.element.isConnected && side?.contains(p.element) === true)
+      .sort((a, b) => (a.element.compareDocumentPosition(b.element) & Node.DOCUMENT_POSITION_FOLLOWING ? -1 : 1));
+    const { blob, dataUrl } = await panelsPng([[robotPanel], p2]);
     if (!blob || !download(fileName('png'), blob)) showCopyDialog(text, text.pngTitle, { image: dataUrl });
   }
   fileInput.addEventListener('change', () => {
