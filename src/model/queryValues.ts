@@ -34,6 +34,22 @@ export function parseSigns(key: string, raw: string, count: number): Parsed<Sign
   return { ok: true, value: Array.from(text, (c) => (c === '-' ? -1 : 1)) };
 }
 
+/** One of `choices` exactly (`mode=fk`, `view=slice`). */
+export function parseChoice<T extends string>(key: string, raw: string, choices: readonly T[]): Parsed<T> {
+  const value = choices.find((c) => c === raw);
+  return value !== undefined ? { ok: true, value } : { ok: false, notice: notice('noticeChoice', { key, raw, choices: choices.join(', ') }) };
+}
+
+/** The value of `key` in `params`: undefined when absent, or when refused (its notice then joins `notices`). */
+export function readValue<T>(params: URLSearchParams, key: string, parse: (raw: string) => Parsed<T>, notices: Notice[]): T | undefined {
+  const raw = params.get(key);
+  if (raw === null) return undefined;
+  const parsed = parse(raw);
+  if (parsed.ok) return parsed.value;
+  notices.push(parsed.notice);
+  return undefined;
+}
+
 export const formatSigns = (signs: readonly Sign[]): string => signs.map((s) => (s === 1 ? '+' : '-')).join('');
 
 /** Shortest decimal that round-trips to within 1e-9 relative: keeps URLs short but states exact enough. */
