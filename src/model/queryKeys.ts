@@ -5,9 +5,9 @@ import { notice, type Notice } from './notice';
 export const PAGE_KEYS = ['robot', 'preset', 'lang', 'embed', 'lock', 'modes', 'panels', 'parent', 'bench'] as const;
 
 /**
- * Notices for the keys of `params` that the lab for `robot` does not read (`labKeys`: FIVE_BAR_KEYS or THREE_RRR_KEYS of the query modules), and for keys given more than
- * once (URLSearchParams reads the first). `pageKeys` are the page options this query may set: all of them in a link,
- * none in a message from a parent page.
+ * Notices for the keys of `params` that the lab for `robot` does not read (`labKeys`: robotQueryKeys of its query
+ * schema, FIVE_BAR_KEYS or THREE_RRR_KEYS), and for keys given more than once (URLSearchParams reads the first).
+ * `pageKeys` are the page options this query may set: all of them in a link, none in a message from a parent page.
  */
 export function keyNotices(params: URLSearchParams, robot: string, labKeys: readonly string[], pageKeys: readonly string[]): Notice[] {
   const known = new Set([...labKeys, ...pageKeys]);
