@@ -1,6 +1,7 @@
 // Page-level URL options an instructor sets for embedding: embed, lock, modes, panels, parent, lang, preset; refused values become notices.
 import type { KinematicsMode } from './labTypes';
 import { notice, type Notice } from './notice';
+import { parseChoice, readValue } from './queryValues';
 
 export type PanelId = 'p1' | 'p2' | 'p3' | 'p4';
 export const PANEL_IDS: readonly PanelId[] = ['p1', 'p2', 'p3', 'p4'];
@@ -47,21 +48,16 @@ export function isOrigin(text: string): boolean {
 export function parsePageOptions(params: URLSearchParams): { options: PageOptions; notices: Notice[] } {
   const notices: Notice[] = [];
   const options: PageOptions = { ...DEFAULT_PAGE_OPTIONS };
-  const embed = params.get('embed');
-  if (embed !== null) {
-    if (embed === '1' || embed === '0') options.embed = embed === '1';
-    else notices.push(notice('noticeChoice', { key: 'embed', raw: embed, choices: '1, 0' }));
-  }
+  const embed = readValue(params, 'embed', (raw) => parseChoice('embed', raw, ['1', '0']), notices);
+  if (embed !== undefined) options.embed = embed === '1';
   const lock = params.get('lock');
   if (lock !== null) {
     if (lock === 'geometry' || lock === '') options.lockGeometry = lock === 'geometry';
     else notices.push(notice('noticeChoice', { key: 'lock', raw: lock, choices: 'geometry' }));
   }
-  const modes = params.get('modes');
-  if (modes !== null) {
-    if (modes === 'fk' || modes === 'ik') options.fixedMode = modes;
-    else if (modes !== 'both' && modes !== 'fk,ik') notices.push(notice('noticeChoice', { key: 'modes', raw: modes, choices: 'fk, ik, both' }));
-  }
+  // "fk,ik" is both modes too.
+  const modes = readValue(params, 'modes', (raw) => parseChoice('modes', raw === 'fk,ik' ? 'both' : raw, ['fk', 'ik', 'both'] as const), notices);
+  if (modes !== undefined && modes !== 'both') options.fixedMode = modes;
   const panels = params.get('panels');
   if (panels !== null) {
     const list = panels.split(',').map((p) => p.trim()).filter((p) => p !== '');
@@ -76,13 +72,8 @@ export function parsePageOptions(params: URLSearchParams): { options: PageOption
     if (bad.length > 0) notices.push(notice('noticeNotOrigin', { raw: bad.join(',') }));
     options.parents = list.filter(isOrigin);
   }
-  const lang = params.get('lang');
-  if (lang !== null) {
-    if ((LANGUAGES as readonly string[]).includes(lang)) options.lang = lang as Language;
-    else notices.push(notice('noticeChoice', { key: 'lang', raw: lang, choices: 'en, es' }));
-  }
-  const preset = params.get('preset');
-  if (preset !== null) options.preset = preset;
+  options.lang = readValue(params, 'lang', (raw) => parseChoice('lang', raw, LANGUAGES), notices) ?? null;
+  options.preset = params.get('preset');
   return { options, notices };
 }
 
