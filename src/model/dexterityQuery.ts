@@ -1,6 +1,6 @@
 // The link keys of issue 12's views, shared by both robots: dex (what is shown: map, vel, force) and load (Fx,Fy, and M on the 3RRR); refused values become notices and leave the state as it was.
 import { notice, type Notice } from './notice';
-import { formatQueryNumber, parseNumber } from './queryValues';
+import { formatQueryNumber, listItems, parseNumber } from './queryValues';
 
 /** What is shown and the load: force in force units, moment M in length × force (counter-clockwise positive). */
 export type DexterityOptions = { map: boolean; velocity: boolean; force: boolean; load: boolean; Fx: number; Fy: number; M: number };
@@ -18,7 +18,7 @@ export function parseDexterityQuery(params: URLSearchParams, base: Readonly<Dext
   const notices: Notice[] = [];
   const dex = params.get('dex');
   if (dex !== null) {
-    const words = dex.split(',').map((w) => w.trim()).filter((w) => w !== '' && w !== 'none');
+    const words = listItems(dex).filter((w) => w !== 'none');
     if (words.every((w): w is ShownWord => w in SHOWN)) {
       for (const key of Object.values(SHOWN)) options[key] = false;
       for (const w of words) options[SHOWN[w]] = true;

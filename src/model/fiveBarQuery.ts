@@ -57,6 +57,6 @@ export function parseFiveBarQuery(params: URLSearchParams, base: FiveBarInputs):
 }
 
 export function fiveBarQuery(s: FiveBarInputs, closedTheta: readonly [number, number]): string {
-  const posture = { t1: closedTheta[0], t2: closedTheta[1], x: s.target.x, y: s.target.y, asm: [s.assemblyMode], wm: s.workingModes };
+  const posture = { t1: closedTheta[0], t2: closedTheta[1], ...s.target, asm: [s.assemblyMode], wm: s.workingModes };
   return buildQuery(writeRobotQuery(FIVE_BAR_QUERY, s.mode, s.geometry, posture));
 }

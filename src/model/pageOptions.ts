@@ -1,7 +1,7 @@
 // Page-level URL options an instructor sets for embedding: embed, lock, modes, panels, parent, lang, preset; refused values become notices.
 import type { KinematicsMode } from './labTypes';
 import { notice, type Notice } from './notice';
-import { parseChoice, readValue } from './queryValues';
+import { listItems, parseChoice, readValue } from './queryValues';
 
 export type PanelId = 'p1' | 'p2' | 'p3' | 'p4';
 export const PANEL_IDS: readonly PanelId[] = ['p1', 'p2', 'p3', 'p4'];
@@ -60,14 +60,14 @@ export function parsePageOptions(params: URLSearchParams): { options: PageOption
   if (modes !== undefined && modes !== 'both') options.fixedMode = modes;
   const panels = params.get('panels');
   if (panels !== null) {
-    const list = panels.split(',').map((p) => p.trim()).filter((p) => p !== '');
+    const list = listItems(panels);
     const bad = list.filter((p) => !(PANEL_IDS as readonly string[]).includes(p));
     if (bad.length > 0 || list.length === 0) notices.push(notice('noticeChoice', { key: 'panels', raw: panels, choices: 'p1, p2, p3, p4' }));
     else options.panels = new Set(['p1', ...list] as PanelId[]);
   }
   const parent = params.get('parent');
   if (parent !== null) {
-    const list = parent.split(',').map((p) => p.trim()).filter((p) => p !== '');
+    const list = listItems(parent);
     const bad = list.filter((p) => !isOrigin(p));
     if (bad.length > 0) notices.push(notice('noticeNotOrigin', { raw: bad.join(',') }));
     options.parents = list.filter(isOrigin);

@@ -34,6 +34,9 @@ export function parseSigns(key: string, raw: string, count: number): Parsed<Sign
   return { ok: true, value: Array.from(text, (c) => (c === '-' ? -1 : 1)) };
 }
 
+/** The items of a comma-separated value, trimmed, blanks left out. */
+export const listItems = (raw: string): string[] => raw.split(',').map((item) => item.trim()).filter((item) => item !== '');
+
 /** One of `choices` exactly (`mode=fk`, `view=slice`). */
 export function parseChoice<T extends string>(key: string, raw: string, choices: readonly T[]): Parsed<T> {
   const value = choices.find((c) => c === raw);

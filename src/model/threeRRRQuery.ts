@@ -89,7 +89,8 @@ const posture: PostureRule<typeof THREE_RRR_QUERY, ThreeRRRInputs> = (v, state) 
 /** Applies the query on top of `base`; every refused value leaves the base value and adds a notice. */
 export function parseThreeRRRQuery(params: URLSearchParams, base: ThreeRRRInputs): ThreeRRRQueryResult {
   const read = readRobotQuery(THREE_RRR_QUERY, params, base, posture);
-  return { ...read, slotsInLinkOrder: read.state.mode === 'fk' ? (read.given.roots ?? null) : null };
+  // The roots' numbers only in forward mode.
+  return { ...read, slotsInLinkOrder: (read.state.mode === 'fk' && read.given.roots) || null };
 }
 
 /**
@@ -107,7 +108,7 @@ export function threeRRRQuery(
   // Im φ only for a complex root, the roots' numbers only where there are roots.
   const phiIm = (fk?.chosen && clipIm(fk.chosen.phi).im) || undefined;
   const roots = (fk && rootOrderKey(fk.roots)) || undefined;
-  const posture = { t1: theta[0], t2: theta[1], t3: theta[2], x: pose.x, y: pose.y, phi: pose.phi, phiIm, wm: workingModes, roots };
+  const posture = { t1: theta[0], t2: theta[1], t3: theta[2], ...pose, phiIm, wm: workingModes, roots };
   return buildQuery(writeRobotQuery(THREE_RRR_QUERY, s.mode, s.geometry, posture));
 }
 
