@@ -25,13 +25,12 @@ import { Emitter } from './Emitter';
 import { fiveBarPosture, type FiveBarInputs, type FiveBarPosture } from './fiveBarPosture';
 import type { KinematicsMode, LabChange } from './labTypes';
 import { FIVE_BAR_PRESETS, type Preset } from './fiveBarPresets';
-import { LENGTH_RANGE, OFFSET_RANGE, POSITION_RANGE } from './limits';
+import { lengthOk, offsetOk, POSITION_RANGE } from './limits';
 
 export const FIVE_BAR_DEFAULT: FiveBarInputs = (FIVE_BAR_PRESETS[0] as Preset<FiveBarInputs>).state;
 
 const sign = (v: number): Sign => (v < 0 ? -1 : 1);
 const flip = (s: Sign): Sign => (s === 1 ? -1 : 1);
-const lengthOk = (l: number): boolean => l >= LENGTH_RANGE.min && l <= LENGTH_RANGE.max;
 
 export class FiveBarModel {
   readonly changed = new Emitter<LabChange>();
@@ -138,7 +137,7 @@ export class FiveBarModel {
 
   /** Rubber drag of A2 along the x axis: the bar A2B2 stretches, B2 and everything else stay. Returns false if refused. */
   moveA2(x: number): boolean {
-    if (!Number.isFinite(x) || x < OFFSET_RANGE.min || x > OFFSET_RANGE.max) return false;
+    if (!offsetOk(x)) return false;
     const g = this.inputs.geometry;
     const B2 = this.posture.B2;
     const A2 = { x, y: 0 };

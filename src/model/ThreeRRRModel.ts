@@ -18,7 +18,7 @@ import {
 } from '../core';
 import { Emitter } from './Emitter';
 import type { KinematicsMode, LabChange } from './labTypes';
-import { LENGTH_RANGE, OFFSET_RANGE, POSITION_RANGE } from './limits';
+import { lengthOk, offsetOk, POSITION_RANGE } from './limits';
 import { RootTracker } from './threeRRRRoots';
 import {
   threeRRRForwardPosture,
@@ -55,8 +55,6 @@ export type SingularityAid = {
 };
 
 const flip = (s: Sign): Sign => (s === 1 ? -1 : 1);
-const lengthOk = (l: number): boolean => l >= LENGTH_RANGE.min && l <= LENGTH_RANGE.max;
-const offsetOk = (v: number): boolean => Number.isFinite(v) && v >= OFFSET_RANGE.min && v <= OFFSET_RANGE.max;
 const finitePoint = (p: Vec2): boolean => Number.isFinite(p.x) && Number.isFinite(p.y);
 
 export class ThreeRRRModel {

@@ -6,3 +6,8 @@ export const LENGTH_RANGE = { min: 0.05, max: 10 } as const;
 export const OFFSET_RANGE = { min: -10, max: 10 } as const;
 /** Positions typed or restored from a URL (x, y), in model units. */
 export const POSITION_RANGE = { min: -50, max: 50 } as const;
+
+/** A bar length the labs accept (NaN is not). */
+export const lengthOk = (v: number): boolean => v >= LENGTH_RANGE.min && v <= LENGTH_RANGE.max;
+/** A base offset the labs accept (NaN is not). */
+export const offsetOk = (v: number): boolean => v >= OFFSET_RANGE.min && v <= OFFSET_RANGE.max;
