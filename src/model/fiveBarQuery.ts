@@ -2,7 +2,7 @@
 import { fiveBarForwardBranch, fiveBarInverseBranch, type Vec2 } from '../core';
 import type { FiveBarInputs } from './fiveBarPosture';
 import { buildQuery } from './queryValues';
-import { FK_ANGLE, LENGTH, OFFSET, IK_POSITION, readRobotQuery, robotQueryKeys, writeRobotQuery, type PostureRule, type QueryResult, type RobotQuerySchema } from './robotQuery';
+import { FK_ANGLE, IK_POSITION, LENGTH, OFFSET, readRobotQuery, robotQueryKeys, writeRobotQuery, type PostureRule, type QueryResult, type RobotQuerySchema } from './robotQuery';
 
 export type { QueryResult } from './robotQuery';
 

@@ -2,7 +2,7 @@
 import { threeRRRForward, threeRRRInverseBranch, type Complex, type Pose, type Sign } from '../core';
 import type { Notice } from './notice';
 import { buildQuery, parseChoice, radians, readValue } from './queryValues';
-import { FK_ANGLE, LENGTH, OFFSET, IK_ANGLE, IK_POSITION, readRobotQuery, robotQueryKeys, writeRobotQuery, type PostureRule, type QueryResult, type RobotQuerySchema } from './robotQuery';
+import { FK_ANGLE, IK_ANGLE, IK_POSITION, LENGTH, OFFSET, readRobotQuery, robotQueryKeys, writeRobotQuery, type PostureRule, type QueryResult, type RobotQuerySchema } from './robotQuery';
 import { parseRootOrder, rootOrderKey } from './threeRRRRootOrder';
 import { phiDistance } from './threeRRRRoots';
 import type { ThreeRRRInputs, TrackedRoot, Triple } from './threeRRRPosture';
@@ -49,8 +49,9 @@ export type ForwardRoots = { roots: readonly TrackedRoot[]; chosen: TrackedRoot 
 export type ThreeRRRQueryResult = QueryResult<ThreeRRRInputs> & { slotsInLinkOrder: number[] | null };
 
 /**
- * Forward: φ (or the previous one) and Im φ pick the nearest root, real or complex; as the fallback input of inverse
- * mode the angles must have a real one. Inverse: the pose closes the chains (the working modes'), or is kept, drawn
+ * Forward: φ (or the previous one) and Im φ pick the nearest root, real or complex, so the mode's own angles always
+ * close, drawn broken from a complex root's real parts when they have no real assembly; as the fallback input of
+ * inverse mode they must have a real one. Inverse: the pose closes the chains (the working modes'), or is kept, drawn
  * broken, the chains keeping the link's angles.
  */
 const posture: PostureRule<typeof THREE_RRR_QUERY, ThreeRRRInputs> = (v, state) => {
@@ -95,7 +96,7 @@ export function parseThreeRRRQuery(params: URLSearchParams, base: ThreeRRRInputs
 
 /**
  * The lab state as a query: `theta` are the drawn angles, `pose` the drawn pose (the real parts for a complex root).
- * In forward mode `forward` adds the chosen root's Im φ (when it is complex) and the roots' numbers.
+ * In forward mode `forward` adds the chosen root's Im φ (when it is complex, clipped to PHI_IM_RANGE) and the roots' numbers.
  */
 export function threeRRRQuery(
   s: ThreeRRRInputs,
