@@ -20,6 +20,7 @@ export default defineConfig({
       slice: 'src/lazy/slicePart.ts',
       paths: 'src/lazy/pathsPart.ts',
       embed: 'src/lazy/embedPart.ts',
+      hint: 'src/lazy/hintPart.ts',
     }),
     inlineEntryPlugin(),
     serviceWorkerPlugin(),

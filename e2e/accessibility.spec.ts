@@ -168,7 +168,7 @@ test.describe('keyboard only @once', () => {
       'handle A2',
       'handle B1',
       'handle B2',
-      'button Reset view',
+      'button Fit the view',
       'button Legend',
       'handle θ1θ2',
       'radio five-bar-mode=fk',

@@ -233,7 +233,7 @@ test('every handle has a touch target of at least 44 CSS px and p1 and p2 fit th
   }
 });
 
-test('a drag on the canvas pans the view instead of scrolling the page, and reset view restores it', async ({ page }) => {
+test('a drag on the canvas pans the view instead of scrolling the page, and the fit-view button restores it', async ({ page }) => {
   const before = await handleCentre(page, 'P');
   const panel = await page.locator('.panel-robot').boundingBox();
   if (!panel) throw new Error('no panel');
@@ -242,13 +242,13 @@ test('a drag on the canvas pans the view instead of scrolling the page, and rese
   expect(await page.evaluate(() => window.scrollY)).toBe(0);
   const moved = await handleCentre(page, 'P');
   expect(moved.x - before.x).toBeCloseTo(40, 0);
-  await page.getByRole('button', { name: 'Reset view' }).click();
+  await page.getByRole('button', { name: 'Fit the view' }).click();
   await settle(page);
   const back = await handleCentre(page, 'P');
   expect(back.x).toBeCloseTo(before.x, 0);
 });
 
-test('pinch (touch) or wheel (mouse) zooms p1 about the gesture, and reset view restores the fit', async ({ page }) => {
+test('pinch (touch) or wheel (mouse) zooms p1 about the gesture, and the fit-view button restores the fit', async ({ page }) => {
   const spread = async (): Promise<number> => {
     const a = await handleCentre(page, 'A2');
     const p = await handleCentre(page, 'P');
@@ -269,7 +269,7 @@ test('pinch (touch) or wheel (mouse) zooms p1 about the gesture, and reset view 
   expect(zoomed / before).toBeGreaterThan(1.3);
   // Zooming changes the view only, never the robot.
   expect(await readValue(page, 'theta1')).toBeCloseTo(120, 9);
-  await page.getByRole('button', { name: 'Reset view' }).click();
+  await page.getByRole('button', { name: 'Fit the view' }).click();
   await settle(page);
   expect(await spread()).toBeCloseTo(before, 0);
 });

@@ -18,6 +18,7 @@ import { Announcer } from './view/Announcer';
 import { AppShell, type LabFactory } from './view/AppShell';
 import { copyText } from './view/clipboard';
 import type { EmbedBridge } from './view/embedBridge';
+import type { FirstHint } from './view/FirstHint';
 import { FiveBarLab } from './view/fiveBar/FiveBarLab';
 import { ThreeRRRLab } from './view/threeRRR/ThreeRRRLab';
 import { onFrameWork } from './view/frameScheduler';
@@ -40,6 +41,9 @@ const announcer = new Announcer();
 let bridge: EmbedBridge | null = null;
 let stateTimer: number | undefined;
 let history: UndoHistory | null = null;
+/** Issue 20 §4: the first-visit hint in p1 (a lazy part, loaded in idle time), and whether a drag came before it. */
+let hint: FirstHint | null = null;
+let draggedEarly = false;
 /** Presets and resets applied so far: each is a discrete step even when it leaves the numbers as they were. */
 let designLoads = 0;
 /** The next URL write adds a browser history entry (a preset, reset, mode or robot switch), not replaces the current one. */
@@ -52,6 +56,8 @@ let pushEntry = false;
 function stateChanged(): void {
   const lab = shell.active;
   if (lab) announcer.changed(() => lab.describe(), lab.dragging);
+  if (lab && hint) hint.changed(lab);
+  else if (lab?.dragging) draggedEarly = true;
   if (lab) sheet.refresh(lab);
   if (history && lab && history.changed(lab.dragging) === 'discrete') pushEntry = true;
   if (history) shell.setUndoable(history.canUndo, history.canRedo);
@@ -139,7 +145,7 @@ function openShare(): void {
   loadPart('share')
     .then(({ ShareDialog: Dialog }) => {
       if (!share) {
-        share = new Dialog(text, (choice) => `${baseUrl()}?${currentQuery(choice)}`);
+        share = new Dialog(text, language, (choice) => `${baseUrl()}?${currentQuery(choice)}`);
         shell.root.append(share.element);
       }
       share.open();
@@ -202,6 +208,7 @@ const shell: AppShell = new AppShell(
     },
     switched: (lab) => {
       if (sheet.isOpen) sheet.open(lab);
+      showPathState();
       stateChanged();
     },
   },
@@ -234,6 +241,12 @@ pathButton.textContent = text.pathTool;
 pathButton.addEventListener('click', () => {
   shell.active?.togglePath();
 });
+// aria-expanded: whether the shown lab's path bar is open (the part says when it opens or closes one; a switch shows another lab's).
+function showPathState(): void {
+  pathButton.setAttribute('aria-expanded', String(shell.active?.element.classList.contains('path-open') === true));
+}
+showPathState();
+shell.root.addEventListener('pathbar', showPathState);
 shell.tools.insertBefore(pathButton, shell.tools.querySelector('.tool-share'));
 
 /**
@@ -271,6 +284,20 @@ if (embeddedInFrame) {
     // Offline before the part was cached: the lab works, unheard by its page.
     () => undefined,
   );
+}
+
+// The first-visit hint: on a page of its own, and in a frame when its host asks (hint=1).
+if (!options.embed || options.hint) {
+  runWhenIdle([
+    () =>
+      loadPart('hint').then(
+        (part) => {
+          hint = part.createFirstHint({ language, planeShown: options.panels.has('p2'), draggedEarly });
+          if (shell.active) hint.changed(shell.active);
+        },
+        () => undefined,
+      ),
+  ]);
 }
 
 /** What undo goes back to: the lab on screen, exactly (its checkpoint), keyed by its link. */

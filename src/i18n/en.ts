@@ -9,7 +9,7 @@ export const en = {
   kinematics: 'Kinematics',
   forward: 'Forward kinematics',
   inverse: 'Inverse kinematics',
-  resetView: 'Reset view',
+  resetView: 'Fit the view',
   robotPanel: 'Robot in the XY plane',
   pathTool: 'Path',
   jointPanel: 'Joint space (θ1, θ2)',
@@ -62,24 +62,8 @@ export const en = {
   presetAsymmetric: 'Asymmetric',
   language: 'Language',
   share: 'Share',
-  shareTitle: 'Share or embed this lab',
   shareLink: 'Link',
-  shareEmbed: 'Embed code',
-  shareLock: 'Lock the geometry (no magenta handles)',
-  shareModes: 'Modes',
-  shareModesBoth: 'Forward and inverse',
-  shareModesFk: 'Forward only',
-  shareModesIk: 'Inverse only',
-  sharePanels: 'Panels',
-  shareEmbedOnly: 'Lab alone (for an iframe)',
-  shareParent: 'Trusted parent origins (for postMessage), comma-separated',
-  shareParentDropped: 'Left out of the link, not an origin: {list}. An origin is a scheme and a host, such as https://course.example.edu (no path, no trailing slash).',
   close: 'Close',
-  copy: 'Copy',
-  copied: 'Copied',
-  panelP2: 'p2 (second plane)',
-  panelP3: 'p3 (mode selector)',
-  panelP4: 'p4 (values)',
   announceFiveBar: 'θ1 {t1}°, θ2 {t2}°, gripper at ({x}, {y}), assembly mode {asm}, working modes {wm}.',
   announceFiveBarBroken: '{reason}',
   modeFixed: 'This lab is set to {mode}.',
@@ -175,6 +159,28 @@ export const dexterityEn = {
   hintDragMoment: 'Drag around the dial to set the moment',
 } as const;
 export type DexterityWords = Record<keyof typeof dexterityEn, string>;
+
+/** The Share dialog's words: apart from the catalogue so that only its lazy part carries them; es.ts has them as `shareEs`. */
+export const shareEn = {
+  shareTitle: 'Share or embed this lab',
+  shareEmbed: 'Embed code',
+  shareLock: 'Lock the geometry (no magenta handles)',
+  shareModes: 'Modes',
+  shareModesBoth: 'Forward and inverse',
+  shareModesFk: 'Forward only',
+  shareModesIk: 'Inverse only',
+  sharePanels: 'Panels',
+  shareEmbedOnly: 'Lab alone (for an iframe)',
+  shareParent: 'Trusted parent origins (for postMessage), comma-separated',
+  shareParentDropped: 'Left out of the link, not an origin: {list}. An origin is a scheme and a host, such as https://course.example.edu (no path, no trailing slash).',
+  copy: 'Copy',
+  copied: 'Copied',
+  panelP2: 'p2 (second plane)',
+  panelP3: 'p3 (mode selector)',
+  panelP4: 'p4 (values)',
+  shareHint: 'First-visit hint in the frame too',
+} as const;
+export type ShareWords = Record<keyof typeof shareEn, string>;
 export type Catalogue = Record<MessageKey, string>;
 
 /** Fills `{name}` placeholders. */

@@ -1,5 +1,5 @@
 // Spanish message catalogue (es): the same keys as the English one; a missing key falls back to English and fails a unit test.
-import type { Catalogue, DexterityWords } from './en';
+import type { Catalogue, DexterityWords, ShareWords } from './en';
 
 export const es: Partial<Catalogue> = {
   appTitle: 'm-PaRoLa',
@@ -10,7 +10,7 @@ export const es: Partial<Catalogue> = {
   kinematics: 'Cinemática',
   forward: 'Cinemática directa',
   inverse: 'Cinemática inversa',
-  resetView: 'Restablecer vista',
+  resetView: 'Ajustar la vista',
   robotPanel: 'Robot en el plano XY',
   pathTool: 'Trayectoria',
   jointPanel: 'Espacio articular (θ1, θ2)',
@@ -61,24 +61,8 @@ export const es: Partial<Catalogue> = {
   presetAsymmetric: 'Asimétrico',
   language: 'Idioma',
   share: 'Compartir',
-  shareTitle: 'Compartir o insertar este laboratorio',
   shareLink: 'Enlace',
-  shareEmbed: 'Código para insertar',
-  shareLock: 'Bloquear la geometría (sin asas magenta)',
-  shareModes: 'Modos',
-  shareModesBoth: 'Directa e inversa',
-  shareModesFk: 'Solo directa',
-  shareModesIk: 'Solo inversa',
-  sharePanels: 'Paneles',
-  shareEmbedOnly: 'Solo el laboratorio (para un iframe)',
-  shareParent: 'Orígenes de la página contenedora de confianza (para postMessage), separados por comas',
-  shareParentDropped: 'Se dejó fuera del enlace, no es un origen: {list}. Un origen es un esquema y un host, como https://course.example.edu (sin ruta ni barra final).',
   close: 'Cerrar',
-  copy: 'Copiar',
-  copied: 'Copiado',
-  panelP2: 'p2 (segundo plano)',
-  panelP3: 'p3 (selector de modo)',
-  panelP4: 'p4 (valores)',
   announceFiveBar: 'θ1 {t1}°, θ2 {t2}°, efector en ({x}; {y}), modo de ensamblaje {asm}, modos de trabajo {wm}.',
   announceFiveBarBroken: '{reason}',
   modeFixed: 'Este laboratorio está fijado en {mode}.',
@@ -164,4 +148,25 @@ export const dexterityEs: DexterityWords = {
   dexScales: 'ℓ = {l}; velocidad: ‖δθ‖ = 0,25 rad; fuerza: ‖τ‖ ≤ ℓ; 1 unidad de fuerza = ℓ/2',
   hintDragLoad: 'Arrastra para fijar la carga sobre la pinza',
   hintDragMoment: 'Arrastra alrededor del dial para fijar el momento',
+};
+
+/** The Share dialog's words (see shareEn). */
+export const shareEs: ShareWords = {
+  shareTitle: 'Compartir o insertar este laboratorio',
+  shareEmbed: 'Código para insertar',
+  shareLock: 'Bloquear la geometría (sin asas magenta)',
+  shareModes: 'Modos',
+  shareModesBoth: 'Directa e inversa',
+  shareModesFk: 'Solo directa',
+  shareModesIk: 'Solo inversa',
+  sharePanels: 'Paneles',
+  shareEmbedOnly: 'Solo el laboratorio (para un iframe)',
+  shareParent: 'Orígenes de la página contenedora de confianza (para postMessage), separados por comas',
+  shareParentDropped: 'Se dejó fuera del enlace, no es un origen: {list}. Un origen es un esquema y un host, como https://course.example.edu (sin ruta ni barra final).',
+  copy: 'Copiar',
+  copied: 'Copiado',
+  panelP2: 'p2 (segundo plano)',
+  panelP3: 'p3 (selector de modo)',
+  panelP4: 'p4 (valores)',
+  shareHint: 'También la pista de la primera visita en el marco',
 };

@@ -1,4 +1,4 @@
-// Page-level URL options an instructor sets for embedding: embed, lock, modes, panels, parent, lang, preset; refused values become notices.
+// Page-level URL options an instructor sets for embedding: embed, hint, lock, modes, panels, parent, lang, preset; refused values become notices.
 import type { KinematicsMode } from './labTypes';
 import { notice, type Notice } from './notice';
 
@@ -10,6 +10,8 @@ export const LANGUAGES: readonly Language[] = ['en', 'es'];
 export type PageOptions = {
   /** The lab alone, without the page chrome, fitting its frame. */
   embed: boolean;
+  /** An embedded lab shows the first-visit hint too (hint=1; a page of its own always does, issue 20 §4). */
+  hint: boolean;
   /** Geometry (magenta) handles are off. */
   lockGeometry: boolean;
   /** A fixed kinematics mode (the selector is hidden), or null for both. */
@@ -26,6 +28,7 @@ export type PageOptions = {
 
 export const DEFAULT_PAGE_OPTIONS: PageOptions = {
   embed: false,
+  hint: false,
   lockGeometry: false,
   fixedMode: null,
   panels: new Set(PANEL_IDS),
@@ -47,10 +50,10 @@ export function isOrigin(text: string): boolean {
 export function parsePageOptions(params: URLSearchParams): { options: PageOptions; notices: Notice[] } {
   const notices: Notice[] = [];
   const options: PageOptions = { ...DEFAULT_PAGE_OPTIONS };
-  const embed = params.get('embed');
-  if (embed !== null) {
-    if (embed === '1' || embed === '0') options.embed = embed === '1';
-    else notices.push(notice('noticeChoice', { key: 'embed', raw: embed, choices: '1, 0' }));
+  for (const key of ['embed', 'hint'] as const) {
+    const raw = params.get(key);
+    if (raw === '1' || raw === '0') options[key] = raw === '1';
+    else if (raw !== null) notices.push(notice('noticeChoice', { key, raw, choices: '1, 0' }));
   }
   const lock = params.get('lock');
   if (lock !== null) {
@@ -90,6 +93,7 @@ export function parsePageOptions(params: URLSearchParams): { options: PageOption
 export function pageOptionEntries(o: PageOptions): [string, string][] {
   const out: [string, string][] = [];
   if (o.embed) out.push(['embed', '1']);
+  if (o.hint) out.push(['hint', '1']);
   if (o.lockGeometry) out.push(['lock', 'geometry']);
   if (o.fixedMode) out.push(['modes', o.fixedMode]);
   if (o.panels.size < PANEL_IDS.length) out.push(['panels', PANEL_IDS.filter((p) => o.panels.has(p)).join(',')]);

@@ -2,7 +2,7 @@
 import { notice, type Notice } from './notice';
 
 /** Page options (README: Page options); `bench` is the frame benchmark's switch. */
-export const PAGE_KEYS = ['robot', 'preset', 'lang', 'embed', 'lock', 'modes', 'panels', 'parent', 'bench'] as const;
+export const PAGE_KEYS = ['robot', 'preset', 'lang', 'embed', 'hint', 'lock', 'modes', 'panels', 'parent', 'bench'] as const;
 
 /**
  * Notices for the keys of `params` that the lab for `robot` does not read (`labKeys`: FIVE_BAR_KEYS or THREE_RRR_KEYS of the query modules), and for keys given more than

@@ -38,6 +38,7 @@ export type PanelOptions = {
   onViewChange: () => void;
   /** A pointer pressed on the background of a non-zoomable panel (e.g. jump to a point in the θ1θ2 plane). */
   onBackgroundDrag?: (model: Vec2, phase: 'start' | 'move' | 'end') => void;
+  /** The fit-view button's name (the catalogue's resetView): every zoomable panel passes it. */
   resetLabel?: string;
 };
 
@@ -111,7 +112,7 @@ export class CanvasPanel {
     this.handleLayer.className = 'handle-layer';
     this.element.append(this.background, gridSvg, this.vector, labels, this.handleLayer);
     if (options.zoomable) {
-      this.addResetButton(options.resetLabel ?? 'Reset view');
+      this.addResetButton(options.resetLabel ?? '');
       this.listenKeys();
     }
     this.listen();
@@ -285,8 +286,9 @@ export class CanvasPanel {
     button.type = 'button';
     button.className = 'reset-view';
     // An icon, not a text glyph: the name is only the aria-label, so the visible text cannot disagree with it (WCAG 2.5.3).
+    // Four corner brackets around a dot: "fit to view" (issue 20 §4; the diagonal arrows it had read as "expand").
     button.innerHTML =
-      '<svg width="18" height="18" viewBox="0 0 16 16" aria-hidden="true" focusable="false" fill="none" stroke="currentColor" stroke-width="1.6" stroke-linecap="round" stroke-linejoin="round"><path d="M3 13 13 3M8.5 3H13v4.5M7.5 13H3V8.5"/></svg>';
+      '<svg width="18" height="18" viewBox="0 0 16 16" aria-hidden="true" focusable="false" fill="none" stroke="currentColor" stroke-width="1.6" stroke-linecap="round" stroke-linejoin="round"><path d="M2 6V2h4m4 0h4v4m0 4v4h-4m-4 0H2v-4m5.2-2.8h1.6v1.6H7.2z"/></svg>';
     button.setAttribute('aria-label', label);
     button.title = label;
     button.addEventListener('click', () => {

@@ -1,5 +1,6 @@
 // What the page shell needs from a lab: its element, its URL state both ways, presets, a plain-language summary, and a view reset.
 import type { KinematicsMode } from '../model/labTypes';
+import type { CanvasPanel } from './CanvasPanel';
 import type { Notice } from '../model/notice';
 import type { PanelId } from '../model/pageOptions';
 import type { ParameterKind } from '../model/typedValue';
@@ -29,6 +30,8 @@ export type LabViewOptions = {
 export interface LabController {
   readonly robot: RobotId;
   readonly element: HTMLElement;
+  /** p1, the robot (the first-visit hint is placed in it, issue 20 §4). */
+  readonly robotPanel: CanvasPanel;
   /** True while a pointer drags one of its handles. */
   readonly dragging: boolean;
   /** The lab's state as a URL query (no leading "?"); with `mode`, the state it would have after switching to that mode (for a one-mode link). */

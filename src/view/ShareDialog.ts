@@ -1,45 +1,53 @@
-// The share/embed dialog: every page-level URL option (embed, lock, modes, panels, parent) as a control, with the link and a copy-ready iframe snippet.
-import { fill, type Catalogue } from '../i18n/en';
-import { isOrigin, PANEL_IDS, type PageOptions, type PanelId } from '../model/pageOptions';
+// The share/embed dialog: every page-level URL option (embed, hint, lock, modes, panels, parent) as a control, with the link and a copy-ready iframe snippet.
+import { fill, shareEn, type Catalogue, type ShareWords } from '../i18n/en';
+import { shareEs } from '../i18n/es';
+import { isOrigin, PANEL_IDS, type Language, type PageOptions, type PanelId } from '../model/pageOptions';
 import { copyText } from './clipboard';
 
-export type ShareChoice = Pick<PageOptions, 'embed' | 'lockGeometry' | 'fixedMode' | 'panels' | 'parents'>;
+export type ShareChoice = Pick<PageOptions, 'embed' | 'hint' | 'lockGeometry' | 'fixedMode' | 'panels' | 'parents'>;
 
 export class ShareDialog {
   readonly element: HTMLDialogElement;
   private readonly link: HTMLInputElement;
   private readonly snippet: HTMLTextAreaElement;
   private readonly embed: HTMLInputElement;
+  /** hint=1: the embedded lab shows the first-visit hint too (only with embed). */
+  private readonly hint: HTMLInputElement;
   private readonly lock: HTMLInputElement;
   private readonly modes: HTMLSelectElement;
   private readonly panels = new Map<PanelId, HTMLInputElement>();
   private readonly parent: HTMLInputElement;
   /** Names what the parent field holds that is not an origin (left out of the link). */
   private readonly parentWarning: HTMLElement;
+  /** The dialog's own words (its lazy part carries them; the page's catalogue has the shared ones). */
+  private readonly words: ShareWords;
 
   constructor(
-    private readonly text: Catalogue,
+    text: Catalogue,
+    language: Language,
     /** Builds the URL of the current state with these page options. */
     private readonly urlFor: (choice: ShareChoice) => string,
   ) {
+    const words = (this.words = language === 'es' ? shareEs : shareEn);
     const d = document.createElement('dialog');
     d.className = 'share-dialog';
     d.setAttribute('aria-labelledby', 'share-title');
     const title = document.createElement('h2');
     title.id = 'share-title';
-    title.textContent = text.shareTitle;
+    title.textContent = words.shareTitle;
     const form = document.createElement('form');
     // Enter in the text field would submit the form (and close the dialog); nothing here is submitted.
     form.addEventListener('submit', (e) => {
       e.preventDefault();
     });
-    this.embed = this.checkbox(form, text.shareEmbedOnly, 'share-embed');
-    this.lock = this.checkbox(form, text.shareLock, 'share-lock');
+    this.embed = this.checkbox(form, words.shareEmbedOnly, 'share-embed');
+    this.hint = this.checkbox(form, words.shareHint, 'share-hint');
+    this.lock = this.checkbox(form, words.shareLock, 'share-lock');
     const modesLabel = document.createElement('label');
     modesLabel.className = 'share-row';
-    modesLabel.textContent = `${text.shareModes} `;
+    modesLabel.textContent = `${words.shareModes} `;
     this.modes = document.createElement('select');
-    for (const [value, label] of [['both', text.shareModesBoth], ['fk', text.shareModesFk], ['ik', text.shareModesIk]] as const) {
+    for (const [value, label] of [['both', words.shareModesBoth], ['fk', words.shareModesFk], ['ik', words.shareModesIk]] as const) {
       const o = document.createElement('option');
       o.value = value;
       o.textContent = label;
@@ -50,16 +58,16 @@ export class ShareDialog {
     const panels = document.createElement('fieldset');
     panels.className = 'share-panels';
     const legend = document.createElement('legend');
-    legend.textContent = text.sharePanels;
+    legend.textContent = words.sharePanels;
     panels.append(legend);
-    const panelNames: Record<PanelId, string> = { p1: 'p1', p2: text.panelP2, p3: text.panelP3, p4: text.panelP4 };
+    const panelNames: Record<PanelId, string> = { p1: 'p1', p2: words.panelP2, p3: words.panelP3, p4: words.panelP4 };
     for (const id of PANEL_IDS.filter((p) => p !== 'p1')) {
       this.panels.set(id, this.checkbox(panels, panelNames[id], `share-${id}`, true));
     }
     form.append(panels);
     const parentLabel = document.createElement('label');
     parentLabel.className = 'share-row share-column';
-    parentLabel.textContent = text.shareParent;
+    parentLabel.textContent = words.shareParent;
     this.parent = document.createElement('input');
     this.parent.type = 'text';
     this.parent.placeholder = 'https://course.example.edu';
@@ -76,7 +84,7 @@ export class ShareDialog {
     this.snippet = document.createElement('textarea');
     this.snippet.readOnly = true;
     this.snippet.rows = 3;
-    form.append(this.output(text.shareLink, this.link), this.output(text.shareEmbed, this.snippet));
+    form.append(this.output(text.shareLink, this.link), this.output(words.shareEmbed, this.snippet));
     // A plain button, not a form submission: a frame sandboxed without allow-forms blocks even method="dialog".
     const close = document.createElement('button');
     close.type = 'button';
@@ -110,6 +118,7 @@ export class ShareDialog {
     const mode = this.modes.value;
     return {
       embed: this.embed.checked,
+      hint: this.embed.checked && this.hint.checked,
       lockGeometry: this.lock.checked,
       fixedMode: mode === 'fk' || mode === 'ik' ? mode : null,
       panels: new Set(['p1', ...[...this.panels].filter(([, box]) => box.checked).map(([id]) => id)] as PanelId[]),
@@ -119,9 +128,11 @@ export class ShareDialog {
 
   private update(): void {
     const { dropped } = this.parentEntries();
-    const warning = dropped.length > 0 ? fill(this.text.shareParentDropped, { list: dropped.join(', ') }) : '';
+    const warning = dropped.length > 0 ? fill(this.words.shareParentDropped, { list: dropped.join(', ') }) : '';
     if (this.parentWarning.textContent !== warning) this.parentWarning.textContent = warning;
     this.parentWarning.hidden = warning === '';
+    // A page of its own always shows the hint: hint=1 asks only a lab alone in a frame.
+    this.hint.disabled = !this.embed.checked;
     const url = this.urlFor(this.choice());
     this.link.value = url;
     this.snippet.value = `<iframe src="${url.replace(/&/g, '&amp;').replace(/"/g, '&quot;')}" title="m-PaRoLa" width="800" height="600" style="border:0;max-width:100%" allow="clipboard-write"></iframe>`;
@@ -149,10 +160,10 @@ export class ShareDialog {
     l.htmlFor = id;
     const copy = document.createElement('button');
     copy.type = 'button';
-    copy.textContent = this.text.copy;
+    copy.textContent = this.words.copy;
     copy.addEventListener('click', () => {
       void copyText(field.value).then((ok) => {
-        copy.textContent = ok ? this.text.copied : this.text.copy;
+        copy.textContent = ok ? this.words.copied : this.words.copy;
         if (!ok) field.select();
       });
     });

@@ -9,6 +9,7 @@ import type * as TaskCurvesPart from '../lazy/taskCurvesPart';
 import type * as SlicePart from '../lazy/slicePart';
 import type * as PathsPart from '../lazy/pathsPart';
 import type * as EmbedPart from '../lazy/embedPart';
+import type * as HintPart from '../lazy/hintPart';
 
 /** Every lazy part, by name: each one's exports. The entries are listed in vite.config.ts. */
 export interface LazyParts {
@@ -20,6 +21,7 @@ export interface LazyParts {
   slice: typeof SlicePart;
   paths: typeof PathsPart;
   embed: typeof EmbedPart;
+  hint: typeof HintPart;
 }
 
 type PartName = keyof LazyParts;
@@ -35,6 +37,7 @@ const devSources: { [K in PartName]: () => Promise<LazyParts[K]> } | null = impo
       slice: () => import('../lazy/slicePart'),
       paths: () => import('../lazy/pathsPart'),
       embed: () => import('../lazy/embedPart'),
+      hint: () => import('../lazy/hintPart'),
     }
   : null;
 

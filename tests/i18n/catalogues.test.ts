@@ -1,7 +1,7 @@
 // Every message has a Spanish translation with the same placeholders, and language choice follows lang= then the browser.
 import { describe, expect, test } from 'vitest';
-import { dexterityEn, en, type MessageKey } from '../../src/i18n/en';
-import { dexterityEs, es } from '../../src/i18n/es';
+import { dexterityEn, en, shareEn, type MessageKey } from '../../src/i18n/en';
+import { dexterityEs, es, shareEs } from '../../src/i18n/es';
 import { pickLanguage } from '../../src/i18n';
 
 const placeholders = (s: string): string[] => [...s.matchAll(/\{(\w+)\}/g)].map((m) => m[1] ?? '').sort();
@@ -22,6 +22,16 @@ describe('Spanish words of the dexterity part', () => {
     expect(dexterityEs[key], `dexterityEs.${key}`).toBeTypeOf('string');
     expect(dexterityEs[key]).not.toBe(dexterityEn[key]);
     expect(placeholders(dexterityEs[key])).toEqual(placeholders(dexterityEn[key]));
+  });
+});
+
+describe('Spanish words of the Share dialog', () => {
+  test.each(Object.keys(shareEn) as (keyof typeof shareEn)[])('%s is translated with the same placeholders', (key) => {
+    expect(shareEs[key], `shareEs.${key}`).toBeTypeOf('string');
+    expect(placeholders(shareEs[key])).toEqual(placeholders(shareEn[key]));
+  });
+  test('has no keys English lacks', () => {
+    expect(Object.keys(shareEs).filter((k) => !(k in shareEn))).toEqual([]);
   });
 });
 

@@ -6,14 +6,15 @@ import { readRequest as readSetState } from '../../src/view/embedBridge';
 describe('parsePageOptions', () => {
   test('reads every option', () => {
     const { options, notices } = parsePageOptions(
-      new URLSearchParams('embed=1&lock=geometry&modes=ik&panels=p2,p4&parent=https://lms.example.edu,http://localhost:8080&lang=es&preset=wide-workspace'),
+      new URLSearchParams('embed=1&hint=1&lock=geometry&modes=ik&panels=p2,p4&parent=https://lms.example.edu,http://localhost:8080&lang=es&preset=wide-workspace'),
     );
     expect(notices).toEqual([]);
-    expect(options).toMatchObject({ embed: true, lockGeometry: true, fixedMode: 'ik', lang: 'es', preset: 'wide-workspace' });
+    expect(options).toMatchObject({ embed: true, hint: true, lockGeometry: true, fixedMode: 'ik', lang: 'es', preset: 'wide-workspace' });
     expect([...options.panels].sort()).toEqual(['p1', 'p2', 'p4']);
     expect(options.parents).toEqual(['https://lms.example.edu', 'http://localhost:8080']);
     expect(pageOptionEntries(options)).toEqual([
       ['embed', '1'],
+      ['hint', '1'],
       ['lock', 'geometry'],
       ['modes', 'ik'],
       ['panels', 'p1,p2,p4'],
@@ -22,7 +23,7 @@ describe('parsePageOptions', () => {
     ]);
   });
 
-  test.each([['embed=yes'], ['lock=all'], ['modes=xy'], ['panels=p9'], ['panels='], ['parent=javascript:alert(1)'], ['parent=https://a.example/path'], ['lang=fr']])(
+  test.each([['embed=yes'], ['hint=yes'], ['hint='], ['lock=all'], ['modes=xy'], ['panels=p9'], ['panels='], ['parent=javascript:alert(1)'], ['parent=https://a.example/path'], ['lang=fr']])(
     '%s is refused with a notice',
     (query) => {
       const { options, notices } = parsePageOptions(new URLSearchParams(query));
@@ -34,6 +35,19 @@ describe('parsePageOptions', () => {
 
   test('defaults produce no entries', () => {
     expect(pageOptionEntries(parsePageOptions(new URLSearchParams('')).options)).toEqual([]);
+  });
+
+  test('hint=1 asks an embedded lab for the first-visit hint; hint=0 is the default and writes nothing', () => {
+    const asked = parsePageOptions(new URLSearchParams('embed=1&hint=1'));
+    expect(asked.notices).toEqual([]);
+    expect(asked.options).toMatchObject({ embed: true, hint: true });
+    // The round trip: the entries read back as the same options.
+    const again = parsePageOptions(new URLSearchParams(pageOptionEntries(asked.options)));
+    expect(again.options).toMatchObject({ embed: true, hint: true });
+    const off = parsePageOptions(new URLSearchParams('embed=1&hint=0'));
+    expect(off.notices).toEqual([]);
+    expect(off.options.hint).toBe(false);
+    expect(pageOptionEntries(off.options)).toEqual([['embed', '1']]);
   });
 
   test.each([

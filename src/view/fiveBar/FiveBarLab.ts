@@ -40,7 +40,7 @@ export class FiveBarLab implements LabController {
     this.refreshLabels();
     this.options.onStateChange();
   };
-  private readonly robotPanel;
+  readonly robotPanel;
   private readonly joint;
   private readonly handles;
   private readonly jointHandle;

@@ -659,6 +659,8 @@ export function createPathView(deps: PathDeps): PathView {
   function setBarOpen(open: boolean): void {
     bar.hidden = !open;
     deps.labElement.classList.toggle('path-open', open);
+    // The page's Path button follows (aria-expanded), whoever opened or closed the bar: the button or a link.
+    deps.labElement.dispatchEvent(new Event('pathbar', { bubbles: true }));
   }
 
   function setPlotsOpen(open: boolean): void {

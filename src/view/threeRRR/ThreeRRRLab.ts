@@ -32,7 +32,7 @@ export class ThreeRRRLab implements LabController {
   readonly robot = '3rrr' as const;
   readonly element: HTMLElement;
   dragging = false;
-  private readonly robotPanel;
+  readonly robotPanel;
   private readonly taskCurves;
   private readonly slice: SliceSwitch;
   /** What the last cusp loop did, said while the cranks stay where it ended. */
