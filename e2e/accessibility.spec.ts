@@ -3,7 +3,7 @@ import AxeBuilder from '@axe-core/playwright';
 import { expect, test, type Page } from '@playwright/test';
 import { formatFixed } from '../src/view/formatNumber';
 import { settle, usesTouch, type Point } from './support/gestures';
-import { handleCentre, readValue, watchConsole } from './support/lab';
+import { handleCentre, readValue, watchConsole, withHintsDone } from './support/lab';
 
 let errors: string[] = [];
 test.beforeEach(({ page }) => {
@@ -150,6 +150,8 @@ test.describe('axe finds no violations', () => {
 
 test.describe('keyboard only @once', () => {
   test('Tab goes header → tools → robot panel and its handles → side panels, and leaves the page (no trap); Shift+Tab walks it back', async ({ page }) => {
+    // The first-visit hint's close button is a Tab stop of its own while it shows (e2e/firstStep.spec.ts): here the student has seen it.
+    await withHintsDone(page);
     await open(page, 'robot=five-bar');
     const order = await tabOrder(page);
     expect(order).toEqual([

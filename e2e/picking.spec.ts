@@ -82,7 +82,7 @@ test('between an input and a geometry handle a few px apart, each centre picks i
   expect(await pressedHandle(page, { x: (crank.x + elbow.x) / 2, y: (crank.y + elbow.y) / 2 })).toBe('θ1');
 });
 
-test('the complex φ plane zooms and pans, and reset view brings it back', async ({ page }) => {
+test('the complex φ plane zooms and pans, and the fit-view button brings it back', async ({ page }) => {
   await page.goto('./?robot=3rrr');
   const panel = page.locator(`${lab} .panel-complex`);
   const box = await panel.boundingBox();
@@ -97,7 +97,7 @@ test('the complex φ plane zooms and pans, and reset view brings it back', async
   const zoomed = await handleCentre(page, 'root1');
   // Zooming about the centre moves a disc away from it.
   expect(Math.hypot(zoomed.x - centre.x, zoomed.y - centre.y)).toBeGreaterThan(Math.hypot(before.x - centre.x, before.y - centre.y) * 1.3);
-  await panel.getByRole('button', { name: /reset view/i }).click();
+  await panel.getByRole('button', { name: /fit the view/i }).click();
   await settle(page);
   const back = await handleCentre(page, 'root1');
   expect(Math.hypot(back.x - before.x, back.y - before.y)).toBeLessThan(1);
@@ -108,7 +108,7 @@ for (const { url, handle } of [
   { url: './?robot=five-bar&mode=ik', handle: 'P' },
   { url: './?robot=3rrr&mode=ik', handle: 'G' },
 ]) {
-  test(`${url}: ${handle} dragged past the panel's edge stays on the panel, and a reload and reset view show it`, async ({ page }) => {
+  test(`${url}: ${handle} dragged past the panel's edge stays on the panel, and a reload and the fit-view button show it`, async ({ page }) => {
     const errors = watchConsole(page);
     await page.goto(url);
     const panel = page.locator(`${lab} .panel-robot`);
@@ -127,9 +127,9 @@ for (const { url, handle } of [
     await page.reload();
     await settle(page);
     expect(await inside(), 'after a reload').toBe(true);
-    await panel.getByRole('button', { name: /reset view/i }).click();
+    await panel.getByRole('button', { name: /fit the view/i }).click();
     await settle(page);
-    expect(await inside(), 'after reset view').toBe(true);
+    expect(await inside(), 'after fitting the view').toBe(true);
     expect(errors).toEqual([]);
   });
 }

@@ -105,3 +105,18 @@ export async function colourPixels(page: Page, png: Buffer, rgb: readonly number
 export async function differingShare(page: Page, a: Buffer, b: Buffer): Promise<number> {
   return measurePixels(page, [a, b], { kind: 'differ' });
 }
+
+/**
+ * Starts every page of this test as a returning student's: each first-visit hint (issue 20 §4) already finished, in
+ * the lab's storage (no URL option, so the lab behaves as for anyone who dismissed them). Only for tests about
+ * something else whose assertions a note in p1 would change, such as the exact list of Tab stops.
+ */
+export async function withHintsDone(page: Page): Promise<void> {
+  await page.addInitScript(() => {
+    try {
+      localStorage.setItem('m-parola-hints', 'five-bar:fk five-bar:ik 3rrr:fk 3rrr:ik');
+    } catch {
+      // A frame sandboxed without storage: its hint shows, as it would for a student.
+    }
+  });
+}

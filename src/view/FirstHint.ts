@@ -46,8 +46,9 @@ const CLOSE_ICON =
 /** The hint's forms, tried in this order where there is no room for the first: whole, without the legend line, narrow. */
 const VARIANTS = ['', 'first-hint-short', 'first-hint-short first-hint-narrow'];
 
-/** The panel's children that draw or take presses over the whole of it: not obstacles for the hint. */
+/** The panel's children that draw or take presses over the whole of it: not obstacles for the hint (nor are rasters under the drawing, e.g. a dexterity map). */
 const LAYERS = ['panel-back', 'panel-vector', 'label-layer', 'handle-layer', 'first-hint'];
+const isObstacle = (child: Element): boolean => !(child instanceof HTMLCanvasElement || child instanceof SVGElement || child instanceof HTMLImageElement) && !LAYERS.some((c) => child.classList.contains(c));
 
 function hintText(words: HintWords, robot: string, mode: string, planeShown: boolean): string {
   if (robot === 'five-bar') return mode === 'fk' ? words.fiveBarFk : words.fiveBarIk;
@@ -139,7 +140,7 @@ export function createFirstHint(options: FirstHintOptions): FirstHint {
       const r = el.getBoundingClientRect();
       if (r.width > 0 && r.height > 0) rects.push({ x0: r.left - origin.left, y0: r.top - origin.top, x1: r.right - origin.left, y1: r.bottom - origin.top });
     };
-    for (const child of panel.element.children) if (!LAYERS.some((c) => child.classList.contains(c))) add(child);
+    for (const child of panel.element.children) if (isObstacle(child)) add(child);
     const notice = labElement.querySelector('.notice');
     if (notice && !(notice as HTMLElement).hidden) add(notice);
     return rects;

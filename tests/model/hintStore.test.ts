@@ -38,11 +38,15 @@ describe('hintStore', () => {
     expect(store.done('')).toBe(false);
   });
 
-  test.each([
-    ['the storage itself throws (a sandboxed frame)', () => { throw new DOMException('denied', 'SecurityError'); }],
+  type StorageGetter = () => Pick<Storage, 'getItem' | 'setItem'> | null;
+  const refuse = (): never => {
+    throw new DOMException('denied', 'SecurityError');
+  };
+  test.each<[string, StorageGetter]>([
+    ['the storage itself throws (a sandboxed frame)', refuse],
     ['there is no storage', () => null],
-    ['reads and writes throw (private mode, a full store)', () => ({ getItem: () => { throw new Error('no'); }, setItem: () => { throw new Error('full'); } })],
-  ] as const)('when %s, nothing throws and the visit still remembers', (_, storage) => {
+    ['reads and writes throw (private mode, a full store)', () => ({ getItem: refuse, setItem: refuse })],
+  ])('when %s, nothing throws and the visit still remembers', (_, storage) => {
     const store = hintStore(storage);
     expect(store.done('five-bar:fk')).toBe(false);
     expect(() => { store.finish('five-bar:fk'); }).not.toThrow();
