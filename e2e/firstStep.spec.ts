@@ -23,7 +23,8 @@ const WORDS = {
 
 async function open(page: Page, query: string): Promise<void> {
   await page.goto(`./?${query}`);
-  await expect(page.locator(`${lab} [data-param="theta1"]`)).toHaveAttribute('data-value', /\d/);
+  // A design value is always shown (an angle is not, outside the workspace).
+  await expect(page.locator(`${lab} :is([data-param="b"], [data-param="Qx"])`)).toHaveAttribute('data-value', /\d/);
   await settle(page);
 }
 
@@ -102,7 +103,11 @@ async function handleNearestHint(page: Page): Promise<{ name: string; at: Point 
   return best;
 }
 
-const readoutTexts = (page: Page): Promise<string[]> => page.locator(`${lab} [data-param]`).allTextContents();
+/** The robot's design and posture as the readout shows them (not κ or the GCI, which arrive from idle-time work), and its branches. */
+const readoutTexts = async (page: Page): Promise<string[]> => [
+  ...(await page.locator(`${lab} :is(${['b', 'L1', 'L2', 'L3', 'L4', 'theta1', 'theta2', 'x', 'y'].map((p) => `[data-param="${p}"]`).join(', ')})`).allTextContents()),
+  (await page.locator(`${lab} .branch-line`).textContent()) ?? '',
+];
 
 test.describe('the first-visit hint', () => {
   test('five-bar forward: one hint in p1 says what to drag and tap, covers no handle, button or notice, and the handle nearest it drags on the first try; then it is gone, also after a reload', async ({ page }) => {
@@ -205,6 +210,24 @@ test.describe('the first-visit hint', () => {
     await expectHintClear(page);
   });
 
+  test('beside the notice (a posture outside the workspace), neither covers the other, also after the notice goes', async ({ page }) => {
+    await openAndLoadHint(page, 'robot=five-bar&mode=ik&x=2.6&y=1.2');
+    const notice = page.locator(`${lab} .notice`);
+    await expect(notice).toBeVisible();
+    await expect(notice).toContainText('Outside the workspace');
+    await expect(hintOf(page)).toBeVisible();
+    await expectHintClear(page);
+    // Back inside by the Values sheet (not a drag, so the hint stays): the notice goes, the hint stays clear.
+    await page.getByRole('button', { name: 'Values' }).click();
+    const x = page.locator('.parameter-sheet input[data-param="x"]');
+    await x.fill('0.5');
+    await x.press('Enter');
+    await expect(notice).toBeHidden();
+    await page.getByRole('button', { name: 'Values' }).click();
+    await expect(hintOf(page)).toBeVisible();
+    await expectHintClear(page);
+  });
+
   test('in Spanish, in the lab’s words', async ({ page }) => {
     await openAndLoadHint(page, 'robot=five-bar&mode=ik&lang=es');
     const hint = hintOf(page);
@@ -247,12 +270,17 @@ test.describe('in a frame sandboxed without storage', () => {
   });
 
   test('the hint shows with hint=1 and its close button dismisses it, and no storage error reaches the console', async ({ page, baseURL }) => {
+    const parts: string[] = [];
+    page.on('requestfinished', (r) => {
+      if (r.url().includes('/lazy/')) parts.push(r.url());
+    });
     await course.open(page, `${baseURL ?? ''}?robot=five-bar&embed=1&hint=1`, 'sandbox="allow-scripts"');
     const frame = page.frameLocator('#lab');
     const hint = frame.locator('.lab:not([hidden]) .first-hint');
     // The frame loads its lab first, then the hint in idle time (a loaded machine can take a while for both).
     await expect(frame.locator('[data-param="theta1"]')).toHaveText('120.0', { timeout: 15_000 });
-    await expect(hint).toBeVisible({ timeout: 15_000 });
+    await expect.poll(() => parts.some((u) => u.includes('/lazy/hint-')), { message: `the hint part loads (${parts.join(', ')})`, timeout: 15_000 }).toBe(true);
+    await expect(hint).toBeVisible();
     await expect(hint).toContainText(WORDS.fiveBarFk);
     await hint.getByRole('button', { name: 'Dismiss the hint' }).click();
     await expect(hint).toBeHidden();
@@ -273,6 +301,32 @@ test('the hint’s close button is a Tab stop in p1 before the handles; Enter di
   await page.keyboard.press('Enter');
   await expect(page.locator('.first-hint')).toBeHidden();
   await expect(page.locator(`${lab} .panel-robot`)).toBeFocused();
+});
+
+test('the Share dialog (in the page’s language) writes hint=1 for a lab alone in a frame, and such a link shows the hint @once', async ({ page, context }) => {
+  await open(page, 'robot=five-bar&lang=es');
+  await page.getByRole('button', { name: 'Compartir' }).click();
+  const dialog = page.getByRole('dialog', { name: 'Compartir o insertar este laboratorio' });
+  await expect(dialog).toBeVisible();
+  const hintBox = dialog.getByLabel('También la pista de la primera visita en el marco');
+  const link = dialog.getByLabel('Enlace', { exact: true });
+  // A page of its own always shows the hint: the option waits for "lab alone".
+  await expect(hintBox).toBeDisabled();
+  await dialog.getByLabel('Solo el laboratorio (para un iframe)').check();
+  await expect(hintBox).toBeEnabled();
+  expect(new URLSearchParams(new URL(await link.inputValue()).search).get('hint')).toBeNull();
+  await hintBox.check();
+  const url = new URL(await link.inputValue());
+  expect(url.searchParams.get('embed')).toBe('1');
+  expect(url.searchParams.get('hint')).toBe('1');
+  await expect(dialog.getByLabel('Código para insertar')).toHaveValue(/embed=1&amp;hint=1/);
+  const other = await context.newPage();
+  const loaded = other.waitForResponse((r) => r.url().includes('/lazy/hint-'));
+  await other.goto(url.href);
+  await loaded;
+  await expect(other.locator('.lab:not([hidden]) .first-hint')).toBeVisible();
+  await expect(other.locator('.lab:not([hidden]) .first-hint')).toContainText('Arrastre un disco amarillo');
+  await other.close();
 });
 
 test('the view button is named and drawn for fitting (four corners around a dot), not expanding', async ({ page }) => {

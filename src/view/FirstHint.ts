@@ -163,7 +163,8 @@ export function createFirstHint(options: FirstHintOptions): FirstHint {
   };
 
   function place(): void {
-    if (!lab) return;
+    // Out of the way during a gesture (a notice that changes mid-drag must not bring it back).
+    if (!lab || gesture) return;
     const panel = lab.robotPanel;
     if (panel.width === 0 || panel.height === 0) return;
     const list = measure(panel);
