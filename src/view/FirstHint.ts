@@ -141,8 +141,8 @@ export function createFirstHint(options: FirstHintOptions): FirstHint {
       if (r.width > 0 && r.height > 0) rects.push({ x0: r.left - origin.left, y0: r.top - origin.top, x1: r.right - origin.left, y1: r.bottom - origin.top });
     };
     for (const child of panel.element.children) if (isObstacle(child)) add(child);
-    const notice = labElement.querySelector('.notice');
-    if (notice && !(notice as HTMLElement).hidden) add(notice);
+    const notice = labElement.querySelector<HTMLElement>('.notice');
+    if (notice && !notice.hidden) add(notice);
     return rects;
   };
 
