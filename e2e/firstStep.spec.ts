@@ -1,7 +1,7 @@
 // Issue 20 §4 in the browser: the first-visit hint in p1 (per robot and mode, in the lab's language, never over a handle, never taking a touch, gone after a dismiss or a drag and still gone after a reload, in an embed only with hint=1), the fit-view button's name and icon, and the Path button's aria-expanded.
 import { expect, test, type Locator, type Page } from '@playwright/test';
 import { CourseServer } from './support/coursePage';
-import { drag, settle, tap, usesTouch, type Point } from './support/gestures';
+import { drag, pinch, settle, tap, usesTouch, type Point } from './support/gestures';
 import { handleCentre, readValue, watchConsole } from './support/lab';
 
 let errors: string[] = [];
@@ -206,6 +206,25 @@ test.describe('the first-visit hint', () => {
     }
     await page.getByRole('button', { name: 'Fit the view' }).click();
     await settle(page);
+    await expect(hint).toBeVisible();
+    await expectHintClear(page);
+  });
+
+  test('where p1 has no free place (the 3RRR forward on a phone), the hint waits hidden; zoomed out, it shows clear of every handle', async ({ page }) => {
+    await openAndLoadHint(page, 'robot=3rrr');
+    const hint = hintOf(page);
+    await expect(hint).toHaveAttribute('data-hint', '3rrr:fk');
+    const panel = await box(page.locator(`${lab} .panel-robot`));
+    const centre = { x: panel.x + panel.width / 2, y: panel.y + panel.height / 2 };
+    for (let i = 0; i < 4 && !(await hint.isVisible()); i++) {
+      // Zoom out about p1's middle: the robot shrinks and leaves room at the edges.
+      if (usesTouch()) await pinch(page, centre, 160, 90);
+      else {
+        await page.mouse.move(centre.x, centre.y);
+        await page.mouse.wheel(0, 300);
+        await settle(page);
+      }
+    }
     await expect(hint).toBeVisible();
     await expectHintClear(page);
   });

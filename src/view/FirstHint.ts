@@ -181,8 +181,10 @@ export function createFirstHint(options: FirstHintOptions): FirstHint {
       const spot = placeHint(input(v, null));
       if (spot) found = { at: spot, variant: v };
     }
-    element.className = `first-hint ${found ? (VARIANTS[found.variant] ?? '') : ''}`;
-    element.style.visibility = '';
+    // Written only when they change: this runs after every tap (a root tap's frame is benchmarked).
+    const className = `first-hint ${found ? (VARIANTS[found.variant] ?? '') : ''}`;
+    if (element.className !== className) element.className = className;
+    if (element.style.visibility !== '') element.style.visibility = '';
     if (!found) {
       at = null;
       variant = -1;
@@ -192,7 +194,7 @@ export function createFirstHint(options: FirstHintOptions): FirstHint {
     if (at?.x !== found.at.x || at.y !== found.at.y) element.style.transform = `translate(${String(found.at.x)}px, ${String(found.at.y)}px)`;
     at = found.at;
     variant = found.variant;
-    element.hidden = false;
+    if (element.hidden) element.hidden = false;
   }
 
   /** Re-placed after every view change of the panel, and when something over it (legend, notice, an overlay) changed. */
