@@ -11,7 +11,7 @@ export const en = {
   kinematics: 'Kinematics',
   forward: 'Forward kinematics',
   inverse: 'Inverse kinematics',
-  resetView: 'Reset view',
+  resetView: 'Fit the view',
   robotPanel: 'Robot in the XY plane',
   pathTool: 'Path',
   jointPanel: 'Joint space (θ1, θ2)',
@@ -66,11 +66,6 @@ export const en = {
   share: 'Share',
   shareLink: 'Link',
   close: 'Close',
-  copy: 'Copy',
-  copied: 'Copied',
-  panelP2: 'p2 (second plane)',
-  panelP3: 'p3 (mode selector)',
-  panelP4: 'p4 (values)',
   announceFiveBar: 'θ1 {t1}°, θ2 {t2}°, gripper at ({x}, {y}), assembly mode {asm}, working modes {wm}.',
   announceFiveBarBroken: '{reason}',
   modeFixed: 'This lab is set to {mode}.',
@@ -166,7 +161,7 @@ export const dexterityEn = {
 } as const;
 export type DexterityWords = Record<keyof typeof dexterityEn, string>;
 
-/** The Share dialog's words: apart from the catalogue so that only the share lazy part carries them; es.ts has them as `shareEs`. */
+/** The Share dialog's words: apart from the catalogue so that only its lazy part carries them; es.ts has them as `shareEs`. */
 export const shareEn = {
   shareTitle: 'Share or embed this lab',
   shareEmbed: 'Embed code',
@@ -179,6 +174,12 @@ export const shareEn = {
   shareEmbedOnly: 'Lab alone (for an iframe)',
   shareParent: 'Trusted parent origins (for postMessage), comma-separated',
   shareParentDropped: 'Left out of the link, not an origin: {list}. An origin is a scheme and a host, such as https://course.example.edu (no path, no trailing slash).',
+  copy: 'Copy',
+  copied: 'Copied',
+  panelP2: 'p2 (second plane)',
+  panelP3: 'p3 (mode selector)',
+  panelP4: 'p4 (values)',
+  shareHint: 'First-visit hint in the frame too',
 } as const;
 export type ShareWords = Record<keyof typeof shareEn, string>;
 

@@ -11,7 +11,7 @@ export const es: Partial<Catalogue> = {
   kinematics: 'Cinemática',
   forward: 'Cinemática directa',
   inverse: 'Cinemática inversa',
-  resetView: 'Restablecer vista',
+  resetView: 'Ajustar la vista',
   robotPanel: 'Robot en el plano XY',
   pathTool: 'Trayectoria',
   jointPanel: 'Espacio articular (θ1, θ2)',
@@ -64,11 +64,6 @@ export const es: Partial<Catalogue> = {
   share: 'Compartir',
   shareLink: 'Enlace',
   close: 'Cerrar',
-  copy: 'Copiar',
-  copied: 'Copiado',
-  panelP2: 'p2 (segundo plano)',
-  panelP3: 'p3 (selector de modo)',
-  panelP4: 'p4 (valores)',
   announceFiveBar: 'θ1 {t1}°, θ2 {t2}°, efector en ({x}; {y}), modo de ensamblaje {asm}, modos de trabajo {wm}.',
   announceFiveBarBroken: '{reason}',
   modeFixed: 'Este laboratorio está fijado en {mode}.',
@@ -168,6 +163,12 @@ export const shareEs: ShareWords = {
   shareEmbedOnly: 'Solo el laboratorio (para un iframe)',
   shareParent: 'Orígenes de la página contenedora de confianza (para postMessage), separados por comas',
   shareParentDropped: 'Se dejó fuera del enlace, no es un origen: {list}. Un origen es un esquema y un host, como https://course.example.edu (sin ruta ni barra final).',
+  copy: 'Copiar',
+  copied: 'Copiado',
+  panelP2: 'p2 (segundo plano)',
+  panelP3: 'p3 (selector de modo)',
+  panelP4: 'p4 (valores)',
+  shareHint: 'También la pista de la primera visita en el marco',
 };
 
 /** The Values sheet's hint (see sheetHintEn). */

@@ -1,4 +1,4 @@
-// Page-level URL options an instructor sets for embedding: embed, lock, modes, panels, parent, lang, preset; refused values become notices.
+// Page-level URL options an instructor sets for embedding: embed, hint, lock, modes, panels, parent, lang, preset; refused values become notices.
 import type { KinematicsMode } from './labTypes';
 import { notice, type Notice } from './notice';
 import { listItems, parseChoice, readValue } from './queryValues';
@@ -11,6 +11,8 @@ export const LANGUAGES: readonly Language[] = ['en', 'es'];
 export type PageOptions = {
   /** The lab alone, without the page chrome, fitting its frame. */
   embed: boolean;
+  /** An embedded lab shows the first-visit hint too (hint=1; a page of its own always does, issue 20 §4). */
+  hint: boolean;
   /** Geometry (magenta) handles are off. */
   lockGeometry: boolean;
   /** A fixed kinematics mode (the selector is hidden), or null for both. */
@@ -27,6 +29,7 @@ export type PageOptions = {
 
 export const DEFAULT_PAGE_OPTIONS: PageOptions = {
   embed: false,
+  hint: false,
   lockGeometry: false,
   fixedMode: null,
   panels: new Set(PANEL_IDS),
@@ -48,8 +51,10 @@ export function isOrigin(text: string): boolean {
 export function parsePageOptions(params: URLSearchParams): { options: PageOptions; notices: Notice[] } {
   const notices: Notice[] = [];
   const options: PageOptions = { ...DEFAULT_PAGE_OPTIONS };
-  const embed = readValue(params, 'embed', (raw) => parseChoice('embed', raw, ['1', '0']), notices);
-  if (embed !== undefined) options.embed = embed === '1';
+  for (const key of ['embed', 'hint'] as const) {
+    const value = readValue(params, key, (raw) => parseChoice(key, raw, ['1', '0']), notices);
+    if (value !== undefined) options[key] = value === '1';
+  }
   const lock = params.get('lock');
   if (lock !== null) {
     if (lock === 'geometry' || lock === '') options.lockGeometry = lock === 'geometry';
@@ -81,6 +86,7 @@ export function parsePageOptions(params: URLSearchParams): { options: PageOption
 export function pageOptionEntries(o: PageOptions): [string, string][] {
   const out: [string, string][] = [];
   if (o.embed) out.push(['embed', '1']);
+  if (o.hint) out.push(['hint', '1']);
   if (o.lockGeometry) out.push(['lock', 'geometry']);
   if (o.fixedMode) out.push(['modes', o.fixedMode]);
   if (o.panels.size < PANEL_IDS.length) out.push(['panels', PANEL_IDS.filter((p) => o.panels.has(p)).join(',')]);

@@ -33,6 +33,9 @@ describe('Spanish words of the share part', () => {
     expect(shareEs[key]).not.toBe(shareEn[key]);
     expect(placeholders(shareEs[key])).toEqual(placeholders(shareEn[key]));
   });
+  test('has no keys English lacks', () => {
+    expect(Object.keys(shareEs).filter((k) => !(k in shareEn))).toEqual([]);
+  });
 });
 
 describe('decimal marks (issue 20 §5)', () => {
