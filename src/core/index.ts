@@ -10,6 +10,7 @@ export * from './fiveBarSingularLoops';
 export * from './fiveBarSingularCurves';
 export * from './polynomialRoots';
 export * from './threeRRR';
+export * from './legsTriangleForward';
 export * from './threeRRRForward';
 export * from './threeRRRJacobian';
 export * from './threeRRRWorkspace';

@@ -1,6 +1,7 @@
 // 3RRR geometry (base, platform, elbows), inverse kinematics with working-mode labels and loop closure (DESIGN.md §1–2, paper Fig. 4).
 import { circleIntersectionPoints, intersectionPoints } from './circleIntersection';
 import type { Sign } from './fiveBar';
+import type { Pose } from './legsTriangleForward';
 import { angleFrom, cross, signOf, sub, type Vec2 } from './vec';
 import { assertFinite, assertPositiveLength } from './validate';
 
@@ -16,8 +17,8 @@ export type ThreeRRRGeometry = {
   a3: number;
   b3: number;
 };
-/** Platform centre G = (x, y) and orientation φ (direction of AB). */
-export type Pose = { x: number; y: number; phi: number };
+/** For the 3RRR the pose is the platform centre G = (x, y) and the orientation φ (direction of AB). */
+export type { Pose };
 /** Working mode of each chain: sign of cross(Di − Oi, Vi − Di) with O = P, Q, R and V = A, B, C. */
 export type ThreeRRRWorkingModes = readonly [Sign, Sign, Sign];
 export type ThreeRRRAngles = [number, number, number];
