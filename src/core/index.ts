@@ -37,3 +37,4 @@ export * from './paths';
 export * from './pathTracking';
 export * from './fiveBarPaths';
 export * from './threeRRRPaths';
+export * from './threeRPR';

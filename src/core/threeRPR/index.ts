@@ -1,0 +1,3 @@
+// Public API of the 3-RPR kinematics (DESIGN.md §1–2, issue 22): re-exports only.
+export * from './threeRPR';
+export * from './threeRPRForward';

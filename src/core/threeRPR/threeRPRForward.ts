@@ -1,0 +1,123 @@
+// 3-RPR forward kinematics: the three-legs-to-a-triangle problem (legsTriangleForward.ts) with base A1, A2, A3, legs ρ1, ρ2, ρ3 and the platform B1 B2 B3 — all six roots of the sextic, the real poses of B1.
+//
+// The kernel eliminates the unknown vertex of its first leg through the circle of that leg, N = X² + Y² − l1²Δ², so a
+// first leg of length 0 gives only double real roots, which rounding splits by ~√ε. The longest leg therefore plays
+// the kernel's first leg, the triangle relabelled cyclically (so it stays counter-clockwise): with leg 2 first the
+// kernel's triangle is B2 B3 B1 and its φ′ = direction of B2→B3 = φ + π − β2; with leg 3 first it is B3 B1 B2 and
+// φ′ = direction of B3→B1 = φ + π + β1. The kernel reports B1 and shifts φ′ back to φ itself.
+import { FORWARD_FIELDS, FORWARD_STRIDE, LOOP_TOLERANCE, legsTriangle, legsTriangleInto, legsTriangleRoots, legsTriangleSolve, type ForwardRoot } from '../legsTriangleForward';
+import { assertLengths, assertThreeRPRGeometry, threeRPRShape, type ThreeRPRGeometry, type ThreeRPRShape } from './threeRPR';
+
+export { FORWARD_FIELDS, FORWARD_STRIDE };
+
+const problem = legsTriangle;
+const solve = legsTriangleSolve;
+const shapeOf = threeRPRShape;
+
+/** One-entry cache of the platform's shape: a drag or a grid solves many times with one geometry. */
+let cachedFor: { d1: number; d2: number; d3: number } = { d1: NaN, d2: NaN, d3: NaN };
+let cachedShape: ThreeRPRShape | null = null;
+let shift2 = 0;
+let shift3 = 0;
+
+function shapeFor(g: ThreeRPRGeometry): ThreeRPRShape {
+  if (!cachedShape || cachedFor.d1 !== g.d1 || cachedFor.d2 !== g.d2 || cachedFor.d3 !== g.d3) {
+    cachedShape = shapeOf(g);
+    cachedFor = { d1: g.d1, d2: g.d2, d3: g.d3 };
+    shift2 = Math.atan2(cachedShape.at2.y, cachedShape.at2.x) - Math.PI;
+    shift3 = -Math.atan2(cachedShape.at1.y, cachedShape.at1.x) - Math.PI;
+  }
+  return cachedShape;
+}
+
+/** Writes the kernel's problem for the leg lengths (r1, r2, r3), the longest leg first. */
+function setProblem(g: ThreeRPRGeometry, r1: number, r2: number, r3: number): void {
+  const shape = shapeFor(g);
+  const { A2x, A3x, A3y, d1, d2, d3 } = g;
+  problem.tol = LOOP_TOLERANCE * Math.max(1, d1, d2, d3, r1, r2, r3);
+  if (r1 >= r2 && r1 >= r3) {
+    // Leg 1 first: the triangle B1 B2 B3 itself.
+    problem.ox = 0;
+    problem.oy = 0;
+    problem.ux = A2x;
+    problem.uy = 0;
+    problem.vx = A3x;
+    problem.vy = A3y;
+    problem.l1 = r1;
+    problem.l2 = r2;
+    problem.l3 = r3;
+    problem.s = d1;
+    problem.t = d3;
+    problem.cb = shape.at1.x;
+    problem.sb = shape.at1.y;
+    problem.q = 0;
+    problem.qc = 1;
+    problem.qs = 0;
+    problem.phiShift = 0;
+  } else if (r2 >= r3) {
+    // Leg 2 first: B2 B3 B1, sides |B2B3| = d2 and |B2B1| = d1 about the angle β2; B1 = B2 + d1·e(φ′ + β2).
+    problem.ox = A2x;
+    problem.oy = 0;
+    problem.ux = A3x - A2x;
+    problem.uy = A3y;
+    problem.vx = -A2x;
+    problem.vy = 0;
+    problem.l1 = r2;
+    problem.l2 = r3;
+    problem.l3 = r1;
+    problem.s = d2;
+    problem.t = d1;
+    problem.cb = shape.at2.x;
+    problem.sb = shape.at2.y;
+    problem.q = d1;
+    problem.qc = shape.at2.x;
+    problem.qs = shape.at2.y;
+    problem.phiShift = shift2;
+  } else {
+    // Leg 3 first: B3 B1 B2, sides |B3B1| = d3 and |B3B2| = d2 about the angle β3; B1 = B3 + d3·e(φ′).
+    problem.ox = A3x;
+    problem.oy = A3y;
+    problem.ux = -A3x;
+    problem.uy = -A3y;
+    problem.vx = A2x - A3x;
+    problem.vy = -A3y;
+    problem.l1 = r3;
+    problem.l2 = r1;
+    problem.l3 = r2;
+    problem.s = d3;
+    problem.t = d2;
+    problem.cb = shape.at3.x;
+    problem.sb = shape.at3.y;
+    problem.q = d3;
+    problem.qc = 1;
+    problem.qs = 0;
+    problem.phiShift = shift3;
+  }
+}
+
+/**
+ * Raw forward kinematics, allocation-free: the six roots (sorted: real by φ, then complex by Re φ, Im φ) into `out`
+ * (length ≥ 36, stride FORWARD_STRIDE, fields FORWARD_FIELDS; x, y are B1) and 6, or 0 when the problem is degenerate
+ * (the sextic vanishes identically: a continuum of assemblies). Inputs are not validated here; threeRPRForward does.
+ */
+export function threeRPRForwardInto(g: ThreeRPRGeometry, rho1: number, rho2: number, rho3: number, out: Float64Array): number {
+  setProblem(g, rho1, rho2, rho3);
+  if (!solve()) return 0;
+  legsTriangleInto(out);
+  return 6;
+}
+
+/**
+ * All six roots of the forward sextic of the 3-RPR, with multiplicity, φ = π included: real assemblies first (sorted
+ * by φ), then the complex roots (by Re φ, Im φ). `pose` is B1 and φ; a root is `real` when its pose closes the three
+ * legs to 1e-9·max(1, longest side or leg); a complex root's pose holds the real parts of the complex assembly. The
+ * stroke is ignored. Six roots always ([] only for a degenerate problem whose sextic vanishes identically); never NaN.
+ * RangeError for a bad geometry (assertThreeRPRGeometry) or a non-finite or negative ρ.
+ */
+export function threeRPRForward(g: ThreeRPRGeometry, rho: readonly [number, number, number]): ForwardRoot[] {
+  assertThreeRPRGeometry(g);
+  assertLengths(rho);
+  setProblem(g, rho[0], rho[1], rho[2]);
+  if (!solve()) return [];
+  return legsTriangleRoots();
+}

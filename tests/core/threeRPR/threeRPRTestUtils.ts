@@ -1,0 +1,147 @@
+// Shared helpers for the 3-RPR tests: the reference cases, fast-check arbitraries for designs and poses, and an independent forward solver (a φ scan of circle intersections) written without the core.
+import fc from 'fast-check';
+import cases from '../../fixtures/3rpr-cases.json';
+import type { Pose, ThreeRPRGeometry } from '../../../src/core';
+
+export const reference = cases;
+export type ForwardCase = (typeof cases.forward)[number];
+export type SliceCase = (typeof cases.slices)[number];
+
+/**
+ * A double spread evenly over [min, max]. fast-check's doubles are spread over the representable values, so a range
+ * holding 0 draws mostly tiny numbers (B1 on A1, legs along the x axis, φ = 0 together: singular postures nine times
+ * in ten); the singular cases have tests of their own.
+ */
+export const between = (min: number, max: number): fc.Arbitrary<number> => fc.integer({ min: 0, max: 2 ** 30 }).map((k) => min + ((max - min) * k) / 2 ** 30);
+
+/** |a − b| modulo 2π. */
+export function angleDistance(a: number, b: number): number {
+  const d = Math.abs(a - b) % (2 * Math.PI);
+  return Math.min(d, 2 * Math.PI - d);
+}
+
+/** A design of the lab's scale (bars about 1), sides drawn so they form a triangle that is not needle-thin. */
+export const geometryArb: fc.Arbitrary<ThreeRPRGeometry> = fc
+  .record({
+    A2x: between(0.5, 2),
+    A3x: between(-1, 2),
+    A3y: between(0.5, 2),
+    d1: between(0.2, 1.2),
+    d3: between(0.2, 1.2),
+    beta: between(0.35, 2.6),
+  })
+  .map(({ A2x, A3x, A3y, d1, d3, beta }) => ({
+    A2x,
+    A3x,
+    A3y,
+    d1,
+    d2: Math.sqrt(d1 * d1 + d3 * d3 - 2 * d1 * d3 * Math.cos(beta)),
+    d3,
+    rmin: 0,
+    rmax: 10,
+  }));
+
+export const poseArb: fc.Arbitrary<Pose> = fc.record({ x: between(-1, 2), y: between(-1, 2), phi: between(-Math.PI, Math.PI) });
+
+/** The angle at B1 of the platform, by the law of cosines (independent of the core). */
+export const betaOf = (g: ThreeRPRGeometry): number => Math.acos((g.d1 * g.d1 + g.d3 * g.d3 - g.d2 * g.d2) / (2 * g.d1 * g.d3));
+
+/** Leg lengths of a pose, written from the conventions (DESIGN.md §1), not from the core. */
+export function legsOf(g: ThreeRPRGeometry, p: Pose): [number, number, number] {
+  const beta = betaOf(g);
+  const b2 = [p.x + g.d1 * Math.cos(p.phi), p.y + g.d1 * Math.sin(p.phi)] as const;
+  const b3 = [p.x + g.d3 * Math.cos(p.phi + beta), p.y + g.d3 * Math.sin(p.phi + beta)] as const;
+  return [Math.hypot(p.x, p.y), Math.hypot(b2[0] - g.A2x, b2[1]), Math.hypot(b3[0] - g.A3x, b3[1] - g.A3y)];
+}
+
+/**
+ * Real forward solutions by a method of its own (the reference's method b): for each φ, B1 on the circle |B1| = ρ1 and
+ * on the circle |B1 − (A2 − d1·e(φ))| = ρ2 (two branches), and the residual of leg 3, |B3 − A3|² − ρ3², scanned on
+ * `samples` values of φ; every sign change is bisected. Misses pairs of roots closer than the scan step (near
+ * singularities), so use it on generic cases only.
+ */
+export function scanForward(g: ThreeRPRGeometry, rho: readonly [number, number, number], samples = 4000): Pose[] {
+  const beta = betaOf(g);
+  const residual = (phi: number, side: 1 | -1): number => {
+    const cx = g.A2x - g.d1 * Math.cos(phi), cy = -g.d1 * Math.sin(phi);
+    const d = Math.hypot(cx, cy);
+    const a = (rho[0] * rho[0] - rho[1] * rho[1] + d * d) / (2 * d);
+    const h2 = rho[0] * rho[0] - a * a;
+    if (!(h2 >= 0) || d === 0) return NaN;
+    const h = Math.sqrt(h2);
+    const x = (a * cx) / d - (side * h * cy) / d, y = (a * cy) / d + (side * h * cx) / d;
+    const b3x = x + g.d3 * Math.cos(phi + beta), b3y = y + g.d3 * Math.sin(phi + beta);
+    return (b3x - g.A3x) ** 2 + (b3y - g.A3y) ** 2 - rho[2] * rho[2];
+  };
+  const point = (phi: number, side: 1 | -1): Pose => {
+    const cx = g.A2x - g.d1 * Math.cos(phi), cy = -g.d1 * Math.sin(phi);
+    const d = Math.hypot(cx, cy);
+    const a = (rho[0] * rho[0] - rho[1] * rho[1] + d * d) / (2 * d);
+    const h = Math.sqrt(Math.max(0, rho[0] * rho[0] - a * a));
+    return { x: (a * cx) / d - (side * h * cy) / d, y: (a * cy) / d + (side * h * cx) / d, phi };
+  };
+  const found: Pose[] = [];
+  /** Bisects a sign change of f on one branch between a and b (f(a) = fa). */
+  const bisect = (a: number, b: number, fa: number, f: (phi: number) => number): number => {
+    let lo = a, hi = b, flo = fa;
+    for (let it = 0; it < 80; it++) {
+      const mid = 0.5 * (lo + hi);
+      const fm = f(mid);
+      if ((fm < 0) === (flo < 0)) {
+        lo = mid;
+        flo = fm;
+      } else hi = mid;
+    }
+    return 0.5 * (lo + hi);
+  };
+  for (const side of [1, -1] as const) {
+    const f = (phi: number): number => residual(phi, side);
+    let prevPhi = -Math.PI, prev = f(prevPhi);
+    for (let k = 1; k <= samples; k++) {
+      const phi = -Math.PI + (2 * Math.PI * k) / samples;
+      const value = f(phi);
+      if (Number.isFinite(value) && Number.isFinite(prev)) {
+        if ((value < 0) !== (prev < 0)) found.push(point(bisect(prevPhi, phi, prev, f), side));
+      } else if (Number.isFinite(value) !== Number.isFinite(prev)) {
+        // The two circles stop meeting between the samples: the branch ends at an edge where both branches meet, and a
+        // root may lie between the last sample and that edge.
+        const inside = Number.isFinite(value) ? phi : prevPhi, fInside = Number.isFinite(value) ? value : prev;
+        let a = inside, b = Number.isFinite(value) ? prevPhi : phi;
+        for (let it = 0; it < 80; it++) {
+          const mid = 0.5 * (a + b);
+          if (Number.isFinite(f(mid))) a = mid;
+          else b = mid;
+        }
+        const fEdge = f(a);
+        if (Number.isFinite(fEdge) && (fEdge < 0) !== (fInside < 0)) found.push(point(bisect(inside, a, fInside, f), side));
+      }
+      prevPhi = phi;
+      prev = value;
+    }
+  }
+  return found.map((p) => ({ ...p, phi: p.phi > Math.PI ? p.phi - 2 * Math.PI : p.phi }));
+}
+
+
+/** det of the rows (ui, cross(Bi − B1, ui)/L) with unit leg directions ui: the type-2 measure, written from the definition (not the core). */
+export function type2Of(g: ThreeRPRGeometry, p: Pose, L = 1): number {
+  const beta = betaOf(g);
+  const B = [
+    [p.x, p.y],
+    [p.x + g.d1 * Math.cos(p.phi), p.y + g.d1 * Math.sin(p.phi)],
+    [p.x + g.d3 * Math.cos(p.phi + beta), p.y + g.d3 * Math.sin(p.phi + beta)],
+  ] as const;
+  const A = [[0, 0], [g.A2x, 0], [g.A3x, g.A3y]] as const;
+  const rows: number[][] = B.map((b, i) => {
+    const a = A[i] as readonly [number, number];
+    const ux = b[0] - a[0], uy = b[1] - a[1];
+    const n = Math.hypot(ux, uy);
+    const rx = b[0] - p.x, ry = b[1] - p.y;
+    return [ux / n, uy / n, (rx * uy - ry * ux) / n / L];
+  });
+  const [r0, r1, r2] = rows as [number[], number[], number[]];
+  const [a, b, c] = r0 as [number, number, number];
+  const [d, e, f] = r1 as [number, number, number];
+  const [gg, h, i] = r2 as [number, number, number];
+  return a * (e * i - f * h) - b * (d * i - f * gg) + c * (d * h - e * gg);
+}
