@@ -16,6 +16,7 @@ export * from './threeRRRJacobian';
 export * from './threeRRRWorkspace';
 export * from './singularValues';
 export * from './gainEllipse';
+export * from './planarJacobian3';
 export * from './fiveBarConditioning';
 export * from './fiveBarStatics';
 export * from './threeRRRConditioning';

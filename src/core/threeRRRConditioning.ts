@@ -4,8 +4,8 @@
 // (threeRRRJacobian.ts). adj(A) has columns aj × ak ((i, j, k) cyclic), so adj(A)·B has columns ci = bi·(aj × ak):
 // finite everywhere, J = A⁻¹B = adj(A)·B/det A. κ comes from M = diag(1, 1, L)·adj(A)·B by one-sided Jacobi; the
 // platform's rotation rate is multiplied by the characteristic length L so κ is unchanged when the robot is scaled.
-import { gainEllipses, type GainEllipses } from './gainEllipse';
-import { jacobiSingularValues3 } from './singularValues';
+// The 3×3 work itself is shared with the 3-RPR (planarJacobian3.ts); this file states the 3RRR's rows and B.
+import { ADJUGATE_LENGTH, adjugateOfRows, ellipsesOfAdjugate, kappaOfAdjugate, type PlatformEllipses } from './planarJacobian3';
 import { assertAngles, assertPose, assertThreeRRRGeometry, platformRadius, threeRRRInternal, type Pose, type ThreeRRRGeometry } from './threeRRR';
 import { assertPositiveLength } from './validate';
 import type { Vec2 } from './vec';
@@ -17,10 +17,10 @@ import type { Vec2 } from './vec';
 export const CHAIN_VECTORS_LENGTH = 18;
 
 /**
- * Layout written by threeRRRAdjugateColumns: [0, 9) the columns ci of adj(A)·B (stride 3, unscaled), [9] det A,
- * [10, 13) b1, b2, b3, [13, 16) the moment entries cross(ρi, wi) of A's rows.
+ * Layout written by threeRRRAdjugateColumns (planarJacobian3.ts): [0, 9) the columns ci of adj(A)·B (stride 3,
+ * unscaled), [9] det A, [10, 13) b1, b2, b3, [13, 16) the moment entries cross(ρi, wi) of A's rows.
  */
-export const ADJUGATE_LENGTH = 16;
+export { ADJUGATE_LENGTH };
 
 /** adj(A)·B, det A, B and A's moment column from the chain vectors (allocation-free). */
 export function threeRRRAdjugateColumns(v: Float64Array, out: Float64Array): void {
@@ -31,43 +31,15 @@ export function threeRRRAdjugateColumns(v: Float64Array, out: Float64Array): voi
   const b0 = (v[0] as number) * y0 - (v[1] as number) * x0;
   const b1 = (v[6] as number) * y1 - (v[7] as number) * x1;
   const b2 = (v[12] as number) * y2 - (v[13] as number) * x2;
-  // a1 × a2, a2 × a0, a0 × a1: the columns of adj(A).
-  const px = y1 * z2 - z1 * y2, py = z1 * x2 - x1 * z2, pz = x1 * y2 - y1 * x2;
-  const qx = y2 * z0 - z2 * y0, qy = z2 * x0 - x2 * z0, qz = x2 * y0 - y2 * x0;
-  const rx = y0 * z1 - z0 * y1, ry = z0 * x1 - x0 * z1, rz = x0 * y1 - y0 * x1;
-  out[0] = b0 * px;
-  out[1] = b0 * py;
-  out[2] = b0 * pz;
-  out[3] = b1 * qx;
-  out[4] = b1 * qy;
-  out[5] = b1 * qz;
-  out[6] = b2 * rx;
-  out[7] = b2 * ry;
-  out[8] = b2 * rz;
-  out[9] = x0 * px + y0 * py + z0 * pz;
-  out[10] = b0;
-  out[11] = b1;
-  out[12] = b2;
-  out[13] = z0;
-  out[14] = z1;
-  out[15] = z2;
+  adjugateOfRows(out, x0, y0, z0, b0, x1, y1, z1, b1, x2, y2, z2, b2);
 }
-
-const jacobiColumns = new Float64Array(9);
-const singular = new Float64Array(3);
 
 /**
  * κ of diag(1, 1, L)·adj(A)·B from the layout threeRRRAdjugateColumns wrote: ≥ 1, Infinity exactly when det A or a
  * bi is 0 (or Jacobi finds σmin = 0). Shared by threeRRRConditionNumber and the dexterity map.
  */
 export function threeRRRKappaOf(adj: Float64Array, length: number): number {
-  if (adj[9] === 0 || adj[10] === 0 || adj[11] === 0 || adj[12] === 0) return Infinity;
-  for (let k = 0; k < 9; k++) jacobiColumns[k] = k % 3 === 2 ? (adj[k] as number) * length : (adj[k] as number);
-  jacobiSingularValues3(jacobiColumns, singular);
-  const min = singular[2] as number;
-  if (min === 0) return Infinity;
-  const kappa = (singular[0] as number) / min;
-  return kappa < 1 ? 1 : kappa;
+  return kappaOfAdjugate(adj, length);
 }
 
 /** Chain vectors of a posture given by its crank angles and pose (not validated). */
@@ -125,15 +97,8 @@ export function threeRRRConditionNumber(g: ThreeRRRGeometry, theta: readonly [nu
   return threeRRRKappaOf(adjugate, L);
 }
 
-/** The ellipses of G plus the platform's rotation-rate gain. */
-export type ThreeRRREllipses = GainEllipses & {
-  /**
-   * |third row of J|: the largest |φ̇| per unit norm of θ̇ (radians per radian), Infinity at a type-2 singularity
-   * (det A = 0; also in the measure-zero case where the gained freedom is a pure translation, whose bounded limit is
-   * not worked out).
-   */
-  rotationGain: number;
-};
+/** The ellipses of G plus the platform's rotation-rate gain (PlatformEllipses: rotationGain is |third row of J| in radians per radian). */
+export type ThreeRRREllipses = PlatformEllipses;
 
 /**
  * Velocity ellipse {J_t·θ̇ : |θ̇| ≤ 1} and force ellipse {F : |J_tᵀ·F| ≤ 1} of G, J_t the first two rows of the
@@ -143,22 +108,5 @@ export type ThreeRRREllipses = GainEllipses & {
  * are stretched or folded. Never NaN.
  */
 export function threeRRREllipses(g: ThreeRRRGeometry, theta: readonly [number, number, number], pose: Pose): ThreeRRREllipses {
-  const m = threeRRRPostureAdjugate(g, theta, pose, adjugate);
-  const c0x = m[0] as number, c0y = m[1] as number, c0z = m[2] as number;
-  const c1x = m[3] as number, c1y = m[4] as number, c1z = m[5] as number;
-  const c2x = m[6] as number, c2y = m[7] as number, c2z = m[8] as number;
-  const detA = m[9] as number;
-  const b0 = m[10] as number, b1 = m[11] as number, b2 = m[12] as number;
-  // n1 × n2 (rows 1, 2 of adj(A)·B) = det A·(z0·b1·b2, z1·b0·b2, z2·b0·b1): det A divides it, so its norm over |det A|
-  // is this polynomial, finite at det A = 0 (rows of adj A are det A·rows of A⁻¹, and ρ1 × ρ2 = column 3 of A/det A).
-  const minorNorm = Math.hypot((m[13] as number) * b1 * b2, (m[14] as number) * b0 * b2, (m[15] as number) * b0 * b1);
-  const ellipses = gainEllipses(
-    c0x * c0x + c1x * c1x + c2x * c2x,
-    c0x * c0y + c1x * c1y + c2x * c2y,
-    c0y * c0y + c1y * c1y + c2y * c2y,
-    minorNorm,
-    detA,
-  );
-  const rotationGain = detA === 0 ? Infinity : Math.hypot(c0z, c1z, c2z) / Math.abs(detA);
-  return { velocity: ellipses.velocity, force: ellipses.force, rotationGain };
+  return ellipsesOfAdjugate(threeRRRPostureAdjugate(g, theta, pose, adjugate));
 }

@@ -8,7 +8,7 @@
 import { circleIntersectionPoints, intersectionPoints } from './circleIntersection';
 import { OUTSIDE_WORKSPACE, dexterityMapArray, type DexterityGrid } from './dexterityGrid';
 import { assertThreeRRRGeometry, platformRadius, threeRRRInternal, type ThreeRRRGeometry, type ThreeRRRWorkingModes } from './threeRRR';
-import { symmetricLargestEigenvalue3 } from './singularValues';
+import { inverseKappaOfAdjugate } from './planarJacobian3';
 import { ADJUGATE_LENGTH, CHAIN_VECTORS_LENGTH, threeRRRAdjugateColumns } from './threeRRRConditioning';
 import { assertFinite, assertPositiveLength } from './validate';
 
@@ -16,7 +16,7 @@ import { assertFinite, assertPositiveLength } from './validate';
 const intersect = circleIntersectionPoints;
 const points = intersectionPoints;
 const adjugateColumns = threeRRRAdjugateColumns;
-const largestEigenvalue = symmetricLargestEigenvalue3;
+const inverseKappa = inverseKappaOfAdjugate;
 
 const chainVectors = new Float64Array(CHAIN_VECTORS_LENGTH);
 const adjugate = new Float64Array(ADJUGATE_LENGTH);
@@ -35,46 +35,6 @@ function solveChain(chain: number, ox: number, oy: number, a: number, vx: number
   chainVectors[at + 2] = vx - dx;
   chainVectors[at + 3] = vy - dy;
   return true;
-}
-
-/**
- * 1/κ of diag(1, 1, L)·A⁻¹B from the layout threeRRRAdjugateColumns wrote and the chain vectors: 0 exactly where
- * threeRRRConditionNumber is Infinity (det A or a bi is 0).
- */
-function inverseKappa(adj: Float64Array, v: Float64Array, L: number): number {
-  const detA = adj[9] as number, b0 = adj[10] as number, b1 = adj[11] as number, b2 = adj[12] as number;
-  if (detA === 0 || b0 === 0 || b1 === 0 || b2 === 0) return 0;
-  // Columns of M: the columns of adj(A)·B with their rotation row scaled by L.
-  const m0 = adj[0] as number, m1 = adj[1] as number, m2 = (adj[2] as number) * L;
-  const m3 = adj[3] as number, m4 = adj[4] as number, m5 = (adj[5] as number) * L;
-  const m6 = adj[6] as number, m7 = adj[7] as number, m8 = (adj[8] as number) * L;
-  const sigmaM = Math.sqrt(
-    largestEigenvalue(
-      m0 * m0 + m1 * m1 + m2 * m2,
-      m3 * m3 + m4 * m4 + m5 * m5,
-      m6 * m6 + m7 * m7 + m8 * m8,
-      m0 * m3 + m1 * m4 + m2 * m5,
-      m0 * m6 + m1 * m7 + m2 * m8,
-      m3 * m6 + m4 * m7 + m5 * m8,
-    ),
-  );
-  // Rows of N: row i of A, (wi.x, wi.y, cross(ρi, wi)), over bi, the moment entry also over L.
-  const x0 = (v[2] as number) / b0, y0 = (v[3] as number) / b0, z0 = (adj[13] as number) / (b0 * L);
-  const x1 = (v[8] as number) / b1, y1 = (v[9] as number) / b1, z1 = (adj[14] as number) / (b1 * L);
-  const x2 = (v[14] as number) / b2, y2 = (v[15] as number) / b2, z2 = (adj[15] as number) / (b2 * L);
-  const sigmaN = Math.sqrt(
-    largestEigenvalue(
-      x0 * x0 + y0 * y0 + z0 * z0,
-      x1 * x1 + y1 * y1 + z1 * z1,
-      x2 * x2 + y2 * y2 + z2 * z2,
-      x0 * x1 + y0 * y1 + z0 * z1,
-      x0 * x2 + y0 * y2 + z0 * z2,
-      x1 * x2 + y1 * y2 + z1 * z2,
-    ),
-  );
-  // σmin(M) = 1/σmax(M⁻¹) = |det A|/σmax(N); 1/κ ≤ 1 up to rounding.
-  const value = Math.abs(detA) / (sigmaM * sigmaN);
-  return value > 1 ? 1 : value;
 }
 
 /**
@@ -122,7 +82,7 @@ export function threeRRRDexterityMap(
         continue;
       }
       adjugateColumns(chainVectors, adjugate);
-      values[k] = inverseKappa(adjugate, chainVectors, L);
+      values[k] = inverseKappa(adjugate, chainVectors[2] as number, chainVectors[3] as number, chainVectors[8] as number, chainVectors[9] as number, chainVectors[14] as number, chainVectors[15] as number, L);
     }
   }
   return values;

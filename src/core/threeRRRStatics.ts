@@ -4,7 +4,7 @@
 // Jᵀ = (adj(A)·B)ᵀ/det A, so τi = −ci·w/det A with ci the columns of adj(A)·B (threeRRRConditioning.ts).
 import { ADJUGATE_LENGTH, threeRRRPostureAdjugate } from './threeRRRConditioning';
 import type { JointTorques } from './fiveBarStatics';
-import { ratioOrInfinity } from './gainEllipse';
+import { jointEffortsOfAdjugate } from './planarJacobian3';
 import type { Pose, ThreeRRRGeometry } from './threeRRR';
 import { assertFinite } from './validate';
 
@@ -28,9 +28,6 @@ export function threeRRRJointTorques(
   assertFinite(load.Fx, 'Fx');
   assertFinite(load.Fy, 'Fy');
   assertFinite(load.M, 'M');
-  const detA = m[9] as number;
-  const torque = (k: number): number =>
-    ratioOrInfinity(-((m[k] as number) * load.Fx + (m[k + 1] as number) * load.Fy + (m[k + 2] as number) * load.M), detA);
-  const torques: [number, number, number] = [torque(0), torque(3), torque(6)];
+  const torques = jointEffortsOfAdjugate(m, load.Fx, load.Fy, load.M);
   return { torques, unbounded: !torques.every(Number.isFinite) };
 }

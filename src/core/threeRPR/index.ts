@@ -1,3 +1,4 @@
 // Public API of the 3-RPR kinematics (DESIGN.md §1–2, issue 22): re-exports only.
 export * from './threeRPR';
 export * from './threeRPRForward';
+export * from './threeRPRJacobian';
