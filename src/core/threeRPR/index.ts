@@ -2,3 +2,5 @@
 export * from './threeRPR';
 export * from './threeRPRForward';
 export * from './threeRPRJacobian';
+export * from './threeRPRWorkspace';
+export * from './threeRPRTaskSingular';
