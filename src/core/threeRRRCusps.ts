@@ -1,97 +1,27 @@
-// Cusps of the 3RRR joint-space slice: triple roots of the forward closure, where three real solutions meet (DESIGN.md §3).
+// Cusps of the 3RRR joint-space slice: triple roots of the forward closure, where three real solutions meet (DESIGN.md §3), by the shared cusp search (sliceCusps.ts) on the 3RRR's slice.
 //
-// Along a traced curve of double roots (threeRRRJointSingular.ts) ∂²f/∂φ² changes sign exactly where the curve's 3-D
-// tangent turns vertical, i.e. where its projection onto (θ1, θ2) turns back: a cusp. Newton on the three equations
-// f = ∂f/∂φ = ∂²f/∂φ² = 0 in (θ1, θ2, φ), with the exact Jacobian from the closure jet, converges there quadratically
-// (a generic cusp is a regular solution of these three equations). Written as steps (threeRRRJointSingular.ts) so the
-// fallback without a worker can find them a few ms at a time.
-import { threeRRRClosureJet, threeRRRClosureScale } from './threeRRRClosure';
-import { runJointSteps, threeRRRJointBranchSteps, type JointSteps } from './threeRRRJointSingular';
+// Along a traced curve of double roots ∂²f/∂φ² changes sign exactly where the curve's projection onto (θ1, θ2) turns
+// back: a cusp, refined by Newton on f = ∂f/∂φ = ∂²f/∂φ² = 0 in (θ1, θ2, φ) with the exact Jacobian.
+import { sliceCuspSteps, sliceCuspsUnchecked, type SliceCusp } from './sliceCusps';
+import type { JointSteps } from './threeRRRJointSingular';
+import { threeRRRSliceProblem } from './threeRRRSliceProblem';
 import { assertThreeRRRGeometry, type ThreeRRRGeometry } from './threeRRR';
 import { assertFinite } from './validate';
-import { wrapAngle } from './vec';
 
 export type ThreeRRRCusp = { theta1: number; theta2: number; phi: number };
 
-const DEG = Math.PI / 180;
-const jet = new Float64Array(12);
-/** Newton has converged when its step is below this (radians): the cusps are wanted to 1e-9. */
-const NEWTON_DONE = 1e-13;
-/** A converged cusp more than this far from the vertex it was seeded at is another one's, found from its own seed. */
-const SEED_REACH = 3 * DEG;
-/** Two cusps closer than this are the same. */
-const SAME_CUSP = 1e-7;
-
-/** Newton on f = f′ = f″ = 0 from (x, y, z); the cusp, or null when Newton fails or lands off the triple root. */
-function newtonCusp(g: ThreeRRRGeometry, theta3: number, x: number, y: number, z: number): ThreeRRRCusp | null {
-  for (let it = 0; it < 25; it++) {
-    threeRRRClosureJet(g, x, y, theta3, z, jet);
-    // Rows (∂/∂θ1, ∂/∂θ2, ∂/∂φ) of f, f′, f″, each scaled to unit length so Cramer's determinant is meaningful.
-    let ax = jet[4] as number, ay = jet[8] as number, az = jet[1] as number;
-    let bx = jet[5] as number, by = jet[9] as number, bz = jet[2] as number;
-    let cx = jet[6] as number, cy = jet[10] as number, cz = jet[3] as number;
-    const na = Math.hypot(ax, ay, az), nb = Math.hypot(bx, by, bz), nc = Math.hypot(cx, cy, cz);
-    if (!(na > 0 && nb > 0 && nc > 0) || !Number.isFinite(na + nb + nc)) return null;
-    const e1 = -(jet[0] as number) / na, e2 = -(jet[1] as number) / nb, e3 = -(jet[2] as number) / nc;
-    ax /= na;
-    ay /= na;
-    az /= na;
-    bx /= nb;
-    by /= nb;
-    bz /= nb;
-    cx /= nc;
-    cy /= nc;
-    cz /= nc;
-    // x = (e1·(b × c) + e2·(c × a) + e3·(a × b)) / (a·(b × c)).
-    const bcx = by * cz - bz * cy, bcy = bz * cx - bx * cz, bcz = bx * cy - by * cx;
-    const cax = cy * az - cz * ay, cay = cz * ax - cx * az, caz = cx * ay - cy * ax;
-    const abx = ay * bz - az * by, aby = az * bx - ax * bz, abz = ax * by - ay * bx;
-    const det = ax * bcx + ay * bcy + az * bcz;
-    if (!(Math.abs(det) > 1e-14)) return null;
-    const dx = (e1 * bcx + e2 * cax + e3 * abx) / det;
-    const dy = (e1 * bcy + e2 * cay + e3 * aby) / det;
-    const dz = (e1 * bcz + e2 * caz + e3 * abz) / det;
-    const step = Math.hypot(dx, dy, dz);
-    if (!(step < 0.2)) return null;
-    x += dx;
-    y += dy;
-    z += dz;
-    if (step <= NEWTON_DONE) {
-      threeRRRClosureJet(g, x, y, theta3, z, jet);
-      const scale = threeRRRClosureScale(g, x, y, theta3);
-      const ok = scale > 0 && Math.abs(jet[0] as number) <= 1e-11 * scale && Math.abs(jet[1] as number) <= 1e-11 * scale && Math.abs(jet[2] as number) <= 1e-9 * scale;
-      return ok ? { theta1: wrapAngle(x), theta2: wrapAngle(y), phi: wrapAngle(z) } : null;
-    }
-  }
-  return null;
-}
+/** A slice cusp in the 3RRR's coordinates (u, v are θ1, θ2). */
+export const threeRRRCuspOf = (c: SliceCusp): ThreeRRRCusp => ({ theta1: c.u, theta2: c.v, phi: c.phi });
 
 /** Cusps of the slice, unvalidated inputs (shared by the cusp loop). */
 export function threeRRRCuspsUnchecked(g: ThreeRRRGeometry, theta3: number): ThreeRRRCusp[] {
-  return (runJointSteps(threeRRRCuspSteps(g, theta3), g, theta3) as { done: true; value: ThreeRRRCusp[] }).value;
+  return sliceCuspsUnchecked(threeRRRSliceProblem(g, theta3)).map(threeRRRCuspOf);
 }
 
 /** The steps of threeRRRCuspsUnchecked (run with runJointSteps): the slice's branches, then one Newton solve a step. */
 export function* threeRRRCuspSteps(g: ThreeRRRGeometry, theta3: number): JointSteps<ThreeRRRCusp[]> {
-  const cusps: ThreeRRRCusp[] = [];
-  for (const b of yield* threeRRRJointBranchSteps(g, theta3)) {
-    const p = b.points, c = b.curvature;
-    for (let k = 0; k + 1 < c.length; k++) {
-      const here = c[k] as number, next = c[k + 1] as number;
-      if (!(here * next < 0 || (here === 0 && k > 0))) continue;
-      const s = Math.abs(here) <= Math.abs(next) ? k : k + 1;
-      const sx = p[3 * s] as number, sy = p[3 * s + 1] as number, sz = p[3 * s + 2] as number;
-      const cusp = newtonCusp(g, theta3, sx, sy, sz);
-      yield;
-      if (!cusp) continue;
-      if (Math.hypot(wrapAngle(cusp.theta1 - sx), wrapAngle(cusp.theta2 - sy), wrapAngle(cusp.phi - sz)) > SEED_REACH) continue;
-      const seen = cusps.some(
-        (q) => Math.hypot(wrapAngle(q.theta1 - cusp.theta1), wrapAngle(q.theta2 - cusp.theta2), wrapAngle(q.phi - cusp.phi)) < SAME_CUSP,
-      );
-      if (!seen) cusps.push(cusp);
-    }
-  }
-  return cusps;
+  const cusps = yield* sliceCuspSteps(threeRRRSliceProblem({ ...g }, theta3));
+  return cusps.map(threeRRRCuspOf);
 }
 
 /**
@@ -102,5 +32,5 @@ export function* threeRRRCuspSteps(g: ThreeRRRGeometry, theta3: number): JointSt
 export function threeRRRCusps(g: ThreeRRRGeometry, theta3: number): ThreeRRRCusp[] {
   assertThreeRRRGeometry(g);
   assertFinite(theta3, 'theta3');
-  return threeRRRCuspsUnchecked(g, theta3).map((c) => ({ ...c }));
+  return threeRRRCuspsUnchecked(g, theta3);
 }

@@ -1,6 +1,7 @@
-// The 3RRR joint-space slice (real-solution counts, singular curves, cusps) as a task that runs a few milliseconds at a time and keeps its state in between, for pages where no worker can run it (issue 11 §6); run to its end it gives exactly threeRRRRealCountGrid, threeRRRJointSingularCurves and threeRRRCusps.
-import { threeRRRCuspSteps, type ThreeRRRCusp } from './threeRRRCusps';
-import { JOINT_SEED_SIDE, realCountGridSteps, runJointSteps, threeRRRJointCurveSteps, type JointSteps } from './threeRRRJointSingular';
+// The 3RRR joint-space slice (real-solution counts, singular curves, cusps) as a task that runs a few milliseconds at a time and keeps its state in between, for pages where no worker can run it (issue 11 §6): the shared slice task (sliceTask.ts) on the 3RRR's slice; run to its end it gives exactly threeRRRRealCountGrid, threeRRRJointSingularCurves and threeRRRCusps.
+import { sliceTask } from './sliceTask';
+import { threeRRRCuspOf, type ThreeRRRCusp } from './threeRRRCusps';
+import { threeRRRSliceProblem } from './threeRRRSliceProblem';
 import { assertThreeRRRGeometry, type ThreeRRRGeometry } from './threeRRR';
 import { assertFinite } from './validate';
 
@@ -17,16 +18,6 @@ export type ThreeRRRJointSliceTask = {
   readonly done: boolean;
 };
 
-function* sliceSteps(g: ThreeRRRGeometry, theta3: number): JointSteps<ThreeRRRJointSlice> {
-  const n = JOINT_SEED_SIDE;
-  const grid = yield* realCountGridSteps(g, theta3, n);
-  const counts = grid.counts.slice();
-  // Both find the grid solved above (or solve it again, a row a step, if another slice replaced it during a pause).
-  const curves = yield* threeRRRJointCurveSteps(g, theta3);
-  const cusps = yield* threeRRRCuspSteps(g, theta3);
-  return { n, counts, curves, cusps };
-}
-
 /**
  * The slice of the 3RRR at θ3 (geometry copied now), to be computed by calls of `run` between frames. RangeError for a
  * bad geometry or a non-finite θ3, as the one-shot functions.
@@ -34,18 +25,5 @@ function* sliceSteps(g: ThreeRRRGeometry, theta3: number): JointSteps<ThreeRRRJo
 export function threeRRRJointSliceTask(geometry: ThreeRRRGeometry, theta3: number): ThreeRRRJointSliceTask {
   assertThreeRRRGeometry(geometry);
   assertFinite(theta3, 'theta3');
-  const g = { ...geometry };
-  const steps = sliceSteps(g, theta3);
-  let result: ThreeRRRJointSlice | null = null;
-  return {
-    run: (stop) => {
-      if (result) return result;
-      const r = runJointSteps(steps, g, theta3, stop);
-      if (r.done) result = r.value;
-      return result;
-    },
-    get done() {
-      return result !== null;
-    },
-  };
+  return sliceTask(threeRRRSliceProblem({ ...geometry }, theta3), (s) => ({ n: s.n, counts: s.counts, curves: s.curves, cusps: s.cusps.map(threeRRRCuspOf) }));
 }
