@@ -100,6 +100,13 @@ function onCurve(t1: number, t2: number): boolean {
 }
 
 /** Unit tangent of the curve at the last evaluated point (∇f × ∇f_φ), oriented along (ox, oy, oz); false where it vanishes. */
+/**
+ * Whether setTangent turned ∇f × ∇f_φ round to follow its heading (−1) or not (1). That raw vector is continuous
+ * along the curve (through cusps too, where it points along φ), so a change of this sign between two vertices means
+ * the step landed on another strand of the curve — across the thin horn next to a cusp — not further along its own.
+ */
+let tangentFlip: 1 | -1 = 1;
+
 function setTangent(ox: number, oy: number, oz: number): boolean {
   const ax = jet[4] as number, ay = jet[8] as number, az = jet[1] as number;
   const bx = jet[5] as number, by = jet[9] as number, bz = jet[2] as number;
@@ -107,6 +114,7 @@ function setTangent(ox: number, oy: number, oz: number): boolean {
   const len = Math.sqrt(tx * tx + ty * ty + tz * tz);
   if (!(len > 0) || !Number.isFinite(len)) return false;
   const sign = tx * ox + ty * oy + tz * oz < 0 ? -1 : 1;
+  tangentFlip = sign;
   tx *= sign / len;
   ty *= sign / len;
   tz *= sign / len;
@@ -217,6 +225,7 @@ function* follow(x: number, y: number, z: number, sign: 1 | -1, pts: number[], c
   const ax = jet[4] as number, ay = jet[8] as number, az = jet[1] as number;
   const bx = jet[5] as number, by = jet[9] as number, bz = jet[2] as number;
   if (!setTangent(sign * (ay * bz - az * by), sign * (az * bx - ax * bz), sign * (ax * by - ay * bx))) return false;
+  const flip = tangentFlip;
   const sx = x, sy = y, sz = z;
   let tx = tangent[0] as number, ty = tangent[1] as number, tz = tangent[2] as number;
   const startTx = tx, startTy = ty, startTz = tz;
@@ -242,7 +251,8 @@ function* follow(x: number, y: number, z: number, sign: 1 | -1, pts: number[], c
       const nx = point[0] as number, ny = point[1] as number, nz = point[2] as number;
       const dx = nx - x, dy = ny - y, dz = nz - z;
       const d = Math.sqrt(dx * dx + dy * dy + dz * dz);
-      if (d <= 1.5 * h && setTangent(tx, ty, tz)) {
+      // A step onto another strand (the raw tangent turned round) is refused like a too sharp turn.
+      if (d <= 1.5 * h && setTangent(tx, ty, tz) && tangentFlip === flip) {
         const turn = (tangent[0] as number) * tx + (tangent[1] as number) * ty + (tangent[2] as number) * tz;
         if (turn >= COS_TURN_MAX && !slice.periodic && (Math.abs(nx) > Math.PI || Math.abs(ny) > Math.PI)) {
           // Leaving the box: end on its edge, at the curve's own point there (or try a shorter step).

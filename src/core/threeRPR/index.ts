@@ -4,3 +4,4 @@ export * from './threeRPRForward';
 export * from './threeRPRJacobian';
 export * from './threeRPRWorkspace';
 export * from './threeRPRTaskSingular';
+export * from './threeRPRSlice';

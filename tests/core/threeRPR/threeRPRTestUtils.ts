@@ -145,3 +145,48 @@ export function type2Of(g: ThreeRPRGeometry, p: Pose, L = 1): number {
   const [gg, h, i] = r2 as [number, number, number];
   return a * (e * i - f * h) - b * (d * i - f * gg) + c * (d * h - e * gg);
 }
+
+/**
+ * The forward closure of the reference's own elimination (its conventions string): with p2 = d1·e(φ) − A2,
+ * p3 = d3·e(φ + β) − A3 and ri = ρi² − ρ1² − |pi|², D = 4·cross(p2, p3), Nx = 2(r2·p3y − p2y·r3), Ny = 2(p2x·r3 − r2·p3x),
+ * N(φ) = Nx² + Ny² − ρ1²·D². Written without the core.
+ */
+export function referenceClosure(g: ThreeRPRGeometry, rho: readonly [number, number, number], phi: number): number {
+  const beta = betaOf(g);
+  const p2x = g.d1 * Math.cos(phi) - g.A2x, p2y = g.d1 * Math.sin(phi);
+  const p3x = g.d3 * Math.cos(phi + beta) - g.A3x, p3y = g.d3 * Math.sin(phi + beta) - g.A3y;
+  const r2 = rho[1] * rho[1] - rho[0] * rho[0] - (p2x * p2x + p2y * p2y);
+  const r3 = rho[2] * rho[2] - rho[0] * rho[0] - (p3x * p3x + p3y * p3y);
+  const D = 4 * (p2x * p3y - p2y * p3x);
+  const Nx = 2 * (r2 * p3y - p2y * r3), Ny = 2 * (p2x * r3 - r2 * p3x);
+  return Nx * Nx + Ny * Ny - rho[0] * rho[0] * D * D;
+}
+
+/**
+ * N as the trigonometric polynomial of degree 3 it is, from 7 equally spaced samples (an exact discrete Fourier fit):
+ * N, N′, N″ and N‴ at any φ, and max |N| over φ (sampled finely), for residual tests independent of the core's jets.
+ */
+export function closureSeries(g: ThreeRPRGeometry, rho: readonly [number, number, number]): { at: (phi: number) => [number, number, number, number]; max: number } {
+  const m = 7;
+  const samples = Array.from({ length: m }, (_, k) => referenceClosure(g, rho, (2 * Math.PI * k) / m));
+  const a0 = samples.reduce((s, v) => s + v, 0) / m;
+  const a: number[] = [], b: number[] = [];
+  for (let h = 1; h <= 3; h++) {
+    a.push((2 / m) * samples.reduce((s, v, k) => s + v * Math.cos((2 * Math.PI * h * k) / m), 0));
+    b.push((2 / m) * samples.reduce((s, v, k) => s + v * Math.sin((2 * Math.PI * h * k) / m), 0));
+  }
+  const at = (phi: number): [number, number, number, number] => {
+    const out: [number, number, number, number] = [a0, 0, 0, 0];
+    for (let h = 1; h <= 3; h++) {
+      const c = Math.cos(h * phi), s = Math.sin(h * phi), ah = a[h - 1] as number, bh = b[h - 1] as number;
+      out[0] += ah * c + bh * s;
+      out[1] += h * (-ah * s + bh * c);
+      out[2] += h * h * (-ah * c - bh * s);
+      out[3] += h * h * h * (ah * s - bh * c);
+    }
+    return out;
+  };
+  let max = 0;
+  for (let k = 0; k < 720; k++) max = Math.max(max, Math.abs(at((2 * Math.PI * k) / 720)[0]));
+  return { at, max };
+}
