@@ -39,6 +39,8 @@ export * from './threeRRRCusps';
 export * from './threeRRRJointSliceTask';
 export * from './stepBudget';
 export * from './threeRRRTaskSingular';
+export * from './sliceRootFollow';
+export * from './sliceCuspLoop';
 export * from './threeRRRRootFollow';
 export * from './threeRRRCuspLoop';
 export * from './paths';

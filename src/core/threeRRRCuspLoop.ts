@@ -1,20 +1,17 @@
-// A closed path of the cranks around a cusp of the 3RRR joint-space slice that changes the assembly mode without a singularity (Innocenti & Parenti-Castelli 1998; issue 11 §3).
+// A closed path of the cranks around a cusp of the 3RRR joint-space slice that changes the assembly mode without a singularity (Innocenti & Parenti-Castelli 1998; issue 11 §3): the shared loop (sliceCuspLoop.ts) on the 3RRR's slice at θ3.
 //
-// Near a cusp the closure is locally a cubic in δ = φ − φc: f ≈ ∇f·Δθ + (∇f′·Δθ)·δ + f‴·δ³/6 (gradients in θ1, θ2 at
-// the cusp). Its three roots are real inside the horn, which opens along the direction where the constant term vanishes
-// (Δθ ⟂ ∇f) and the linear one has the sign opposite to f‴: that is the horn's axis. The loop is the circle of radius ρ
-// about the cusp, started on the axis (inside the horn) and run counter-clockwise: it leaves the horn across one branch
-// and re-enters across the other, where each time the middle root and one outer root meet; the other outer root goes
-// round undisturbed and comes back as the opposite outer root. ρ is the largest of RADII for which this holds when the
-// loop is followed (threeRRRRootFollow.ts): exactly two crossings of singular curves, the outer root real all along, its
-// |type2| ≥ 1e-3 all along, and back as the other outer root.
-import { threeRRRClosureJet } from './threeRRRClosure';
-import { threeRRRCuspsUnchecked, type ThreeRRRCusp } from './threeRRRCusps';
-import { FORWARD_FIELDS, FORWARD_STRIDE, threeRRRForwardInto } from './threeRRRForward';
-import { threeRRRFollowRoot } from './threeRRRRootFollow';
+// The loop is the circle about the cusp, started on the horn's axis and run counter-clockwise, of the largest radius in
+// CUSP_LOOP_RADII for which the outer solution, followed by continuation, crosses singular curves exactly twice, stays
+// real with |type2| ≥ 1e-3 and comes back as the other outer solution.
+import { nearestSliceCusp, sliceCuspAxis, sliceCuspLoop } from './sliceCuspLoop';
+import type { SliceCusp } from './sliceCusps';
+import { threeRRRCuspOf, threeRRRCuspsUnchecked, type ThreeRRRCusp } from './threeRRRCusps';
+import { threeRRRType2Of } from './threeRRRRootFollow';
+import { threeRRRSliceProblem } from './threeRRRSliceProblem';
 import { assertThreeRRRGeometry, type ThreeRRRGeometry } from './threeRRR';
 import { assertFinite } from './validate';
-import { wrapAngle } from './vec';
+
+export { CUSP_LOOP_MIN_TYPE2, CUSP_LOOP_RADII } from './sliceCuspLoop';
 
 export type ThreeRRRCuspLoop = {
   cusp: ThreeRRRCusp;
@@ -31,105 +28,13 @@ export type ThreeRRRCuspLoop = {
   minType2: number;
 };
 
-const DEG = Math.PI / 180;
-/** Loop radii tried, largest first. */
-export const CUSP_LOOP_RADII = [8, 6, 4, 3, 2, 1.5, 1, 0.7, 0.5, 0.35, 0.25].map((d) => d * DEG);
-/** The followed solution must keep |type2| at least this (issue 11 §3). */
-export const CUSP_LOOP_MIN_TYPE2 = 1e-3;
-
-const jet = new Float64Array(12);
-const buffer = new Float64Array(6 * FORWARD_STRIDE);
+const sliceCuspOf = (c: ThreeRRRCusp): SliceCusp => ({ u: c.theta1, v: c.theta2, phi: c.phi });
 
 /** The horn's axis at a cusp: ⟂ ∇θ f, on the side where (∇θ f′ · axis)·f‴ < 0. Null when ∇θ f vanishes. */
 export function threeRRRCuspAxis(g: ThreeRRRGeometry, theta3: number, cusp: ThreeRRRCusp): [number, number] | null {
   assertThreeRRRGeometry(g);
   assertFinite(theta3, 'theta3');
-  threeRRRClosureJet(g, cusp.theta1, cusp.theta2, theta3, cusp.phi, jet);
-  const fx = jet[4] as number, fy = jet[8] as number;
-  const len = Math.hypot(fx, fy);
-  if (!(len > 0) || !Number.isFinite(len)) return null;
-  let ax = -fy / len, ay = fx / len;
-  if (((jet[5] as number) * ax + (jet[9] as number) * ay) * (jet[3] as number) > 0) {
-    ax = -ax;
-    ay = -ay;
-  }
-  return [ax, ay];
-}
-
-/** Real roots (φ) of the forward problem at (θ1, θ2). */
-function realRoots(g: ThreeRRRGeometry, t1: number, t2: number, theta3: number): number[] {
-  const out: number[] = [];
-  if (threeRRRForwardInto(g, t1, t2, theta3, buffer) === 0) return out;
-  for (let k = 0; k < 6; k++) {
-    const o = k * FORWARD_STRIDE;
-    if (buffer[o + FORWARD_FIELDS.real] === 1) out.push(buffer[o + FORWARD_FIELDS.phiRe] as number);
-  }
-  return out;
-}
-
-/** The circle of radius ρ about the cusp from the axis, counter-clockwise, closed, vertices ≤ 0.5° apart. */
-function circle(cusp: ThreeRRRCusp, axis: [number, number], radius: number): [number, number][] {
-  const n = Math.max(48, Math.ceil((2 * Math.PI * radius) / (0.5 * DEG)));
-  const start = Math.atan2(axis[1], axis[0]);
-  const points: [number, number][] = [];
-  for (let k = 0; k <= n; k++) {
-    const a = start + (k === n ? 0 : (2 * Math.PI * k) / n);
-    points.push([wrapAngle(cusp.theta1 + radius * Math.cos(a)), wrapAngle(cusp.theta2 + radius * Math.sin(a))]);
-  }
-  return points;
-}
-
-/**
- * The horn's three roots at distance ρ along the axis, lowest first: predicted by the local cubic close to the cusp
- * (δ = 0, ±√(−6s·∇f′·axis / f‴) at s = ρ/50) and followed out along the axis. Null when they cannot be followed apart.
- */
-function hornRoots(g: ThreeRRRGeometry, theta3: number, cusp: ThreeRRRCusp, axis: [number, number], radius: number): [number, number, number] | null {
-  threeRRRClosureJet(g, cusp.theta1, cusp.theta2, theta3, cusp.phi, jet);
-  const s = radius / 50;
-  const spread = Math.sqrt((-6 * s * ((jet[5] as number) * axis[0] + (jet[9] as number) * axis[1])) / (jet[3] as number));
-  if (!Number.isFinite(spread) || !(spread > 0)) return null;
-  const path: [number, number][] = [
-    [cusp.theta1 + s * axis[0], cusp.theta2 + s * axis[1]],
-    [cusp.theta1 + radius * axis[0], cusp.theta2 + radius * axis[1]],
-  ];
-  const roots: number[] = [];
-  for (const delta of [-spread, 0, spread]) {
-    const followed = threeRRRFollowRoot(g, theta3, path, cusp.phi + delta);
-    if (!followed.tracked || !followed.real) return null;
-    roots.push(followed.phi[1] as number);
-  }
-  const [low, mid, high] = roots as [number, number, number];
-  // Still three distinct roots in the same order about φc.
-  if (!(wrapAngle(low - cusp.phi) < wrapAngle(mid - cusp.phi) && wrapAngle(mid - cusp.phi) < wrapAngle(high - cusp.phi))) return null;
-  return [low, mid, high];
-}
-
-/** The loop of one radius, or null when it does not do what the loop is for. */
-function loopOfRadius(g: ThreeRRRGeometry, theta3: number, cusp: ThreeRRRCusp, axis: [number, number], radius: number): ThreeRRRCuspLoop | null {
-  const horn = hornRoots(g, theta3, cusp, axis, radius);
-  if (!horn) return null;
-  const points = circle(cusp, axis, radius);
-  // Exactly two changes of the real count along the loop: the horn's two branches and nothing else.
-  let changes = 0;
-  let previous = -1;
-  for (const [t1, t2] of points) {
-    const count = realRoots(g, t1, t2, theta3).length;
-    if (previous >= 0 && count !== previous) changes++;
-    previous = count;
-  }
-  if (changes !== 2) return null;
-  // One outer root goes round undisturbed (which one depends on the sense of the loop); the other meets the middle one.
-  for (const [from, to] of [
-    [horn[2], horn[0]],
-    [horn[0], horn[2]],
-  ] as const) {
-    const followed = threeRRRFollowRoot(g, theta3, points, from);
-    const end = followed.phi[followed.phi.length - 1] as number;
-    if (followed.tracked && followed.real && followed.minType2 >= CUSP_LOOP_MIN_TYPE2 && Math.abs(wrapAngle(end - to)) <= 1e-6) {
-      return { cusp: { ...cusp }, axis, radius, points, startPhi: from, endPhi: to, minType2: followed.minType2 };
-    }
-  }
-  return null;
+  return sliceCuspAxis(threeRRRSliceProblem(g, theta3), sliceCuspOf(cusp));
 }
 
 /**
@@ -145,13 +50,8 @@ export function threeRRRCuspLoop(g: ThreeRRRGeometry, theta3: number, cusp: Thre
   assertFinite(cusp.theta1, 'cusp.theta1');
   assertFinite(cusp.theta2, 'cusp.theta2');
   assertFinite(cusp.phi, 'cusp.phi');
-  const axis = threeRRRCuspAxis(g, theta3, cusp);
-  if (!axis) return null;
-  for (const radius of CUSP_LOOP_RADII) {
-    const loop = loopOfRadius(g, theta3, cusp, axis, radius);
-    if (loop) return loop;
-  }
-  return null;
+  const loop = sliceCuspLoop(threeRRRSliceProblem(g, theta3), threeRRRType2Of(g, theta3), Math.max(g.h, g.b1, g.b2, g.b3), sliceCuspOf(cusp));
+  return loop ? { ...loop, cusp: threeRRRCuspOf(loop.cusp) } : null;
 }
 
 /** The cusp of the slice nearest (θ1, θ2) (angles modulo 2π), or null when the slice has none: the one "go around the cusp" goes round. */
@@ -160,14 +60,6 @@ export function threeRRRNearestCusp(g: ThreeRRRGeometry, theta3: number, theta1:
   assertFinite(theta3, 'theta3');
   assertFinite(theta1, 'theta1');
   assertFinite(theta2, 'theta2');
-  let best: ThreeRRRCusp | null = null;
-  let bestDistance = Infinity;
-  for (const c of threeRRRCuspsUnchecked(g, theta3)) {
-    const d = Math.hypot(wrapAngle(c.theta1 - theta1), wrapAngle(c.theta2 - theta2));
-    if (d < bestDistance) {
-      bestDistance = d;
-      best = c;
-    }
-  }
-  return best ? { ...best } : null;
+  const nearest = nearestSliceCusp(threeRRRCuspsUnchecked(g, theta3).map(sliceCuspOf), true, theta1, theta2);
+  return nearest ? threeRRRCuspOf(nearest) : null;
 }

@@ -5,3 +5,5 @@ export * from './threeRPRJacobian';
 export * from './threeRPRWorkspace';
 export * from './threeRPRTaskSingular';
 export * from './threeRPRSlice';
+export * from './threeRPRCuspLoop';
+export * from './presets';

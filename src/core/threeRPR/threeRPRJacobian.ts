@@ -40,6 +40,20 @@ export function threeRPRRowsInto(g: ThreeRPRGeometry, cb: number, sb: number, x:
 
 const rows = new Float64Array(THREE_RPR_ROWS_LENGTH);
 const adjugate = new Float64Array(ADJUGATE_LENGTH);
+const scratchRows = new Float64Array(THREE_RPR_ROWS_LENGTH);
+
+/**
+ * type2 of threeRPRJacobians (det A with unit leg directions over L) at B1 = (x, y), φ, allocation-free and not
+ * validated: the platform's angle at B1 as (cb, sb) and L given, for the root followers that evaluate it every step.
+ */
+export function threeRPRType2At(g: ThreeRPRGeometry, cb: number, sb: number, L: number, x: number, y: number, phi: number): number {
+  const r = scratchRows;
+  threeRPRRowsInto(g, cb, sb, x, y, phi, r);
+  const a = r[0] as number, b = r[1] as number, c = r[2] as number;
+  const d = r[3] as number, e = r[4] as number, f = r[5] as number;
+  const gx = r[6] as number, h = r[7] as number, i = r[8] as number;
+  return (a * (e * i - f * h) - b * (d * i - f * gx) + c * (d * h - e * gx)) / L;
+}
 
 /** Validated rows of a posture (ρ checked as lengths; the pose sets the directions), into the module's scratch. */
 function postureRows(g: ThreeRPRGeometry, rho: readonly [number, number, number], pose: Pose): void {

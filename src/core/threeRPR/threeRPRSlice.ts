@@ -135,6 +135,11 @@ export function threeRPRJointSingularCurves(g: ThreeRPRGeometry, rho3: number): 
  */
 export function threeRPRCusps(g: ThreeRPRGeometry, rho3: number): ThreeRPRCusp[] {
   assertSlice(g, rho3);
+  return threeRPRCuspsUnchecked(g, rho3);
+}
+
+/** Cusps of the slice, unvalidated inputs (shared by the cusp loop). */
+export function threeRPRCuspsUnchecked(g: ThreeRPRGeometry, rho3: number): ThreeRPRCusp[] {
   return sliceCuspsUnchecked(threeRPRSliceProblem(g, rho3)).map(threeRPRCuspOf(g));
 }
 

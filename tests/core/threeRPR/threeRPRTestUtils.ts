@@ -1,7 +1,8 @@
 // Shared helpers for the 3-RPR tests: the reference cases, fast-check arbitraries for designs and poses, and an independent forward solver (a φ scan of circle intersections) written without the core.
 import fc from 'fast-check';
 import cases from '../../fixtures/3rpr-cases.json';
-import type { Pose, ThreeRPRGeometry } from '../../../src/core';
+import { expect } from 'vitest';
+import { threeRPRForward, threeRPRJacobians, type ForwardRoot, type Pose, type ThreeRPRGeometry } from '../../../src/core';
 
 export const reference = cases;
 export type ForwardCase = (typeof cases.forward)[number];
@@ -189,4 +190,37 @@ export function closureSeries(g: ThreeRPRGeometry, rho: readonly [number, number
   let max = 0;
   for (let k = 0; k < 720; k++) max = Math.max(max, Math.abs(at((2 * Math.PI * k) / 720)[0]));
   return { at, max };
+}
+
+/**
+ * The test's own continuation along a polyline of (ρ1, ρ2): steps halved until the root nearest the last one (in φ
+ * and in B1) is at most a fifth as far as any other, recording whether it stayed real and its smallest |type2|.
+ */
+export function follow(g: ThreeRPRGeometry, rho3: number, path: readonly [number, number][], start: ForwardRoot): { last: ForwardRoot; real: boolean; minType2: number } {
+  let [r1, r2] = path[0] as [number, number];
+  let last = start, real = true, minType2 = Infinity;
+  for (const [e1, e2] of path.slice(1)) {
+    const d1 = e1 - r1, d2 = e2 - r2;
+    let done = 0, h = 1;
+    while (done < 1) {
+      const next = Math.min(1, done + h);
+      const rho: [number, number, number] = [r1 + next * d1, r2 + next * d2, rho3];
+      const distance = (r: ForwardRoot): number => Math.hypot(angleDistance(r.phi.re, last.phi.re), r.phi.im - last.phi.im, r.pose.x - last.pose.x, r.pose.y - last.pose.y);
+      const roots = threeRPRForward(g, rho).map((r) => ({ r, d: distance(r) })).sort((a, b) => a.d - b.d);
+      const [best, second] = roots as [(typeof roots)[number], (typeof roots)[number]];
+      if (best.d > 0.2 * second.d) {
+        h /= 2;
+        expect(h, 'the step did not get unambiguous').toBeGreaterThan(1e-8);
+        continue;
+      }
+      last = best.r;
+      real &&= best.r.real;
+      if (best.r.real) minType2 = Math.min(minType2, Math.abs(threeRPRJacobians(g, rho, best.r.pose).type2));
+      done = next;
+      h = Math.min(1, 2 * h);
+    }
+    r1 = e1;
+    r2 = e2;
+  }
+  return { last, real, minType2 };
 }
