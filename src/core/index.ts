@@ -45,6 +45,7 @@ export * from './threeRRRRootFollow';
 export * from './threeRRRCuspLoop';
 export * from './paths';
 export * from './pathTracking';
+export * from './pathFollow';
 export * from './fiveBarPaths';
 export * from './threeRRRPaths';
 export * from './threeRPR';

@@ -1,13 +1,6 @@
-// 3RRR path tracking (issue 13 §2): inverse mode keeps the working modes; forward mode follows one forward root by continuation, with the step rule of threeRRRFollowRoot, θ3 moving too.
-//
-// Forward following: each step solves the forward problem afresh and takes the root nearest the prediction (the last
-// root plus its last change) in the complex φ plane and in G; a step is taken only when that choice is unambiguous
-// (nearest at most a quarter as far as the second nearest) and otherwise halved, as threeRRRFollowRoot does. Where it
-// cannot be made unambiguous the followed root has met another at a double root (a singular curve of the slice): the
-// path steps JUMP past it and takes, of the two roots that met, the one with Im φ > 0 when they turned complex (the
-// tracked posture has left the workspace), or the one nearer the last real posture when they turned real (it comes
-// back). Both choices depend on where the double root is, not on the sampling, so a finer path reaches the same root.
-import { FORWARD_FIELDS, FORWARD_STRIDE, threeRRRForwardInto } from './threeRRRForward';
+// 3RRR path tracking (issue 13 §2): inverse mode keeps the working modes; forward mode follows one forward root by continuation (the shared joint-segment follower, pathFollow.ts), θ3 moving too.
+import { threeRRRForwardInto } from './threeRRRForward';
+import { followJointSegment, startFollowState, type JointForward, type PathFollowState } from './pathFollow';
 import { ADJUGATE_LENGTH, CHAIN_VECTORS_LENGTH, loadChainVector, threeRRRAdjugateColumns, threeRRRKappaOf } from './threeRRRConditioning';
 import {
   assertAngles,
@@ -111,142 +104,6 @@ export function threeRRRInverseSolver(g: ThreeRRRGeometry, path: PathFunction, w
   };
 }
 
-/** Largest step of any crank angle between forward solves (radians), as threeRRRFollowRoot. */
-const MAX_STEP = 0.25 * (Math.PI / 180);
-/** Below this step (radians) the nearest root stays ambiguous: two roots have met. */
-const MIN_STEP = 1e-9;
-/**
- * Largest miss of the prediction a step may have (radians of φ, or lengths over the design's scale): where a root moves
- * fast (near a cusp) the ratio test alone accepted long steps that landed on a neighbour, so the steps shrink there too.
- */
-const MAX_MOVE = 0.02;
-/** How far past a double root the follower steps before choosing (radians). */
-const JUMP = 1e-6;
-
-/**
- * The followed root: crank angles, φ = re + i·im, G = (x, y); `lastReal` is its last real pose while it is complex
- * (null when it is real: then the state itself is; one object fewer per step).
- */
-type FollowState = { theta: Angles; re: number; im: number; x: number; y: number; real: boolean; lastReal: Pose | null };
-
-/** The last real pose of a followed root: its own when real. */
-const lastRealOf = (state: FollowState): Pose | null => (state.real ? { x: state.x, y: state.y, phi: state.re } : state.lastReal);
-
-const buffer = new Float64Array(6 * FORWARD_STRIDE);
-const field = (k: number, f: number): number => buffer[k * FORWARD_STRIDE + f] as number;
-
-/** Squared distance of root k of `buffer` from (re, im, x, y), G over the length `scale` (distinct assemblies may share φ). */
-function rootDistance(k: number, re: number, im: number, x: number, y: number, scale: number): number {
-  // Plain indexed reads: through a helper per field this was a sixth of the follower's time.
-  const o = k * FORWARD_STRIDE;
-  let dRe = (buffer[o + FORWARD_FIELDS.phiRe] as number) - re;
-  if (dRe > Math.PI || dRe <= -Math.PI) dRe = wrapAngle(dRe);
-  const dIm = (buffer[o + FORWARD_FIELDS.phiIm] as number) - im;
-  const dx = ((buffer[o + FORWARD_FIELDS.x] as number) - x) / scale, dy = ((buffer[o + FORWARD_FIELDS.y] as number) - y) / scale;
-  // Squared: only compared (Math.hypot of four terms cost more than the forward solve it follows).
-  return dRe * dRe + dIm * dIm + dx * dx + dy * dy;
-}
-
-/** Indices of the nearest and second nearest roots of `buffer` and the ratio of their distances, into one scratch record. */
-const nearest = { best: -1, second: -1, ratio: Infinity, distance: Infinity };
-function nearestTwo(re: number, im: number, x: number, y: number, scale: number): typeof nearest {
-  let best = -1, second = -1, bestD = Infinity, secondD = Infinity;
-  for (let k = 0; k < 6; k++) {
-    const d = rootDistance(k, re, im, x, y, scale);
-    if (d < bestD) {
-      second = best;
-      secondD = bestD;
-      best = k;
-      bestD = d;
-    } else if (d < secondD) {
-      second = k;
-      secondD = d;
-    }
-  }
-  nearest.best = best;
-  nearest.second = second;
-  nearest.ratio = secondD > 0 ? Math.sqrt(bestD / secondD) : Infinity;
-  nearest.distance = Math.sqrt(bestD);
-  return nearest;
-}
-
-function stateOf(k: number, theta: Angles, previous: FollowState | null): FollowState {
-  const real = buffer[k * FORWARD_STRIDE + FORWARD_FIELDS.real] === 1;
-  const re = field(k, FORWARD_FIELDS.phiRe), x = field(k, FORWARD_FIELDS.x), y = field(k, FORWARD_FIELDS.y);
-  return { theta, re, im: real ? 0 : field(k, FORWARD_FIELDS.phiIm), x, y, real, lastReal: real || !previous ? null : lastRealOf(previous) };
-}
-
-/** Of two roots that just met and parted: Im φ > 0 if they turned complex, else the one nearer the last real pose. */
-function choosePast(a: number, b: number, lastReal: Pose | null, scale: number): number {
-  const realA = buffer[a * FORWARD_STRIDE + FORWARD_FIELDS.real] === 1, realB = buffer[b * FORWARD_STRIDE + FORWARD_FIELDS.real] === 1;
-  if (!(realA && realB) || !lastReal) return field(a, FORWARD_FIELDS.phiIm) >= field(b, FORWARD_FIELDS.phiIm) ? a : b;
-  const da = rootDistance(a, lastReal.phi, 0, lastReal.x, lastReal.y, scale);
-  const db = rootDistance(b, lastReal.phi, 0, lastReal.x, lastReal.y, scale);
-  return da <= db ? a : b;
-}
-
-/** Follows `state` along the straight joint segment to `to`; null when the forward problem degenerates on the way. */
-function follow(g: ThreeRRRGeometry, state: FollowState, to: Angles, scale: number): FollowState | null {
-  const [s1, s2, s3] = state.theta;
-  const d1 = to[0] - s1, d2 = to[1] - s2, d3 = to[2] - s3;
-  const length = Math.max(Math.abs(d1), Math.abs(d2), Math.abs(d3));
-  let current = state;
-  let done = 0;
-  let h = length > 0 ? Math.min(1, MAX_STEP / length) : 1;
-  let rateRe = 0, rateIm = 0, rateX = 0, rateY = 0;
-  while (done < 1) {
-    const next = Math.min(1, done + h);
-    const theta: Angles = next === 1 ? to : [s1 + next * d1, s2 + next * d2, s3 + next * d3];
-    if (threeRRRForwardInto(g, theta[0], theta[1], theta[2], buffer) === 0) return null;
-    const ds = (next - done) * length;
-    const { best, ratio } = nearestTwo(current.re + rateRe * ds, current.im + rateIm * ds, current.x + rateX * ds, current.y + rateY * ds, scale);
-    let chosen = -1;
-    if ((ratio <= 0.25 && nearest.distance <= MAX_MOVE) || length === 0) chosen = best;
-    else if (h * length < MIN_STEP) {
-      // Ambiguous however small the step: step JUMP past the double root (not past `to`) and choose by the rule above.
-      const past = Math.min(1, done + JUMP / length);
-      const theta2: Angles = past === 1 ? to : [s1 + past * d1, s2 + past * d2, s3 + past * d3];
-      if (threeRRRForwardInto(g, theta2[0], theta2[1], theta2[2], buffer) === 0) return null;
-      const pair = nearestTwo(current.re, current.im, current.x, current.y, scale);
-      current = stateOf(choosePast(pair.best, pair.second, lastRealOf(current), scale), theta2, current);
-      done = past;
-      rateRe = rateIm = rateX = rateY = 0;
-      h = Math.min(1, MAX_STEP / length);
-      continue;
-    }
-    if (chosen < 0) {
-      h *= 0.5;
-      continue;
-    }
-    const nextState = stateOf(chosen, theta, current);
-    if (ds > 0) {
-      rateRe = wrapAngle(nextState.re - current.re) / ds;
-      rateIm = (nextState.im - current.im) / ds;
-      rateX = (nextState.x - current.x) / ds;
-      rateY = (nextState.y - current.y) / ds;
-    }
-    current = nextState;
-    done = next;
-    h = Math.min(1, 2 * h, MAX_STEP / Math.max(length, 1e-300));
-  }
-  return current;
-}
-
-/** The real root nearest φ0 at θ (by φ alone: its pose is not known yet), or null when the problem is degenerate. */
-function startState(theta: Angles, phi0: number): FollowState | null {
-  let startIndex = -1;
-  for (let k = 0, best = Infinity; k < 6; k++) {
-    const real = buffer[k * FORWARD_STRIDE + FORWARD_FIELDS.real] === 1;
-    // Real roots first: a complex root counts only when there is no real one.
-    const d = Math.hypot(wrapAngle(field(k, FORWARD_FIELDS.phiRe) - phi0), field(k, FORWARD_FIELDS.phiIm)) + (real ? 0 : 1e6);
-    if (d < best) {
-      best = d;
-      startIndex = k;
-    }
-  }
-  return startIndex < 0 ? null : stateOf(startIndex, theta, null);
-}
-
 /**
  * Forward mode: θ = path(s); the followed root starts as the real root nearest φ0 (radians) and is continued from the
  * previous sample. Where it is complex, or the problem degenerates, the sample is open and holds the real parts.
@@ -255,6 +112,7 @@ export function threeRRRForwardSolver(g: ThreeRRRGeometry, path: PathFunction, p
   assertThreeRRRGeometry(g);
   assertFinite(phi0, 'phi0');
   const scale = Math.max(g.h, g.b1, g.b2, g.b3);
+  const forward: JointForward = (t1, t2, t3, out) => threeRRRForwardInto(g, t1, t2, t3, out);
   const anglesAt = (s: number): Angles => {
     const [a = 0, b = 0, c = 0] = path(s);
     assertFinite(a, 'theta1');
@@ -274,7 +132,7 @@ export function threeRRRForwardSolver(g: ThreeRRRGeometry, path: PathFunction, p
     }
     return lastAngles;
   };
-  const stateFrom = (p: PathSample): FollowState => ({
+  const stateFrom = (p: PathSample): PathFollowState => ({
     theta: cachedAngles(p.s),
     re: p.pose.phi ?? 0,
     im: p.phiIm,
@@ -286,9 +144,9 @@ export function threeRRRForwardSolver(g: ThreeRRRGeometry, path: PathFunction, p
   return (s, from) => {
     const start = from ? stateFrom(from) : null;
     const theta = cachedAngles(s);
-    let state: FollowState | null;
-    if (start) state = follow(g, start, theta, scale);
-    else state = threeRRRForwardInto(g, theta[0], theta[1], theta[2], buffer) === 0 ? null : startState(theta, phi0);
+    let state: PathFollowState | null;
+    if (start) state = followJointSegment(forward, start, theta, scale);
+    else state = startFollowState(forward, theta, phi0);
     const wrapped: Angles = [wrapAngle(theta[0]), wrapAngle(theta[1]), wrapAngle(theta[2])];
     if (!state) {
       // Degenerate: nothing to follow; the drawing keeps the last pose.

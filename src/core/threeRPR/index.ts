@@ -7,3 +7,5 @@ export * from './threeRPRTaskSingular';
 export * from './threeRPRSlice';
 export * from './threeRPRCuspLoop';
 export * from './presets';
+export * from './threeRPRPaths';
+export * from './threeRPRDexterityMap';
