@@ -2,10 +2,10 @@
 //
 // The triangle has vertices V1, V2, V3 with V2 − V1 = s·e(φ) and V3 − V1 = t·e(φ + β); leg i joins the base point Pi
 // to Vi and has length li. Work relative to P1 with the unknown a = V1 − P1 and u = P2 − P1, v = P3 − P1:
-//   loop 1  |a|² = l1²,   loop 2  |a + s·e(φ) − u|² = l2²,   loop 3  |a + t·e(φ + β) − v|² = l3².
+//   loop 1  |a|² = b1²,   loop 2  |a + s·e(φ) − u|² = b2²,   loop 3  |a + t·e(φ + β) − v|² = b3².
 // Loops 2 − 1 and 3 − 1 are linear in a:  (s·e(φ) − u)·a = κ2 + s·e(φ)·u,  (t·e(φ + β) − v)·a = κ3 + t·e(φ + β)·v,
-// with κ2 = −(s² + |u|² − l2² + l1²)/2 and κ3 = −(t² + |v|² − l3² + l1²)/2. Cramer gives a = (X, Y)/Δ, and loop 1
-// becomes N = X² + Y² − l1²Δ² = 0. Every entry is α·cos ψ + β·sin ψ + γ with φ = φ0 + ψ; with t = tan(ψ/2) it is a
+// with κ2 = −(s² + |u|² − b2² + b1²)/2 and κ3 = −(t² + |v|² − b3² + b1²)/2. Cramer gives a = (X, Y)/Δ, and loop 1
+// becomes N = X² + Y² − b1²Δ² = 0. Every entry is α·cos ψ + β·sin ψ + γ with φ = φ0 + ψ; with t = tan(ψ/2) it is a
 // quadratic in t over (1 + t²), so N is a degree-8 polynomial in t which always has the factor (1 + t²) (at t = ±i
 // both rows are parallel to (1, ±i)); dividing it out exactly leaves the sextic (DESIGN.md §3). Traps handled here:
 //  1. φ = φ0 + π is t = ∞: when the leading coefficient is small the sextic is rebuilt with another offset φ0.
@@ -16,7 +16,7 @@
 //     circles instead (the circleIntersection rule), keeping the candidate that best closes all three loops.
 // The solver is synchronous and allocation-free: a robot's adapter writes the problem into `legsTriangle`, calls
 // legsTriangleSolve, and reads the roots (legsTriangleInto, legsTriangleRoots). The pose reported for each root is
-// a point fixed to the triangle, V1 + q·(qc·e(φ) + qs·e(φ + π/2)): the 3RRR reports its centre G, the 3-RPR V1 itself.
+// a point fixed to the triangle, V1 + r·(rc·e(φ) + rs·e(φ + π/2)): the 3RRR reports its centre G, the 3-RPR V1 itself.
 import { circleIntersectionPoints, intersectionPoints } from './circleIntersection';
 import { aberthEhrlich, type Complex } from './polynomialRoots';
 import { sexticStarts } from './sexticStarts';
@@ -29,55 +29,61 @@ export type ForwardRoot = { phi: Complex; real: boolean; pose: Pose };
 
 /**
  * The problem of the next legsTriangleSolve, written field by field by a robot's adapter (a plain record, so the
- * solver's loads stay monomorphic): base point P1 = (ox, oy) and the other two relative to it, u = P2 − P1 and
- * v = P3 − P1; leg lengths l1, l2, l3; the triangle's sides s = |V1V2| and t = |V1V3| and its angle β at V1 as
- * (cb, sb) = (cos β, sin β); the reported point's offset from V1 in the triangle's frame, q·(qc, qs); a constant
- * added to the reported φ; and the loop closure tolerance (absolute) that makes a root real. Leg 1 should not have
- * length 0: then N = X² + Y² has only double real roots, which rounding splits by ~√ε (put a longer leg first).
+ * solver's loads stay monomorphic): base point P1 = (dx, dy) and the other two relative to it, u = P2 − P1 and
+ * v = P3 − P1; leg lengths b1, b2, b3; the triangle's sides s = |V1V2| and t = |V1V3| and its angle β at V1 as
+ * (cb, sb) = (cos β, sin β); the reported point's offset from V1 in the triangle's frame, r·(rc, rs); and the loop
+ * closure tolerance (absolute) that makes a root real. A robot whose φ is another side's direction (a relabelled
+ * triangle) shifts the roots afterwards (legsTriangleShift).
  */
 export type LegsTriangleProblem = {
-  ox: number;
-  oy: number;
+  dx: number;
+  dy: number;
   ux: number;
   uy: number;
   vx: number;
   vy: number;
-  l1: number;
-  l2: number;
-  l3: number;
+  b1: number;
+  b2: number;
+  b3: number;
   s: number;
   t: number;
   cb: number;
   sb: number;
-  q: number;
-  qc: number;
-  qs: number;
-  /** Added to every φ the kernel reports: a robot whose φ is another side's direction (a relabelled triangle) states the difference here. */
-  phiShift: number;
+  r: number;
+  rc: number;
+  rs: number;
   tol: number;
 };
 
-/** The one problem record the kernel reads; set every field before each solve. */
-export const legsTriangle: LegsTriangleProblem = {
-  ox: 0,
-  oy: 0,
+/**
+ * The kernel's state: the problem of the next solve (set every field of LegsTriangleProblem before each solve) and the
+ * offset φ0 of the current sextic with e(φ0) = (c0, s0), in one record (one object fewer in the first load).
+ */
+const state = {
+  dx: 0,
+  dy: 0,
   ux: 0,
   uy: 0,
   vx: 0,
   vy: 0,
-  l1: 0,
-  l2: 0,
-  l3: 0,
+  b1: 0,
+  b2: 0,
+  b3: 0,
   s: 0,
   t: 0,
   cb: 1,
   sb: 0,
-  q: 0,
-  qc: 1,
-  qs: 0,
-  phiShift: 0,
+  r: 0,
+  rc: 1,
+  rs: 0,
   tol: 0,
+  phi0: 0,
+  c0: 1,
+  s0: 0,
 };
+
+/** The one problem record the kernel reads. */
+export const legsTriangle: LegsTriangleProblem = state;
 
 /** Loop-closure tolerance relative to max(1, largest length): what both robots call a real assembly (DESIGN.md §2). */
 export const LOOP_TOLERANCE = 1e-9;
@@ -87,10 +93,9 @@ export const LOOP_TOLERANCE = 1e-9;
 const solveRoots = aberthEhrlich;
 const wrap = wrapAngle;
 const starts = sexticStarts;
-const state = legsTriangle;
 /** Offsets φ0 tried in turn; the first whose sextic has a healthy leading coefficient is used (trap 1). */
 const OFFSETS = [0, 1.9, -1.3] as const;
-/** |s6| / max|s_k| below this means a root with |t| ≳ 1e3, i.e. φ within ~2e-3 of φ0 + π: try another offset. */
+/** |s6| / max|s_k| below this means a root with |t| ≳ 1e3, i.e. φ within ~2e-3 of φ0 + π: try another state. */
 const LEADING_RATIO = 1e-3;
 /** Roots with |Im φ| up to this are polished on the real axis and tested for loop closure. */
 const REAL_CANDIDATE_IM = 1e-6;
@@ -122,9 +127,8 @@ const order = [0, 1, 2, 3, 4, 5];
 /** Directions of the initial Aberth guesses: e(πk/3 + 0.4), off the real axis so no guess starts on a real root. */
 const UNIT_RE = Float64Array.from([0, 1, 2, 3, 4, 5], (k) => Math.cos((Math.PI * k) / 3 + 0.4));
 const UNIT_IM = Float64Array.from([0, 1, 2, 3, 4, 5], (k) => Math.sin((Math.PI * k) / 3 + 0.4));
-const built = { remainder: 0, termSize: 0 };
-/** The offset of the current sextic: φ0 and e(φ0). */
-const offset = { phi0: 0, c0: 1, s0: 0 };
+/** Size of the octic's terms at the last build: the sextic vanishes identically below DEGENERATE_RATIO of it. */
+let termSize = 0;
 
 /** Entry e as α·cos ψ + β·sin ψ + γ → its quadratic numerator (γ + α) + 2β·t + (γ − α)·t² over 1 + t². */
 function setEntry(e: number, alpha: number, beta: number, gamma: number): void {
@@ -138,15 +142,15 @@ function crossQuadratics(i: number, j: number, k: number, l: number, out: Float6
   const i0 = quad[3 * i] as number, i1 = quad[3 * i + 1] as number, i2 = quad[3 * i + 2] as number;
   const j0 = quad[3 * j] as number, j1 = quad[3 * j + 1] as number, j2 = quad[3 * j + 2] as number;
   const k0 = quad[3 * k] as number, k1 = quad[3 * k + 1] as number, k2 = quad[3 * k + 2] as number;
-  const l0 = quad[3 * l] as number, l1 = quad[3 * l + 1] as number, l2 = quad[3 * l + 2] as number;
+  const l0 = quad[3 * l] as number, b1 = quad[3 * l + 1] as number, b2 = quad[3 * l + 2] as number;
   out[0] = i0 * j0 - k0 * l0;
-  out[1] = i0 * j1 + i1 * j0 - (k0 * l1 + k1 * l0);
-  out[2] = i0 * j2 + i1 * j1 + i2 * j0 - (k0 * l2 + k1 * l1 + k2 * l0);
-  out[3] = i1 * j2 + i2 * j1 - (k1 * l2 + k2 * l1);
-  out[4] = i2 * j2 - k2 * l2;
+  out[1] = i0 * j1 + i1 * j0 - (k0 * b1 + k1 * l0);
+  out[2] = i0 * j2 + i1 * j1 + i2 * j0 - (k0 * b2 + k1 * b1 + k2 * l0);
+  out[3] = i1 * j2 + i2 * j1 - (k1 * b2 + k2 * b1);
+  out[4] = i2 * j2 - k2 * b2;
 }
 
-/** octic = X² + Y² − l1²·Δ² (all quartics), one pass over the product terms. */
+/** octic = X² + Y² − b1²·Δ² (all quartics), one pass over the product terms. */
 function combineOctic(w: number): void {
   for (let m = 0; m <= 8; m++) {
     let sum = 0;
@@ -166,43 +170,39 @@ function maxAbs(p: Float64Array): number {
 }
 
 /**
- * Builds the sextic of the current problem at offset φ0 into `sextic` (ascending in t = tan((φ − φ0)/2)).
- * Leaves in `built` the remainder of the division by 1 + t² relative to the octic's size (rounding level when all
- * is right) and the size of the octic's terms, for the degeneracy test.
+ * Builds the sextic of the current problem at offset φ0 into `sextic` (ascending in t = tan((φ − φ0)/2)), and the
+ * size of the octic's terms into `termSize` for the degeneracy test. The octic stays in `octic` (for the remainder of
+ * its division by 1 + t², which legsTriangleSextic reports).
  */
 function buildSextic(phi0: number): void {
-  const { s, t, ux, uy, vx, vy, l1, l2, l3, cb, sb } = state;
+  const { s, t, ux, uy, vx, vy, b1, b2, b3, cb, sb } = state;
   const c0 = phi0 === 0 ? 1 : Math.cos(phi0);
   const s0 = phi0 === 0 ? 0 : Math.sin(phi0);
   // φ + β = (φ0 + β) + ψ for the third loop.
   const c1 = cb * c0 - sb * s0;
   const s1 = sb * c0 + cb * s0;
-  offset.phi0 = phi0;
-  offset.c0 = c0;
-  offset.s0 = s0;
+  state.phi0 = phi0;
+  state.c0 = c0;
+  state.s0 = s0;
   // cos φ = c0·cos ψ − s0·sin ψ, sin φ = s0·cos ψ + c0·sin ψ.
   setEntry(0, s * c0, -s * s0, -ux);
   setEntry(1, s * s0, s * c0, -uy);
-  setEntry(2, s * (ux * c0 + uy * s0), s * (uy * c0 - ux * s0), -0.5 * (s * s + ux * ux + uy * uy - l2 * l2 + l1 * l1));
+  setEntry(2, s * (ux * c0 + uy * s0), s * (uy * c0 - ux * s0), -0.5 * (s * s + ux * ux + uy * uy - b2 * b2 + b1 * b1));
   setEntry(3, t * c1, -t * s1, -vx);
   setEntry(4, t * s1, t * c1, -vy);
-  setEntry(5, t * (vx * c1 + vy * s1), t * (vy * c1 - vx * s1), -0.5 * (t * t + vx * vx + vy * vy - l3 * l3 + l1 * l1));
+  setEntry(5, t * (vx * c1 + vy * s1), t * (vy * c1 - vx * s1), -0.5 * (t * t + vx * vx + vy * vy - b3 * b3 + b1 * b1));
   crossQuadratics(0, 4, 1, 3, det); // Δ = m21·m32 − m22·m31
   crossQuadratics(2, 4, 1, 5, detX); // X = k2·m32 − m22·k3
   crossQuadratics(0, 5, 2, 3, detY); // Y = m21·k3 − k2·m31
-  combineOctic(-l1 * l1);
+  combineOctic(-b1 * b1);
   // Exact division by t² + 1 from the top; the two leftover coefficients are the remainder.
   sextic[6] = octic[8] as number;
   sextic[5] = octic[7] as number;
   for (let k = 4; k >= 0; k--) sextic[k] = (octic[k + 2] as number) - (sextic[k + 2] as number);
-  const r1 = (octic[1] as number) - (sextic[1] as number);
-  const r0 = (octic[0] as number) - (sextic[0] as number);
   const mx = maxAbs(detX);
   const my = maxAbs(detY);
   const md = maxAbs(det);
-  const termSize = mx * mx + my * my + l1 * l1 * md * md;
-  built.termSize = termSize;
-  built.remainder = Math.max(Math.abs(r0), Math.abs(r1)) / Math.max(termSize, Number.MIN_VALUE);
+  termSize = mx * mx + my * my + b1 * b1 * md * md;
 }
 
 /** Builds at the first offset with a healthy leading coefficient (or the best one); false when degenerate. */
@@ -213,7 +213,7 @@ function chooseOffsetAndBuild(): boolean {
     const phi0 = OFFSETS[i] as number;
     buildSextic(phi0);
     const size = maxAbs(sextic);
-    if (!(size > DEGENERATE_RATIO * built.termSize)) return false;
+    if (!(size > DEGENERATE_RATIO * termSize)) return false;
     const ratio = Math.abs(sextic[6] as number) / size;
     if (ratio >= LEADING_RATIO) return true;
     if (ratio > bestRatio) {
@@ -241,9 +241,9 @@ function newtonStep(t: number): number {
   const dD = d21 * m32 + m21 * d32 - d22 * m31 - m22 * d31;
   const dX = dk2 * m32 + k2 * d32 - d22 * k3 - m22 * dk3;
   const dY = d21 * k3 + m21 * dk3 - dk2 * m31 - k2 * d31;
-  const l1 = state.l1;
-  const n = X * X + Y * Y - l1 * l1 * D * D;
-  const dn = 2 * (X * dX + Y * dY - l1 * l1 * D * dD);
+  const b1 = state.b1;
+  const n = X * X + Y * Y - b1 * b1 * D * D;
+  const dn = 2 * (X * dX + Y * dY - b1 * b1 * D * dD);
   return n / dn;
 }
 
@@ -270,9 +270,9 @@ function residualAt(ax: number, ay: number, c: number, s: number): number {
   const c3 = cb * c - sb * s;
   const s3 = sb * c + cb * s;
   return Math.max(
-    Math.abs(norm(ax, ay) - state.l1),
-    Math.abs(norm(ax + side2 * c - ux, ay + side2 * s - uy) - state.l2),
-    Math.abs(norm(ax + side3 * c3 - vx, ay + side3 * s3 - vy) - state.l3),
+    Math.abs(norm(ax, ay) - state.b1),
+    Math.abs(norm(ax + side2 * c - ux, ay + side2 * s - uy) - state.b2),
+    Math.abs(norm(ax + side3 * c3 - vx, ay + side3 * s3 - vy) - state.b3),
   );
 }
 
@@ -305,15 +305,15 @@ function tryCirclePair(x1: number, y1: number, r1: number, x2: number, y2: numbe
  * Allocation-free: it runs for every real root whose Cramer solve is poor, e.g. all along a φ = 0 drag.
  */
 function circlePairs(c: number, s: number): void {
-  const { s: side2, t: side3, ux, uy, vx, vy, l1, l2, l3, cb, sb } = state;
+  const { s: side2, t: side3, ux, uy, vx, vy, b1, b2, b3, cb, sb } = state;
   const c3 = cb * c - sb * s;
   const s3 = sb * c + cb * s;
   const x2 = ux - side2 * c, y2 = uy - side2 * s;
   const x3 = vx - side3 * c3, y3 = vy - side3 * s3;
   pairBest.residual = Infinity;
-  tryCirclePair(0, 0, l1, x2, y2, l2, c, s);
-  tryCirclePair(0, 0, l1, x3, y3, l3, c, s);
-  tryCirclePair(x2, y2, l2, x3, y3, l3, c, s);
+  tryCirclePair(0, 0, b1, x2, y2, b2, c, s);
+  tryCirclePair(0, 0, b1, x3, y3, b3, c, s);
+  tryCirclePair(x2, y2, b2, x3, y3, b3, c, s);
 }
 
 /** Writes root `slot` for a real t: φ, the reported point and the loop residual, recovering a by Cramer or (trap 3) by circle pairs. */
@@ -323,8 +323,8 @@ function writeRealRoot(slot: number, t: number): void {
   const huge = Math.abs(t) > 1e150;
   const cp = huge ? -1 : (1 - t * t) / q;
   const sp = huge ? 2 / t : (2 * t) / q;
-  const c = offset.c0 * cp - offset.s0 * sp;
-  const s = offset.s0 * cp + offset.c0 * sp;
+  const c = state.c0 * cp - state.s0 * sp;
+  const s = state.s0 * cp + state.c0 * sp;
   const m21 = entryAt(0, t), m22 = entryAt(1, t), k2 = entryAt(2, t), m31 = entryAt(3, t), m32 = entryAt(4, t), k3 = entryAt(5, t);
   const D = m21 * m32 - m22 * m31;
   let ax = (k2 * m32 - m22 * k3) / D;
@@ -345,11 +345,11 @@ function writeRealRoot(slot: number, t: number): void {
     residual = residualAt(0, 0, c, s);
   }
   const o = slot * FORWARD_STRIDE;
-  raw[o] = wrap(offset.phi0 + 2 * Math.atan(t) + state.phiShift);
+  raw[o] = wrap(state.phi0 + 2 * Math.atan(t));
   raw[o + 1] = 0;
   raw[o + 2] = residual <= state.tol ? 1 : 0;
-  raw[o + 3] = state.ox + ax + state.q * (state.qc * c - state.qs * s);
-  raw[o + 4] = state.oy + ay + state.q * (state.qc * s + state.qs * c);
+  raw[o + 3] = state.dx + ax + state.r * (state.rc * c - state.rs * s);
+  raw[o + 4] = state.dy + ay + state.r * (state.rc * s + state.rs * c);
   raw[o + 5] = residual;
 }
 
@@ -385,10 +385,10 @@ function writeComplexRoot(slot: number, a: number, b: number): void {
   const q2 = qr * qr + ab2 * ab2;
   const cp = ((1 - a2) * qr - ab2 * ab2) / q2;
   const sp = (2 * a * qr + 2 * b * ab2) / q2;
-  const c = offset.c0 * cp - offset.s0 * sp;
-  const s = offset.s0 * cp + offset.c0 * sp;
-  const x = state.ox + ax + state.q * (state.qc * c - state.qs * s);
-  const y = state.oy + ay + state.q * (state.qc * s + state.qs * c);
+  const c = state.c0 * cp - state.s0 * sp;
+  const s = state.s0 * cp + state.c0 * sp;
+  const x = state.dx + ax + state.r * (state.rc * c - state.rs * s);
+  const y = state.dy + ay + state.r * (state.rc * s + state.rs * c);
   const phiIm = 0.5 * Math.log1p((4 * b) / ((1 - b) * (1 - b) + a * a));
   if (Number.isFinite(x) && Number.isFinite(y)) {
     raw[o + 3] = x;
@@ -396,7 +396,7 @@ function writeComplexRoot(slot: number, a: number, b: number): void {
   } else {
     writeRealRoot(slot, a);
   }
-  raw[o] = wrap(offset.phi0 + Math.atan2(2 * a, 1 - a * a - b * b) + state.phiShift);
+  raw[o] = wrap(state.phi0 + Math.atan2(2 * a, 1 - a * a - b * b));
   raw[o + 1] = Number.isFinite(phiIm) ? phiIm : Math.sign(b) * Number.MAX_VALUE;
   raw[o + 2] = 0;
   raw[o + 5] = Infinity;
@@ -438,10 +438,8 @@ function sortRoots(): void {
 /** True when some field of some root is NaN (a defect upstream, never returned: the caller reports no solution). */
 function anyNaN(): boolean {
   let sum = 0;
-  for (let k = 0; k < 6 * FORWARD_STRIDE; k += FORWARD_STRIDE) {
-    // No field is −∞ (Im φ is clamped to ±MAX_VALUE, the residual is ≥ 0 or +∞), so the sum is NaN only through a NaN.
-    sum += (raw[k] as number) + (raw[k + 1] as number) + (raw[k + 2] as number) + (raw[k + 3] as number) + (raw[k + 4] as number) + (raw[k + 5] as number);
-  }
+  // No field is −∞ (Im φ is clamped to ±MAX_VALUE, the residual is ≥ 0 or +∞), so the sum is NaN only through a NaN.
+  for (let k = 0; k < 6 * FORWARD_STRIDE; k++) sum += raw[k] as number;
   return sum !== sum;
 }
 
@@ -497,6 +495,15 @@ export function legsTriangleSolve(): boolean {
 }
 
 /**
+ * Adds `shift` to the φ of every root of the last solve (wrapped into (−π, π]) and sorts them again: for a robot whose
+ * φ is the direction of another side of the triangle than V1→V2 (the 3-RPR with its longest leg first).
+ */
+export function legsTriangleShift(shift: number): void {
+  for (let k = 0; k < 6 * FORWARD_STRIDE; k += FORWARD_STRIDE) raw[k] = wrap((raw[k] as number) + shift);
+  sortRoots();
+}
+
+/**
  * Copies the last solve's roots into `out` (length ≥ 36, stride FORWARD_STRIDE, fields FORWARD_FIELDS), sorted: real
  * by φ, then complex by Re φ, Im φ. Six stores per row written out, not a loop over fields: a 6-trip inner loop costs
  * twice the copy itself in V8.
@@ -538,6 +545,9 @@ function rootAt(rank: number): ForwardRoot {
  */
 export function legsTriangleSextic(phi0: number): { coefficients: number[]; remainder: number } {
   buildSextic(phi0);
-  return { coefficients: Array.from(sextic), remainder: built.remainder };
+  // The two coefficients the exact division by t² + 1 leaves over, relative to the size of the octic's terms.
+  const r1 = (octic[1] as number) - (sextic[1] as number);
+  const r0 = (octic[0] as number) - (sextic[0] as number);
+  return { coefficients: Array.from(sextic), remainder: Math.max(Math.abs(r0), Math.abs(r1)) / Math.max(termSize, Number.MIN_VALUE) };
 }
 

@@ -21,38 +21,31 @@ export type { ForwardRoot };
 
 const COS_30 = Math.sqrt(3) / 2;
 const INV_SQRT3 = 1 / Math.sqrt(3);
-// Module-local handles on imported functions: one namespace lookup at load instead of one per call where imports are
-// compiled to namespace property reads (test runners, dev servers); a bundler makes them plain references anyway.
+// A module-local handle on the problem record: one namespace lookup at load instead of one per field written where
+// imports are compiled to namespace property reads (test runners, dev servers); a bundler makes it a plain reference.
 const problem = legsTriangle;
-const solve = legsTriangleSolve;
-const copyInto = legsTriangleInto;
-const roots = legsTriangleRoots;
-const assertGeometry = assertThreeRRRGeometry;
-const assertTheta = assertAngles;
 
 /** Writes the kernel's problem from the geometry and the elbows D, E, F (relative to D, as the kernel works). */
 function setProblem(g: ThreeRRRGeometry, t1: number, t2: number, t3: number): void {
   const dx = g.a1 * Math.cos(t1);
   const dy = g.a1 * Math.sin(t1);
-  problem.ox = dx;
-  problem.oy = dy;
+  problem.dx = dx;
+  problem.dy = dy;
   problem.ux = g.Qx + g.a2 * Math.cos(t2) - dx;
   problem.uy = g.a2 * Math.sin(t2) - dy;
   problem.vx = g.Rx + g.a3 * Math.cos(t3) - dx;
   problem.vy = g.Ry + g.a3 * Math.sin(t3) - dy;
-  problem.l1 = g.b1;
-  problem.l2 = g.b2;
-  problem.l3 = g.b3;
+  problem.b1 = g.b1;
+  problem.b2 = g.b2;
+  problem.b3 = g.b3;
   problem.s = g.h;
   problem.t = g.h;
-  // e(π/3) = (1/2, √3/2): C − A = h·e(φ + π/3).
+  // C − A = h·e(φ + π/3), e(π/3) = (1/2, √3/2); G − A = r·e(φ + π/6) = r·(cos 30°·e(φ) + sin 30°·e(φ + π/2)).
   problem.cb = 0.5;
   problem.sb = COS_30;
-  // G − A = r·e(φ + π/6) = r·(cos 30°·e(φ) + sin 30°·e(φ + π/2)).
-  problem.q = g.h * INV_SQRT3;
-  problem.qc = COS_30;
-  problem.qs = 0.5;
-  problem.phiShift = 0;
+  problem.r = g.h * INV_SQRT3;
+  problem.rc = COS_30;
+  problem.rs = 0.5;
   problem.tol = LOOP_TOLERANCE * Math.max(1, g.h, g.b1, g.b2, g.b3, g.a1, g.a2, g.a3);
 }
 
@@ -64,8 +57,8 @@ function setProblem(g: ThreeRRRGeometry, t1: number, t2: number, t3: number): vo
  */
 export function threeRRRForwardInto(g: ThreeRRRGeometry, theta1: number, theta2: number, theta3: number, out: Float64Array): number {
   setProblem(g, theta1, theta2, theta3);
-  if (!solve()) return 0;
-  copyInto(out);
+  if (!legsTriangleSolve()) return 0;
+  legsTriangleInto(out);
   return 6;
 }
 
@@ -77,11 +70,11 @@ export function threeRRRForwardInto(g: ThreeRRRGeometry, theta1: number, theta2:
  * vanishes identically (a continuum of assemblies); never NaN.
  */
 export function threeRRRForward(g: ThreeRRRGeometry, theta: readonly [number, number, number]): ForwardRoot[] {
-  assertGeometry(g);
-  assertTheta(theta);
+  assertThreeRRRGeometry(g);
+  assertAngles(theta);
   setProblem(g, theta[0], theta[1], theta[2]);
-  if (!solve()) return [];
-  return roots();
+  if (!legsTriangleSolve()) return [];
+  return legsTriangleRoots();
 }
 
 /**

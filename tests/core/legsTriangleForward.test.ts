@@ -33,23 +33,22 @@ function setUp(c: Case): void {
   const [p1, p2, p3] = c.p as [[number, number], [number, number], [number, number]];
   const len = (i: number): number => Math.hypot((v[i] as [number, number])[0] - (c.p[i] as [number, number])[0], (v[i] as [number, number])[1] - (c.p[i] as [number, number])[1]);
   Object.assign(legsTriangle, {
-    ox: p1[0],
-    oy: p1[1],
+    dx: p1[0],
+    dy: p1[1],
     ux: p2[0] - p1[0],
     uy: p2[1] - p1[1],
     vx: p3[0] - p1[0],
     vy: p3[1] - p1[1],
-    l1: len(0),
-    l2: len(1),
-    l3: len(2),
+    b1: len(0),
+    b2: len(1),
+    b3: len(2),
     s: c.s,
     t: c.t,
     cb: Math.cos(c.beta),
     sb: Math.sin(c.beta),
-    q: c.q,
-    qc: Math.cos(c.qAngle),
-    qs: Math.sin(c.qAngle),
-    phiShift: 0,
+    r: c.q,
+    rc: Math.cos(c.qAngle),
+    rs: Math.sin(c.qAngle),
     tol: 1e-9 * Math.max(1, len(0), len(1), len(2), c.s, c.t),
   });
 }
@@ -103,7 +102,7 @@ describe('legsTriangleSolve', () => {
           // Back from the reported point to V1, then the three leg lengths.
           const x = r.pose.x - c.q * Math.cos(r.phi.re + c.qAngle), y = r.pose.y - c.q * Math.sin(r.phi.re + c.qAngle);
           const v = vertices({ ...c, x, y, phi: r.phi.re });
-          const lengths = [legsTriangle.l1, legsTriangle.l2, legsTriangle.l3];
+          const lengths = [legsTriangle.b1, legsTriangle.b2, legsTriangle.b3];
           v.forEach(([vx, vy], i) => {
             const [px, py] = c.p[i] as [number, number];
             expect(Math.abs(Math.hypot(vx - px, vy - py) - (lengths[i] as number))).toBeLessThan(1e-8);
@@ -132,23 +131,22 @@ describe('legsTriangleSolve', () => {
     const e = [g.Qx + g.a2 * Math.cos(th[1]), g.a2 * Math.sin(th[1])] as const;
     const f = [g.Rx + g.a3 * Math.cos(th[2]), g.Ry + g.a3 * Math.sin(th[2])] as const;
     Object.assign(legsTriangle, {
-      ox: d[0],
-      oy: d[1],
+      dx: d[0],
+      dy: d[1],
       ux: e[0] - d[0],
       uy: e[1] - d[1],
       vx: f[0] - d[0],
       vy: f[1] - d[1],
-      l1: g.b1,
-      l2: g.b2,
-      l3: g.b3,
+      b1: g.b1,
+      b2: g.b2,
+      b3: g.b3,
       s: g.h,
       t: g.h,
       cb: Math.cos(Math.PI / 3),
       sb: Math.sin(Math.PI / 3),
-      q: g.h / Math.sqrt(3),
-      qc: Math.cos(Math.PI / 6),
-      qs: Math.sin(Math.PI / 6),
-      phiShift: 0,
+      r: g.h / Math.sqrt(3),
+      rc: Math.cos(Math.PI / 6),
+      rs: Math.sin(Math.PI / 6),
       tol: 1e-9 * Math.max(1, g.h, g.a1, g.a2, g.a3, g.b1, g.b2, g.b3),
     });
     expect(legsTriangleSolve()).toBe(true);

@@ -4,14 +4,13 @@
 // first leg of length 0 gives only double real roots, which rounding splits by ~√ε. The longest leg therefore plays
 // the kernel's first leg, the triangle relabelled cyclically (so it stays counter-clockwise): with leg 2 first the
 // kernel's triangle is B2 B3 B1 and its φ′ = direction of B2→B3 = φ + π − β2; with leg 3 first it is B3 B1 B2 and
-// φ′ = direction of B3→B1 = φ + π + β1. The kernel reports B1 and shifts φ′ back to φ itself.
-import { FORWARD_FIELDS, FORWARD_STRIDE, LOOP_TOLERANCE, legsTriangle, legsTriangleInto, legsTriangleRoots, legsTriangleSolve, type ForwardRoot } from '../legsTriangleForward';
+// φ′ = direction of B3→B1 = φ + π + β1. The kernel reports B1, and φ′ is shifted back to φ itself (legsTriangleShift).
+import { FORWARD_FIELDS, FORWARD_STRIDE, LOOP_TOLERANCE, legsTriangle, legsTriangleInto, legsTriangleRoots, legsTriangleShift, legsTriangleSolve, type ForwardRoot } from '../legsTriangleForward';
 import { assertLengths, assertThreeRPRGeometry, threeRPRShape, type ThreeRPRGeometry, type ThreeRPRShape } from './threeRPR';
 
 export { FORWARD_FIELDS, FORWARD_STRIDE };
 
 const problem = legsTriangle;
-const solve = legsTriangleSolve;
 const shapeOf = threeRPRShape;
 
 /** One-entry cache of the platform's shape: a drag or a grid solves many times with one geometry. */
@@ -30,69 +29,77 @@ function shapeFor(g: ThreeRPRGeometry): ThreeRPRShape {
   return cachedShape;
 }
 
-/** Writes the kernel's problem for the leg lengths (r1, r2, r3), the longest leg first. */
-function setProblem(g: ThreeRPRGeometry, r1: number, r2: number, r3: number): void {
+/** Writes the kernel's problem for the leg lengths (r1, r2, r3), the longest leg first; the φ shift back to the 3-RPR's φ. */
+function setProblem(g: ThreeRPRGeometry, r1: number, r2: number, r3: number): number {
   const shape = shapeFor(g);
   const { A2x, A3x, A3y, d1, d2, d3 } = g;
   problem.tol = LOOP_TOLERANCE * Math.max(1, d1, d2, d3, r1, r2, r3);
   if (r1 >= r2 && r1 >= r3) {
     // Leg 1 first: the triangle B1 B2 B3 itself.
-    problem.ox = 0;
-    problem.oy = 0;
+    problem.dx = 0;
+    problem.dy = 0;
     problem.ux = A2x;
     problem.uy = 0;
     problem.vx = A3x;
     problem.vy = A3y;
-    problem.l1 = r1;
-    problem.l2 = r2;
-    problem.l3 = r3;
+    problem.b1 = r1;
+    problem.b2 = r2;
+    problem.b3 = r3;
     problem.s = d1;
     problem.t = d3;
     problem.cb = shape.at1.x;
     problem.sb = shape.at1.y;
-    problem.q = 0;
-    problem.qc = 1;
-    problem.qs = 0;
-    problem.phiShift = 0;
+    problem.r = 0;
+    problem.rc = 1;
+    problem.rs = 0;
+    return 0;
   } else if (r2 >= r3) {
     // Leg 2 first: B2 B3 B1, sides |B2B3| = d2 and |B2B1| = d1 about the angle β2; B1 = B2 + d1·e(φ′ + β2).
-    problem.ox = A2x;
-    problem.oy = 0;
+    problem.dx = A2x;
+    problem.dy = 0;
     problem.ux = A3x - A2x;
     problem.uy = A3y;
     problem.vx = -A2x;
     problem.vy = 0;
-    problem.l1 = r2;
-    problem.l2 = r3;
-    problem.l3 = r1;
+    problem.b1 = r2;
+    problem.b2 = r3;
+    problem.b3 = r1;
     problem.s = d2;
     problem.t = d1;
     problem.cb = shape.at2.x;
     problem.sb = shape.at2.y;
-    problem.q = d1;
-    problem.qc = shape.at2.x;
-    problem.qs = shape.at2.y;
-    problem.phiShift = shift2;
+    problem.r = d1;
+    problem.rc = shape.at2.x;
+    problem.rs = shape.at2.y;
+    return shift2;
   } else {
     // Leg 3 first: B3 B1 B2, sides |B3B1| = d3 and |B3B2| = d2 about the angle β3; B1 = B3 + d3·e(φ′).
-    problem.ox = A3x;
-    problem.oy = A3y;
+    problem.dx = A3x;
+    problem.dy = A3y;
     problem.ux = -A3x;
     problem.uy = -A3y;
     problem.vx = A2x - A3x;
     problem.vy = -A3y;
-    problem.l1 = r3;
-    problem.l2 = r1;
-    problem.l3 = r2;
+    problem.b1 = r3;
+    problem.b2 = r1;
+    problem.b3 = r2;
     problem.s = d3;
     problem.t = d2;
     problem.cb = shape.at3.x;
     problem.sb = shape.at3.y;
-    problem.q = d3;
-    problem.qc = 1;
-    problem.qs = 0;
-    problem.phiShift = shift3;
+    problem.r = d3;
+    problem.rc = 1;
+    problem.rs = 0;
+    return shift3;
   }
+}
+
+/** Solves with the longest leg first and shifts φ back; false when degenerate. */
+function solve(g: ThreeRPRGeometry, r1: number, r2: number, r3: number): boolean {
+  const shift = setProblem(g, r1, r2, r3);
+  if (!legsTriangleSolve()) return false;
+  if (shift !== 0) legsTriangleShift(shift);
+  return true;
 }
 
 /**
@@ -101,8 +108,7 @@ function setProblem(g: ThreeRPRGeometry, r1: number, r2: number, r3: number): vo
  * (the sextic vanishes identically: a continuum of assemblies). Inputs are not validated here; threeRPRForward does.
  */
 export function threeRPRForwardInto(g: ThreeRPRGeometry, rho1: number, rho2: number, rho3: number, out: Float64Array): number {
-  setProblem(g, rho1, rho2, rho3);
-  if (!solve()) return 0;
+  if (!solve(g, rho1, rho2, rho3)) return 0;
   legsTriangleInto(out);
   return 6;
 }
@@ -117,7 +123,6 @@ export function threeRPRForwardInto(g: ThreeRPRGeometry, rho1: number, rho2: num
 export function threeRPRForward(g: ThreeRPRGeometry, rho: readonly [number, number, number]): ForwardRoot[] {
   assertThreeRPRGeometry(g);
   assertLengths(rho);
-  setProblem(g, rho[0], rho[1], rho[2]);
-  if (!solve()) return [];
+  if (!solve(g, rho[0], rho[1], rho[2])) return [];
   return legsTriangleRoots();
 }
