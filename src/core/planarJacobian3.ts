@@ -7,6 +7,9 @@
 import { gainEllipses, ratioOrInfinity, type GainEllipses } from './gainEllipse';
 import { jacobiSingularValues3, symmetricLargestEigenvalue3 } from './singularValues';
 
+/** A 3×3 matrix as three rows. */
+export type Matrix3 = [[number, number, number], [number, number, number], [number, number, number]];
+
 /**
  * Layout written by adjugateOfRows: [0, 9) the columns ci of adj(A)·B (stride 3, unscaled), [9] det A, [10, 13) the
  * diagonal b1, b2, b3 of B, [13, 16) the moment entries ai.z of A's rows.

@@ -6,9 +6,10 @@
 // classification: det B = 0 is a type-1 singularity, a chain stretched or folded; det A = 0 is type 2, the lines
 // along the distal bars meet in one point or are parallel, and the platform gains a freedom).
 import { assertAngles, assertPose, assertThreeRRRGeometry, platformRadius, threeRRRInternal, type Pose, type ThreeRRRGeometry } from './threeRRR';
+import type { Matrix3 } from './planarJacobian3';
 import { cross, sub, type Vec2 } from './vec';
 
-export type Matrix3 = [[number, number, number], [number, number, number], [number, number, number]];
+export type { Matrix3 };
 
 export function det3(m: Matrix3): number {
   const [[a, b, c], [d, e, f], [g, h, i]] = m;

@@ -7,8 +7,7 @@
 // prismatic leg is ρi = 0 (Bi on Ai), where ui and so row i are undefined; the stroke ends rmin, rmax are range
 // limits of the actuators, not singularities.
 import type { Pose } from '../legsTriangleForward';
-import { ADJUGATE_LENGTH, adjugateOfRows, ellipsesOfAdjugate, jointEffortsOfAdjugate, kappaOfAdjugate, type PlatformEllipses } from '../planarJacobian3';
-import type { Matrix3 } from '../threeRRRJacobian';
+import { ADJUGATE_LENGTH, adjugateOfRows, ellipsesOfAdjugate, jointEffortsOfAdjugate, kappaOfAdjugate, type Matrix3, type PlatformEllipses } from '../planarJacobian3';
 import { assertFinite, assertPositiveLength } from '../validate';
 import { assertLengths, assertThreeRPRGeometry, assertThreeRPRPose, threeRPRShape, type ThreeRPRGeometry } from './threeRPR';
 
