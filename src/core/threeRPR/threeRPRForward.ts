@@ -105,7 +105,8 @@ function solve(g: ThreeRPRGeometry, r1: number, r2: number, r3: number): boolean
 /**
  * Raw forward kinematics, allocation-free: the six roots (sorted: real by φ, then complex by Re φ, Im φ) into `out`
  * (length ≥ 36, stride FORWARD_STRIDE, fields FORWARD_FIELDS; x, y are B1) and 6, or 0 when the problem is degenerate
- * (the sextic vanishes identically: a continuum of assemblies). Inputs are not validated here; threeRPRForward does.
+ * (the sextic vanishes identically: a continuum of assemblies; the slice's grid counts 0 there). Inputs are not
+ * validated here; threeRPRForward does.
  */
 export function threeRPRForwardInto(g: ThreeRPRGeometry, rho1: number, rho2: number, rho3: number, out: Float64Array): number {
   if (!solve(g, rho1, rho2, rho3)) return 0;
@@ -117,12 +118,42 @@ export function threeRPRForwardInto(g: ThreeRPRGeometry, rho1: number, rho2: num
  * All six roots of the forward sextic of the 3-RPR, with multiplicity, φ = π included: real assemblies first (sorted
  * by φ), then the complex roots (by Re φ, Im φ). `pose` is B1 and φ; a root is `real` when its pose closes the three
  * legs to 1e-9·max(1, longest side or leg); a complex root's pose holds the real parts of the complex assembly. The
- * stroke is ignored. Six roots always ([] only for a degenerate problem whose sextic vanishes identically); never NaN.
+ * stroke is ignored. Six roots always: where the sextic vanishes identically (a continuum of assemblies), six of the
+ * continuum's; never NaN.
  * RangeError for a bad geometry (assertThreeRPRGeometry) or a non-finite or negative ρ.
  */
 export function threeRPRForward(g: ThreeRPRGeometry, rho: readonly [number, number, number]): ForwardRoot[] {
   assertThreeRPRGeometry(g);
   assertLengths(rho);
-  if (!solve(g, rho[0], rho[1], rho[2])) return [];
+  if (!solve(g, rho[0], rho[1], rho[2])) return continuum(g, rho);
   return legsTriangleRoots();
+}
+
+/**
+ * Six assemblies of a continuum (the sextic vanishes identically: e.g. A1 = A2 = A3 with every leg the platform's
+ * circumradius, where it turns freely about that point): at φ spread over the turn, B1 from the two loop differences
+ * (2·pi·B1 = ρi² − ρ1² − |pi|², pi = (Bi − B1) − Ai) wherever they are independent, each `real` when it closes the legs.
+ */
+function continuum(g: ThreeRPRGeometry, rho: readonly [number, number, number]): ForwardRoot[] {
+  const { at1 } = threeRPRShape(g);
+  const tol = LOOP_TOLERANCE * Math.max(1, g.d1, g.d2, g.d3, rho[0], rho[1], rho[2]);
+  const roots: ForwardRoot[] = [];
+  for (let k = 0; k < 24 && roots.length < 6; k++) {
+    const phi = -Math.PI + ((k * 7) % 24 + 0.5) * (Math.PI / 12);
+    const c = Math.cos(phi), s = Math.sin(phi);
+    const p2x = g.d1 * c - g.A2x, p2y = g.d1 * s;
+    const p3x = g.d3 * (c * at1.x - s * at1.y) - g.A3x, p3y = g.d3 * (s * at1.x + c * at1.y) - g.A3y;
+    const r2 = 0.5 * (rho[1] * rho[1] - rho[0] * rho[0] - (p2x * p2x + p2y * p2y));
+    const r3 = 0.5 * (rho[2] * rho[2] - rho[0] * rho[0] - (p3x * p3x + p3y * p3y));
+    const det = p2x * p3y - p2y * p3x;
+    if (!(Math.abs(det) > 1e-9 * (Math.hypot(p2x, p2y) * Math.hypot(p3x, p3y)))) continue;
+    const x = (r2 * p3y - p2y * r3) / det, y = (p2x * r3 - r2 * p3x) / det;
+    const miss = Math.max(
+      Math.abs(Math.hypot(x, y) - rho[0]),
+      Math.abs(Math.hypot(x + p2x, y + p2y) - rho[1]),
+      Math.abs(Math.hypot(x + p3x, y + p3y) - rho[2]),
+    );
+    roots.push({ phi: { re: phi, im: 0 }, real: miss <= tol, pose: { x, y, phi } });
+  }
+  return roots.sort((a, b) => Number(b.real) - Number(a.real) || a.phi.re - b.phi.re);
 }

@@ -237,6 +237,21 @@ describe('input rules (issue 22 §1)', () => {
     expect(roots.every((r) => !r.real && Number.isFinite(r.pose.x) && Number.isFinite(r.pose.y))).toBe(true);
   });
 
+  test('six roots also for a continuum of assemblies: A1 = A2 = A3 with every leg the circumradius (the platform turns about that point)', () => {
+    const shape = { d1: 0.6, d2: 0.5, d3: 0.55, rmin: 0, rmax: 3 };
+    const h = { ...shape, A2x: 0, A3x: 0, A3y: 0 };
+    const L = threeRPRCircumradius(h);
+    const roots = threeRPRForward(h, [L, L, L]);
+    expect(roots).toHaveLength(6);
+    for (const r of roots) {
+      expect(r.real).toBe(true);
+      expect(threeRPRLoopResidual(h, [L, L, L], r.pose)).toBeLessThan(1e-9);
+    }
+    expect(new Set(roots.map((r) => r.phi.re)).size).toBe(6);
+    // The raw solver reports the degenerate problem as such (the slice's grid counts 0 there).
+    expect(threeRPRForwardInto(h, L, L, L, new Float64Array(6 * FORWARD_STRIDE))).toBe(0);
+  });
+
   test('forward and inverse ignore the stroke: legs outside [rmin, rmax] solve as inside', () => {
     const p = { x: 3, y: 2.5, phi: -0.7 };
     const rho = threeRPRInverse(g, p);
