@@ -439,7 +439,10 @@ function sortRoots(): void {
 function anyNaN(): boolean {
   let sum = 0;
   // No field is −∞ (Im φ is clamped to ±MAX_VALUE, the residual is ≥ 0 or +∞), so the sum is NaN only through a NaN.
-  for (let k = 0; k < 6 * FORWARD_STRIDE; k++) sum += raw[k] as number;
+  // Six sums of a row, not one loop over the 36 fields: that loop made the whole solve ~10 % slower in V8.
+  for (let k = 0; k < 6 * FORWARD_STRIDE; k += FORWARD_STRIDE) {
+    sum += (raw[k] as number) + (raw[k + 1] as number) + (raw[k + 2] as number) + (raw[k + 3] as number) + (raw[k + 4] as number) + (raw[k + 5] as number);
+  }
   return sum !== sum;
 }
 

@@ -10,7 +10,11 @@ import type { ThreeRRRGeometry } from './threeRRR';
 export { CLOSURE_JET_LENGTH } from './legsTriangleClosure';
 
 const SIN_60 = Math.sqrt(3) / 2;
+// Module-local handles (one namespace lookup at load instead of one per call where imports are property reads).
 const problem = closureProblem;
+const jetOf = legsTriangleClosureJet;
+const scaleOf = legsTriangleClosureScale;
+const degeneracyOf = legsTriangleClosureDegeneracy;
 
 /** Writes the closure family at (θ1, θ2, θ3): u, v and their θ-derivatives, the bars' squared lengths (fixed). */
 function setFamily(g: ThreeRRRGeometry, theta1: number, theta2: number, theta3: number): void {
@@ -51,7 +55,7 @@ function setFamily(g: ThreeRRRGeometry, theta1: number, theta2: number, theta3: 
  */
 export function threeRRRClosureJet(g: ThreeRRRGeometry, theta1: number, theta2: number, theta3: number, phi: number, out: Float64Array): void {
   setFamily(g, theta1, theta2, theta3);
-  legsTriangleClosureJet(phi, out);
+  jetOf(phi, out);
 }
 
 /**
@@ -61,7 +65,7 @@ export function threeRRRClosureJet(g: ThreeRRRGeometry, theta1: number, theta2: 
  */
 export function threeRRRClosureScale(g: ThreeRRRGeometry, theta1: number, theta2: number, theta3: number): number {
   setFamily(g, theta1, theta2, theta3);
-  return legsTriangleClosureScale();
+  return scaleOf();
 }
 
 /**
@@ -73,5 +77,5 @@ export function threeRRRClosureScale(g: ThreeRRRGeometry, theta1: number, theta2
  */
 export function threeRRRClosureDegeneracy(g: ThreeRRRGeometry, theta1: number, theta2: number, theta3: number, phi: number): number {
   setFamily(g, theta1, theta2, theta3);
-  return legsTriangleClosureDegeneracy(phi, Math.max(g.h, g.a1, g.b1, g.a2, g.b2, g.a3, g.b3));
+  return degeneracyOf(phi, Math.max(g.h, g.a1, g.b1, g.a2, g.b2, g.a3, g.b3));
 }

@@ -4,6 +4,13 @@ import { threeRRRClosureDegeneracy, threeRRRClosureJet, threeRRRClosureScale } f
 import { threeRRRForwardInto } from './threeRRRForward';
 import type { ThreeRRRGeometry } from './threeRRR';
 
+// Module-local handles on the imports called per grid node and per Newton step: one namespace lookup at load instead
+// of one per call where imports are compiled to namespace property reads (test runners, dev servers).
+const forward = threeRRRForwardInto;
+const closureJet = threeRRRClosureJet;
+const closureScale = threeRRRClosureScale;
+const closureDegeneracy = threeRRRClosureDegeneracy;
+
 /** The slice (g, θ3) (geometry read at each call: pass a copy when it may change). Inputs are not validated. */
 export function threeRRRSliceProblem(g: ThreeRRRGeometry, theta3: number): SliceProblem {
   let key: string | null = null;
@@ -15,10 +22,10 @@ export function threeRRRSliceProblem(g: ThreeRRRGeometry, theta3: number): Slice
     },
     periodic: true,
     jet: (u, v, phi, out) => {
-      threeRRRClosureJet(g, u, v, theta3, phi, out);
+      closureJet(g, u, v, theta3, phi, out);
     },
-    scale: (u, v) => threeRRRClosureScale(g, u, v, theta3),
-    degeneracy: (u, v, phi) => threeRRRClosureDegeneracy(g, u, v, theta3, phi),
-    forwardInto: (u, v, out) => threeRRRForwardInto(g, u, v, theta3, out),
+    scale: (u, v) => closureScale(g, u, v, theta3),
+    degeneracy: (u, v, phi) => closureDegeneracy(g, u, v, theta3, phi),
+    forwardInto: (u, v, out) => forward(g, u, v, theta3, out),
   };
 }
