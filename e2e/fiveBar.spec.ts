@@ -2,7 +2,7 @@
 import { expect, test, type Page } from '@playwright/test';
 import { fiveBarForward, fiveBarInverse, type FiveBarGeometry } from '../src/core';
 import { drag, insideAny, pinch, settle, tap, usesTouch } from './support/gestures';
-import { angleGap, deg, FUZZ_ACTIONS, fuzzSeed, handleCentre, rad, readoutTexts, readValue, readValues, watchConsole } from './support/lab';
+import { angleGap, deg, expectStillTheLab, FUZZ_ACTIONS, fuzzSeed, handleCentre, labDocument, rad, readoutTexts, readValue, readValues, watchConsole } from './support/lab';
 
 const GEOMETRY_KEYS = ['b', 'L1', 'L2', 'L3', 'L4'] as const;
 
@@ -276,6 +276,11 @@ test('pinch (touch) or wheel (mouse) zooms p1 about the gesture, and reset view 
 
 test(`${FUZZ_ACTIONS} random drags and taps in both modes leave no console error and no NaN`, async ({ page }, testInfo) => {
   test.setTimeout(240_000);
+  // Another document before this one in the history: a gesture that went Back would leave the lab (issue 20 §3).
+  await page.goto('./?robot=3rrr');
+  await page.goto('./?robot=five-bar');
+  await expect(page.locator('.lab:not([hidden]) [data-param="theta1"]')).toHaveAttribute('data-value', /\d/);
+  const before = await labDocument(page);
   // Each project (device) plays its own sequence, so one CI run covers three.
   let seed = fuzzSeed(testInfo.project.name);
   const random = (): number => {
@@ -313,4 +318,5 @@ test(`${FUZZ_ACTIONS} random drags and taps in both modes leave no console error
     }
   }
   for (const text of await readoutTexts(page)) expect(text).not.toMatch(/NaN|Infinity|undefined/);
+  await expectStillTheLab(page, before, 'after the random gestures');
 });

@@ -2,7 +2,7 @@
 import { expect, test, type Page } from '@playwright/test';
 import { threeRRRForward, threeRRRInverse, threeRRRInverseBranch, THREE_RRR_WORKING_MODES, type ThreeRRRGeometry } from '../src/core';
 import { drag, insideAny, settle, tap } from './support/gestures';
-import { angleGap, deg, FUZZ_ACTIONS, fuzzSeed, handleCentre, rad, readoutTexts, readValue, readValues, watchConsole } from './support/lab';
+import { angleGap, deg, expectStillTheLab, FUZZ_ACTIONS, fuzzSeed, handleCentre, labDocument, rad, readoutTexts, readValue, readValues, watchConsole } from './support/lab';
 
 const GEOMETRY_KEYS = ['Qx', 'Rx', 'Ry', 'h', 'a1', 'b1', 'a2', 'b2', 'a3', 'b3'] as const;
 const POSE_KEYS = ['x', 'y', 'phi'] as const;
@@ -323,6 +323,11 @@ test('handles have their names, touch targets of at least 44 CSS px, and p1 and 
 test(`${FUZZ_ACTIONS} random drags and taps in both modes leave no console error and no NaN`, async ({ page }, testInfo) => {
   // About a minute on an idle machine; the margin is for a loaded CI runner.
   test.setTimeout(180_000);
+  // Another document before this one in the history: a gesture that went Back would leave the lab (issue 20 §3).
+  await page.goto('./?robot=five-bar');
+  await page.goto('./?robot=3rrr');
+  await expect(page.locator('.lab:not([hidden]) [data-param="theta1"]')).toHaveAttribute('data-value', /\d/);
+  const before = await labDocument(page);
   // Each project (device) plays its own sequence, so one CI run covers three.
   let seed = fuzzSeed(testInfo.project.name);
   const random = (): number => {
@@ -359,4 +364,5 @@ test(`${FUZZ_ACTIONS} random drags and taps in both modes leave no console error
     }
   }
   for (const text of await readoutTexts(page)) expect(text).not.toMatch(/NaN|Infinity|undefined/);
+  await expectStillTheLab(page, before, 'after the random gestures');
 });

@@ -28,6 +28,24 @@ export async function handleCentre(page: Page, name: string): Promise<Point> {
   return { x: box.x + box.width / 2, y: box.y + box.height / 2 };
 }
 
+/** Which page and document are on screen: the URL and the document's time origin (a new load, even of the same URL, has another). */
+export type LabDocument = { url: URL; timeOrigin: number };
+
+export async function labDocument(page: Page): Promise<LabDocument> {
+  return { url: new URL(page.url()), timeOrigin: await page.evaluate(() => performance.timeOrigin) };
+}
+
+/** The page is still the lab it was (issue 20 §3): same origin, path and robot, the same document, the lab on screen with its readout. */
+export async function expectStillTheLab(page: Page, before: LabDocument, what: string): Promise<void> {
+  const now = new URL(page.url());
+  expect(now.origin, what).toBe(before.url.origin);
+  expect(now.pathname, what).toBe(before.url.pathname);
+  expect(now.searchParams.get('robot'), what).toBe(before.url.searchParams.get('robot'));
+  expect(await page.evaluate(() => performance.timeOrigin), `${what}: the same document`).toBe(before.timeOrigin);
+  await expect(page.locator('.lab:not([hidden]) .panel-robot'), what).toBeVisible();
+  await expect(page.locator('.lab:not([hidden]) [data-param="theta1"]'), what).toHaveAttribute('data-value', /\d/);
+}
+
 /** Collects console errors and uncaught exceptions for the whole test. */
 export function watchConsole(page: Page): string[] {
   const errors: string[] = [];
