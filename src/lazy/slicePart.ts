@@ -18,7 +18,7 @@ import { sliceWords, type SliceWords } from '../i18n/sliceWords';
 import type { ThreeRRRModel } from '../model/ThreeRRRModel';
 import type { CanvasPanel, DrawLayer } from '../view/CanvasPanel';
 import type { RootOverlay } from '../view/threeRRR/complexPlanePanel';
-import { axisFont, inputHandles } from '../view/draw';
+import { angleTicks, axisFont, axisFontPx, inputHandles, labelWidth } from '../view/draw';
 import type { Handle } from '../view/Handle';
 import type { LegendItem } from '../view/Legend';
 import { NO_DASH, palette } from '../view/palette';
@@ -453,9 +453,11 @@ export type SlicePanelDeps = {
 export type SliceParts = { element: HTMLElement; update: () => void; withComplex: () => boolean };
 
 /** Screens where p2 shows the complex plane above the slice (SLICE_CSS sizes the two there), so its discs show the cusp loop's swap as it runs. */
-const BOTH_VIEWS = '(min-width: 900px) and (min-height: 700px)';
+const BOTH_VIEWS = '(min-width: 1100px) and (min-height: 700px)';
 
 const DEG = PI / 180;
+/** The slice's square (θ1, θ2) ∈ [−π, π]². */
+const SQUARE = { xMin: -PI, xMax: PI, yMin: -PI, yMax: PI };
 const clampAngle = (a: number): number => Math.max(-PI, Math.min(PI, a));
 const formatDegrees = (r: number): string => (r / DEG).toFixed(1).replace('-', '−');
 
@@ -491,11 +493,21 @@ function legendSample(kind: 'regions' | 'curve' | 'cusp'): SVGElement {
 /** Styles only the slice panel needs, added with it (kept out of the first load's stylesheet). */
 const SLICE_CSS =
   '.slice-raster{position:absolute;image-rendering:pixelated;pointer-events:none}' +
-  '.p2-switch.cusp-go{left:auto;right:6px}.p2-switch:disabled{opacity:.6;cursor:progress}.panel-slice[hidden]{display:none}' +
-  // A phone's φ strip (2.5:1) would leave the square 150 px tall: the slice takes a little more of p1's height.
-  '@media (max-width:599px) and (min-height:641px){.panel-slice{aspect-ratio:1.6}}' +
-  // A desktop shows the complex plane above the slice (slicePanel.ts): a shorter strip, so the readout stays in view.
-  '@media (min-width:900px) and (min-height:700px){.panel-complex.p2-with-slice{flex:0 0 auto;min-height:0;height:max(150px,24svh)}}';
+  '.p2-switch:disabled{opacity:.6;cursor:progress}.panel-slice[hidden]{display:none}' +
+  // The buttons (issue 20 §2): Legend and the switch back to the φ plane top left, reset view top right, the cusp loop
+  // bottom right, or top right beside reset view where the row has room for all four (the square then loses no height).
+  '.panel-slice .legend{display:flex;flex-wrap:wrap;gap:0 6px;align-items:flex-start}.panel-slice .legend-list{order:1;flex-basis:100%}' +
+  '.legend .p2-switch{position:static}.p2-switch.cusp-go{top:auto;left:auto;right:6px;bottom:6px}' +
+  '.panel-slice{container-type:inline-size}@container (min-width:400px){.p2-switch.cusp-go{top:8px;bottom:auto;right:calc(var(--touch) + 14px)}}' +
+  // A phone: the square takes the full width (over 300 px on a 390 px phone), the buttons their rows above and below.
+  '@media (max-width:599px) and (min-height:641px){.panel-slice{aspect-ratio:.83}}' +
+  // Where both views show (BOTH_VIEWS), p2's two views get a column of their own, the complex plane above the slice,
+  // and the mode and values another beside it: the square is over 300 px from 1280×800 and 1366×768 up and the
+  // solution line stays in view.
+  '@media (min-width:1100px) and (min-height:700px){' +
+  '.lab-side:has(>.p2-with-slice){width:auto;display:grid;grid-template:auto minmax(0,1fr)/clamp(400px,30vw,560px) 250px;gap:6px 8px;align-items:stretch}' +
+  '.lab-side:has(>.p2-with-slice)>.lab-controls{display:flex;grid-area:1/2/3/3}.lab-side:has(>.p2-with-slice)>.panel-complex{grid-column:1}' +
+  '.panel-complex.p2-with-slice{flex:none;min-height:0;aspect-ratio:1.7;max-height:38svh}.panel-slice{min-height:0}}';
 
 /** The notice after the loop: what changed, and that the curves crossed belong to other solutions. */
 export function cuspRunMessage(words: SliceWords, run: CuspRun): string {
@@ -599,26 +611,19 @@ export function createSlicePanel(deps: SlicePanelDeps): SliceParts {
     label: words.slicePanel,
     zoomable: true,
     resetLabel: deps.text.resetView,
-    // Room below the square for the tick labels and the two buttons.
-    home: () => ({ xMin: -PI * 1.16, xMax: PI * 1.04, yMin: -PI * 1.3, yMax: PI * 1.12 }),
+    home: () => SQUARE,
+    // The tick labels' room around the square (its buttons never cover them, issue 20 §2).
+    room: () => {
+      const px = axisFontPx();
+      return { left: labelWidth('−180°', px) + 8, right: labelWidth('180°', px) / 2, top: 4, bottom: px + 6 };
+    },
     onViewChange: () => {
       holder.handle?.refresh();
     },
-    drawStatic: (ctx, t, w, h) => {
+    drawStatic: (ctx, t, w, h, buttons) => {
       ctx.fillStyle = palette.background;
       ctx.fillRect(0, 0, w, h);
-      const a = t.toView({ x: -PI, y: PI });
-      const b = t.toView({ x: PI, y: -PI });
-      ctx.fillStyle = palette.text;
-      ctx.font = axisFont();
-      ctx.textAlign = 'center';
-      ctx.textBaseline = 'top';
-      for (const v of [-180, -90, 0, 90, 180]) ctx.fillText(`${v}°`, t.toView({ x: v * DEG, y: 0 }).x, b.y + 3);
-      ctx.fillText('θ1', t.toView({ x: 135 * DEG, y: 0 }).x, b.y + 3);
-      ctx.textAlign = 'right';
-      ctx.textBaseline = 'middle';
-      for (const v of [-180, 0, 180]) ctx.fillText(`${v}°`, a.x - 3, t.toView({ x: 0, y: v * DEG }).y);
-      ctx.fillText('θ2', a.x - 3, t.toView({ x: 0, y: 90 * DEG }).y);
+      angleTicks(ctx, t, w, h, buttons, SQUARE, { x: 'θ1', y: 'θ2' });
     },
     drawCurves: (ctx, t) => holder.view?.drawCurves(ctx, t),
     drawDynamic: (ctx, t, w, h) => {
@@ -692,13 +697,15 @@ export function createSlicePanel(deps: SlicePanelDeps): SliceParts {
       if (!withComplex()) deps.onShowComplex();
     });
   });
-  panel.element.append(button(deps.text.showComplexPlane, 'p2-switch', deps.onShowComplex), go);
-  deps.addLegend(panel, [
+  panel.element.append(go);
+  const legend = deps.addLegend(panel, [
     { kind: 'input', label: words.legendRegions, sample: () => legendSample('regions') },
     { kind: 'input', label: words.legendSliceCurve, sample: () => legendSample('curve') },
     { kind: 'input', label: words.legendCusp, sample: () => legendSample('cusp') },
     { kind: 'input', label: words.legendPoint },
   ]);
+  // The switch back to the φ plane sits beside the Legend button: one row of buttons above the square (issue 20 §2).
+  legend.append(button(deps.text.showComplexPlane, 'p2-switch', deps.onShowComplex));
   view.update();
   return {
     element: panel.element,

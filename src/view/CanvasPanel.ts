@@ -3,11 +3,15 @@ import type { Vec2 } from '../core';
 import { pickHandle, type Handle } from './Handle';
 import { a11yWords } from './a11yWords';
 import { requestFrame } from './frameScheduler';
+import { clearOfButtons, freeAreas, underButton, type Box, type Room } from './panelFit';
 import { VectorSketch, type Sketch } from './vectorSketch';
 import { ViewTransform, type Bounds } from './ViewTransform';
 
-/** Draws one layer, in CSS px of the panel (into retained SVG on the page, into a canvas or an SVG file for an export). */
-export type DrawLayer = (ctx: Sketch, t: ViewTransform, width: number, height: number) => void;
+/**
+ * Draws one layer, in CSS px of the panel (into retained SVG on the page, into a canvas or an SVG file for an export);
+ * `buttons` are what the panel's own buttons cover (none in an export), which tick labels keep clear of.
+ */
+export type DrawLayer = (ctx: Sketch, t: ViewTransform, width: number, height: number, buttons?: readonly Box[]) => void;
 
 /** Arrow keys move the view (the camera), so the drawing moves the other way. */
 const PAN_KEYS: Record<string, [number, number]> = {
@@ -25,6 +29,11 @@ export type PanelOptions = {
   /** The model rectangle shown by default and after "reset view". */
   home: () => Bounds;
   /**
+   * A plot (p2's views): the room its tick labels need around the home bounds, which its buttons never cover. Without
+   * it (p1) the home view is the biggest fit in which no handle is under a button.
+   */
+  room?: () => Room;
+  /**
    * What only the view changes (grid, axes, tick labels): retained SVG, redrawn on pan, zoom and resize. Not a canvas:
    * with software compositing (CI, GPU-less phones) every canvas on the page is produced and uploaded again at each
    * commit, changed or not, so a grid canvas cost every drag frame about a fifth of its time (issue 9).
@@ -40,6 +49,9 @@ export type PanelOptions = {
   onBackgroundDrag?: (model: Vec2, phase: 'start' | 'move' | 'end') => void;
   resetLabel?: string;
 };
+
+/** How far a handle's centre stays from a button (CSS px): its drawn disc (radius 8 to 10) stays clear too. */
+const BUTTON_CLEARANCE = 12;
 
 /** A drawn point that takes no input, as weighed by handleWeightIn: 64 of them weigh less than one handle that does. */
 const INACTIVE_WEIGHT = 1 / 64;
@@ -72,7 +84,11 @@ export class CanvasPanel {
   private pinchDistance = 0;
   private viewTouched = false;
   private cachedRect: DOMRect | null = null;
-  private readonly redrawStatic = (): void => { this.drawVector(this.grid, this.options.drawStatic); };
+  /** What the panel's own buttons cover (reset view, Legend, p2's switches), measured when the panel or one of them changes size. */
+  private buttonBoxes: Box[] = [];
+  private readonly sizes: ResizeObserver;
+  private readonly watched = new Set<Element>();
+  private readonly redrawStatic = (): void => { this.drawVector(this.grid, this.options.drawStatic, this.buttonBoxes); };
   private readonly redrawCurves = (): void => { this.drawVector(this.curves, this.options.drawCurves); };
   private readonly redrawDynamic = (): void => { this.drawVector(this.dynamic, this.options.drawDynamic); };
   private readonly viewListeners: (() => void)[] = [];
@@ -116,10 +132,17 @@ export class CanvasPanel {
     }
     this.listen();
     panels.add(this);
-    new ResizeObserver(() => {
+    // Its buttons too: one that appears, goes or changes its words moves what they leave free. Measured here, where
+    // layout is fresh, never in a frame or an input handler.
+    this.sizes = new ResizeObserver(() => {
       this.cachedRect = null;
-      this.resize();
-    }).observe(this.element);
+      const moved = this.measureButtons();
+      if (!this.resize() && moved) {
+        if (this.viewTouched) this.viewChanged();
+        else this.fitHome();
+      }
+    });
+    this.sizes.observe(this.element);
     // A page scroll moves the panel even during a held drag (a mouse wheel over another part of the page).
     window.addEventListener(
       'scroll',
@@ -200,12 +223,21 @@ export class CanvasPanel {
     return this.transform.toModel({ x: clientX - r.left, y: clientY - r.top });
   }
 
-  /** The model point moved inside the visible panel, `margin` px from its edges: a dragged handle never leaves the view. */
+  /**
+   * The model point moved inside the visible panel, `margin` px from its edges, and out from under the panel's buttons:
+   * a dragged handle never leaves the view nor hides under a button (issue 20 §3).
+   */
   keepInView(p: Vec2, margin: number): Vec2 {
     const v = this.transform.toView(p);
     const x = Math.min(Math.max(v.x, margin), Math.max(margin, this.width - margin));
     const y = Math.min(Math.max(v.y, margin), Math.max(margin, this.height - margin));
-    return x === v.x && y === v.y ? p : this.transform.toModel({ x, y });
+    const clear = clearOfButtons({ x, y }, this.buttonBoxes, BUTTON_CLEARANCE, this.width, this.height, margin);
+    return clear.x === v.x && clear.y === v.y ? p : this.transform.toModel(clear);
+  }
+
+  /** What the panel's own buttons cover, in panel px. */
+  get buttons(): readonly Box[] {
+    return this.buttonBoxes;
   }
 
   /** Drops the cached rectangle even during a held drag: the panel has moved (see forgetPanelRects). */
@@ -238,10 +270,52 @@ export class CanvasPanel {
     return this.cachedRect;
   }
 
+  /**
+   * Fits the home view where the buttons leave room: a plot (with `room`) in the free part where it is biggest, its
+   * labels included; p1 in the whole panel when no handle lands under a button there, else in the biggest free part
+   * that has none under one.
+   */
   private fitHome(): void {
-    if (this.width === 0 || this.height === 0) return;
-    this.transform.fit(this.options.home(), this.width, this.height);
+    const { width, height } = this;
+    if (width === 0 || height === 0) return;
+    const home = this.options.home();
+    const room = this.options.room?.();
+    const whole = { x0: 0, y0: 0, x1: width, y1: height };
+    const free = this.buttonBoxes.length === 0 ? [whole] : freeAreas(width, height, this.buttonBoxes);
+    const trial = new ViewTransform();
+    let best: { scale: number; area: Box } | null = null;
+    // A plot's labels are room enough around it: a narrower margin.
+    const margin = room ? 8 : 16;
+    for (const area of room ? free : [whole, ...free]) {
+      trial.fit(home, area, margin, room);
+      if (best && trial.scale <= best.scale) continue;
+      if (!room && this.handles.some((h) => underButton(trial.toView(h.spec.position()), this.buttonBoxes, BUTTON_CLEARANCE))) continue;
+      best = { scale: trial.scale, area };
+      // The whole panel: nothing bigger follows.
+      if (area === whole) break;
+    }
+    this.transform.fit(home, best?.area ?? whole, margin, room);
     this.viewChanged();
+  }
+
+  /** Measures the panel's buttons (and watches the new ones); true when what they cover changed. */
+  private measureButtons(): boolean {
+    const panel = this.element.getBoundingClientRect();
+    const boxes: Box[] = [];
+    for (const b of this.element.querySelectorAll<HTMLElement>(':scope > button, :scope > .legend > button')) {
+      if (!this.watched.has(b)) {
+        this.watched.add(b);
+        this.sizes.observe(b);
+      }
+      const r = b.getBoundingClientRect();
+      if (r.width > 0) boxes.push({ x0: r.left - panel.left, y0: r.top - panel.top, x1: r.right - panel.left, y1: r.bottom - panel.top });
+    }
+    const same = boxes.length === this.buttonBoxes.length && boxes.every((b, i) => {
+      const o = this.buttonBoxes[i];
+      return o && Math.abs(o.x0 - b.x0) + Math.abs(o.y0 - b.y0) + Math.abs(o.x1 - b.x1) + Math.abs(o.y1 - b.y1) < 0.5;
+    });
+    this.buttonBoxes = boxes;
+    return !same;
   }
 
   private viewChanged(): void {
@@ -251,11 +325,12 @@ export class CanvasPanel {
     requestFrame(this.notifyView);
   }
 
-  private resize(): void {
+  /** Takes the panel's new size; false when it did not change. */
+  private resize(): boolean {
     const r = this.element.getBoundingClientRect();
     const w = Math.round(r.width);
     const h = Math.round(r.height);
-    if (w === this.width && h === this.height) return;
+    if (w === this.width && h === this.height) return false;
     const first = this.width === 0;
     if (!first && this.viewTouched) {
       // Keep the view centred on the same model point when the panel changes size.
@@ -271,12 +346,13 @@ export class CanvasPanel {
     }
     if (first || !this.viewTouched) this.fitHome();
     else this.viewChanged();
+    return true;
   }
 
-  private drawVector(sketch: VectorSketch, layer: DrawLayer | undefined): void {
+  private drawVector(sketch: VectorSketch, layer: DrawLayer | undefined, buttons?: readonly Box[]): void {
     if (this.width === 0) return;
     sketch.begin();
-    layer?.(sketch, this.transform, this.width, this.height);
+    layer?.(sketch, this.transform, this.width, this.height, buttons);
     sketch.end();
   }
 

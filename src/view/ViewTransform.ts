@@ -1,5 +1,6 @@
 // Model ↔ view mapping for a panel: uniform scale, +y up in the model, CSS pixels on screen.
 import type { Vec2 } from '../core';
+import type { Box, Room } from './panelFit';
 
 export type Bounds = { xMin: number; xMax: number; yMin: number; yMax: number };
 
@@ -20,13 +21,15 @@ export class ViewTransform {
     return { x: (v.x - this.originX) / this.scale, y: (this.originY - v.y) / this.scale };
   }
 
-  /** Fits `bounds` centred into a width × height viewport, keeping a margin in CSS px. */
-  fit(bounds: Bounds, width: number, height: number, margin = 16): void {
+  /** Fits `bounds`, with `room` CSS px around them (tick labels), centred into `area` of the viewport, keeping a margin in CSS px. */
+  fit(bounds: Bounds, area: Box, margin = 16, room: Room = { left: 0, right: 0, top: 0, bottom: 0 }): void {
     const w = Math.max(1e-9, bounds.xMax - bounds.xMin);
     const h = Math.max(1e-9, bounds.yMax - bounds.yMin);
-    this.scale = Math.max(1e-6, Math.min((width - 2 * margin) / w, (height - 2 * margin) / h));
-    this.originX = width / 2 - ((bounds.xMin + bounds.xMax) / 2) * this.scale;
-    this.originY = height / 2 + ((bounds.yMin + bounds.yMax) / 2) * this.scale;
+    const across = area.x1 - area.x0 - 2 * margin - room.left - room.right;
+    const down = area.y1 - area.y0 - 2 * margin - room.top - room.bottom;
+    this.scale = Math.max(1e-6, Math.min(across / w, down / h));
+    this.originX = (area.x0 + area.x1 + room.left - room.right) / 2 - ((bounds.xMin + bounds.xMax) / 2) * this.scale;
+    this.originY = (area.y0 + area.y1 + room.top - room.bottom) / 2 + ((bounds.yMin + bounds.yMax) / 2) * this.scale;
   }
 
   /** Zooms by `factor` keeping the view point (vx, vy) fixed on screen. */

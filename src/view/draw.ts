@@ -1,8 +1,9 @@
 // Drawing primitives shared by every panel (on a canvas or a retained SVG layer, through Sketch): arcs, polylines, bars, joints, and the two kinds of handle glyphs.
 import type { Arc, Vec2 } from '../core';
 import { NO_DASH, palette } from './palette';
+import { overlaps, type Box } from './panelFit';
 import type { Sketch } from './vectorSketch';
-import type { ViewTransform } from './ViewTransform';
+import type { Bounds, ViewTransform } from './ViewTransform';
 
 type Ctx = Sketch;
 
@@ -170,9 +171,20 @@ export function openEnds(ctx: Ctx, t: ViewTransform, points: readonly Vec2[]): v
   ctx.stroke();
 }
 
-/** Axis and tick labels: 14 px on a desktop (issue 10 §10), 11 px where a phone has no room for more. */
+/** Axis and tick labels' size: 14 px on a desktop (issue 10 §10), 12 px on a phone (issue 20 §2: readable). */
+export const axisFontPx = (): number => (window.innerWidth >= 900 ? 14 : 12);
+
 export function axisFont(): string {
-  return `${window.innerWidth >= 900 ? 14 : 11}px system-ui, sans-serif`;
+  return `${String(axisFontPx())}px system-ui, sans-serif`;
+}
+
+/** A generous width of a label in the axis font (CSS px): digits, signs and degrees are about 0.6 em. */
+export const labelWidth = (text: string, px: number): number => 0.62 * px * text.length;
+
+/** True when a label's box, with a 2 px gap, is clear of every button. */
+export function clearOf(buttons: readonly Box[] | undefined, x0: number, y0: number, x1: number, y1: number): boolean {
+  const box = { x0: x0 - 2, y0: y0 - 2, x1: x1 + 2, y1: y1 + 2 };
+  return !buttons?.some((b) => overlaps(box, b));
 }
 
 /** Tick values of the grid, as short as their step allows (0.25 → "0.25", 2 → "2"). */
@@ -182,13 +194,15 @@ function tickText(v: number, step: number): string {
   return text.replace('-', '−');
 }
 
-/** Light grid with unit spacing chosen from the zoom, the x and y axes, and coordinate labels along the bottom and left edges. */
-export function grid(ctx: Ctx, t: ViewTransform, width: number, height: number): void {
+/** The grid's spacing (model units): the first round step at least 60 px on screen. */
+const gridStep = (t: ViewTransform): number => [0.1, 0.2, 0.25, 0.5, 1, 2, 5, 10, 20, 50].find((s) => s * t.scale >= 60) ?? 100;
+
+/** Light grid with unit spacing chosen from the zoom, the x and y axes, and coordinate labels along the bottom and left edges, clear of the buttons. */
+export function grid(ctx: Ctx, t: ViewTransform, width: number, height: number, buttons?: readonly Box[]): void {
   ctx.fillStyle = palette.background;
   ctx.fillRect(0, 0, width, height);
   const visible = t.visible(width, height);
-  const raw = 60 / t.scale;
-  const step = [0.1, 0.2, 0.25, 0.5, 1, 2, 5, 10, 20, 50].find((s) => s >= raw) ?? 100;
+  const step = gridStep(t);
   ctx.lineWidth = 1;
   ctx.strokeStyle = palette.grid;
   ctx.beginPath();
@@ -211,19 +225,103 @@ export function grid(ctx: Ctx, t: ViewTransform, width: number, height: number):
   ctx.moveTo(Math.round(o.x) + 0.5, 0);
   ctx.lineTo(Math.round(o.x) + 0.5, height);
   ctx.stroke();
-  // Labels: x along the bottom edge, y along the left one, clear of the legend (top left) and reset button (top right).
+  // Labels: x along the bottom edge (right of the y labels), y along the left one (above the x labels).
+  const px = axisFontPx();
   ctx.font = axisFont();
   ctx.fillStyle = palette.muted;
   ctx.textAlign = 'center';
   ctx.textBaseline = 'bottom';
   for (let x = Math.ceil(visible.xMin / step) * step; x <= visible.xMax; x += step) {
     const vx = t.toView({ x, y: 0 }).x;
-    if (vx > 40 && vx < width - 20) ctx.fillText(tickText(x, step), vx, height - 3);
+    const text = tickText(x, step);
+    const half = labelWidth(text, px) / 2;
+    if (vx > 40 && vx < width - 20 && clearOf(buttons, vx - half, height - 3 - px, vx + half, height - 3)) ctx.fillText(text, vx, height - 3);
   }
   ctx.textAlign = 'left';
   ctx.textBaseline = 'middle';
   for (let y = Math.ceil(visible.yMin / step) * step; y <= visible.yMax; y += step) {
     const vy = t.toView({ x: 0, y }).y;
-    if (vy > 64 && vy < height - 24) ctx.fillText(tickText(y, step), 4, vy);
+    const text = tickText(y, step);
+    if (vy > px && vy < height - 24 && clearOf(buttons, 4, vy - px / 2, 4 + labelWidth(text, px), vy + px / 2)) ctx.fillText(text, 4, vy);
   }
+}
+
+/** The room p1's grid labels take at its left and bottom edges (CSS px), which the notice keeps clear of (issue 20 §5). */
+export function gridLabelRoom(t: ViewTransform, width: number, height: number): { left: number; bottom: number } {
+  const visible = t.visible(width, height);
+  const step = gridStep(t);
+  const px = axisFontPx();
+  let widest = 0;
+  for (let y = Math.ceil(visible.yMin / step) * step; y <= visible.yMax; y += step) widest = Math.max(widest, labelWidth(tickText(y, step), px));
+  return { left: 4 + widest, bottom: 3 + px };
+}
+
+const DEGREE = Math.PI / 180;
+/** Round steps of an angle axis (degrees), finest first. */
+const DEGREE_STEPS = [0.1, 0.2, 0.5, 1, 2, 5, 10, 15, 30, 45, 90, 180];
+const degreeText = (v: number, step: number): string => `${(Math.abs(v) < step / 1e6 ? 0 : v).toFixed(step < 1 ? 1 : 0).replace('-', '−')}°`;
+
+/** Tick values (degrees) of an angle axis over [lo, hi] (radians) at the first round step at least `gapPx` apart. */
+function degreeTicks(lo: number, hi: number, pxPerRadian: number, gapPx: number): { values: number[]; step: number } {
+  const step = DEGREE_STEPS.find((s) => s * DEGREE * pxPerRadian >= gapPx) ?? 360;
+  const values: number[] = [];
+  for (let v = Math.ceil(lo / DEGREE / step - 1e-9) * step; v <= hi / DEGREE + 1e-9; v += step) values.push(v);
+  return { values, step };
+}
+
+/**
+ * Degree tick labels of a plot of two angles (radians) over `box`: below it and left of it, or along the panel's
+ * bottom and left edges where that side of the box is out of view (zoomed in); at a round step that leaves them apart
+ * (more of them as the view zooms in), each with a short mark, clear of the buttons and of the labels before it; the
+ * axis names between the two highest ticks (issue 20 §2).
+ */
+export function angleTicks(ctx: Ctx, t: ViewTransform, width: number, height: number, buttons: readonly Box[] | undefined, box: Bounds, names: { x: string; y: string }): void {
+  const px = axisFontPx();
+  const drawn: Box[] = [];
+  ctx.font = axisFont();
+  ctx.fillStyle = palette.text;
+  ctx.strokeStyle = palette.text;
+  ctx.lineWidth = 1;
+  ctx.setLineDash(NO_DASH);
+  ctx.beginPath();
+  const put = (text: string, x: number, y: number, right: boolean, baseline: CanvasTextBaseline): boolean => {
+    const w = labelWidth(text, px);
+    const x0 = right ? x - w : x - w / 2;
+    const y0 = baseline === 'top' ? y : baseline === 'middle' ? y - px / 2 : y - px;
+    const b = { x0, y0, x1: x0 + w, y1: y0 + px };
+    if (x0 < 0 || b.x1 > width || y0 < 0 || b.y1 > height || !clearOf(buttons, x0, y0, b.x1, b.y1) || drawn.some((d) => overlaps(d, b))) return false;
+    drawn.push(b);
+    ctx.textAlign = right ? 'right' : 'center';
+    ctx.textBaseline = baseline;
+    ctx.fillText(text, x, y);
+    return true;
+  };
+  const seen = t.visible(width, height);
+  const a = t.toView({ x: box.xMin, y: box.yMax });
+  const b = t.toView({ x: box.xMax, y: box.yMin });
+  const xs = degreeTicks(Math.max(box.xMin, seen.xMin), Math.min(box.xMax, seen.xMax), t.scale, labelWidth('−180°', px) + 2 * px);
+  const ys = degreeTicks(Math.max(box.yMin, seen.yMin), Math.min(box.yMax, seen.yMax), t.scale, 4 * px);
+  const widest = Math.max(0, ...ys.values.map((v) => labelWidth(degreeText(v, ys.step), px)));
+  // The top of the x labels' row and the right edge of the y labels' column, held inside the panel.
+  const row = Math.min(b.y + 3, height - 3 - px);
+  const column = Math.max(a.x - 4, widest + 3);
+  for (const v of xs.values) {
+    const x = t.toView({ x: v * DEGREE, y: 0 }).x;
+    if (put(degreeText(v, xs.step), x, row, false, 'top')) {
+      ctx.moveTo(x, row - 3);
+      ctx.lineTo(x, row);
+    }
+  }
+  for (const v of ys.values) {
+    const y = t.toView({ x: 0, y: v * DEGREE }).y;
+    // At the box's ends a label sits inside it, clear of the x labels' row.
+    if (put(degreeText(v, ys.step), column, y, true, y > b.y - px ? 'bottom' : y < a.y + px ? 'top' : 'middle')) {
+      ctx.moveTo(column + 1, y);
+      ctx.lineTo(column + 4, y);
+    }
+  }
+  ctx.stroke();
+  const between = (values: number[], step: number): number => ((values.at(-1) ?? 0) - (values.length > 1 ? step / 2 : -step / 2)) * DEGREE;
+  put(names.x, t.toView({ x: between(xs.values, xs.step), y: 0 }).x, row, false, 'top');
+  put(names.y, column, t.toView({ x: 0, y: between(ys.values, ys.step) }).y, true, 'middle');
 }

@@ -3,7 +3,7 @@ import { wrapAngle, type Vec2 } from '../../core';
 import type { ThreeRRRModel } from '../../model/ThreeRRRModel';
 import type { TrackedRoot } from '../../model/threeRRRPosture';
 import { CanvasPanel } from '../CanvasPanel';
-import { axisFont } from '../draw';
+import { angleTicks, axisFontPx, labelWidth } from '../draw';
 import { Handle } from '../Handle';
 import { palette } from '../palette';
 import type { Catalogue } from '../../i18n/en';
@@ -14,7 +14,8 @@ import type { ViewTransform } from '../ViewTransform';
 const PI = Math.PI;
 /** Im φ shown over ±IM; roots beyond are pinned to the border with an arrow. */
 export const IM_RANGE = PI / 2;
-const DEG = PI / 180;
+/** Re φ over [−π, π] and Im φ over ±IM_RANGE: the plot's box. */
+const BOX = { xMin: -PI, xMax: PI, yMin: -IM_RANGE, yMax: IM_RANGE };
 /** Text on the root discs (drawn by the root handles): black, except on the dark blue one. */
 const NUMBER_INK = ['#000000', '#000000', '#000000', '#ffffff', '#000000', '#000000'] as const;
 
@@ -104,11 +105,16 @@ export function complexPlanePanel(
     // Zooms and pans like p1: near-double roots (1e-4 apart at a singularity) can only be told apart zoomed in.
     zoomable: true,
     resetLabel: text.resetView,
-    home: () => ({ xMin: -PI * 1.24, xMax: PI * 1.05, yMin: -IM_RANGE * 1.3, yMax: IM_RANGE * 1.08 }),
+    home: () => BOX,
+    // The tick labels' room around the box (its buttons never cover them, issue 20 §2).
+    room: () => {
+      const px = axisFontPx();
+      return { left: labelWidth('−90°', px) + 8, right: labelWidth('180°', px) / 2, top: 4, bottom: px + 6 };
+    },
     onViewChange: () => {
       for (const h of handles) h.refresh();
     },
-    drawStatic: (ctx, t, w, h) => {
+    drawStatic: (ctx, t, w, h, buttons) => {
       ctx.fillStyle = palette.background;
       ctx.fillRect(0, 0, w, h);
       const a = t.toView({ x: -PI, y: IM_RANGE });
@@ -143,20 +149,7 @@ export function complexPlanePanel(
       ctx.moveTo(a.x, o.y);
       ctx.lineTo(b.x, o.y);
       ctx.stroke();
-      ctx.fillStyle = palette.text;
-      ctx.font = axisFont();
-      ctx.textAlign = 'center';
-      ctx.textBaseline = 'top';
-      for (const v of [-180, 0, 180]) ctx.fillText(`${v}°`, t.toView({ x: v * DEG, y: 0 }).x, b.y + 3);
-      ctx.fillText(text.reAxis, t.toView({ x: PI / 2, y: 0 }).x, b.y + 3);
-      ctx.textAlign = 'right';
-      // ±90° sit just inside their gridline ends so the lower one clears the −180° tick below it.
-      for (const [v, baseline] of [[-90, 'bottom'], [0, 'middle'], [90, 'top']] as const) {
-        ctx.textBaseline = baseline;
-        ctx.fillText(`${v}°`, a.x - 3, t.toView({ x: 0, y: v * DEG }).y);
-      }
-      ctx.textBaseline = 'middle';
-      ctx.fillText(text.imAxis, a.x - 3, t.toView({ x: 0, y: IM_RANGE / 2 }).y);
+      angleTicks(ctx, t, w, h, buttons, BOX, { x: text.reAxis, y: text.imAxis });
     },
     drawDynamic: (ctx, t) => {
       const roots = model.roots;
