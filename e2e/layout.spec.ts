@@ -71,6 +71,25 @@ for (const { width, lang } of [
         expect((await pageSize(page)).sw).toBeLessThanOrEqual(width);
       }
     });
+    test('no label of the tools row is cut ("Diseño." on a phone, issue 20 §5)', async ({ page }) => {
+      for (const robot of ['five-bar', '3rrr']) {
+        await page.goto(`./?robot=${robot}&lang=${lang}`);
+        const cut = await page.locator('.app-tools > :not([hidden])').evaluateAll((els) =>
+          els.flatMap((el) => {
+            if (!(el instanceof HTMLSelectElement)) return el.scrollWidth > el.clientWidth + 1 ? [el.textContent] : [];
+            // A menu shows its chosen option's text beside its arrow: the text must fit the box less its padding and the arrow.
+            const style = getComputedStyle(el);
+            const ctx = document.createElement('canvas').getContext('2d');
+            if (!ctx) return ['no canvas'];
+            ctx.font = `${style.fontWeight} ${style.fontSize} ${style.fontFamily}`;
+            const text = el.selectedOptions[0]?.textContent ?? '';
+            const room = el.clientWidth - parseFloat(style.paddingLeft) - parseFloat(style.paddingRight) - 16;
+            return ctx.measureText(text).width > room ? [`${text} (${String(Math.round(ctx.measureText(text).width))} px in ${String(Math.round(room))})`] : [];
+          }),
+        );
+        expect(cut, `cut labels of ${robot} in ${lang}`).toEqual([]);
+      }
+    });
   });
 }
 
@@ -111,7 +130,7 @@ test('landmarks and headings: the tools row is inside a landmark, and embed mode
   }
 });
 
-test('the notice over p1 moves off the handles: no handle centre under it', async ({ page }) => {
+test('the notice over p1 moves off the handles and the tick labels: no handle centre and no label under it', async ({ page }) => {
   // Targets below and above the workspace: the gripper (and its broken bars) sit at p1's lower, then upper edge; a 3RRR
   // platform far outside its workspace puts handles at both edges, and the notice takes a corner, half as wide.
   for (const query of ['robot=five-bar&mode=ik&x=0.5&y=-2.6', 'robot=five-bar&mode=ik&x=3&y=3', 'robot=3rrr&mode=ik&x=3&y=3', 'robot=3rrr&mode=ik&x=0.5&y=4']) {
@@ -130,6 +149,18 @@ test('the notice over p1 moves off the handles: no handle centre under it', asyn
     for (const c of centres) {
       const under = c.x >= box.x && c.x <= box.x + box.width && c.y >= box.y && c.y <= box.y + box.height;
       expect(under, `${String(c.name)} under the notice with ${query}`).toBe(false);
+    }
+    // Nor any of p1's tick labels (issue 20 §5).
+    const labels = await page.locator(`${lab} .panel-robot .panel-grid text`).evaluateAll((els) =>
+      els.map((e) => {
+        const r = e.getBoundingClientRect();
+        return { text: e.textContent, x: r.x, y: r.y, width: r.width, height: r.height };
+      }),
+    );
+    expect(labels.length).toBeGreaterThan(3);
+    for (const l of labels) {
+      const covered = l.x < box.x + box.width && box.x < l.x + l.width && l.y < box.y + box.height && box.y < l.y + l.height;
+      expect(covered, `the tick label ${l.text} under the notice with ${query}`).toBe(false);
     }
   }
 });

@@ -84,8 +84,12 @@ export class CanvasPanel {
   private pinchDistance = 0;
   private viewTouched = false;
   private cachedRect: DOMRect | null = null;
-  /** What the panel's own buttons cover (reset view, Legend, p2's switches), measured when the panel or one of them changes size. */
+  /**
+   * What the panel's own buttons cover (reset view, Legend, p2's switches) and the overlays added with addCover (the
+   * dexterity scale), measured when the panel or one of them changes size.
+   */
   private buttonBoxes: Box[] = [];
+  private readonly covers: HTMLElement[] = [];
   private readonly sizes: ResizeObserver;
   private readonly watched = new Set<Element>();
   private readonly redrawStatic = (): void => { this.drawVector(this.grid, this.options.drawStatic, this.buttonBoxes); };
@@ -235,9 +239,15 @@ export class CanvasPanel {
     return clear.x === v.x && clear.y === v.y ? p : this.transform.toModel(clear);
   }
 
-  /** What the panel's own buttons cover, in panel px. */
+  /** What the panel's own buttons and overlays cover, in panel px. */
   get buttons(): readonly Box[] {
     return this.buttonBoxes;
+  }
+
+  /** An overlay of the panel (not a button) that handles, tick labels and the notice keep clear of, like its buttons. */
+  addCover(el: HTMLElement): void {
+    this.covers.push(el);
+    this.sizes.observe(el);
   }
 
   /** Drops the cached rectangle even during a held drag: the panel has moved (see forgetPanelRects). */
@@ -302,7 +312,7 @@ export class CanvasPanel {
   private measureButtons(): boolean {
     const panel = this.element.getBoundingClientRect();
     const boxes: Box[] = [];
-    for (const b of this.element.querySelectorAll<HTMLElement>(':scope > button, :scope > .legend > button')) {
+    for (const b of [...this.element.querySelectorAll<HTMLElement>(':scope > button, :scope > .legend > button'), ...this.covers]) {
       if (!this.watched.has(b)) {
         this.watched.add(b);
         this.sizes.observe(b);

@@ -94,6 +94,8 @@ export function createDexterityView(deps: DexterityDeps): DexterityView {
   const layers: Record<MapTarget, RasterLayer | null> = { task: new RasterLayer(robotPanel), joint: jointPanel ? new RasterLayer(jointPanel) : null };
   const scale = new ColourScale(text, deps.format);
   robotPanel.element.append(scale.element);
+  // Handles, tick labels and the notice stay clear of it (issue 20 §3, §5).
+  robotPanel.addCover(scale.element);
   // The scales of the ellipses and the arrow, said in the legend (ℓ follows the design).
   const note = document.createElement('li');
   note.className = 'legend-note';
