@@ -1,5 +1,7 @@
 // Issue 20 §2 and §5: the singularity views are big enough to read, no button covers a tick or axis label (zoomed or not), ticks adapt to the zoom, and at 1366×768 the solution line is in view.
 import { expect, test, type Page } from '@playwright/test';
+import { threeRRRForward } from '../src/core';
+import { THREE_RRR_PRESETS } from '../src/model/threeRRRPresets';
 import { pinch, settle, usesTouch, type Point } from './support/gestures';
 import { watchConsole } from './support/lab';
 
@@ -156,3 +158,138 @@ for (const viewport of [{ width: 1280, height: 800 }, { width: 1366, height: 768
     });
   });
 }
+
+test.describe('the 320×480 embed', () => {
+  test.use({ viewport: { width: 320, height: 480 } });
+  test('its p2 tab names the view p2 shows, and follows when the view switches', async ({ page }) => {
+    const tab = page.locator(`${lab} .side-tab[data-tab="p2"]`);
+    await page.goto('./?robot=3rrr&embed=1');
+    await expect(tab).toHaveText('φ plane');
+    await page.locator(`${lab} .panel-complex:not(.panel-slice) .p2-switch`).click();
+    await expect(page.locator(`${lab} .panel-slice`)).toBeVisible();
+    await expect(tab).toHaveText('Slice θ1θ2');
+    await page.locator(`${lab} .panel-slice .p2-switch:not(.cusp-go)`).click();
+    await expect(page.locator(`${lab} .panel-slice`)).toBeHidden();
+    await expect(tab).toHaveText('φ plane');
+    // A link to the slice opens on it, named so; the five-bar's tab names its own plane.
+    await page.goto('./?robot=3rrr&embed=1&view=slice');
+    await expect(tab).toHaveText('Slice θ1θ2');
+    await page.goto('./?robot=3rrr&embed=1&view=slice&lang=es');
+    await expect(tab).toHaveText('Corte θ1θ2');
+    await page.goto('./?robot=five-bar&embed=1');
+    await expect(tab).toHaveText('θ1θ2 plane');
+  });
+});
+
+/** The slice's raster shades (slicePart's SHADES), by real count. */
+const SHADE_COUNT: Record<string, number> = { '255,255,255': 0, '222,233,247': 2, '176,204,236': 4, '120,164,222': 6 };
+
+for (const route of ['worker', 'frames'] as const) {
+  test(`zoomed in, the slice's shading is recomputed for the visible window once the view rests (${route}): fine cells, each the forward solver's count`, async ({ page }) => {
+    test.setTimeout(60_000);
+    const errors = watchConsole(page);
+    if (route === 'frames') {
+      await page.addInitScript(() => {
+        // What an opaque-origin frame does: new Worker throws.
+        (window as unknown as { Worker: unknown }).Worker = function refused(): never {
+          throw new DOMException('workers are not allowed here', 'SecurityError');
+        };
+      });
+    }
+    await page.goto('./?robot=3rrr&preset=cusp&view=slice');
+    const slice = page.locator(`${lab} .panel-slice`);
+    await expect(slice).toHaveAttribute('data-slice', /^ready/, { timeout: 20_000 });
+    await expect(slice).toHaveAttribute('data-slice-route', route);
+    await settle(page);
+    // At home the 128² raster is fine enough: no window.
+    await expect(slice).toHaveAttribute('data-slice-window', 'none');
+    // Near the cusp's horn, where the regions are narrow.
+    await zoomIn(page, '.panel-slice', 0.55, 0.3, 6);
+    await expect(slice).toHaveAttribute('data-slice-window', /^-?[\d.]+ /, { timeout: 30_000 });
+    const [x0, x1, y0, y1, nx, ny] = ((await slice.getAttribute('data-slice-window')) ?? '').split(' ').map(Number) as [number, number, number, number, number, number];
+    // The window's raster: its cells at most 3 CSS px on screen, and it covers the part of the square in view.
+    const canvases = slice.locator('canvas.slice-raster');
+    await expect(canvases).toHaveCount(2);
+    const windowCanvas = canvases.nth(1);
+    await expect(windowCanvas).toHaveAttribute('width', String(nx));
+    const box = await windowCanvas.boundingBox();
+    const panel = await slice.boundingBox();
+    if (!box || !panel) throw new Error('no window raster');
+    expect(box.width / nx).toBeLessThanOrEqual(3);
+    expect(box.height / ny).toBeLessThanOrEqual(3);
+    expect(box.x).toBeLessThanOrEqual(panel.x + 1);
+    expect(box.y).toBeLessThanOrEqual(panel.y + 1);
+    expect(box.x + box.width).toBeGreaterThanOrEqual(panel.x + panel.width - 1);
+    expect(box.y + box.height).toBeGreaterThanOrEqual(panel.y + panel.height - 1);
+    // Its pixels, read back, against the forward solver at each sampled cell's centre.
+    const pixels = await windowCanvas.evaluate((c: HTMLCanvasElement) => {
+      const copy = document.createElement('canvas');
+      copy.width = c.width;
+      copy.height = c.height;
+      const ctx = copy.getContext('2d');
+      if (!ctx) return [];
+      ctx.drawImage(c, 0, 0);
+      return [...ctx.getImageData(0, 0, c.width, c.height).data];
+    });
+    expect(pixels.length).toBe(4 * nx * ny);
+    const preset = THREE_RRR_PRESETS.find((p) => p.id === 'cusp');
+    if (!preset) throw new Error('no cusp preset');
+    const { geometry, theta } = preset.state;
+    const seen = new Set<number>();
+    for (let j = 0; j < ny; j += 7) {
+      for (let i = 0; i < nx; i += 7) {
+        // Image rows run down, θ2 up.
+        const o = 4 * ((ny - 1 - j) * nx + i);
+        const shown = SHADE_COUNT[`${String(pixels[o])},${String(pixels[o + 1])},${String(pixels[o + 2])}`];
+        const t1 = x0 + ((i + 0.5) * (x1 - x0)) / nx;
+        const t2 = y0 + ((j + 0.5) * (y1 - y0)) / ny;
+        const real = threeRRRForward(geometry, [t1, t2, theta[2]]).filter((r) => r.real).length;
+        expect(shown, `cell ${String(i)}, ${String(j)} at (${String(t1)}, ${String(t2)})`).toBe(real);
+        seen.add(real);
+      }
+    }
+    expect(seen.size, 'the window crosses a region boundary').toBeGreaterThan(1);
+    // Back home: the window goes, the full raster shows alone.
+    await slice.getByRole('button', { name: 'Reset view' }).click();
+    await expect(slice).toHaveAttribute('data-slice-window', 'none');
+    await expect(windowCanvas).toBeHidden();
+    expect(errors).toEqual([]);
+  });
+}
+
+test('a pan or zoom of the slice asks for its window once, when it rests, not on every frame', async ({ page }) => {
+  await page.goto('./?robot=3rrr&preset=cusp&view=slice');
+  const slice = page.locator(`${lab} .panel-slice`);
+  await expect(slice).toHaveAttribute('data-slice', /^ready/, { timeout: 20_000 });
+  await settle(page);
+  // Count the window requests: each one marks the panel "computing" (a mutation record even when the value stays).
+  await slice.evaluate((el) => {
+    const w = window as unknown as { windowAsks: number };
+    w.windowAsks = 0;
+    new MutationObserver((records) => {
+      for (const r of records) if (el.getAttribute('data-slice-window') === 'computing' && r.attributeName === 'data-slice-window') w.windowAsks++;
+    }).observe(el, { attributes: true, attributeFilter: ['data-slice-window'] });
+  });
+  const box = await slice.boundingBox();
+  if (!box) throw new Error('no slice');
+  await zoomIn(page, '.panel-slice', 0.5, 0.5, 4);
+  // Twenty pan frames, then rest.
+  const from = { x: box.x + box.width / 2, y: box.y + box.height / 2 };
+  if (usesTouch()) {
+    const session = await page.context().newCDPSession(page);
+    await session.send('Input.dispatchTouchEvent', { type: 'touchStart', touchPoints: [{ ...from, id: 1 }] });
+    for (let i = 1; i <= 20; i++) await session.send('Input.dispatchTouchEvent', { type: 'touchMove', touchPoints: [{ x: from.x + 3 * i, y: from.y, id: 1 }] });
+    await session.send('Input.dispatchTouchEvent', { type: 'touchEnd', touchPoints: [] });
+  } else {
+    await page.mouse.move(from.x, from.y);
+    await page.mouse.down();
+    for (let i = 1; i <= 20; i++) await page.mouse.move(from.x + 3 * i, from.y);
+    await page.mouse.up();
+  }
+  await expect(slice).toHaveAttribute('data-slice-window', /^-?[\d.]+ /, { timeout: 20_000 });
+  await page.waitForTimeout(600);
+  const asks = await page.evaluate(() => (window as unknown as { windowAsks: number }).windowAsks);
+  // The zoom's rest and the pan's (a pinch or wheel that paused between steps may rest once more).
+  expect(asks).toBeGreaterThanOrEqual(1);
+  expect(asks).toBeLessThanOrEqual(4);
+});

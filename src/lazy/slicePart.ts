@@ -1,4 +1,4 @@
-// Lazy part: the 3RRR joint-space slice at the current θ3 (issue 11 §2–3) — computed in a worker (this same file run as a classic worker) or, where none can run, by the core's resumable slice task in ≤ 4 ms slices between frames, drawn as a count raster plus retained curves and cusps — and the "Go around the cusp" animation.
+// Lazy part: the 3RRR joint-space slice at the current θ3 (issue 11 §2–3) — computed in a worker (this same file run as a classic worker) or, where none can run, by the core's resumable slice task in ≤ 4 ms slices between frames, drawn as a count raster (and, zoomed in, a finer one of the visible window, issue 20 §2) plus retained curves and cusps — and the "Go around the cusp" animation.
 //
 // A lazy part has its own copy of every module it imports, so everything page-wide (the panel, the frame scheduler,
 // the words) comes in through SliceViewDeps.
@@ -22,6 +22,7 @@ import { angleTicks, axisFont, axisFontPx, inputHandles, labelWidth } from '../v
 import type { Handle } from '../view/Handle';
 import type { LegendItem } from '../view/Legend';
 import { NO_DASH, palette } from '../view/palette';
+import type { Box } from '../view/panelFit';
 import type { Sketch } from '../view/vectorSketch';
 import type { ViewTransform } from '../view/ViewTransform';
 
@@ -35,27 +36,84 @@ const SLICE_BUDGET_MS = 4;
 const SHADES: Record<number, [number, number, number]> = { 0: [255, 255, 255], 2: [222, 233, 247], 4: [176, 204, 236], 6: [120, 164, 222] };
 const ODD_SHADE: [number, number, number] = [236, 236, 236];
 
-export type SliceCounts = { n: number; counts: Uint8Array };
+/** Counts on a grid of n columns (and `rows` rows, n by default): entry j·n + i. */
+export type SliceCounts = { n: number; rows?: number; counts: Uint8Array };
 export type SliceResult = SliceCounts & { curves: [number, number][][]; cusps: ThreeRRRCusp[] };
-type Request = { id: number; g: ThreeRRRGeometry; theta3: number };
+/** A window of the square in (θ1, θ2) and the grid of cells over it: nx × ny cells, counted at their centres. */
+export type SliceWindow = { x0: number; x1: number; y0: number; y1: number; nx: number; ny: number };
+type Request = { id: number; g: ThreeRRRGeometry; theta3: number; window?: SliceWindow };
+/** Where the full raster's cells are over this many CSS px on screen, the visible window gets a raster of its own, of cells about WINDOW_CELL_PX. */
+const COARSE_CELL_PX = 3;
+const WINDOW_CELL_PX = 2;
+/** The most cells of a window raster (about 0.15 s of forward solves in a worker on a desktop, 0.6 s on a slow phone). */
+const WINDOW_MAX_CELLS = 200 * 200;
+/** How long the view must rest after a pan or zoom before the window's raster is computed (ms). */
+const WINDOW_SETTLE_MS = 250;
 
 const buffer = new Float64Array(6 * FORWARD_STRIDE);
 
-/** Counts real forward solutions at nodes [k0, k1) of an n × n grid (threeRRRRealCountGrid's layout) into `counts`. */
-function countNodes(g: ThreeRRRGeometry, theta3: number, n: number, counts: Uint8Array, k0: number, k1: number): void {
+/** θ1 of column i and θ2 of row j of a window's grid: the cell centres. */
+const windowX = (w: SliceWindow, i: number): number => w.x0 + ((i + 0.5) * (w.x1 - w.x0)) / w.nx;
+const windowY = (w: SliceWindow, j: number): number => w.y0 + ((j + 0.5) * (w.y1 - w.y0)) / w.ny;
+
+/** Counts real forward solutions at nodes [k0, k1) of a window's grid (node j·nx + i) into `counts`. */
+export function countWindowNodes(g: ThreeRRRGeometry, theta3: number, w: SliceWindow, counts: Uint8Array, k0: number, k1: number): void {
   for (let node = k0; node < k1; node++) {
-    const i = node % n;
-    const solved = threeRRRForwardInto(g, realCountGridAngle(n, i), realCountGridAngle(n, (node - i) / n), theta3, buffer);
+    const i = node % w.nx;
+    const solved = threeRRRForwardInto(g, windowX(w, i), windowY(w, (node - i) / w.nx), theta3, buffer);
     let count = 0;
     for (let k = 0; k < solved; k++) if (buffer[k * FORWARD_STRIDE + FORWARD_FIELDS.real] === 1) count++;
     counts[node] = count;
   }
 }
 
+/**
+ * The window of the square a view shows (width × height CSS px) and its grid, or null where the full raster is fine
+ * enough already (its cells at most COARSE_CELL_PX on screen) or nothing of the square is in view.
+ */
+export function sliceWindow(t: ViewTransform, width: number, height: number): SliceWindow | null {
+  if ((2 * PI * t.scale) / SLICE_SIDE <= COARSE_CELL_PX) return null;
+  const seen = t.visible(width, height);
+  const x0 = Math.max(-PI, seen.xMin), x1 = Math.min(PI, seen.xMax);
+  const y0 = Math.max(-PI, seen.yMin), y1 = Math.min(PI, seen.yMax);
+  if (!(x1 > x0 && y1 > y0)) return null;
+  let nx = Math.ceil(((x1 - x0) * t.scale) / WINDOW_CELL_PX);
+  let ny = Math.ceil(((y1 - y0) * t.scale) / WINDOW_CELL_PX);
+  const shrink = Math.min(1, Math.sqrt(WINDOW_MAX_CELLS / (nx * ny)));
+  nx = Math.max(2, Math.floor(nx * shrink));
+  ny = Math.max(2, Math.floor(ny * shrink));
+  return { x0, x1, y0, y1, nx, ny };
+}
+
+/** The square (θ1, θ2) ∈ [−π, π]². */
+const SQUARE_WINDOW = { x0: -PI, x1: PI, y0: -PI, y1: PI };
+/** A region's number and where it is drawn (θ1, θ2). */
+type RegionLabel = { x: number; y: number; count: number };
+
+/** The raster's pixels (rows top down) of counts on an nx × ny grid (row j up from θ2's low end): a shade per count. */
+function shades(counts: Uint8Array, nx: number, ny: number): Uint8ClampedArray {
+  const rgba = new Uint8ClampedArray(4 * nx * ny);
+  for (let j = 0; j < ny; j++) {
+    for (let i = 0; i < nx; i++) {
+      const shade = SHADES[counts[j * nx + i] as number] ?? ODD_SHADE;
+      const o = 4 * ((ny - 1 - j) * nx + i);
+      rgba[o] = shade[0];
+      rgba[o + 1] = shade[1];
+      rgba[o + 2] = shade[2];
+      rgba[o + 3] = 255;
+    }
+  }
+  return rgba;
+}
+
+/** The whole square as a window of n × n cells: threeRRRRealCountGrid's layout (realCountGridAngle's cell centres, to the bit). */
+const squareWindow = (n: number): SliceWindow => ({ x0: -PI, x1: PI, y0: -PI, y1: PI, nx: n, ny: n });
+const COARSE_WINDOW = squareWindow(COARSE_SIDE);
+
 /** The coarse picture: real forward solutions at the centres of an n × n grid (threeRRRRealCountGrid's layout). */
 function countGrid(g: ThreeRRRGeometry, theta3: number, n: number): SliceCounts {
   const counts = new Uint8Array(n * n);
-  countNodes(g, theta3, n, counts, 0, n * n);
+  countWindowNodes(g, theta3, squareWindow(n), counts, 0, n * n);
   return { n, counts };
 }
 
@@ -71,12 +129,19 @@ export function computeSlice(g: ThreeRRRGeometry, theta3: number): SliceResult {
  */
 const OWN_URL = typeof document === 'undefined' ? null : ((document.currentScript as HTMLScriptElement | null)?.src ?? null);
 
-// Run as a classic worker (no document): answer each request with the coarse counts, then the whole slice.
+// Run as a classic worker (no document): answer each request with the coarse counts, then the whole slice; a request
+// with a window, with the counts of the window's grid.
 const workerScope = typeof document === 'undefined' && typeof self !== 'undefined' ? (self as unknown as { onmessage: unknown; postMessage: (m: unknown) => void }) : null;
 if (workerScope) {
   workerScope.onmessage = (e: MessageEvent<Request>) => {
-    const { id, g, theta3 } = e.data;
+    const { id, g, theta3, window } = e.data;
     try {
+      if (window) {
+        const counts = new Uint8Array(window.nx * window.ny);
+        countWindowNodes(g, theta3, window, counts, 0, counts.length);
+        workerScope.postMessage({ id, window, counts });
+        return;
+      }
       workerScope.postMessage({ id, coarse: countGrid(g, theta3, COARSE_SIDE) });
       workerScope.postMessage({ id, slice: computeSlice(g, theta3) });
     } catch {
@@ -106,7 +171,8 @@ export type SliceViewDeps = {
  */
 export function regionLabels(s: SliceCounts): { i: number; j: number; count: number }[] {
   const { n, counts } = s;
-  const cellsTotal = n * n;
+  const rows = s.rows ?? n;
+  const cellsTotal = n * rows;
   const seen = new Uint8Array(cellsTotal);
   const queue = new Int32Array(cellsTotal);
   const labels: { i: number; j: number; count: number }[] = [];
@@ -130,7 +196,7 @@ export function regionLabels(s: SliceCounts): { i: number; j: number; count: num
         seen[c - 1] = 1;
         queue[tail++] = c - 1;
       }
-      if (j + 1 < n && seen[c + n] === 0 && counts[c + n] === count) {
+      if (j + 1 < rows && seen[c + n] === 0 && counts[c + n] === count) {
         seen[c + n] = 1;
         queue[tail++] = c + n;
       }
@@ -160,8 +226,8 @@ export function regionLabels(s: SliceCounts): { i: number; j: number; count: num
 }
 
 export type SliceView = {
-  /** Draws the curves, cusps and region numbers (retained SVG, redrawn only with a new slice or view). */
-  drawCurves: (ctx: Sketch, t: ViewTransform) => void;
+  /** Draws the curves, cusps and region numbers (retained SVG, redrawn only with a new slice or view), no number under a button. */
+  drawCurves: (ctx: Sketch, t: ViewTransform, buttons?: readonly Box[]) => void;
   /** Draws the current (θ1, θ2). */
   drawDynamic: (ctx: Sketch, t: ViewTransform) => void;
   /** Moves the raster image after a pan or zoom. */
@@ -190,43 +256,93 @@ export function createSliceView(deps: SliceViewDeps): SliceView {
   // Not a 2D canvas: see RasterImage.
   const rasterImage = new RasterImage('slice-raster');
   const raster = rasterImage.element;
-  // Over the grid (which paints the panel's background), under the curves.
-  deps.element.querySelector('.panel-grid')?.after(raster);
+  // Under the grid layer (the panel's own background shows around it), so the tick labels stay over the shading when
+  // zoomed in (issue 20 §2); under the curves.
+  deps.element.querySelector('.panel-grid')?.before(raster);
   let shown: SliceCounts | null = null;
   let curves: [number, number][][] = [];
   let cusps: ThreeRRRCusp[] = [];
-  let labels: { i: number; j: number; count: number }[] = [];
+  /** The region numbers (model points) of the full raster, and of the window's. */
+  let labels: RegionLabel[] = [];
+  let windowLabels: RegionLabel[] = [];
   let status = 'loading';
   let key: { g: ThreeRRRGeometry; theta3: number } | null = null;
   let nextId = 0;
   let lastTransform: ViewTransform | null = null;
+  // Zoomed in, the visible window's own raster over the full one (issue 20 §2), so the shading follows the red curves
+  // at every zoom: computed once the view rests, for the slice it was asked for, and kept (with the full raster around
+  // it) while a newer one computes.
+  const windowImage = new RasterImage('slice-raster');
+  const windowRaster = windowImage.element;
+  windowRaster.hidden = true;
+  raster.after(windowRaster);
+  let shownWindow: SliceWindow | null = null;
+  /** The last window asked for, with the slice it is of: a view that rests asks once. */
+  let askedWindow = '';
+  let settleTimer: ReturnType<typeof setTimeout> | null = null;
 
   const paint = (s: SliceCounts): void => {
     shown = s;
-    const rgba = new Uint8ClampedArray(4 * s.n * s.n);
-    for (let j = 0; j < s.n; j++) {
-      for (let i = 0; i < s.n; i++) {
-        const shade = SHADES[s.counts[j * s.n + i] as number] ?? ODD_SHADE;
-        // Row j grows upward in θ2; image rows grow downward.
-        const o = 4 * ((s.n - 1 - j) * s.n + i);
-        rgba[o] = shade[0];
-        rgba[o + 1] = shade[1];
-        rgba[o + 2] = shade[2];
-        rgba[o + 3] = 255;
-      }
-    }
-    rasterImage.show(rgba, s.n, s.n);
-    labels = regionLabels(s);
+    rasterImage.show(shades(s.counts, s.n, s.n), s.n, s.n);
+    const n = s.n;
+    labels = regionLabels(s).map((l) => ({ x: realCountGridAngle(n, l.i), y: realCountGridAngle(n, l.j), count: l.count }));
     if (lastTransform) placeRaster(lastTransform);
+  };
+  const place = (el: HTMLElement, t: ViewTransform, w: { x0: number; x1: number; y0: number; y1: number }): void => {
+    const a = t.toView({ x: w.x0, y: w.y1 });
+    const b = t.toView({ x: w.x1, y: w.y0 });
+    el.style.left = `${String(a.x)}px`;
+    el.style.top = `${String(a.y)}px`;
+    el.style.width = `${String(b.x - a.x)}px`;
+    el.style.height = `${String(b.y - a.y)}px`;
   };
   const placeRaster = (t: ViewTransform): void => {
     lastTransform = t;
-    const a = t.toView({ x: -PI, y: PI });
-    const b = t.toView({ x: PI, y: -PI });
-    raster.style.left = `${a.x}px`;
-    raster.style.top = `${a.y}px`;
-    raster.style.width = `${b.x - a.x}px`;
-    raster.style.height = `${b.y - a.y}px`;
+    place(raster, t, SQUARE_WINDOW);
+    if (shownWindow) place(windowRaster, t, shownWindow);
+    // Not on every frame of a pan or zoom: once the view rests.
+    if (settleTimer !== null) clearTimeout(settleTimer);
+    settleTimer = setTimeout(askWindow, WINDOW_SETTLE_MS);
+  };
+  const dropWindow = (): void => {
+    shownWindow = null;
+    askedWindow = '';
+    windowLabels = [];
+    windowRaster.hidden = true;
+    windowImage.clear();
+  };
+  /** The window's counts arrived: shown if they are of the current slice and the window last asked for. */
+  const showWindow = (id: number, w: SliceWindow, counts: Uint8Array): void => {
+    if (id !== nextId || `${String(id)} ${JSON.stringify(w)}` !== askedWindow) return;
+    windowImage.show(shades(counts, w.nx, w.ny), w.nx, w.ny);
+    shownWindow = w;
+    windowRaster.hidden = false;
+    windowLabels = regionLabels({ n: w.nx, rows: w.ny, counts }).map((l) => ({ x: windowX(w, l.i), y: windowY(w, l.j), count: l.count }));
+    deps.element.dataset.sliceWindow = `${String(w.x0)} ${String(w.x1)} ${String(w.y0)} ${String(w.y1)} ${String(w.nx)} ${String(w.ny)}`;
+    deps.invalidateCurves();
+  };
+  /** The view rests: asks for the raster of the window it shows, where the full one is too coarse there. */
+  const askWindow = (): void => {
+    settleTimer = null;
+    const t = lastTransform;
+    if (!t || status !== 'ready' || !key) return;
+    const r = deps.element.getBoundingClientRect();
+    const w = sliceWindow(t, r.width, r.height);
+    if (!w) {
+      deps.element.dataset.sliceWindow = 'none';
+      if (shownWindow) {
+        dropWindow();
+        deps.invalidateCurves();
+      }
+      askedWindow = '';
+      return;
+    }
+    const asked = `${String(nextId)} ${JSON.stringify(w)}`;
+    if (asked === askedWindow) return;
+    askedWindow = asked;
+    deps.element.dataset.sliceWindow = 'computing';
+    if (worker) worker.postMessage({ id: nextId, g: key.g, theta3: key.theta3, window: w });
+    else windowInFrames(nextId, key.g, key.theta3, w);
   };
   const publish = (s: SliceResult): void => {
     paint(s);
@@ -249,7 +365,11 @@ export function createSliceView(deps: SliceViewDeps): SliceView {
     try {
       worker = new Worker(deps.workerUrl);
       deps.element.dataset.sliceRoute = 'worker';
-      worker.onmessage = (e: MessageEvent<{ id: number; coarse?: SliceCounts; slice?: SliceResult; failed?: boolean }>) => {
+      worker.onmessage = (e: MessageEvent<{ id: number; coarse?: SliceCounts; slice?: SliceResult; failed?: boolean; window?: SliceWindow; counts?: Uint8Array }>) => {
+        if (e.data.window && e.data.counts) {
+          showWindow(e.data.id, e.data.window, e.data.counts);
+          return;
+        }
         const current = e.data.id === nextId;
         if (e.data.coarse) {
           // A coarse picture of an older request still beats a stale fine one while θ3 is being dragged.
@@ -272,6 +392,7 @@ export function createSliceView(deps: SliceViewDeps): SliceView {
         worker = null;
         deps.element.dataset.sliceRoute = 'frames';
         key = null;
+        askedWindow = '';
         update();
       };
     } catch {
@@ -301,7 +422,7 @@ export function createSliceView(deps: SliceViewDeps): SliceView {
       budget.begin();
       if (coarseAt < coarse.counts.length) {
         do {
-          countNodes(g, theta3, COARSE_SIDE, coarse.counts, coarseAt, Math.min(coarse.counts.length, coarseAt + 4));
+          countWindowNodes(g, theta3, COARSE_WINDOW, coarse.counts, coarseAt, Math.min(coarse.counts.length, coarseAt + 4));
           coarseAt += 4;
         } while (coarseAt < coarse.counts.length && !over());
         if (coarseAt >= coarse.counts.length) {
@@ -324,11 +445,36 @@ export function createSliceView(deps: SliceViewDeps): SliceView {
     deps.requestFrame(step);
   };
 
+  /** The window's counts where no worker runs: a few nodes at a time, at most SLICE_BUDGET_MS of them per frame. */
+  const windowInFrames = (id: number, g: ThreeRRRGeometry, theta3: number, w: SliceWindow): void => {
+    const counts = new Uint8Array(w.nx * w.ny);
+    const asked = askedWindow;
+    const budget = stepBudget(SLICE_BUDGET_MS - 0.5, () => performance.now());
+    let at = 0;
+    const step = (): void => {
+      // A newer window or slice was asked for meanwhile.
+      if (asked !== askedWindow) return;
+      budget.begin();
+      do {
+        countWindowNodes(g, theta3, w, counts, at, Math.min(counts.length, at + 8));
+        at += 8;
+      } while (at < counts.length && !budget.stop());
+      if (at >= counts.length) showWindow(id, w, counts);
+      else
+        setTimeout(() => {
+          deps.requestFrame(step);
+        }, 0);
+    };
+    deps.requestFrame(step);
+  };
+
   const update = (): void => {
     const g = model.state.geometry;
     const theta3 = model.posture.theta[2];
     if (key && key.g === g && key.theta3 === theta3) return;
     key = { g, theta3 };
+    // Another slice: the window's raster is of the old one (the full raster shows until the new window's is computed).
+    dropWindow();
     const id = ++nextId;
     status = status === 'ready' ? 'stale' : status;
     if (worker) ask();
@@ -370,18 +516,20 @@ export function createSliceView(deps: SliceViewDeps): SliceView {
   };
 
   return {
-    drawCurves: (ctx, t) => {
+    drawCurves: (ctx, t, buttons) => {
       placeRaster(t);
       if (shown) {
-        // Region numbers: the count of real solutions, so the shading is not told by colour alone.
+        // Region numbers: the count of real solutions, so the shading is not told by colour alone. Zoomed in, the
+        // window's (placed in the regions it shows), and the full raster's outside it; none under a button.
         ctx.font = deps.labelFont();
         ctx.fillStyle = palette.text;
         ctx.textAlign = 'center';
         ctx.textBaseline = 'middle';
-        const n = shown.n;
-        for (const l of labels) {
-          const v = t.toView({ x: realCountGridAngle(n, l.i), y: realCountGridAngle(n, l.j) });
-          ctx.fillText(String(l.count), v.x, v.y);
+        const w = shownWindow;
+        const outside = (l: RegionLabel): boolean => !w || l.x < w.x0 || l.x > w.x1 || l.y < w.y0 || l.y > w.y1;
+        for (const l of [...windowLabels, ...labels.filter(outside)]) {
+          const v = t.toView(l);
+          if (!buttons?.some((b) => v.x > b.x0 - 8 && v.x < b.x1 + 8 && v.y > b.y0 - 10 && v.y < b.y1 + 10)) ctx.fillText(String(l.count), v.x, v.y);
         }
       }
       ctx.lineWidth = 2;
@@ -501,6 +649,8 @@ const SLICE_CSS =
   '.panel-slice{container-type:inline-size}@container (min-width:400px){.p2-switch.cusp-go{top:8px;bottom:auto;right:calc(var(--touch) + 14px)}}' +
   // A phone: the square takes the full width (over 300 px on a 390 px phone), the buttons their rows above and below.
   '@media (max-width:599px) and (min-height:641px){.panel-slice{aspect-ratio:.83}}' +
+  // A short screen (an embedded 320×480 frame) shows p2 on its own tab: the slice takes more of the height there.
+  '@media (max-width:599px) and (max-height:640px){.panel-slice{height:min(58svh,300px)}}' +
   // Where both views show (BOTH_VIEWS), p2's two views get a column of their own, the complex plane above the slice,
   // and the mode and values another beside it: the square is over 300 px from 1280×800 and 1366×768 up and the
   // solution line stays in view.
@@ -620,12 +770,11 @@ export function createSlicePanel(deps: SlicePanelDeps): SliceParts {
     onViewChange: () => {
       holder.handle?.refresh();
     },
+    // No background fill: the panel's own (the same colour) shows, and the count raster under this layer (see createSliceView).
     drawStatic: (ctx, t, w, h, buttons) => {
-      ctx.fillStyle = palette.background;
-      ctx.fillRect(0, 0, w, h);
       angleTicks(ctx, t, w, h, buttons, SQUARE, { x: 'θ1', y: 'θ2' });
     },
-    drawCurves: (ctx, t) => holder.view?.drawCurves(ctx, t),
+    drawCurves: (ctx, t, _w, _h, buttons) => holder.view?.drawCurves(ctx, t, buttons),
     drawDynamic: (ctx, t, w, h) => {
       holder.view?.drawDynamic(ctx, t);
       deps.pathLayer?.(ctx, t, w, h);

@@ -93,7 +93,7 @@ export class CanvasPanel {
   private readonly sizes: ResizeObserver;
   private readonly watched = new Set<Element>();
   private readonly redrawStatic = (): void => { this.drawVector(this.grid, this.options.drawStatic, this.buttonBoxes); };
-  private readonly redrawCurves = (): void => { this.drawVector(this.curves, this.options.drawCurves); };
+  private readonly redrawCurves = (): void => { this.drawVector(this.curves, this.options.drawCurves, this.buttonBoxes); };
   private readonly redrawDynamic = (): void => { this.drawVector(this.dynamic, this.options.drawDynamic); };
   private readonly viewListeners: (() => void)[] = [];
   private readonly notifyView = (): void => {

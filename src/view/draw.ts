@@ -284,6 +284,8 @@ export function angleTicks(ctx: Ctx, t: ViewTransform, width: number, height: nu
   ctx.lineWidth = 1;
   ctx.setLineDash(NO_DASH);
   ctx.beginPath();
+  /** A label held at the panel's edge sits over the plot (a raster under it, zoomed in): on a patch of the background. */
+  let pinned = false;
   const put = (text: string, x: number, y: number, right: boolean, baseline: CanvasTextBaseline): boolean => {
     const w = labelWidth(text, px);
     const x0 = right ? x - w : x - w / 2;
@@ -291,6 +293,11 @@ export function angleTicks(ctx: Ctx, t: ViewTransform, width: number, height: nu
     const b = { x0, y0, x1: x0 + w, y1: y0 + px };
     if (x0 < 0 || b.x1 > width || y0 < 0 || b.y1 > height || !clearOf(buttons, x0, y0, b.x1, b.y1) || drawn.some((d) => overlaps(d, b))) return false;
     drawn.push(b);
+    if (pinned) {
+      ctx.fillStyle = palette.background;
+      ctx.fillRect(x0 - 2, y0 - 1, w + 4, px + 2);
+      ctx.fillStyle = palette.text;
+    }
     ctx.textAlign = right ? 'right' : 'center';
     ctx.textBaseline = baseline;
     ctx.fillText(text, x, y);
@@ -305,6 +312,7 @@ export function angleTicks(ctx: Ctx, t: ViewTransform, width: number, height: nu
   // The top of the x labels' row and the right edge of the y labels' column, held inside the panel.
   const row = Math.min(b.y + 3, height - 3 - px);
   const column = Math.max(a.x - 4, widest + 3);
+  pinned = row < b.y + 3;
   for (const v of xs.values) {
     const x = t.toView({ x: v * DEGREE, y: 0 }).x;
     if (put(degreeText(v, xs.step), x, row, false, 'top')) {
@@ -312,6 +320,7 @@ export function angleTicks(ctx: Ctx, t: ViewTransform, width: number, height: nu
       ctx.lineTo(x, row);
     }
   }
+  pinned = column > a.x - 4;
   for (const v of ys.values) {
     const y = t.toView({ x: 0, y: v * DEGREE }).y;
     // At the box's ends a label sits inside it, clear of the x labels' row.
@@ -322,6 +331,8 @@ export function angleTicks(ctx: Ctx, t: ViewTransform, width: number, height: nu
   }
   ctx.stroke();
   const between = (values: number[], step: number): number => ((values.at(-1) ?? 0) - (values.length > 1 ? step / 2 : -step / 2)) * DEGREE;
+  pinned = row < b.y + 3;
   put(names.x, t.toView({ x: between(xs.values, xs.step), y: 0 }).x, row, false, 'top');
+  pinned = column > a.x - 4;
   put(names.y, column, t.toView({ x: 0, y: between(ys.values, ys.step) }).y, true, 'middle');
 }

@@ -112,6 +112,9 @@ export class ThreeRRRLab implements LabController {
       setComplexOverlay: complex.setOverlay,
       onDrag,
       onViewChange: () => {
+        // A short screen's tab names the view p2 shows (issue 20 §2).
+        const tab = this.element.querySelector('.side-tab[data-tab="p2"]');
+        if (tab) tab.textContent = this.slice.view === 'slice' ? text.showSlice : text.tabComplexPlane;
         options.onStateChange();
       },
       onCuspRun: (_run, message) => {
