@@ -20,6 +20,8 @@ export default defineConfig({
       slice: 'src/lazy/slicePart.ts',
       paths: 'src/lazy/pathsPart.ts',
       embed: 'src/lazy/embedPart.ts',
+      ticks: 'src/lazy/ticksPart.ts',
+      notice: 'src/lazy/noticePart.ts',
     }),
     inlineEntryPlugin(),
     serviceWorkerPlugin(),

@@ -139,7 +139,7 @@ function openShare(): void {
   loadPart('share')
     .then(({ ShareDialog: Dialog }) => {
       if (!share) {
-        share = new Dialog(text, (choice) => `${baseUrl()}?${currentQuery(choice)}`);
+        share = new Dialog(text, language, (choice) => `${baseUrl()}?${currentQuery(choice)}`);
         shell.root.append(share.element);
       }
       share.open();

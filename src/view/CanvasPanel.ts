@@ -235,7 +235,7 @@ export class CanvasPanel {
     const v = this.transform.toView(p);
     const x = Math.min(Math.max(v.x, margin), Math.max(margin, this.width - margin));
     const y = Math.min(Math.max(v.y, margin), Math.max(margin, this.height - margin));
-    const clear = clearOfButtons({ x, y }, this.buttonBoxes, BUTTON_CLEARANCE, this.width, this.height, margin);
+    const clear = clearOfButtons({ x, y }, this.buttonBoxes, BUTTON_CLEARANCE, this.height);
     return clear.x === v.x && clear.y === v.y ? p : this.transform.toModel(clear);
   }
 
@@ -291,7 +291,7 @@ export class CanvasPanel {
     const home = this.options.home();
     const room = this.options.room?.();
     const whole = { x0: 0, y0: 0, x1: width, y1: height };
-    const free = this.buttonBoxes.length === 0 ? [whole] : freeAreas(width, height, this.buttonBoxes);
+    const free = freeAreas(width, height, this.buttonBoxes);
     const trial = new ViewTransform();
     let best: { scale: number; area: Box } | null = null;
     // A plot's labels are room enough around it: a narrower margin.
@@ -320,12 +320,9 @@ export class CanvasPanel {
       const r = b.getBoundingClientRect();
       if (r.width > 0) boxes.push({ x0: r.left - panel.left, y0: r.top - panel.top, x1: r.right - panel.left, y1: r.bottom - panel.top });
     }
-    const same = boxes.length === this.buttonBoxes.length && boxes.every((b, i) => {
-      const o = this.buttonBoxes[i];
-      return o && Math.abs(o.x0 - b.x0) + Math.abs(o.y0 - b.y0) + Math.abs(o.x1 - b.x1) + Math.abs(o.y1 - b.y1) < 0.5;
-    });
+    const moved = JSON.stringify(boxes) !== JSON.stringify(this.buttonBoxes);
     this.buttonBoxes = boxes;
-    return !same;
+    return moved;
   }
 
   private viewChanged(): void {

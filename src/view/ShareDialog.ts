@@ -1,9 +1,25 @@
 // The share/embed dialog: every page-level URL option (embed, lock, modes, panels, parent) as a control, with the link and a copy-ready iframe snippet.
 import { fill, type Catalogue } from '../i18n/en';
+import { shareWords, type ShareWords } from '../i18n/shareWords';
 import { isOrigin, PANEL_IDS, type PageOptions, type PanelId } from '../model/pageOptions';
 import { copyText } from './clipboard';
 
 export type ShareChoice = Pick<PageOptions, 'embed' | 'lockGeometry' | 'fixedMode' | 'panels' | 'parents'>;
+
+/** The dialog's styles, added with it (a lazy part's: kept out of the first load's stylesheet). */
+const SHARE_CSS =
+  '.share-dialog{max-width:min(36rem,calc(100vw - 24px));border:1px solid var(--line);border-radius:10px;padding:14px 16px;color:var(--ink)}' +
+  '.share-dialog::backdrop{background:rgb(20 33 61/.45)}.share-dialog h2{margin:0 0 8px;font-size:1.05rem}' +
+  '.share-dialog form{display:flex;flex-direction:column;gap:8px;font-size:.85rem}.share-row{display:flex;align-items:center;gap:6px;min-height:32px}' +
+  '.share-column{flex-direction:column;align-items:stretch}.share-row input[type=checkbox]{width:20px;height:20px;margin:0}' +
+  '.share-panels{border:1px solid var(--line);border-radius:6px;padding:2px 8px}' +
+  '.share-output{display:grid;grid-template-columns:1fr auto;gap:4px 6px;align-items:center}.share-output label{grid-column:1/-1;color:var(--muted)}' +
+  // Control boundaries at 3:1 (WCAG 1.4.11), as the page's other controls (styles.css).
+  '.share-output input,.share-output textarea,.share-row input[type=text],.share-row select{font:inherit;font-size:.8rem;min-height:32px;padding:4px 6px;border:1px solid #767f92;border-radius:6px}' +
+  '.share-output textarea{resize:vertical;font-family:ui-monospace,monospace}' +
+  '.share-dialog button{min-height:36px;padding:0 12px;border:1px solid #767f92;border-radius:6px;background:#fff;color:var(--ink);font:inherit;cursor:pointer}' +
+  // The note naming parent origins left out of the link (issue 10 §4).
+  '.share-close{align-self:flex-end}.share-warning{margin:0;color:#8f2412;font-size:.8rem;overflow-wrap:anywhere}.share-warning[hidden]{display:none}';
 
 export class ShareDialog {
   readonly element: HTMLDialogElement;
@@ -17,29 +33,37 @@ export class ShareDialog {
   /** Names what the parent field holds that is not an origin (left out of the link). */
   private readonly parentWarning: HTMLElement;
 
+  /** The dialog's own words (the page's catalogue has the ones other parts share: copy, close, link). */
+  private readonly words: ShareWords;
+
   constructor(
     private readonly text: Catalogue,
+    language: 'en' | 'es',
     /** Builds the URL of the current state with these page options. */
     private readonly urlFor: (choice: ShareChoice) => string,
   ) {
+    const words = (this.words = shareWords[language]);
+    const style = document.createElement('style');
+    style.textContent = SHARE_CSS;
+    document.head.append(style);
     const d = document.createElement('dialog');
     d.className = 'share-dialog';
     d.setAttribute('aria-labelledby', 'share-title');
     const title = document.createElement('h2');
     title.id = 'share-title';
-    title.textContent = text.shareTitle;
+    title.textContent = words.shareTitle;
     const form = document.createElement('form');
     // Enter in the text field would submit the form (and close the dialog); nothing here is submitted.
     form.addEventListener('submit', (e) => {
       e.preventDefault();
     });
-    this.embed = this.checkbox(form, text.shareEmbedOnly, 'share-embed');
-    this.lock = this.checkbox(form, text.shareLock, 'share-lock');
+    this.embed = this.checkbox(form, words.shareEmbedOnly, 'share-embed');
+    this.lock = this.checkbox(form, words.shareLock, 'share-lock');
     const modesLabel = document.createElement('label');
     modesLabel.className = 'share-row';
-    modesLabel.textContent = `${text.shareModes} `;
+    modesLabel.textContent = `${words.shareModes} `;
     this.modes = document.createElement('select');
-    for (const [value, label] of [['both', text.shareModesBoth], ['fk', text.shareModesFk], ['ik', text.shareModesIk]] as const) {
+    for (const [value, label] of [['both', words.shareModesBoth], ['fk', words.shareModesFk], ['ik', words.shareModesIk]] as const) {
       const o = document.createElement('option');
       o.value = value;
       o.textContent = label;
@@ -50,16 +74,16 @@ export class ShareDialog {
     const panels = document.createElement('fieldset');
     panels.className = 'share-panels';
     const legend = document.createElement('legend');
-    legend.textContent = text.sharePanels;
+    legend.textContent = words.sharePanels;
     panels.append(legend);
-    const panelNames: Record<PanelId, string> = { p1: 'p1', p2: text.panelP2, p3: text.panelP3, p4: text.panelP4 };
+    const panelNames: Record<PanelId, string> = { p1: 'p1', p2: words.panelP2, p3: words.panelP3, p4: words.panelP4 };
     for (const id of PANEL_IDS.filter((p) => p !== 'p1')) {
       this.panels.set(id, this.checkbox(panels, panelNames[id], `share-${id}`, true));
     }
     form.append(panels);
     const parentLabel = document.createElement('label');
     parentLabel.className = 'share-row share-column';
-    parentLabel.textContent = text.shareParent;
+    parentLabel.textContent = words.shareParent;
     this.parent = document.createElement('input');
     this.parent.type = 'text';
     this.parent.placeholder = 'https://course.example.edu';
@@ -76,7 +100,7 @@ export class ShareDialog {
     this.snippet = document.createElement('textarea');
     this.snippet.readOnly = true;
     this.snippet.rows = 3;
-    form.append(this.output(text.shareLink, this.link), this.output(text.shareEmbed, this.snippet));
+    form.append(this.output(text.shareLink, this.link), this.output(words.shareEmbed, this.snippet));
     // A plain button, not a form submission: a frame sandboxed without allow-forms blocks even method="dialog".
     const close = document.createElement('button');
     close.type = 'button';
@@ -119,7 +143,7 @@ export class ShareDialog {
 
   private update(): void {
     const { dropped } = this.parentEntries();
-    const warning = dropped.length > 0 ? fill(this.text.shareParentDropped, { list: dropped.join(', ') }) : '';
+    const warning = dropped.length > 0 ? fill(this.words.shareParentDropped, { list: dropped.join(', ') }) : '';
     if (this.parentWarning.textContent !== warning) this.parentWarning.textContent = warning;
     this.parentWarning.hidden = warning === '';
     const url = this.urlFor(this.choice());

@@ -1,9 +1,8 @@
 // Drawing primitives shared by every panel (on a canvas or a retained SVG layer, through Sketch): arcs, polylines, bars, joints, and the two kinds of handle glyphs.
 import type { Arc, Vec2 } from '../core';
 import { NO_DASH, palette } from './palette';
-import { overlaps, type Box } from './panelFit';
 import type { Sketch } from './vectorSketch';
-import type { Bounds, ViewTransform } from './ViewTransform';
+import type { ViewTransform } from './ViewTransform';
 
 type Ctx = Sketch;
 
@@ -181,12 +180,6 @@ export function axisFont(): string {
 /** A generous width of a label in the axis font (CSS px): digits, signs and degrees are about 0.6 em. */
 export const labelWidth = (text: string, px: number): number => 0.62 * px * text.length;
 
-/** True when a label's box, with a 2 px gap, is clear of every button. */
-export function clearOf(buttons: readonly Box[] | undefined, x0: number, y0: number, x1: number, y1: number): boolean {
-  const box = { x0: x0 - 2, y0: y0 - 2, x1: x1 + 2, y1: y1 + 2 };
-  return !buttons?.some((b) => overlaps(box, b));
-}
-
 /** Tick values of the grid, as short as their step allows (0.25 → "0.25", 2 → "2"). */
 function tickText(v: number, step: number): string {
   const digits = step >= 1 ? 0 : step >= 0.5 ? 1 : 2;
@@ -197,8 +190,8 @@ function tickText(v: number, step: number): string {
 /** The grid's spacing (model units): the first round step at least 60 px on screen. */
 const gridStep = (t: ViewTransform): number => [0.1, 0.2, 0.25, 0.5, 1, 2, 5, 10, 20, 50].find((s) => s * t.scale >= 60) ?? 100;
 
-/** Light grid with unit spacing chosen from the zoom, the x and y axes, and coordinate labels along the bottom and left edges, clear of the buttons. */
-export function grid(ctx: Ctx, t: ViewTransform, width: number, height: number, buttons?: readonly Box[]): void {
+/** Light grid with unit spacing chosen from the zoom, the x and y axes, and coordinate labels along the bottom and left edges. */
+export function grid(ctx: Ctx, t: ViewTransform, width: number, height: number): void {
   ctx.fillStyle = palette.background;
   ctx.fillRect(0, 0, width, height);
   const visible = t.visible(width, height);
@@ -225,24 +218,21 @@ export function grid(ctx: Ctx, t: ViewTransform, width: number, height: number, 
   ctx.moveTo(Math.round(o.x) + 0.5, 0);
   ctx.lineTo(Math.round(o.x) + 0.5, height);
   ctx.stroke();
-  // Labels: x along the bottom edge (right of the y labels), y along the left one (above the x labels).
-  const px = axisFontPx();
+  // Labels: x along the bottom edge, y along the left one, clear of the legend (top left) and reset button (top right),
+  // which p1's buttons sit above (the right edge's dexterity scale is clear of both).
   ctx.font = axisFont();
   ctx.fillStyle = palette.muted;
   ctx.textAlign = 'center';
   ctx.textBaseline = 'bottom';
   for (let x = Math.ceil(visible.xMin / step) * step; x <= visible.xMax; x += step) {
     const vx = t.toView({ x, y: 0 }).x;
-    const text = tickText(x, step);
-    const half = labelWidth(text, px) / 2;
-    if (vx > 40 && vx < width - 20 && clearOf(buttons, vx - half, height - 3 - px, vx + half, height - 3)) ctx.fillText(text, vx, height - 3);
+    if (vx > 40 && vx < width - 20) ctx.fillText(tickText(x, step), vx, height - 3);
   }
   ctx.textAlign = 'left';
   ctx.textBaseline = 'middle';
   for (let y = Math.ceil(visible.yMin / step) * step; y <= visible.yMax; y += step) {
     const vy = t.toView({ x: 0, y }).y;
-    const text = tickText(y, step);
-    if (vy > px && vy < height - 24 && clearOf(buttons, 4, vy - px / 2, 4 + labelWidth(text, px), vy + px / 2)) ctx.fillText(text, 4, vy);
+    if (vy > 64 && vy < height - 24) ctx.fillText(tickText(y, step), 4, vy);
   }
 }
 
@@ -251,88 +241,7 @@ export function gridLabelRoom(t: ViewTransform, width: number, height: number): 
   const visible = t.visible(width, height);
   const step = gridStep(t);
   const px = axisFontPx();
-  let widest = 0;
-  for (let y = Math.ceil(visible.yMin / step) * step; y <= visible.yMax; y += step) widest = Math.max(widest, labelWidth(tickText(y, step), px));
+  // The widest of the y labels is one of the two at the ends (the longest number, or a minus sign).
+  const widest = Math.max(...[Math.ceil(visible.yMin / step), Math.floor(visible.yMax / step)].map((k) => labelWidth(tickText(k * step, step), px)));
   return { left: 4 + widest, bottom: 3 + px };
-}
-
-const DEGREE = Math.PI / 180;
-/** Round steps of an angle axis (degrees), finest first. */
-const DEGREE_STEPS = [0.1, 0.2, 0.5, 1, 2, 5, 10, 15, 30, 45, 90, 180];
-const degreeText = (v: number, step: number): string => `${(Math.abs(v) < step / 1e6 ? 0 : v).toFixed(step < 1 ? 1 : 0).replace('-', '−')}°`;
-
-/** Tick values (degrees) of an angle axis over [lo, hi] (radians) at the first round step at least `gapPx` apart. */
-function degreeTicks(lo: number, hi: number, pxPerRadian: number, gapPx: number): { values: number[]; step: number } {
-  const step = DEGREE_STEPS.find((s) => s * DEGREE * pxPerRadian >= gapPx) ?? 360;
-  const values: number[] = [];
-  for (let v = Math.ceil(lo / DEGREE / step - 1e-9) * step; v <= hi / DEGREE + 1e-9; v += step) values.push(v);
-  return { values, step };
-}
-
-/**
- * Degree tick labels of a plot of two angles (radians) over `box`: below it and left of it, or along the panel's
- * bottom and left edges where that side of the box is out of view (zoomed in); at a round step that leaves them apart
- * (more of them as the view zooms in), each with a short mark, clear of the buttons and of the labels before it; the
- * axis names between the two highest ticks (issue 20 §2).
- */
-export function angleTicks(ctx: Ctx, t: ViewTransform, width: number, height: number, buttons: readonly Box[] | undefined, box: Bounds, names: { x: string; y: string }): void {
-  const px = axisFontPx();
-  const drawn: Box[] = [];
-  ctx.font = axisFont();
-  ctx.fillStyle = palette.text;
-  ctx.strokeStyle = palette.text;
-  ctx.lineWidth = 1;
-  ctx.setLineDash(NO_DASH);
-  ctx.beginPath();
-  /** A label held at the panel's edge sits over the plot (a raster under it, zoomed in): on a patch of the background. */
-  let pinned = false;
-  const put = (text: string, x: number, y: number, right: boolean, baseline: CanvasTextBaseline): boolean => {
-    const w = labelWidth(text, px);
-    const x0 = right ? x - w : x - w / 2;
-    const y0 = baseline === 'top' ? y : baseline === 'middle' ? y - px / 2 : y - px;
-    const b = { x0, y0, x1: x0 + w, y1: y0 + px };
-    if (x0 < 0 || b.x1 > width || y0 < 0 || b.y1 > height || !clearOf(buttons, x0, y0, b.x1, b.y1) || drawn.some((d) => overlaps(d, b))) return false;
-    drawn.push(b);
-    if (pinned) {
-      ctx.fillStyle = palette.background;
-      ctx.fillRect(x0 - 2, y0 - 1, w + 4, px + 2);
-      ctx.fillStyle = palette.text;
-    }
-    ctx.textAlign = right ? 'right' : 'center';
-    ctx.textBaseline = baseline;
-    ctx.fillText(text, x, y);
-    return true;
-  };
-  const seen = t.visible(width, height);
-  const a = t.toView({ x: box.xMin, y: box.yMax });
-  const b = t.toView({ x: box.xMax, y: box.yMin });
-  const xs = degreeTicks(Math.max(box.xMin, seen.xMin), Math.min(box.xMax, seen.xMax), t.scale, labelWidth('−180°', px) + 2 * px);
-  const ys = degreeTicks(Math.max(box.yMin, seen.yMin), Math.min(box.yMax, seen.yMax), t.scale, 4 * px);
-  const widest = Math.max(0, ...ys.values.map((v) => labelWidth(degreeText(v, ys.step), px)));
-  // The top of the x labels' row and the right edge of the y labels' column, held inside the panel.
-  const row = Math.min(b.y + 3, height - 3 - px);
-  const column = Math.max(a.x - 4, widest + 3);
-  pinned = row < b.y + 3;
-  for (const v of xs.values) {
-    const x = t.toView({ x: v * DEGREE, y: 0 }).x;
-    if (put(degreeText(v, xs.step), x, row, false, 'top')) {
-      ctx.moveTo(x, row - 3);
-      ctx.lineTo(x, row);
-    }
-  }
-  pinned = column > a.x - 4;
-  for (const v of ys.values) {
-    const y = t.toView({ x: 0, y: v * DEGREE }).y;
-    // At the box's ends a label sits inside it, clear of the x labels' row.
-    if (put(degreeText(v, ys.step), column, y, true, y > b.y - px ? 'bottom' : y < a.y + px ? 'top' : 'middle')) {
-      ctx.moveTo(column + 1, y);
-      ctx.lineTo(column + 4, y);
-    }
-  }
-  ctx.stroke();
-  const between = (values: number[], step: number): number => ((values.at(-1) ?? 0) - (values.length > 1 ? step / 2 : -step / 2)) * DEGREE;
-  pinned = row < b.y + 3;
-  put(names.x, t.toView({ x: between(xs.values, xs.step), y: 0 }).x, row, false, 'top');
-  pinned = column > a.x - 4;
-  put(names.y, column, t.toView({ x: 0, y: between(ys.values, ys.step) }).y, true, 'middle');
 }

@@ -9,6 +9,8 @@ import type * as TaskCurvesPart from '../lazy/taskCurvesPart';
 import type * as SlicePart from '../lazy/slicePart';
 import type * as PathsPart from '../lazy/pathsPart';
 import type * as EmbedPart from '../lazy/embedPart';
+import type * as TicksPart from '../lazy/ticksPart';
+import type * as NoticePart from '../lazy/noticePart';
 
 /** Every lazy part, by name: each one's exports. The entries are listed in vite.config.ts. */
 export interface LazyParts {
@@ -20,6 +22,8 @@ export interface LazyParts {
   slice: typeof SlicePart;
   paths: typeof PathsPart;
   embed: typeof EmbedPart;
+  ticks: typeof TicksPart;
+  notice: typeof NoticePart;
 }
 
 type PartName = keyof LazyParts;
@@ -35,6 +39,8 @@ const devSources: { [K in PartName]: () => Promise<LazyParts[K]> } | null = impo
       slice: () => import('../lazy/slicePart'),
       paths: () => import('../lazy/pathsPart'),
       embed: () => import('../lazy/embedPart'),
+      ticks: () => import('../lazy/ticksPart'),
+      notice: () => import('../lazy/noticePart'),
     }
   : null;
 

@@ -13,9 +13,9 @@ export const BUTTON_GAP = 6;
 export const overlaps = (a: Box, b: Box): boolean => a.x0 < b.x1 && b.x0 < a.x1 && a.y0 < b.y1 && b.y0 < a.y1;
 
 /**
- * The parts of a width × height panel its buttons leave free, the biggest first: each button sits at an edge or a
- * corner, and the free part is cut either along its inner horizontal edge (a band above or below) or along its inner
- * vertical one (a strip beside), whichever combination leaves more.
+ * The parts of a width × height panel its buttons leave free: each button sits at an edge or a corner, and a free part
+ * is cut along either its inner horizontal edge (a band above or below) or its inner vertical one (a strip beside),
+ * every combination once (the caller keeps the one its drawing fits biggest in).
  */
 export function freeAreas(width: number, height: number, buttons: readonly Box[]): Box[] {
   const areas: Box[] = [];
@@ -30,8 +30,7 @@ export function freeAreas(width: number, height: number, buttons: readonly Box[]
     });
     if (a.x1 > a.x0 && a.y1 > a.y0) areas.push(a);
   }
-  const size = (a: Box): number => Math.min(a.x1 - a.x0, a.y1 - a.y0);
-  return areas.sort((p, q) => size(q) - size(p));
+  return areas;
 }
 
 /** True when the view point is within `pad` px of a button. */
@@ -40,25 +39,11 @@ export function underButton(p: Vec2, buttons: readonly Box[], pad: number): bool
 }
 
 /**
- * The view point moved the shortest way out of every button (by `pad` px), staying `margin` px inside the panel: a
- * dragged handle slides along a button's edge instead of going under it.
+ * The view point moved out from under every button (by `pad` px) towards the panel's middle: below a button at the
+ * top, above one at the bottom. A dragged handle slides along the button's edge instead of going under it.
  */
-export function clearOfButtons(p: Vec2, buttons: readonly Box[], pad: number, width: number, height: number, margin: number): Vec2 {
-  let { x, y } = p;
-  // Twice: the way out of one button may lead into its neighbour.
-  for (let pass = 0; pass < 2; pass++) {
-    for (const b of buttons) {
-      if (!underButton({ x, y }, [b], pad)) continue;
-      const exits = [
-        { x: b.x0 - pad, y },
-        { x: b.x1 + pad, y },
-        { x, y: b.y0 - pad },
-        { x, y: b.y1 + pad },
-      ].filter((q) => q.x >= margin && q.x <= width - margin && q.y >= margin && q.y <= height - margin);
-      let best: Vec2 | null = null;
-      for (const q of exits) if (!best || Math.hypot(q.x - x, q.y - y) < Math.hypot(best.x - x, best.y - y)) best = q;
-      if (best) ({ x, y } = best);
-    }
-  }
-  return x === p.x && y === p.y ? p : { x, y };
+export function clearOfButtons(p: Vec2, buttons: readonly Box[], pad: number, height: number): Vec2 {
+  let { y } = p;
+  for (const b of buttons) if (underButton({ x: p.x, y }, [b], pad)) y = b.y0 + b.y1 < height ? b.y1 + pad : b.y0 - pad;
+  return y === p.y ? p : { x: p.x, y };
 }

@@ -3,6 +3,7 @@ import { describe, expect, test } from 'vitest';
 import { dexterityEn, en, type MessageKey } from '../../src/i18n/en';
 import { dexterityEs, es } from '../../src/i18n/es';
 import { pickLanguage } from '../../src/i18n';
+import { shareWords } from '../../src/i18n/shareWords';
 
 const placeholders = (s: string): string[] => [...s.matchAll(/\{(\w+)\}/g)].map((m) => m[1] ?? '').sort();
 
@@ -22,6 +23,14 @@ describe('Spanish words of the dexterity part', () => {
     expect(dexterityEs[key], `dexterityEs.${key}`).toBeTypeOf('string');
     expect(dexterityEs[key]).not.toBe(dexterityEn[key]);
     expect(placeholders(dexterityEs[key])).toEqual(placeholders(dexterityEn[key]));
+  });
+});
+
+describe('Spanish words of the share dialog', () => {
+  test.each(Object.keys(shareWords.en) as (keyof typeof shareWords.en)[])('%s is translated with the same placeholders', (key) => {
+    expect(shareWords.es[key], `shareWords.es.${key}`).toBeTypeOf('string');
+    expect(shareWords.es[key]).not.toBe(shareWords.en[key]);
+    expect(placeholders(shareWords.es[key])).toEqual(placeholders(shareWords.en[key]));
   });
 });
 

@@ -27,13 +27,13 @@ describe('freeAreas', () => {
     }
   });
 
-  test('comes biggest first (by its shorter side); here the biggest is cut beside the top buttons and above the bottom one', () => {
+  test('holds each way of cutting around the buttons: beside the top ones and above the bottom one, or between the top and bottom bands', () => {
     const areas = freeAreas(W, H, BUTTONS);
-    const side = (a: Box): number => Math.min(a.x1 - a.x0, a.y1 - a.y0);
-    for (let i = 1; i < areas.length; i++) expect(side(areas[i - 1] as Box)).toBeGreaterThanOrEqual(side(areas[i] as Box));
-    // 252 × 252, against 400 × 194 for the band between the top and bottom buttons.
-    expect(areas[0]).toEqual({ x0: LEGEND.x1 + BUTTON_GAP, y0: 0, x1: RESET.x0 - BUTTON_GAP, y1: WIDE.y0 - BUTTON_GAP });
+    expect(areas).toContainEqual({ x0: LEGEND.x1 + BUTTON_GAP, y0: 0, x1: RESET.x0 - BUTTON_GAP, y1: WIDE.y0 - BUTTON_GAP });
     expect(areas).toContainEqual({ x0: 0, y0: RESET.y1 + BUTTON_GAP, x1: W, y1: WIDE.y0 - BUTTON_GAP });
+    // Every combination of cuts once, the empty ones left out.
+    expect(areas.length).toBeLessThanOrEqual(2 ** BUTTONS.length);
+    expect(new Set(areas.map((a) => JSON.stringify(a))).size).toBeGreaterThan(3);
   });
 
   test('without buttons the free part is the whole panel', () => {
@@ -61,31 +61,25 @@ describe('freeAreas', () => {
 });
 
 describe('clearOfButtons', () => {
-  test('a point under a button goes to the nearest point just outside it, inside the panel', () => {
-    // Under reset view, nearer its left edge than its bottom: out to the left.
-    const p = clearOfButtons({ x: 355, y: 40 }, BUTTONS, 12, W, H, 12);
-    expect(p).toEqual({ x: RESET.x0 - 12, y: 40 });
+  test('a point under a button at the top goes just below it, under one at the bottom just above it, at the same x', () => {
+    const p = clearOfButtons({ x: 355, y: 40 }, BUTTONS, 12, H);
+    expect(p).toEqual({ x: 355, y: RESET.y1 + 12 });
     expect(underButton(p, BUTTONS, 12)).toBe(false);
-    // Nearer its bottom: out below it.
-    expect(clearOfButtons({ x: 380, y: 50 }, BUTTONS, 12, W, H, 12)).toEqual({ x: 380, y: RESET.y1 + 12 });
-  });
-
-  test('never leaves the panel: at the top edge under reset view the way out is down or left, not up', () => {
-    const p = clearOfButtons({ x: 380, y: 12 }, BUTTONS, 12, W, H, 12);
-    expect(p.y).toBeGreaterThanOrEqual(12);
-    expect(underButton(p, BUTTONS, 12)).toBe(false);
+    expect(clearOfButtons({ x: 300, y: 280 }, BUTTONS, 12, H)).toEqual({ x: 300, y: WIDE.y0 - 12 });
   });
 
   test('a point clear of every button is returned as it is (the same object)', () => {
     const p = { x: 200, y: 150 };
-    expect(clearOfButtons(p, BUTTONS, 12, W, H, 12)).toBe(p);
+    expect(clearOfButtons(p, BUTTONS, 12, H)).toBe(p);
   });
 
-  test('on a grid of points over the whole panel, every result is clear of all buttons', () => {
+  test('on a grid of points over the whole panel, every result is clear of all buttons and inside the panel', () => {
     for (let x = 12; x <= W - 12; x += 7) {
       for (let y = 12; y <= H - 12; y += 7) {
-        const p = clearOfButtons({ x, y }, BUTTONS, 12, W, H, 12);
+        const p = clearOfButtons({ x, y }, BUTTONS, 12, H);
         expect(underButton(p, BUTTONS, 12), `${String(x)}, ${String(y)} → ${JSON.stringify(p)}`).toBe(false);
+        expect(p.y).toBeGreaterThanOrEqual(12);
+        expect(p.y).toBeLessThanOrEqual(H - 12);
         if (!underButton({ x, y }, BUTTONS, 12)) expect(p).toEqual({ x, y });
       }
     }

@@ -3,7 +3,7 @@ import { wrapAngle, type Vec2 } from '../../core';
 import type { ThreeRRRModel } from '../../model/ThreeRRRModel';
 import type { TrackedRoot } from '../../model/threeRRRPosture';
 import { CanvasPanel } from '../CanvasPanel';
-import { angleTicks, axisFontPx, labelWidth } from '../draw';
+import { loadPart, type LazyParts } from '../lazyParts';
 import { Handle } from '../Handle';
 import { palette } from '../palette';
 import type { Catalogue } from '../../i18n/en';
@@ -14,8 +14,9 @@ import type { ViewTransform } from '../ViewTransform';
 const PI = Math.PI;
 /** Im φ shown over ±IM; roots beyond are pinned to the border with an arrow. */
 export const IM_RANGE = PI / 2;
-/** Re φ over [−π, π] and Im φ over ±IM_RANGE: the plot's box. */
+/** Re φ over [−π, π] and Im φ over ±IM_RANGE: the plot's box, and the room its tick labels take around it (CSS px). */
 const BOX = { xMin: -PI, xMax: PI, yMin: -IM_RANGE, yMax: IM_RANGE };
+const ROOM = { left: 44, right: 16, top: 4, bottom: 20 };
 /** Text on the root discs (drawn by the root handles): black, except on the dark blue one. */
 const NUMBER_INK = ['#000000', '#000000', '#000000', '#ffffff', '#000000', '#000000'] as const;
 
@@ -85,6 +86,8 @@ export function complexPlanePanel(
   dragging: () => boolean,
 ): { panel: CanvasPanel; handles: Handle[]; setOverlay: (layer: RootOverlay | null) => void } {
   const handles: Handle[] = [];
+  /** The plot's box, grid, axes and tick labels (a lazy part: the ticks adapt to the zoom, issue 20 §2), drawn once it has loaded. */
+  let plot: LazyParts['ticks']['complexPlanePlot'] | null = null;
   /** Drawn over the roots when set (the slice part's before/after marks of the cusp loop). */
   let overlay: RootOverlay | null = null;
   // The shown places, recomputed when the roots or the zoom change (the six handles and the drawing share them).
@@ -106,50 +109,15 @@ export function complexPlanePanel(
     zoomable: true,
     resetLabel: text.resetView,
     home: () => BOX,
-    // The tick labels' room around the box (its buttons never cover them, issue 20 §2).
-    room: () => {
-      const px = axisFontPx();
-      return { left: labelWidth('−90°', px) + 8, right: labelWidth('180°', px) / 2, top: 4, bottom: px + 6 };
-    },
+    // The tick labels' room around the box (its buttons never cover them, issue 20 §2), for 14 px labels (a phone's are 12).
+    room: () => ROOM,
     onViewChange: () => {
       for (const h of handles) h.refresh();
     },
     drawStatic: (ctx, t, w, h, buttons) => {
       ctx.fillStyle = palette.background;
       ctx.fillRect(0, 0, w, h);
-      const a = t.toView({ x: -PI, y: IM_RANGE });
-      const b = t.toView({ x: PI, y: -IM_RANGE });
-      ctx.fillStyle = '#ffffff';
-      ctx.fillRect(a.x, a.y, b.x - a.x, b.y - a.y);
-      ctx.lineWidth = 1;
-      ctx.strokeStyle = palette.grid;
-      ctx.beginPath();
-      for (const v of [-PI / 2, PI / 2]) {
-        const x = t.toView({ x: v, y: 0 }).x;
-        ctx.moveTo(x, a.y);
-        ctx.lineTo(x, b.y);
-      }
-      for (const v of [-IM_RANGE / 2, IM_RANGE / 2]) {
-        const y = t.toView({ x: 0, y: v }).y;
-        ctx.moveTo(a.x, y);
-        ctx.lineTo(b.x, y);
-      }
-      ctx.stroke();
-      // The real axis carries the real assemblies: drawn darker.
-      ctx.strokeStyle = palette.axis;
-      ctx.strokeRect(a.x, a.y, b.x - a.x, b.y - a.y);
-      const o = t.toView({ x: 0, y: 0 });
-      ctx.beginPath();
-      ctx.moveTo(o.x, a.y);
-      ctx.lineTo(o.x, b.y);
-      ctx.stroke();
-      ctx.strokeStyle = palette.text;
-      ctx.lineWidth = 1.5;
-      ctx.beginPath();
-      ctx.moveTo(a.x, o.y);
-      ctx.lineTo(b.x, o.y);
-      ctx.stroke();
-      angleTicks(ctx, t, w, h, buttons, BOX, { x: text.reAxis, y: text.imAxis });
+      plot?.(ctx, t, w, h, buttons, BOX, { x: text.reAxis, y: text.imAxis });
     },
     drawDynamic: (ctx, t) => {
       const roots = model.roots;
@@ -243,6 +211,15 @@ export function complexPlanePanel(
     element.append(disc);
     discs.push(element);
   }
+  void loadPart('ticks').then(
+    (part) => {
+      plot = part.complexPlanePlot;
+      panel.invalidateStatic();
+    },
+    () => {
+      // Offline before a first visit cached it: the roots show on a bare plane.
+    },
+  );
   const setOverlay = (layer: RootOverlay | null): void => {
     overlay = layer;
     panel.invalidateDynamic();
