@@ -109,7 +109,7 @@ test('the slice’s and the φ plane’s ticks follow the zoom: finer steps zoom
 /** Sizes of p2's views: the φ plane's panel, and the slice's drawn square (its count raster covers exactly [−π, π]²). */
 async function viewSizes(page: Page): Promise<{ complex: Box | null; square: Box | null; viewport: { width: number; height: number } }> {
   const complex = await page.locator(`${lab} .panel-complex:not(.panel-slice)`).boundingBox();
-  const raster = page.locator(`${lab} .panel-slice .slice-raster`).first();
+  const raster = page.locator(`${lab} .panel-slice .slice-raster`);
   const square = (await raster.count()) > 0 ? await raster.boundingBox() : null;
   const viewport = page.viewportSize();
   if (!viewport) throw new Error('no viewport');
@@ -208,9 +208,8 @@ for (const route of ['worker', 'frames'] as const) {
     await expect(slice).toHaveAttribute('data-slice-window', /^-?[\d.]+ /, { timeout: 30_000 });
     const [x0, x1, y0, y1, nx, ny] = ((await slice.getAttribute('data-slice-window')) ?? '').split(' ').map(Number) as [number, number, number, number, number, number];
     // The window's raster: its cells at most 3 CSS px on screen, and it covers the part of the square in view.
-    const canvases = slice.locator('canvas.slice-raster');
-    await expect(canvases).toHaveCount(2);
-    const windowCanvas = canvases.nth(1);
+    await expect(slice.locator('canvas.slice-raster')).toHaveCount(1);
+    const windowCanvas = slice.locator('canvas.slice-window');
     await expect(windowCanvas).toHaveAttribute('width', String(nx));
     const box = await windowCanvas.boundingBox();
     const panel = await slice.boundingBox();

@@ -273,7 +273,7 @@ export function createSliceView(deps: SliceViewDeps): SliceView {
   // Zoomed in, the visible window's own raster over the full one (issue 20 §2), so the shading follows the red curves
   // at every zoom: computed once the view rests, for the slice it was asked for, and kept (with the full raster around
   // it) while a newer one computes.
-  const windowImage = new RasterImage('slice-raster');
+  const windowImage = new RasterImage('slice-window');
   const windowRaster = windowImage.element;
   windowRaster.hidden = true;
   raster.after(windowRaster);
@@ -641,7 +641,7 @@ function legendSample(kind: 'regions' | 'curve' | 'cusp'): SVGElement {
 
 /** Styles only the slice panel needs, added with it (kept out of the first load's stylesheet). */
 const SLICE_CSS =
-  '.slice-raster{position:absolute;image-rendering:pixelated;pointer-events:none}' +
+  '.slice-raster,.slice-window{position:absolute;image-rendering:pixelated;pointer-events:none}' +
   '.p2-switch:disabled{opacity:.6;cursor:progress}.panel-slice[hidden]{display:none}' +
   // The buttons (issue 20 §2): Legend and the switch back to the φ plane top left, reset view top right, the cusp loop
   // bottom right, or top right beside reset view where the row has room for all four (the square then loses no height).
