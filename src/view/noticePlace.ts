@@ -37,6 +37,30 @@ function measure(notice: HTMLElement, message: string, left: string): { full: nu
   return known;
 }
 
+/** The notice's insets last worked out and written, with the view they are of (a drag places the notice every frame). */
+const insets = new WeakMap<HTMLElement, { key: string; left: number; bottom: number }>();
+
+/**
+ * The notice's left and bottom insets clear of p1's tick labels, worked out again only when the view changed: placing
+ * runs in every frame of a drag, and the labels' font size reads the window's width, which would force a layout there.
+ */
+function labelRoom(notice: HTMLElement, panel: CanvasPanel): { left: number; bottom: number } {
+  const t = panel.transform;
+  const key = `${String(t.scale)} ${String(t.originY)} ${String(panel.width)} ${String(panel.height)}`;
+  let known = insets.get(notice);
+  if (known?.key !== key) {
+    const labels = gridLabelRoom(t, panel.width, panel.height);
+    const left = Math.max(NOTICE_MARGIN, Math.ceil(labels.left) + 4);
+    const bottom = Math.max(NOTICE_MARGIN, Math.ceil(labels.bottom) + 4);
+    // Written only when they change: a same-value write still costs style work.
+    if (left !== known?.left) notice.style.setProperty('--notice-left', `${String(left)}px`);
+    if (bottom !== known?.bottom) notice.style.setProperty('--notice-bottom', `${String(bottom)}px`);
+    known = { key, left, bottom };
+    insets.set(notice, known);
+  }
+  return known;
+}
+
 /** The places to try, in order of preference: the edges at full width, the corners at half width, then any height. */
 function* noticePlaces(panelHeight: number, heights: { full: number; narrow: number }, bottom: number): Generator<NoticePlace> {
   yield { top: null, narrow: false, end: false };
@@ -60,13 +84,8 @@ export function placeNotice(notice: HTMLElement, panel: CanvasPanel): void {
   const message = notice.textContent;
   if (notice.hidden || message === '') return;
   // Clear of p1's tick labels: right of the y labels' column, above the x labels' row (styles.css reads the two).
-  const labels = gridLabelRoom(panel.transform, panel.width, panel.height);
-  const left = Math.max(NOTICE_MARGIN, Math.ceil(labels.left) + 4);
-  const bottom = Math.max(NOTICE_MARGIN, Math.ceil(labels.bottom) + 4);
+  const { left, bottom } = labelRoom(notice, panel);
   const leftPx = `${String(left)}px`;
-  // Placed on a message change or a view change, not in a drag's frames: two writes that often change nothing are cheap.
-  notice.style.setProperty('--notice-left', leftPx);
-  notice.style.setProperty('--notice-bottom', `${String(bottom)}px`);
   const heights = measure(notice, message, leftPx);
   const fullRight = panel.width - NOTICE_RIGHT;
   const narrowWidth = (fullRight - left) / 2;
