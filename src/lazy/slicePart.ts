@@ -86,8 +86,6 @@ export function sliceWindow(t: ViewTransform, width: number, height: number): Sl
   return { x0, x1, y0, y1, nx, ny };
 }
 
-/** The square (θ1, θ2) ∈ [−π, π]². */
-const SQUARE_WINDOW = { x0: -PI, x1: PI, y0: -PI, y1: PI };
 /** A region's number and where it is drawn (θ1, θ2). */
 type RegionLabel = { x: number; y: number; count: number };
 
@@ -110,6 +108,7 @@ function shades(counts: Uint8Array, nx: number, ny: number): Uint8ClampedArray {
 /** The whole square as a window of n × n cells: threeRRRRealCountGrid's layout (realCountGridAngle's cell centres, to the bit). */
 const squareWindow = (n: number): SliceWindow => ({ x0: -PI, x1: PI, y0: -PI, y1: PI, nx: n, ny: n });
 const COARSE_WINDOW = squareWindow(COARSE_SIDE);
+const FULL_WINDOW = squareWindow(SLICE_SIDE);
 
 /** The coarse picture: real forward solutions at the centres of an n × n grid (threeRRRRealCountGrid's layout). */
 function countGrid(g: ThreeRRRGeometry, theta3: number, n: number): SliceCounts {
@@ -289,7 +288,8 @@ export function createSliceView(deps: SliceViewDeps): SliceView {
     labels = regionLabels(s).map((l) => ({ x: realCountGridAngle(n, l.i), y: realCountGridAngle(n, l.j), count: l.count }));
     if (lastTransform) placeRaster(lastTransform);
   };
-  const place = (el: HTMLElement, t: ViewTransform, w: { x0: number; x1: number; y0: number; y1: number }): void => {
+  /** Sizes and places a raster over its window. */
+  const place = (el: HTMLElement, t: ViewTransform, w: SliceWindow): void => {
     const a = t.toView({ x: w.x0, y: w.y1 });
     const b = t.toView({ x: w.x1, y: w.y0 });
     el.style.left = `${String(a.x)}px`;
@@ -299,7 +299,7 @@ export function createSliceView(deps: SliceViewDeps): SliceView {
   };
   const placeRaster = (t: ViewTransform): void => {
     lastTransform = t;
-    place(raster, t, SQUARE_WINDOW);
+    place(raster, t, FULL_WINDOW);
     if (shownWindow) place(windowRaster, t, shownWindow);
     // Not on every frame of a pan or zoom: once the view rests.
     if (settleTimer !== null) clearTimeout(settleTimer);
