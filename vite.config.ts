@@ -21,6 +21,8 @@ export default defineConfig({
       paths: 'src/lazy/pathsPart.ts',
       embed: 'src/lazy/embedPart.ts',
       hint: 'src/lazy/hintPart.ts',
+      ticks: 'src/lazy/ticksPart.ts',
+      notice: 'src/lazy/noticePart.ts',
     }),
     inlineEntryPlugin(),
     serviceWorkerPlugin(),

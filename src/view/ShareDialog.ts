@@ -6,6 +6,21 @@ import { copyText } from './clipboard';
 
 export type ShareChoice = Pick<PageOptions, 'embed' | 'hint' | 'lockGeometry' | 'fixedMode' | 'panels' | 'parents'>;
 
+/** The dialog's styles, added with it (a lazy part's: kept out of the first load's stylesheet). */
+const SHARE_CSS =
+  '.share-dialog{max-width:min(36rem,calc(100vw - 24px));border:1px solid var(--line);border-radius:10px;padding:14px 16px;color:var(--ink)}' +
+  '.share-dialog::backdrop{background:rgb(20 33 61/.45)}.share-dialog h2{margin:0 0 8px;font-size:1.05rem}' +
+  '.share-dialog form{display:flex;flex-direction:column;gap:8px;font-size:.85rem}.share-row{display:flex;align-items:center;gap:6px;min-height:32px}' +
+  '.share-column{flex-direction:column;align-items:stretch}.share-row input[type=checkbox]{width:20px;height:20px;margin:0}' +
+  '.share-panels{border:1px solid var(--line);border-radius:6px;padding:2px 8px}' +
+  '.share-output{display:grid;grid-template-columns:1fr auto;gap:4px 6px;align-items:center}.share-output label{grid-column:1/-1;color:var(--muted)}' +
+  // Control boundaries at 3:1 (WCAG 1.4.11), as the page's other controls (styles.css).
+  '.share-output input,.share-output textarea,.share-row input[type=text],.share-row select{font:inherit;font-size:.8rem;min-height:32px;padding:4px 6px;border:1px solid #767f92;border-radius:6px}' +
+  '.share-output textarea{resize:vertical;font-family:ui-monospace,monospace}' +
+  '.share-dialog button{min-height:36px;padding:0 12px;border:1px solid #767f92;border-radius:6px;background:#fff;color:var(--ink);font:inherit;cursor:pointer}' +
+  // The note naming parent origins left out of the link (issue 10 §4).
+  '.share-close{align-self:flex-end}.share-warning{margin:0;color:#8f2412;font-size:.8rem;overflow-wrap:anywhere}.share-warning[hidden]{display:none}';
+
 export class ShareDialog {
   readonly element: HTMLDialogElement;
   private readonly link: HTMLInputElement;
@@ -29,6 +44,9 @@ export class ShareDialog {
     private readonly urlFor: (choice: ShareChoice) => string,
   ) {
     const words = (this.words = language === 'es' ? shareEs : shareEn);
+    const style = document.createElement('style');
+    style.textContent = SHARE_CSS;
+    document.head.append(style);
     const d = document.createElement('dialog');
     d.className = 'share-dialog';
     d.setAttribute('aria-labelledby', 'share-title');

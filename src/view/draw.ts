@@ -171,23 +171,30 @@ export function openEnds(ctx: Ctx, t: ViewTransform, points: readonly Vec2[]): v
   ctx.stroke();
 }
 
-/** Axis and tick labels: 14 px on a desktop (issue 10 §10), 11 px where a phone has no room for more. */
+/** Axis and tick labels' size: 14 px on a desktop (issue 10 §10), 12 px on a phone (issue 20 §2: readable). */
+export const axisFontPx = (): number => (window.innerWidth >= 900 ? 14 : 12);
+
 export function axisFont(): string {
-  return `${window.innerWidth >= 900 ? 14 : 11}px system-ui, sans-serif`;
+  return `${String(axisFontPx())}px system-ui, sans-serif`;
 }
 
-/** Tick values of the grid, as short as their step allows (0.25 → "0.25", 2 → "2"), in the page's language (0,25). */
+/** A generous width of a label in the axis font (CSS px): digits, signs and degrees are about 0.6 em. */
+export const labelWidth = (text: string, px: number): number => 0.62 * px * text.length;
+
+/** Tick values of the grid, as short as their step allows (0.25 → "0.25", 2 → "2"). */
 function tickText(v: number, step: number): string {
   return formatFixed(document.documentElement.lang || 'en', v, step >= 1 ? 0 : step >= 0.5 ? 1 : 2).replace('-', '−');
 }
+
+/** The grid's spacing (model units): the first round step at least 60 px on screen. */
+const gridStep = (t: ViewTransform): number => [0.1, 0.2, 0.25, 0.5, 1, 2, 5, 10, 20, 50].find((s) => s * t.scale >= 60) ?? 100;
 
 /** Light grid with unit spacing chosen from the zoom, the x and y axes, and coordinate labels along the bottom and left edges. */
 export function grid(ctx: Ctx, t: ViewTransform, width: number, height: number): void {
   ctx.fillStyle = palette.background;
   ctx.fillRect(0, 0, width, height);
   const visible = t.visible(width, height);
-  const raw = 60 / t.scale;
-  const step = [0.1, 0.2, 0.25, 0.5, 1, 2, 5, 10, 20, 50].find((s) => s >= raw) ?? 100;
+  const step = gridStep(t);
   ctx.lineWidth = 1;
   ctx.strokeStyle = palette.grid;
   ctx.beginPath();
@@ -210,7 +217,8 @@ export function grid(ctx: Ctx, t: ViewTransform, width: number, height: number):
   ctx.moveTo(Math.round(o.x) + 0.5, 0);
   ctx.lineTo(Math.round(o.x) + 0.5, height);
   ctx.stroke();
-  // Labels: x along the bottom edge, y along the left one, clear of the legend (top left) and reset button (top right).
+  // Labels: x along the bottom edge, y along the left one, clear of the legend (top left) and reset button (top right),
+  // which p1's buttons sit above (the right edge's dexterity scale is clear of both).
   ctx.font = axisFont();
   ctx.fillStyle = palette.muted;
   ctx.textAlign = 'center';
@@ -225,4 +233,14 @@ export function grid(ctx: Ctx, t: ViewTransform, width: number, height: number):
     const vy = t.toView({ x: 0, y }).y;
     if (vy > 64 && vy < height - 24) ctx.fillText(tickText(y, step), 4, vy);
   }
+}
+
+/** The room p1's grid labels take at its left and bottom edges (CSS px), which the notice keeps clear of (issue 20 §5). */
+export function gridLabelRoom(t: ViewTransform, width: number, height: number): { left: number; bottom: number } {
+  const visible = t.visible(width, height);
+  const step = gridStep(t);
+  const px = axisFontPx();
+  // The widest of the y labels is one of the two at the ends (the longest number, or a minus sign).
+  const widest = Math.max(...[Math.ceil(visible.yMin / step), Math.floor(visible.yMax / step)].map((k) => labelWidth(tickText(k * step, step), px)));
+  return { left: 4 + widest, bottom: 3 + px };
 }

@@ -10,6 +10,8 @@ import type * as SlicePart from '../lazy/slicePart';
 import type * as PathsPart from '../lazy/pathsPart';
 import type * as EmbedPart from '../lazy/embedPart';
 import type * as HintPart from '../lazy/hintPart';
+import type * as TicksPart from '../lazy/ticksPart';
+import type * as NoticePart from '../lazy/noticePart';
 
 /** Every lazy part, by name: each one's exports. The entries are listed in vite.config.ts. */
 export interface LazyParts {
@@ -22,6 +24,8 @@ export interface LazyParts {
   paths: typeof PathsPart;
   embed: typeof EmbedPart;
   hint: typeof HintPart;
+  ticks: typeof TicksPart;
+  notice: typeof NoticePart;
 }
 
 type PartName = keyof LazyParts;
@@ -38,6 +42,8 @@ const devSources: { [K in PartName]: () => Promise<LazyParts[K]> } | null = impo
       paths: () => import('../lazy/pathsPart'),
       embed: () => import('../lazy/embedPart'),
       hint: () => import('../lazy/hintPart'),
+      ticks: () => import('../lazy/ticksPart'),
+      notice: () => import('../lazy/noticePart'),
     }
   : null;
 
