@@ -138,6 +138,8 @@ test.describe('the PNG holds p1 and p2 side by side', () => {
     const withComplex = await page.locator(`${lab} .panel-complex:not(.panel-slice)`).isVisible();
     const top = withComplex ? await panelSize(page.locator(`${lab} .panel-complex:not(.panel-slice)`)) : null;
     const s = await panelSize(slice);
+    // p1 as it stands now: where p2's two views take a column of their own, p1 is narrower than beside the φ plane alone.
+    const p1Now = await panelSize(page.locator(`${lab} .panel-robot`));
     // The raster's colours as the page shows them: each shade covering at least a twentieth of it must be in the file.
     const shades = await slice.evaluate((panel) => {
       const raster = panel.querySelector('canvas');
@@ -162,11 +164,11 @@ test.describe('the PNG holds p1 and p2 side by side', () => {
     });
     expect(shades.length, 'the slice shows a raster of region counts').toBeGreaterThan(0);
     const file = await exportPng(page);
-    const column = (p1.w + GAP) * SCALE;
+    const column = (p1Now.w + GAP) * SCALE;
     const sliceRect: Rect = { x: column, y: (top ? top.h + GAP : 0) * SCALE, w: s.w * SCALE, h: s.h * SCALE };
     const sliced = await pngStats(page, file, [sliceRect], [...shades.map((x) => x.hex), palette.input]);
-    expect(sliced.width).toBe((p1.w + GAP + Math.max(s.w, top?.w ?? 0)) * SCALE);
-    expect(sliced.height).toBe(Math.max(p1.h, (top ? top.h + GAP : 0) + s.h) * SCALE);
+    expect(sliced.width).toBe((p1Now.w + GAP + Math.max(s.w, top?.w ?? 0)) * SCALE);
+    expect(sliced.height).toBe(Math.max(p1Now.h, (top ? top.h + GAP : 0) + s.h) * SCALE);
     const [counts] = sliced.counts as [number[]];
     shades.forEach((shade, k) => {
       expect(counts[k], `shade ${shade.hex} in the file's slice`).toBeGreaterThan(0.3 * shade.share * sliceRect.w * sliceRect.h);

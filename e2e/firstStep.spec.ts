@@ -1,8 +1,8 @@
 // Issue 20 §4 in the browser: the first-visit hint in p1 (per robot and mode, in the lab's language, never over a handle, never taking a touch, gone after a dismiss or a drag and still gone after a reload, in an embed only with hint=1), the fit-view button's name and icon, and the Path button's aria-expanded.
 import { expect, test, type Locator, type Page } from '@playwright/test';
 import { CourseServer } from './support/coursePage';
-import { drag, pinch, settle, tap, usesTouch, type Point } from './support/gestures';
-import { handleCentre, readValue, watchConsole } from './support/lab';
+import { drag, settle, tap, usesTouch, type Point } from './support/gestures';
+import { handleCentre, pressedHandle, readValue, watchConsole } from './support/lab';
 
 let errors: string[] = [];
 test.beforeEach(({ page }) => {
@@ -74,7 +74,9 @@ async function expectHintClear(page: Page): Promise<void> {
     if (handle.role === 'inactive') continue;
     const c = centreOf(handle.box);
     const hit = await page.evaluate(({ x, y }) => document.elementFromPoint(x, y)?.closest('[data-handle], .first-hint')?.getAttribute('data-handle') ?? 'not a handle', c);
-    expect(hit, `elementFromPoint at ${handle.name}'s centre`).toBe(handle.name);
+    expect(hit, `elementFromPoint at ${handle.name}'s centre`).not.toBe('not a handle');
+    // Another handle's target on top (a small robot's close handles): a press there still takes this one (nearest centre).
+    if (hit !== handle.name) expect(await pressedHandle(page, c), `a press at ${handle.name}'s centre (under ${hit})`).toBe(handle.name);
   }
   for (const other of await page.locator(`${lab} .panel-robot > button, ${lab} .panel-robot > .legend, ${lab} .notice:not([hidden])`).all()) {
     const b = await other.boundingBox();
@@ -210,23 +212,26 @@ test.describe('the first-visit hint', () => {
     await expectHintClear(page);
   });
 
-  test('where p1 has no free place (the 3RRR forward on a phone), the hint waits hidden; zoomed out, it shows clear of every handle', async ({ page }) => {
+  test('where p1 has no free place (the 3RRR forward on a phone), p1 makes room: the hint shows at once, clear of every handle, and the robot gets the room back once it is dismissed', async ({ page }) => {
     await openAndLoadHint(page, 'robot=3rrr');
     const hint = hintOf(page);
     await expect(hint).toHaveAttribute('data-hint', '3rrr:fk');
-    const panel = await box(page.locator(`${lab} .panel-robot`));
-    const centre = { x: panel.x + panel.width / 2, y: panel.y + panel.height / 2 };
-    for (let i = 0; i < 4 && !(await hint.isVisible()); i++) {
-      // Zoom out about p1's middle: the robot shrinks and leaves room at the edges.
-      if (usesTouch()) await pinch(page, centre, 160, 90);
-      else {
-        await page.mouse.move(centre.x, centre.y);
-        await page.mouse.wheel(0, 300);
-        await settle(page);
-      }
-    }
     await expect(hint).toBeVisible();
     await expectHintClear(page);
+    const span = async (): Promise<number> => {
+      const [q, r] = [await handleCentre(page, 'Q'), await handleCentre(page, 'R')];
+      return Math.hypot(q.x - r.x, q.y - r.y);
+    };
+    const made = (await hint.getAttribute('data-room')) === 'made';
+    // A phone's p1 has no place clear of the 3RRR's handles; a desktop's has.
+    expect(made).toBe(test.info().project.name !== 'desktop');
+    const before = await span();
+    await hint.getByRole('button').click();
+    await expect(hint).toBeHidden();
+    await settle(page);
+    const after = await span();
+    if (made) expect(after, 'the home view fits the whole of p1 again').toBeGreaterThan(before * 1.05);
+    else expect(Math.abs(after - before)).toBeLessThan(0.5);
   });
 
   test('beside the notice (a posture outside the workspace), neither covers the other, also after the notice goes', async ({ page }) => {

@@ -1,7 +1,7 @@
 // Issue 20 §3: the phone never loses the lab — a sideways swipe anywhere is no Back or Forward, and no handle sits under a button of its panel.
 import { expect, test, type Page } from '@playwright/test';
-import { drag, settle, usesTouch, type Point } from './support/gestures';
-import { expectStillTheLab, labDocument, watchConsole } from './support/lab';
+import { drag, settle, type Point } from './support/gestures';
+import { expectStillTheLab, labDocument, pressedHandle, watchConsole } from './support/lab';
 
 const lab = '.lab:not([hidden])';
 
@@ -26,7 +26,6 @@ async function centreOf(page: Page, selector: string): Promise<Point> {
 test.describe('a sideways swipe never navigates away @touch-only', () => {
   for (const robot of ['five-bar', '3rrr']) {
     test(`${robot}: swipes over the readout, the mode selector, the title bar, the tools row and p1, both ways`, async ({ page }) => {
-      test.skip(!usesTouch(), 'touch swipes');
       const errors = watchConsole(page);
       // A page to go back to, and one to go forward to: both history directions are open.
       await page.goto('./?robot=five-bar&t1=100');
@@ -72,23 +71,6 @@ async function handlesAtTheirCentres(page: Page): Promise<{ name: string; x: num
       return [{ name: el.getAttribute('data-handle') ?? '', x, y, hit }];
     }),
   );
-}
-
-/** Presses at a point and reports which handle took the press (the drawn centre nearest wins where targets overlap). */
-async function pressedHandle(page: Page, at: Point): Promise<string | null> {
-  if (usesTouch()) {
-    const session = await page.context().newCDPSession(page);
-    await session.send('Input.dispatchTouchEvent', { type: 'touchStart', touchPoints: [{ x: at.x, y: at.y, id: 1 }] });
-    const name = await page.locator(`${lab} .handle.active`).getAttribute('data-handle', { timeout: 2000 }).catch(() => null);
-    await session.send('Input.dispatchTouchEvent', { type: 'touchCancel', touchPoints: [] });
-    await session.detach();
-    return name;
-  }
-  await page.mouse.move(at.x, at.y);
-  await page.mouse.down();
-  const name = await page.locator(`${lab} .handle.active`).getAttribute('data-handle', { timeout: 2000 }).catch(() => null);
-  await page.mouse.up();
-  return name;
 }
 
 /** At every handle's centre the page has that handle, never a button; where two targets overlap, a press there takes it. */

@@ -249,7 +249,7 @@ for (const route of ['worker', 'frames'] as const) {
     }
     expect(seen.size, 'the window crosses a region boundary').toBeGreaterThan(1);
     // Back home: the window goes, the full raster shows alone.
-    await slice.getByRole('button', { name: 'Reset view' }).click();
+    await slice.getByRole('button', { name: 'Fit the view' }).click();
     await expect(slice).toHaveAttribute('data-slice-window', 'none');
     await expect(windowCanvas).toBeHidden();
     expect(errors).toEqual([]);

@@ -1,6 +1,6 @@
 // Reading the lab from the page: readout values (exact, from data-value), handle centres, branch labels, console errors.
 import { expect, type Page } from '@playwright/test';
-import type { Point } from './gestures';
+import { usesTouch, type Point } from './gestures';
 
 export async function readValue(page: Page, param: string): Promise<number> {
   const raw = await page.locator(`.lab:not([hidden]) [data-param="${param}"]`).getAttribute('data-value');
@@ -137,4 +137,21 @@ export async function withHintsDone(page: Page): Promise<void> {
       // A frame sandboxed without storage: its hint shows, as it would for a student.
     }
   });
+}
+
+/** Presses at a point and reports which handle took the press (the drawn centre nearest wins where targets overlap). */
+export async function pressedHandle(page: Page, at: Point): Promise<string | null> {
+  if (usesTouch()) {
+    const session = await page.context().newCDPSession(page);
+    await session.send('Input.dispatchTouchEvent', { type: 'touchStart', touchPoints: [{ x: at.x, y: at.y, id: 1 }] });
+    const name = await page.locator('.lab:not([hidden]) .handle.active').getAttribute('data-handle', { timeout: 2000 }).catch(() => null);
+    await session.send('Input.dispatchTouchEvent', { type: 'touchCancel', touchPoints: [] });
+    await session.detach();
+    return name;
+  }
+  await page.mouse.move(at.x, at.y);
+  await page.mouse.down();
+  const name = await page.locator('.lab:not([hidden]) .handle.active').getAttribute('data-handle', { timeout: 2000 }).catch(() => null);
+  await page.mouse.up();
+  return name;
 }

@@ -94,6 +94,11 @@ export class CanvasPanel {
    */
   private buttonBoxes: Box[] = [];
   private readonly covers: HTMLElement[] = [];
+  /**
+   * Parts of the panel held free by what found no place clear of the handles (an information notice, the first-visit
+   * hint): the home view fits around them as around the buttons, so they never hide the robot (issue 20 §1, §4).
+   */
+  private readonly reserved = new Map<string, Box>();
   private readonly sizes: ResizeObserver;
   private readonly watched = new Set<Element>();
   private readonly redrawStatic = (): void => { this.drawVector(this.grid, this.options.drawStatic, this.buttonBoxes); };
@@ -248,6 +253,20 @@ export class CanvasPanel {
     return this.buttonBoxes;
   }
 
+  /**
+   * Holds `box` (panel px) free for `owner`, or lets it go (null): the home view fits again around what is held, unless
+   * the student has moved the view (then only the handles and labels keep clear of it).
+   */
+  reserve(owner: string, box: Box | null): void {
+    const held = this.reserved.get(owner);
+    if (box ? held !== undefined && held.x0 === box.x0 && held.y0 === box.y0 && held.x1 === box.x1 && held.y1 === box.y1 : held === undefined) return;
+    if (box) this.reserved.set(owner, box);
+    else this.reserved.delete(owner);
+    this.measureButtons();
+    if (this.viewTouched) this.viewChanged();
+    else this.fitHome();
+  }
+
   /** An overlay of the panel (not a button) that handles, tick labels and the notice keep clear of, like its buttons. */
   addCover(el: HTMLElement): void {
     this.covers.push(el);
@@ -324,6 +343,7 @@ export class CanvasPanel {
       const r = b.getBoundingClientRect();
       if (r.width > 0) boxes.push({ x0: r.left - panel.left, y0: r.top - panel.top, x1: r.right - panel.left, y1: r.bottom - panel.top });
     }
+    boxes.push(...this.reserved.values());
     const moved = JSON.stringify(boxes) !== JSON.stringify(this.buttonBoxes);
     this.buttonBoxes = boxes;
     return moved;

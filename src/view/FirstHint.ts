@@ -11,7 +11,7 @@ import { hintKey, hintStore } from '../model/hintStore';
 import type { Language } from '../model/pageOptions';
 import type { CanvasPanel } from './CanvasPanel';
 import type { LabController } from './LabController';
-import { placeHint, type HintPlaceInput, type Point, type Rect } from './hintPlace';
+import { HINT_HANDLE_ROOM, placeHint, type HintPlaceInput, type Point, type Rect } from './hintPlace';
 
 export type FirstHintOptions = {
   language: Language;
@@ -100,6 +100,8 @@ export function createFirstHint(options: FirstHintOptions): FirstHint {
   let variant = -1;
   let sizes: { for: string; list: { width: number; height: number }[] } | null = null;
   let obstacles: Rect[] | null = null;
+  /** The panel that holds room free for the hint (CanvasPanel.reserve), where no place was clear of its handles. */
+  let roomIn: CanvasPanel | null = null;
   /** A gesture that moves the robot is in progress (its first frame decided whether it finishes the hint). */
   let gesture = false;
   /** Pointers down on the page: a gesture made with one is the student's drag, not a path playing back. */
@@ -126,6 +128,11 @@ export function createFirstHint(options: FirstHintOptions): FirstHint {
     hide();
     lab = null;
     key = '';
+    letRoomGo();
+  };
+  const letRoomGo = (): void => {
+    roomIn?.reserve('hint', null);
+    roomIn = null;
   };
   close.addEventListener('click', () => {
     store.finish(key);
@@ -189,12 +196,29 @@ export function createFirstHint(options: FirstHintOptions): FirstHint {
       at = null;
       variant = -1;
       hide();
+      // Nowhere clear of the handles (the 3RRR's forward p1 on a phone): p1 makes room for the short hint below its
+      // top buttons, its home view fitted under it; this runs again once the view has changed.
+      // Not while the lab's notice shows: it may hold room of its own, and p1 would have none left for the robot.
+      const noticeShown = lab.element.querySelector('.notice:not([hidden])') !== null;
+      if (noticeShown) letRoomGo();
+      else if (roomIn !== panel) makeRoom(panel, list[1] ?? { width: 0, height: 0 });
       return;
     }
     if (at?.x !== found.at.x || at.y !== found.at.y) element.style.transform = `translate(${String(found.at.x)}px, ${String(found.at.y)}px)`;
     at = found.at;
     variant = found.variant;
+    // Said for tests and tools: p1 made room for the hint (its home view fits below it).
+    const room = roomIn === panel ? 'made' : '';
+    if (element.dataset.room !== room) element.dataset.room = room;
     if (element.hidden) element.hidden = false;
+  }
+
+  function makeRoom(panel: CanvasPanel, size: { width: number; height: number }): void {
+    letRoomGo();
+    const top = Math.max(8, ...(obstacles ?? []).filter((o) => o.y0 < panel.height / 3).map((o) => o.y1 + 4));
+    const width = Math.min(size.width, panel.width - 16);
+    roomIn = panel;
+    panel.reserve('hint', { x0: 8, y0: top, x1: 8 + width, y1: top + size.height + HINT_HANDLE_ROOM / 2 });
   }
 
   /** Re-placed after every view change of the panel, and when something over it (legend, notice, an overlay) changed. */
@@ -224,6 +248,8 @@ export function createFirstHint(options: FirstHintOptions): FirstHint {
       return;
     }
     if (lab !== target || key !== next) {
+      // The room held in another panel, or for another hint, goes with it.
+      letRoomGo();
       lab = target;
       key = next;
       at = null;

@@ -114,22 +114,34 @@ function compactTabs(side: HTMLElement, tabs: readonly Tab[]): HTMLElement {
 
 /** The notice's placing (a lazy part, loaded with the first lab: the first notice may wait a frame for it). */
 let placing: LazyParts['notice']['placeNotice'] | null = null;
+/** The message each notice had p1 make room for (CanvasPanel.reserve), if any. */
+const roomMadeFor = new WeakMap<HTMLElement, string>();
+/** Whether each notice may have p1 make room for it now (the placer runs later too, after every view change). */
+const roomAllowed = new WeakMap<HTMLElement, boolean>();
 /** Each lab's notice's placing task (a lab or two per page). */
 const placers = new Map<HTMLElement, () => void>();
 
 /**
  * Shows `message` in the notice over p1, placed where it covers no handle and no tick label (noticePlace.ts) on the
  * next frame, once the handles have moved there, and again after every view change (pan, zoom and the first fit move
- * the handles and the labels).
+ * the handles and the labels). An information notice (`info`) shown while nothing moves the robot (`still`: the cusp
+ * loop's outcome) that finds no place clear of the handles has p1 make room for it at its lower edge; that room is let
+ * go once the message changes, but not during a gesture (the view would refit under the finger).
  */
-export function showNotice(notice: HTMLElement, panel: CanvasPanel, message: string): void {
+export function showNotice(notice: HTMLElement, panel: CanvasPanel, message: string, still = true, info = false): void {
   if (notice.textContent !== message) notice.textContent = message;
+  const madeFor = roomMadeFor.get(notice);
+  if (still && madeFor !== undefined && madeFor !== message) {
+    roomMadeFor.delete(notice);
+    panel.reserve('notice', null);
+  }
+  roomAllowed.set(notice, still && info);
   setHidden(notice, message === '');
   if (message === '') return;
   let place = placers.get(notice);
   if (!place) {
     const placer = (): void => {
-      placing?.(notice, panel);
+      if (placing?.(notice, panel, roomAllowed.get(notice) === true)) roomMadeFor.set(notice, notice.textContent);
     };
     placers.set(notice, placer);
     panel.onViewChanged(placer);

@@ -78,11 +78,12 @@ function* noticePlaces(panelHeight: number, heights: { full: number; narrow: num
  * Places the shown notice over p1 where it covers no handle nor the gripper when it takes no input (forward mode: the
  * student watches it, e.g. after the loop around a cusp): at p1's lower edge, else its upper edge, else half as wide in
  * one of the four corners, else at the first free height, else where it covers fewest handles that take input (and
- * then fewest others); always inside p1, below its buttons, right of its y labels and above its x labels.
+ * then fewest others); always inside p1, below its buttons, right of its y labels and above its x labels. With
+ * `mayMakeRoom`, where every place covers a handle it takes p1's lower edge and has p1 make room there (true then).
  */
-export function placeNotice(notice: HTMLElement, panel: CanvasPanel): void {
+export function placeNotice(notice: HTMLElement, panel: CanvasPanel, mayMakeRoom = false): boolean {
   const message = notice.textContent;
-  if (notice.hidden || message === '') return;
+  if (notice.hidden || message === '') return false;
   // Clear of p1's tick labels: right of the y labels' column, above the x labels' row (styles.css reads the two).
   const { left, bottom } = labelRoom(notice, panel);
   const leftPx = `${String(left)}px`;
@@ -105,6 +106,15 @@ export function placeNotice(notice: HTMLElement, panel: CanvasPanel): void {
     }
     if (covered === 0) break;
   }
+  // Nowhere clear of the handles: an information notice while nothing moves has p1 hold its lower edge free (the home
+  // view fits above it, CanvasPanel.reserve), so the robot the student is to look at stays in view; placed again then.
+  let madeRoom = false;
+  if (fewest > 0 && fewest < OUTSIDE && mayMakeRoom) {
+    best = { top: null, narrow: false, end: false };
+    const y1 = panel.height - bottom;
+    panel.reserve('notice', { x0: left, y0: y1 - heights.full - HANDLE_ROOM / 2, x1: fullRight, y1 });
+    madeRoom = true;
+  }
   const classes = notice.classList;
   const top = best.top === null ? '' : `${String(Math.round(best.top))}px`;
   if (notice.style.top !== top) notice.style.top = top;
@@ -112,4 +122,5 @@ export function placeNotice(notice: HTMLElement, panel: CanvasPanel): void {
   classes.toggle('notice-top', best.top !== null);
   classes.toggle('notice-narrow', best.narrow);
   classes.toggle('notice-end', best.end);
+  return madeRoom;
 }

@@ -370,8 +370,8 @@ export class ThreeRRRLab implements LabController {
       message = this.text.singularAid;
       info = true;
     }
-    showNotice(this.notice, this.robotPanel, message);
     this.notice.classList.toggle('notice-info', info);
+    showNotice(this.notice, this.robotPanel, message, !this.dragging, info);
   }
 
   /** The sentence saying which chains cannot reach: "Chain 2 cannot reach the platform.", "None of the three chains…". */
