@@ -234,6 +234,23 @@ test.describe('the first-visit hint', () => {
     else expect(Math.abs(after - before)).toBeLessThan(0.5);
   });
 
+  test('a drag that finishes the hint leaves the robot where the student sees it: the room made for the hint goes without a refit', async ({ page }) => {
+    await openAndLoadHint(page, 'robot=3rrr');
+    const hint = hintOf(page);
+    await expect(hint).toBeVisible();
+    const q = await handleCentre(page, 'Q');
+    const r = await handleCentre(page, 'R');
+    await drag(page, q, { x: q.x + 30, y: q.y - 20 });
+    await expect(hint).toBeHidden();
+    await settle(page);
+    const q2 = await handleCentre(page, 'Q');
+    const r2 = await handleCentre(page, 'R');
+    // Q slides along the x axis under the finger; R did not move in the model, so it stays put on screen.
+    expect(q2.y).toBeCloseTo(q.y, 0);
+    expect(r2.x).toBeCloseTo(r.x, 0);
+    expect(r2.y).toBeCloseTo(r.y, 0);
+  });
+
   test('beside the notice (a posture outside the workspace), neither covers the other, also after the notice goes', async ({ page }) => {
     await openAndLoadHint(page, 'robot=five-bar&mode=ik&x=2.6&y=1.2');
     const notice = page.locator(`${lab} .notice`);

@@ -255,15 +255,16 @@ export class CanvasPanel {
 
   /**
    * Holds `box` (panel px) free for `owner`, or lets it go (null): the home view fits again around what is held, unless
-   * the student has moved the view (then only the handles and labels keep clear of it).
+   * the student has moved the view (then only the handles and labels keep clear of it), or `refit` is false: room let
+   * go just after a drag stays until the next fit, so the robot does not jump away from under the student's eye.
    */
-  reserve(owner: string, box: Box | null): void {
+  reserve(owner: string, box: Box | null, refit = true): void {
     const held = this.reserved.get(owner);
     if (box ? held !== undefined && held.x0 === box.x0 && held.y0 === box.y0 && held.x1 === box.x1 && held.y1 === box.y1 : held === undefined) return;
     if (box) this.reserved.set(owner, box);
     else this.reserved.delete(owner);
     this.measureButtons();
-    if (this.viewTouched) this.viewChanged();
+    if (this.viewTouched || !refit) this.viewChanged();
     else this.fitHome();
   }
 

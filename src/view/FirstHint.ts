@@ -124,16 +124,18 @@ export function createFirstHint(options: FirstHintOptions): FirstHint {
   };
 
   /** No hint is due where the student is (done there, or not yet known): none on screen. */
-  const clear = (): void => {
+  const clear = (refit = true): void => {
     hide();
     lab = null;
     key = '';
-    letRoomGo();
+    letRoomGo(refit);
   };
-  const letRoomGo = (): void => {
-    roomIn?.reserve('hint', null);
+  const letRoomGo = (refit = true): void => {
+    roomIn?.reserve('hint', null, refit);
     roomIn = null;
   };
+  /** The last gesture finished the hint: its room goes without a refit (the robot stays where the student dragged it). */
+  let finishedByDrag = false;
   close.addEventListener('click', () => {
     store.finish(key);
     clear();
@@ -243,8 +245,10 @@ export function createFirstHint(options: FirstHintOptions): FirstHint {
   }
 
   function show(target: LabController, next: string): void {
+    const byDrag = finishedByDrag;
+    finishedByDrag = false;
     if (store.done(next)) {
-      clear();
+      clear(!byDrag);
       return;
     }
     if (lab !== target || key !== next) {
@@ -271,7 +275,10 @@ export function createFirstHint(options: FirstHintOptions): FirstHint {
         // Once per gesture: the rest of its frames cost nothing here.
         if (gesture) return;
         gesture = true;
-        if (pressed > 0 || early) store.finish(keyOf(target));
+        if (pressed > 0 || early) {
+          store.finish(keyOf(target));
+          finishedByDrag = true;
+        }
         early = false;
         hide();
         return;
