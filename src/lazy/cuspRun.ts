@@ -2,8 +2,8 @@
 //
 // Every move is model.setTheta, the same continuity tracking a drag uses, so the slots keep their numbers; the caller
 // makes the whole run one gesture (one undo step) and stops it on any input.
-import { threeRRRConditionNumber } from '../core/threeRRRConditioning';
-import { threeRRRJacobians } from '../core/threeRRRJacobian';
+import { threeRRRConditionNumber } from '../core/threeRRR/threeRRRConditioning';
+import { threeRRRJacobians } from '../core/threeRRR/threeRRRJacobian';
 import type { ThreeRRRModel } from '../model/ThreeRRRModel';
 import type { Angles, CuspRunPlan } from './cuspPlan';
 

@@ -2,14 +2,14 @@
 //
 // A lazy part has its own copy of every module it imports, so everything page-wide (the panel, the frame scheduler,
 // the words) comes in through SliceViewDeps.
-import { threeRRRCuspsUnchecked, type ThreeRRRCusp } from '../core/threeRRRCusps';
-import { FORWARD_FIELDS, FORWARD_STRIDE, threeRRRForwardInto } from '../core/threeRRRForward';
-import { threeRRRJointSingularCurves } from '../core/threeRRRJointSingular';
-import { threeRRRJointSliceTask } from '../core/threeRRRJointSliceTask';
+import { threeRRRCuspsUnchecked, type ThreeRRRCusp } from '../core/threeRRR/threeRRRCusps';
+import { FORWARD_FIELDS, FORWARD_STRIDE, threeRRRForwardInto } from '../core/threeRRR/threeRRRForward';
+import { threeRRRJointSingularCurves } from '../core/threeRRR/threeRRRJointSingular';
+import { threeRRRJointSliceTask } from '../core/threeRRR/threeRRRJointSliceTask';
 import { stepBudget } from '../core/stepBudget';
 import { RasterImage } from '../view/rasterImage';
-import { realCountGrid, realCountGridAngle } from '../core/threeRRRRealCount';
-import type { ThreeRRRGeometry } from '../core/threeRRR';
+import { realCountGrid, realCountGridAngle } from '../core/threeRRR/threeRRRRealCount';
+import type { ThreeRRRGeometry } from '../core/threeRRR/threeRRR';
 import { wrapAngle } from '../core/vec';
 import type { Catalogue } from '../i18n/en';
 import { sliceWords, type SliceWords } from '../i18n/sliceWords';

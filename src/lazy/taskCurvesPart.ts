@@ -6,7 +6,7 @@
 // runs in a worker, one request at a time, the latest state winning; where none can run (a sandboxed frame, dev) it runs
 // on the main thread as before.
 import type { Sign, ThreeRRRGeometry, Vec2 } from '../core';
-import { threeRRRTaskSingularCurves } from '../core/threeRRRTaskSingular';
+import { threeRRRTaskSingularCurves } from '../core/threeRRR/threeRRRTaskSingular';
 import type { ThreeRRRModel } from '../model/ThreeRRRModel';
 import { strokePolylines } from '../view/draw';
 import { NO_DASH, palette, SINGULAR_DASH } from '../view/palette';

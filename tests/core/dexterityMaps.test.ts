@@ -25,9 +25,9 @@ import {
   type ThreeRRRWorkingModes,
   type WorkingModes,
 } from '../../src/core';
-import { geometryArb, namedGeometries } from './fiveBarArbitraries';
+import { geometryArb, namedGeometries } from './fiveBar/fiveBarArbitraries';
 import { threeRRRCases } from './conditionTestUtils';
-import { reachableGeometryAndPose } from './threeRRRTestUtils';
+import { reachableGeometryAndPose } from './threeRRR/threeRRRTestUtils';
 
 // Property runs and reference grids take seconds, and more on a shared machine under load: well past the 5 s default.
 const SLOW = { timeout: 60_000 };

@@ -19,9 +19,9 @@ import {
   type ThreeRRRAngles,
   type ThreeRRRGeometry,
 } from '../../src/core';
-import { angleArb, geometryArb, namedGeometries, uniformArb } from './fiveBarArbitraries';
+import { angleArb, geometryArb, namedGeometries, uniformArb } from './fiveBar/fiveBarArbitraries';
 import { fiveBarElbows, stretchedPosture, threeRRRCases, typeTwoPoints } from './conditionTestUtils';
-import { reachableGeometryAndPose } from './threeRRRTestUtils';
+import { reachableGeometryAndPose } from './threeRRR/threeRRRTestUtils';
 
 // Property runs and reference grids take seconds, and more on a shared machine under load: well past the 5 s default.
 const SLOW = { timeout: 60_000 };

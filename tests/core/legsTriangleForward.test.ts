@@ -12,7 +12,7 @@ import {
   threeRRRForward,
   type ForwardRoot,
 } from '../../src/core';
-import { angleDistance, forwardCases, anglesOf } from './threeRRRTestUtils';
+import { angleDistance, forwardCases, anglesOf } from './threeRRR/threeRRRTestUtils';
 
 const between = (min: number, max: number): fc.Arbitrary<number> => fc.double({ min, max, noNaN: true, noDefaultInfinity: true });
 

@@ -23,8 +23,8 @@ import {
   type ThreeRRRGeometry,
   type TrackedPath,
 } from '../../src/core';
-import { geometryArb, uniformArb } from './fiveBarArbitraries';
-import { reachableGeometryAndPose } from './threeRRRTestUtils';
+import { geometryArb, uniformArb } from './fiveBar/fiveBarArbitraries';
+import { reachableGeometryAndPose } from './threeRRR/threeRRRTestUtils';
 
 export type PathCase = {
   label: string;

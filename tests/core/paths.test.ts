@@ -2,7 +2,7 @@
 import fc from 'fast-check';
 import { describe, expect, test } from 'vitest';
 import { fiveBarInversePath, fiveBarInverseSolver, trackedPath, jointPathFunction, pathParameters, shapeSampler, tablePathFunction, taskPathFunction, threeRRRForwardPath, type Vec2 } from '../../src/core';
-import { uniformArb } from './fiveBarArbitraries';
+import { uniformArb } from './fiveBar/fiveBarArbitraries';
 
 const pointArb = fc.record({ x: uniformArb(-5, 5), y: uniformArb(-5, 5) });
 const dist = (a: Vec2, b: Vec2): number => Math.hypot(a.x - b.x, a.y - b.y);

@@ -3,7 +3,7 @@ import fc from 'fast-check';
 import { describe, expect, test } from 'vitest';
 import { aberthEhrlich, evaluatePolynomial, polynomialRoots, type Complex } from '../../src/core';
 import { dist, fromRoots, pair, real } from './polynomialTestUtils';
-import { unmatched } from './threeRRRTestUtils';
+import { unmatched } from './threeRRR/threeRRRTestUtils';
 
 describe('polynomialRoots (Aberth–Ehrlich)', () => {
   test.each([

@@ -3,7 +3,7 @@ import { describe, expect, test } from 'vitest';
 import { aberthEhrlich, type Complex } from '../../src/core';
 import { sexticStarts } from '../../src/core/sexticStarts';
 import { dist, fromRoots, pair, real } from './polynomialTestUtils';
-import { unmatched } from './threeRRRTestUtils';
+import { unmatched } from './threeRRR/threeRRRTestUtils';
 
 const startsOf = (c: Float64Array): Complex[] | undefined => {
   const re = new Float64Array(6);

@@ -4,7 +4,7 @@ import { describe, expect, test } from 'vitest';
 import { gramLargestEigenvalue, gramMajorAngle, jacobiSingularValues3, symmetricLargestEigenvalue3 } from '../../src/core';
 import { exactKappa3, toDyadicMatrix } from './exactConditionNumber';
 import { relativeError } from './conditionTestUtils';
-import { uniformArb } from './fiveBarArbitraries';
+import { uniformArb } from './fiveBar/fiveBarArbitraries';
 
 // Property runs and reference grids take seconds, and more on a shared machine under load: well past the 5 s default.
 const SLOW = { timeout: 60_000 };

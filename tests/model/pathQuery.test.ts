@@ -5,7 +5,7 @@ import type { Vec2 } from '../../src/core';
 import { THREE_RRR_DEFAULT } from '../../src/model/ThreeRRRModel';
 import { MAX_LINK_POINTS, parsePathQuery, pathQueryValue, simplifyPolyline } from '../../src/model/pathQuery';
 import { threeRRRQuery } from '../../src/model/threeRRRQuery';
-import { uniformArb } from '../core/fiveBarArbitraries';
+import { uniformArb } from '../core/fiveBar/fiveBarArbitraries';
 
 /** Distance from p to the polyline `line`. */
 function distanceToPolyline(p: Vec2, line: readonly Vec2[]): number {

@@ -12,7 +12,7 @@ import { colourise, computeMap, computeRows, mapGrid, squareImage, type MapReque
 import { VIRIDIS_STOPS, VIRIDIS_TABLE } from '../../src/view/dexterity/viridis';
 import { THREE_RRR_DEFAULT } from '../../src/model/ThreeRRRModel';
 import { threeRRRCases } from '../core/conditionTestUtils';
-import { namedGeometries } from '../core/fiveBarArbitraries';
+import { namedGeometries } from '../core/fiveBar/fiveBarArbitraries';
 
 const fiveBar = { b: 1, L1: 1, L2: 1.4, L3: 1.4, L4: 1 };
 const threeRRR = { Qx: 2, Rx: 1, Ry: 1.75, h: 0.7, a1: 0.8, b1: 0.8, a2: 0.8, b2: 0.8, a3: 0.8, b3: 0.8 };

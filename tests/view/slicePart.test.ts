@@ -1,7 +1,7 @@
 // The slice part's computing (issue 11 §2, issue 20 §2): what the worker sends is the core's count grid, curves and cusps of the slice, a grid built a few rows at a time gives the same curves, and a zoomed view's window raster counts what the forward solver finds at its cells' centres.
 import { describe, expect, test } from 'vitest';
 import { threeRRRCusps, threeRRRForward, threeRRRJointSingularCurves, threeRRRRealCountGrid, type ThreeRRRGeometry } from '../../src/core';
-import { realCountGridDone, realCountGridRows } from '../../src/core/threeRRRRealCount';
+import { realCountGridDone, realCountGridRows } from '../../src/core/threeRRR/threeRRRRealCount';
 import { computeSlice, countWindowNodes, regionLabels, SLICE_SIDE, sliceWindow } from '../../src/lazy/slicePart';
 import { ViewTransform } from '../../src/view/ViewTransform';
 

@@ -5,7 +5,7 @@ import type { ThreeRRRModel } from '../../src/model/ThreeRRRModel';
 import { packPolylines } from '../../src/view/polylinePack';
 import type { Sketch } from '../../src/view/vectorSketch';
 import type { ViewTransform } from '../../src/view/ViewTransform';
-import { threeRRRTaskSingularCurves } from '../../src/core/threeRRRTaskSingular';
+import { threeRRRTaskSingularCurves } from '../../src/core/threeRRR/threeRRRTaskSingular';
 import { THREE_RRR_PRESETS } from '../../src/model/threeRRRPresets';
 
 type Message = { id: number; phi: number };

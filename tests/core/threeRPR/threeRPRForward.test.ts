@@ -14,7 +14,7 @@ import {
   type Pose,
   type ThreeRPRGeometry,
 } from '../../../src/core';
-import { unmatched } from '../threeRRRTestUtils';
+import { unmatched } from '../threeRRR/threeRRRTestUtils';
 import { angleDistance, geometryArb, legsOf, poseArb, reference, scanForward, type ForwardCase } from './threeRPRTestUtils';
 
 type RefRoot = { phiRe: number; phiIm: number; real: boolean; x?: number; y?: number; kappa?: number };
