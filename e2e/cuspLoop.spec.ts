@@ -1,7 +1,7 @@
 // "Go around the cusp" as one honest, reversible action (issue 20 §1): one Undo and one Redo, the followed root's continuity on the move to the loop's start (checked against the test's own continuation on the core's forward solver), two loops back to the first solution, interruption by any input, and a refusal that changes nothing.
 import { expect, test, type Page } from '@playwright/test';
 import { threeRRRForward, type ThreeRRRGeometry } from '../src/core';
-import { THREE_RRR_PRESETS } from '../src/model/threeRRRPresets';
+import { THREE_RRR_PRESETS } from '../src/robots/threeRRR/model/threeRRRPresets';
 import { drag, settle, tap } from './support/gestures';
 import { angleGap, deg, handleCentre, rad, readValues, watchConsole } from './support/lab';
 
@@ -11,7 +11,7 @@ const GEOMETRY_KEYS = ['Qx', 'Rx', 'Ry', 'h', 'a1', 'b1', 'a2', 'b2', 'a3', 'b3'
 const POSTURE_KEYS = ['theta1', 'theta2', 'theta3', 'x', 'y', 'phi'] as const;
 const preset = THREE_RRR_PRESETS.find((p) => p.id === 'cusp');
 if (!preset) throw new Error('no cusp preset');
-/** The cusp preset's cranks are the loop's start (tests/model/threeRRRCuspTracking.test.ts), in degrees. */
+/** The cusp preset's cranks are the loop's start (tests/robots/threeRRR/threeRRRCuspTracking.test.ts), in degrees. */
 const START = { t1: deg(preset.state.theta[0]), t2: deg(preset.state.theta[1]), t3: deg(preset.state.theta[2]) };
 const undo = (page: Page) => page.getByRole('button', { name: 'Undo', exact: true });
 const redo = (page: Page) => page.getByRole('button', { name: 'Redo', exact: true });

@@ -1,7 +1,7 @@
 // Issue 20 §2 and §5: the singularity views are big enough to read, no button covers a tick or axis label (zoomed or not), ticks adapt to the zoom, and at 1366×768 the solution line is in view.
 import { expect, test, type Page } from '@playwright/test';
 import { threeRRRForward } from '../src/core';
-import { THREE_RRR_PRESETS } from '../src/model/threeRRRPresets';
+import { THREE_RRR_PRESETS } from '../src/robots/threeRRR/model/threeRRRPresets';
 import { pinch, settle, usesTouch, type Point } from './support/gestures';
 import { watchConsole } from './support/lab';
 

@@ -1,7 +1,7 @@
 // The 3RRR's singularities in the browser (issue 11): p1's type-2 curves in inverse mode, p2's switch to the joint-space slice and its URL key, and the loop around a cusp that changes the assembly without a singularity, checked against the core.
 import { expect, test, type Page } from '@playwright/test';
 import { threeRRRCusps, threeRRRForward, threeRRRJacobians, threeRRRJointSingularCurves, type ThreeRRRGeometry } from '../src/core';
-import { THREE_RRR_PRESETS } from '../src/model/threeRRRPresets';
+import { THREE_RRR_PRESETS } from '../src/robots/threeRRR/model/threeRRRPresets';
 import { drag, settle, tap } from './support/gestures';
 import { angleGap, differingShare, handleCentre, rad, readValues, watchConsole } from './support/lab';
 

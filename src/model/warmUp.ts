@@ -5,8 +5,8 @@
 // (measured: the first five frames of a five-bar B1 drag at 4× CPU throttling took up to 18 ms, the rest ~4 ms).
 // Running the same code on models nobody shows, in idle time after load, moves that cost out of the student's first drag.
 import type { Vec2 } from '../core';
-import { FiveBarModel } from './FiveBarModel';
-import { ThreeRRRModel } from './ThreeRRRModel';
+import { FiveBarModel } from '../robots/fiveBar/model/FiveBarModel';
+import { ThreeRRRModel } from '../robots/threeRRR/model/ThreeRRRModel';
 
 /** One warm-up step: a small change to a throwaway model and a read of what a frame would draw (its size, returned). */
 export type WarmUpStep = () => number;

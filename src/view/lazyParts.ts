@@ -5,12 +5,12 @@ import type * as DexterityPart from '../lazy/dexterityPart';
 import type * as ExpressionPart from '../lazy/expressionPart';
 import type * as SharePart from '../lazy/sharePart';
 import type * as SpanishPart from '../lazy/spanishPart';
-import type * as TaskCurvesPart from '../lazy/taskCurvesPart';
-import type * as SlicePart from '../lazy/slicePart';
+import type * as TaskCurvesPart from '../robots/threeRRR/lazy/taskCurvesPart';
+import type * as SlicePart from '../robots/threeRRR/lazy/slicePart';
 import type * as PathsPart from '../lazy/pathsPart';
 import type * as EmbedPart from '../lazy/embedPart';
 import type * as HintPart from '../lazy/hintPart';
-import type * as TicksPart from '../lazy/ticksPart';
+import type * as TicksPart from '../robots/threeRRR/lazy/ticksPart';
 import type * as NoticePart from '../lazy/noticePart';
 
 /** Every lazy part, by name: each one's exports. The entries are listed in vite.config.ts. */
@@ -37,12 +37,12 @@ const devSources: { [K in PartName]: () => Promise<LazyParts[K]> } | null = impo
       expression: () => import('../lazy/expressionPart'),
       spanish: () => import('../lazy/spanishPart'),
       dexterity: () => import('../lazy/dexterityPart'),
-      taskCurves: () => import('../lazy/taskCurvesPart'),
-      slice: () => import('../lazy/slicePart'),
+      taskCurves: () => import('../robots/threeRRR/lazy/taskCurvesPart'),
+      slice: () => import('../robots/threeRRR/lazy/slicePart'),
       paths: () => import('../lazy/pathsPart'),
       embed: () => import('../lazy/embedPart'),
       hint: () => import('../lazy/hintPart'),
-      ticks: () => import('../lazy/ticksPart'),
+      ticks: () => import('../robots/threeRRR/lazy/ticksPart'),
       notice: () => import('../lazy/noticePart'),
     }
   : null;

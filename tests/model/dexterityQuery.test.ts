@@ -1,9 +1,9 @@
 // The dex and load link keys: valid values apply and round-trip, refused ones become one notice each and leave the options as they were.
 import { describe, expect, test } from 'vitest';
 import { DEXTERITY_DEFAULT, dexterityQueryEntries, parseDexterityQuery } from '../../src/model/dexterityQuery';
-import { FIVE_BAR_KEYS } from '../../src/model/fiveBarQuery';
+import { FIVE_BAR_KEYS } from '../../src/robots/fiveBar/model/fiveBarQuery';
 import { keyNotices, PAGE_KEYS } from '../../src/model/queryKeys';
-import { THREE_RRR_KEYS } from '../../src/model/threeRRRQuery';
+import { THREE_RRR_KEYS } from '../../src/robots/threeRRR/model/threeRRRQuery';
 
 const parse = (query: string, withMoment = false): ReturnType<typeof parseDexterityQuery> =>
   parseDexterityQuery(new URLSearchParams(query), DEXTERITY_DEFAULT, withMoment);

@@ -2,9 +2,9 @@
 import fc from 'fast-check';
 import { describe, expect, test } from 'vitest';
 import type { Vec2 } from '../../src/core';
-import { THREE_RRR_DEFAULT } from '../../src/model/ThreeRRRModel';
+import { THREE_RRR_DEFAULT } from '../../src/robots/threeRRR/model/ThreeRRRModel';
 import { MAX_LINK_POINTS, parsePathQuery, pathQueryValue, simplifyPolyline } from '../../src/model/pathQuery';
-import { threeRRRQuery } from '../../src/model/threeRRRQuery';
+import { threeRRRQuery } from '../../src/robots/threeRRR/model/threeRRRQuery';
 import { uniformArb } from '../core/fiveBar/fiveBarArbitraries';
 
 /** Distance from p to the polyline `line`. */

@@ -2,8 +2,8 @@
 import fc from 'fast-check';
 import { describe, expect, test } from 'vitest';
 import { fiveBarInversePath, threeRRRForwardPath, type PathEvent, type PathSample, type TrackedPath } from '../../src/core';
-import { FIVE_BAR_DEFAULT } from '../../src/model/FiveBarModel';
-import { ThreeRRRModel, THREE_RRR_DEFAULT } from '../../src/model/ThreeRRRModel';
+import { FIVE_BAR_DEFAULT } from '../../src/robots/fiveBar/model/FiveBarModel';
+import { ThreeRRRModel, THREE_RRR_DEFAULT } from '../../src/robots/threeRRR/model/ThreeRRRModel';
 import { advanceS, eventNear, newJointPath, newTaskShape, PLAY_SECONDS, plotAxis, plotSeries, readEndPhi, sampleIndexAt, seriesRange, STEP_S, stepS, sTicks } from '../../src/model/pathSession';
 
 const samplesAt = (s: readonly number[]): { s: number }[] => s.map((v) => ({ s: v }));

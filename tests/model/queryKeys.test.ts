@@ -2,12 +2,12 @@
 import { describe, expect, test } from 'vitest';
 import { formatNotice } from '../../src/i18n';
 import { en } from '../../src/i18n/en';
-import { FIVE_BAR_DEFAULT } from '../../src/model/FiveBarModel';
-import { FIVE_BAR_KEYS, fiveBarQuery } from '../../src/model/fiveBarQuery';
+import { FIVE_BAR_DEFAULT } from '../../src/robots/fiveBar/model/FiveBarModel';
+import { FIVE_BAR_KEYS, fiveBarQuery } from '../../src/robots/fiveBar/model/fiveBarQuery';
 import { pageOptionEntries, parsePageOptions } from '../../src/model/pageOptions';
 import { keyNotices, PAGE_KEYS } from '../../src/model/queryKeys';
-import { ThreeRRRModel } from '../../src/model/ThreeRRRModel';
-import { THREE_RRR_KEYS, threeRRRQuery } from '../../src/model/threeRRRQuery';
+import { ThreeRRRModel } from '../../src/robots/threeRRR/model/ThreeRRRModel';
+import { THREE_RRR_KEYS, threeRRRQuery } from '../../src/robots/threeRRR/model/threeRRRQuery';
 
 const say = (query: string, robot = 'five-bar', fromLink = true): string[] =>
   keyNotices(new URLSearchParams(query), robot, robot === '3rrr' ? THREE_RRR_KEYS : FIVE_BAR_KEYS, fromLink ? PAGE_KEYS : ['robot', 'preset']).map((n) =>

@@ -2,17 +2,17 @@
 import fc from 'fast-check';
 import { describe, expect, test } from 'vitest';
 import { fiveBarForwardBranch, fiveBarInverseBranch, threeRRRForward, threeRRRInverseBranch, type Sign } from '../../src/core';
-import { FIVE_BAR_DEFAULT, FiveBarModel } from '../../src/model/FiveBarModel';
-import { FIVE_BAR_PRESETS } from '../../src/model/fiveBarPresets';
-import { FIVE_BAR_KEYS, fiveBarQuery, parseFiveBarQuery } from '../../src/model/fiveBarQuery';
-import type { FiveBarInputs } from '../../src/model/fiveBarPosture';
+import { FIVE_BAR_DEFAULT, FiveBarModel } from '../../src/robots/fiveBar/model/FiveBarModel';
+import { FIVE_BAR_PRESETS } from '../../src/robots/fiveBar/model/fiveBarPresets';
+import { FIVE_BAR_KEYS, fiveBarQuery, parseFiveBarQuery } from '../../src/robots/fiveBar/model/fiveBarQuery';
+import type { FiveBarInputs } from '../../src/robots/fiveBar/model/fiveBarPosture';
 import type { KinematicsMode } from '../../src/model/labTypes';
 import { LENGTH_RANGE, OFFSET_RANGE } from '../../src/model/limits';
-import { THREE_RRR_DEFAULT } from '../../src/model/ThreeRRRModel';
-import type { ThreeRRRInputs } from '../../src/model/threeRRRPosture';
-import { THREE_RRR_PRESETS } from '../../src/model/threeRRRPresets';
-import { parseThreeRRRQuery, PHI_IM_RANGE, THREE_RRR_KEYS, threeRRRQuery } from '../../src/model/threeRRRQuery';
-import { phiDistance } from '../../src/model/threeRRRRoots';
+import { THREE_RRR_DEFAULT } from '../../src/robots/threeRRR/model/ThreeRRRModel';
+import type { ThreeRRRInputs } from '../../src/robots/threeRRR/model/threeRRRPosture';
+import { THREE_RRR_PRESETS } from '../../src/robots/threeRRR/model/threeRRRPresets';
+import { parseThreeRRRQuery, PHI_IM_RANGE, THREE_RRR_KEYS, threeRRRQuery } from '../../src/robots/threeRRR/model/threeRRRQuery';
+import { phiDistance } from '../../src/robots/threeRRR/model/threeRRRRoots';
 
 const DEG = Math.PI / 180;
 

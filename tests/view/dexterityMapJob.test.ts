@@ -10,7 +10,7 @@ import {
 } from '../../src/core';
 import { colourise, computeMap, computeRows, mapGrid, squareImage, type MapRequest } from '../../src/view/dexterity/mapJob';
 import { VIRIDIS_STOPS, VIRIDIS_TABLE } from '../../src/view/dexterity/viridis';
-import { THREE_RRR_DEFAULT } from '../../src/model/ThreeRRRModel';
+import { THREE_RRR_DEFAULT } from '../../src/robots/threeRRR/model/ThreeRRRModel';
 import { threeRRRCases } from '../core/conditionTestUtils';
 import { namedGeometries } from '../core/fiveBar/fiveBarArbitraries';
 

@@ -3,8 +3,8 @@ import type { FiveBarGeometry, Pose, Sign, ThreeRRRGeometry, Vec2 } from '../../
 import type { CanvasPanel, DrawLayer } from '../CanvasPanel';
 import type { HandleSpec } from '../Handle';
 import type { DexterityOptions } from '../../model/dexterityQuery';
-import type { FiveBarModel } from '../../model/FiveBarModel';
-import type { ThreeRRRModel } from '../../model/ThreeRRRModel';
+import type { FiveBarModel } from '../../robots/fiveBar/model/FiveBarModel';
+import type { ThreeRRRModel } from '../../robots/threeRRR/model/ThreeRRRModel';
 
 /** The lab's current design, branches and posture, as the part reads it (P / pose null while the loop is open). */
 export type DexteritySource =

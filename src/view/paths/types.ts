@@ -3,8 +3,8 @@ import type { CanvasPanel, DrawLayer } from '../CanvasPanel';
 import type { Handle } from '../Handle';
 import type { LabChange } from '../../model/labTypes';
 import type { Notice, NoticeId } from '../../model/notice';
-import type { FiveBarModel } from '../../model/FiveBarModel';
-import type { ThreeRRRModel } from '../../model/ThreeRRRModel';
+import type { FiveBarModel } from '../../robots/fiveBar/model/FiveBarModel';
+import type { ThreeRRRModel } from '../../robots/threeRRR/model/ThreeRRRModel';
 
 export type PathDeps = {
   robotPanel: CanvasPanel;

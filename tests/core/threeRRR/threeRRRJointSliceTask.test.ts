@@ -8,7 +8,7 @@ import {
   threeRRRRealCountGrid,
   type ThreeRRRGeometry,
 } from '../../../src/core';
-import { THREE_RRR_PRESETS } from '../../../src/model/threeRRRPresets';
+import { THREE_RRR_PRESETS } from '../../../src/robots/threeRRR/model/threeRRRPresets';
 import { singularCases } from './threeRRRSingularReference';
 
 const SLOW = { timeout: 120_000 };

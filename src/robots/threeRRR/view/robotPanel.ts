@@ -1,0 +1,287 @@
+// 3RRR panel p1: the robot in the XY plane, the blue constant-orientation workspace at the current φ, the singularity aid, and its eleven handles.
+import type { Arc, Vec2 } from '../../../core';
+import type { ThreeRRRModel } from '../model/ThreeRRRModel';
+import { CanvasPanel, type DrawLayer } from '../../../view/CanvasPanel';
+import { baseGrounds, geometryHandles, grid, inputHandles, joints, openEnds, strokeArcs, strokeSegments } from '../../../view/draw';
+import { Handle, type HandleSpec } from '../../../view/Handle';
+import { addLegend } from '../../../view/Legend';
+import { AID_DASH, BROKEN_DASH, NO_DASH, palette } from '../../../view/palette';
+import type { Bounds, ViewTransform } from '../../../view/ViewTransform';
+import type { Sketch } from '../../../view/vectorSketch';
+import type { Catalogue } from '../../../i18n/en';
+import { taskCurvesLayer, type TaskCurvesLayer } from './taskCurvesLayer';
+
+const DEG = Math.PI / 180;
+const mid = (a: Vec2, b: Vec2): Vec2 => ({ x: (a.x + b.x) / 2, y: (a.y + b.y) / 2 });
+
+export type RobotPanelOptions = {
+  geometryLocked: () => boolean;
+  onDrag: (active: boolean) => void;
+  /** Drawn over the robot in the moving layer (issue 12's ellipses, gauge and load). */
+  overlay?: DrawLayer;
+  /** Drawn over the curves (issue 13's path and its events: they change with the path, not with every frame). */
+  pathLayer?: DrawLayer;
+};
+
+/** Points bounding an arc: its ends and the circle's extreme points that lie on it. */
+function arcExtremes(arc: Arc, out: Vec2[]): void {
+  const { center: c, radius: r } = arc;
+  out.push({ x: c.x + r * Math.cos(arc.start), y: c.y + r * Math.sin(arc.start) });
+  out.push({ x: c.x + r * Math.cos(arc.end), y: c.y + r * Math.sin(arc.end) });
+  for (let k = Math.ceil(arc.start / (Math.PI / 2)); k * (Math.PI / 2) <= arc.end; k++) {
+    out.push({ x: c.x + r * Math.cos((k * Math.PI) / 2), y: c.y + r * Math.sin((k * Math.PI) / 2) });
+  }
+}
+
+/** The model rectangle holding the robot, every handle and its workspace at the current φ. */
+function home(model: ThreeRRRModel): Bounds {
+  const p = model.posture;
+  // Every handle: the pose's G may sit outside the workspace in inverse mode (the robot drawn broken).
+  const pts: Vec2[] = [p.P, p.Q, p.R, p.D, p.E, p.F, p.A, p.B, p.C, p.G, ...p.ends];
+  for (const arc of model.workspace) arcExtremes(arc, pts);
+  const xs = pts.map((q) => q.x);
+  const ys = pts.map((q) => q.y);
+  const pad = 0.15 * Math.max(model.state.geometry.a1, model.state.geometry.a2, model.state.geometry.a3);
+  return { xMin: Math.min(...xs) - pad, xMax: Math.max(...xs) + pad, yMin: Math.min(...ys) - pad, yMax: Math.max(...ys) + pad };
+}
+
+const LABEL_FONT = '600 12px system-ui, sans-serif';
+
+/** Text style of the joint labels, set once before a run of `label` calls. */
+function labelStyle(ctx: Sketch): void {
+  ctx.font = LABEL_FONT;
+  ctx.fillStyle = palette.text;
+  ctx.textAlign = 'center';
+  ctx.textBaseline = 'middle';
+}
+
+/** A label a little outside the robot, away from `centre`. */
+function label(ctx: Sketch, t: ViewTransform, p: Vec2, centre: Vec2, text: string): void {
+  const v = t.toView(p);
+  const c = t.toView(centre);
+  const dx = v.x - c.x;
+  const dy = v.y - c.y;
+  const n = Math.hypot(dx, dy) || 1;
+  ctx.fillText(text, v.x + (15 * dx) / n, v.y + (15 * dy) / n);
+}
+
+export function threeRRRRobotPanel(model: ThreeRRRModel, text: Catalogue, options: RobotPanelOptions): { panel: CanvasPanel; handles: Handle[]; legend: HTMLElement; taskCurves: TaskCurvesLayer } {
+  const handles: Handle[] = [];
+  let taskCurves: TaskCurvesLayer | null = null;
+  const panel = new CanvasPanel({
+    className: 'panel-robot',
+    label: text.robotPanel,
+    zoomable: true,
+    resetLabel: text.resetView,
+    home: () => home(model),
+    onViewChange: () => {
+      for (const h of handles) h.refresh();
+    },
+    drawStatic: grid,
+    // The base (triangle PQR and its labels) only moves with the design: the curves layer.
+    drawCurves: (ctx, t, w, h) => {
+      taskCurves?.draw(ctx, t);
+      const p = model.posture;
+      strokeSegments(ctx, t, [[p.P, p.Q], [p.Q, p.R], [p.R, p.P]], palette.axis, 2, [4, 4]);
+      ctx.setLineDash(NO_DASH);
+      const centre = { x: (p.P.x + p.Q.x + p.R.x) / 3, y: (p.P.y + p.Q.y + p.R.y) / 3 };
+      labelStyle(ctx);
+      label(ctx, t, p.P, centre, 'P');
+      label(ctx, t, p.Q, centre, 'Q');
+      label(ctx, t, p.R, centre, 'R');
+      options.pathLayer?.(ctx, t, w, h);
+    },
+    // The workspace depends on φ, which changes on nearly every frame, so it is drawn with the robot (cleared by dirty rect).
+    drawDynamic: (ctx, t, w, h) => {
+      const p = model.posture;
+      const ik = model.state.mode === 'ik';
+      const arcs = model.workspace;
+      ctx.lineWidth = 2.5;
+      ctx.strokeStyle = palette.workspace;
+      ctx.setLineDash(NO_DASH);
+      strokeArcs(ctx, t, arcs);
+
+      const aid = model.singularityAid;
+      if (aid) drawAid(ctx, t, aid.lines, aid.point, w, h);
+
+      const elbows = [p.D, p.E, p.F] as const;
+      const bases = [p.P, p.Q, p.R] as const;
+      // Grouped by style, each group one path: style changes and strokes are most of a phone's frame.
+      ctx.lineCap = 'round';
+      strokeSegments(ctx, t, [[p.P, p.D], [p.Q, p.E], [p.R, p.F]], palette.bar, 6);
+      const reaching: [Vec2, Vec2][] = [];
+      const broken: [Vec2, Vec2][] = [];
+      for (let i = 0; i < 3; i++) (p.chainReaches[i] ? reaching : broken).push([elbows[i] as Vec2, p.ends[i] as Vec2]);
+      strokeSegments(ctx, t, reaching, palette.distal, 5);
+      strokeSegments(ctx, t, broken, palette.broken, 5, BROKEN_DASH);
+      drawPlatform(ctx, t, p.A, p.B, p.C, p.closed || ik);
+      baseGrounds(ctx, t, bases);
+      openEnds(ctx, t, p.ends.filter((_, i) => !p.chainReaches[i]));
+      // Every joint of one style in one path (the fewer moving elements, the cheaper the frame): pivots, elbows, A B C, G.
+      if (ik) joints(ctx, t, [...bases, ...elbows, p.A, p.B, p.C], [4, 4, 4, 4.5, 4.5, 4.5, 4]);
+      else joints(ctx, t, [...bases, ...elbows, p.A, p.B, p.C, p.G], [4, 4, 4, 4.5, 4.5, 4.5, 4, 4, 4, 3]);
+
+      const cranks = [mid(p.P, p.D), mid(p.Q, p.E), mid(p.R, p.F)];
+      if (ik) inputHandles(ctx, t, [...cranks, p.G, p.B], [7, 7, 7, 9, 7]);
+      else inputHandles(ctx, t, cranks, 7);
+      if (!options.geometryLocked()) geometryHandles(ctx, t, [p.Q, p.R, p.D, p.E, p.F, p.A], [8, 8, 7]);
+
+      labelStyle(ctx);
+      label(ctx, t, p.D, p.G, 'D');
+      label(ctx, t, p.E, p.G, 'E');
+      label(ctx, t, p.F, p.G, 'F');
+      label(ctx, t, p.A, p.G, 'A');
+      label(ctx, t, p.B, p.G, 'B');
+      label(ctx, t, p.C, p.G, 'C');
+      options.overlay?.(ctx, t, w, h);
+    },
+  });
+
+  const fk = (): boolean => model.state.mode === 'fk';
+  const geometryRole = (): 'drag' | 'inactive' => (options.geometryLocked() ? 'inactive' : 'drag');
+  const angleStep = (fine: boolean): number => (fine ? 0.1 : 1) * DEG;
+  const pointStep = (fine: boolean): number => (fine ? 0.002 : 0.02);
+  const nudged = (q: Vec2, dx: number, dy: number, fine: boolean): Vec2 => ({ x: q.x + dx * pointStep(fine), y: q.y + dy * pointStep(fine) });
+  const base = (chain: 0 | 1 | 2): Vec2 => [model.posture.P, model.posture.Q, model.posture.R][chain] as Vec2;
+  const elbow = (chain: 0 | 1 | 2): Vec2 => [model.posture.D, model.posture.E, model.posture.F][chain] as Vec2;
+  const withAngle = (chain: 0 | 1 | 2, angle: number): [number, number, number] => {
+    const t: [number, number, number] = [model.state.theta[0], model.state.theta[1], model.state.theta[2]];
+    t[chain] = angle;
+    return t;
+  };
+
+  const crank = (chain: 0 | 1 | 2): HandleSpec => ({
+    name: `θ${chain + 1}`,
+    position: () => mid(base(chain), elbow(chain)),
+    role: () => (fk() ? 'drag' : 'tap'),
+    hint: () => (fk() ? text.hintDragAngle : text.hintFlipWorkingMode),
+    drag: (q) => {
+      const o = base(chain);
+      if (q.x === o.x && q.y === o.y) return;
+      model.setTheta(withAngle(chain, Math.atan2(q.y - o.y, q.x - o.x)));
+    },
+    nudge: (dx, dy, fine) => {
+      model.setTheta(withAngle(chain, model.state.theta[chain] + (dx + dy) * angleStep(fine)));
+    },
+    tap: () => {
+      model.flipWorkingMode(chain);
+    },
+    dragState: options.onDrag,
+  });
+
+  const geometry = (name: string, position: () => Vec2, move: (q: Vec2) => boolean): HandleSpec => ({
+    name,
+    kind: 'geometry',
+    position,
+    role: geometryRole,
+    hint: () => text.hintDragGeometry,
+    drag: (q) => move(q),
+    nudge: (dx, dy, fine) => move(nudged(position(), dx, dy, fine)),
+    dragState: options.onDrag,
+  });
+
+  const specs: HandleSpec[] = [
+    crank(0),
+    crank(1),
+    crank(2),
+    {
+      name: 'G',
+      position: () => model.posture.G,
+      role: () => (fk() ? 'inactive' : 'drag'),
+      hint: () => (fk() ? text.hintInactiveInFk : text.hintDragG),
+      drag: (q) => {
+        model.setTarget({ ...model.state.target, x: q.x, y: q.y });
+      },
+      nudge: (dx, dy, fine) => {
+        const p = model.state.target;
+        model.setTarget({ ...p, ...nudged(p, dx, dy, fine) });
+      },
+      dragState: options.onDrag,
+    },
+    {
+      name: 'B',
+      position: () => model.posture.B,
+      role: () => (fk() ? 'inactive' : 'drag'),
+      hint: () => (fk() ? text.hintInactiveInFk : text.hintDragB),
+      drag: (q) => {
+        model.rotateTowards(q);
+      },
+      nudge: (dx, dy, fine) => {
+        const p = model.state.target;
+        model.setTarget({ ...p, phi: p.phi + (dx + dy) * angleStep(fine) });
+      },
+      dragState: options.onDrag,
+    },
+    geometry('Q', () => model.posture.Q, (q) => model.moveQ(q.x)),
+    geometry('R', () => model.posture.R, (q) => model.moveR(q)),
+    geometry('D', () => model.posture.D, (q) => model.moveElbow(0, q)),
+    geometry('E', () => model.posture.E, (q) => model.moveElbow(1, q)),
+    geometry('F', () => model.posture.F, (q) => model.moveElbow(2, q)),
+    geometry('A', () => model.posture.A, (q) => model.moveA(q)),
+  ];
+  for (const spec of specs) handles.push(new Handle(panel, spec));
+  const curves = taskCurvesLayer(model, panel);
+  taskCurves = curves;
+  const showCurves = { label: 'legendTaskCurvesShow', pressed: () => curves.shownInForward, set: curves.setShownInForward } as const;
+  const legend = addLegend(panel, text, [
+    { kind: 'workspace' },
+    { kind: 'singular', only: 'ik' },
+    { kind: 'singular', only: 'fk', toggle: showCurves },
+    { kind: 'input' }, ...(options.geometryLocked() ? [] : [{ kind: 'geometry' } as const]), { kind: 'broken' }, { kind: 'aid' }]);
+  return { panel, handles, legend, taskCurves: curves };
+}
+
+function drawPlatform(ctx: Sketch, t: ViewTransform, A: Vec2, B: Vec2, C: Vec2, solid: boolean): void {
+  const a = t.toView(A);
+  const b = t.toView(B);
+  const c = t.toView(C);
+  ctx.beginPath();
+  ctx.moveTo(a.x, a.y);
+  ctx.lineTo(b.x, b.y);
+  ctx.lineTo(c.x, c.y);
+  ctx.closePath();
+  ctx.globalAlpha = solid ? 0.3 : 0.12;
+  ctx.fillStyle = palette.platform;
+  ctx.fill();
+  ctx.globalAlpha = 1;
+  ctx.lineWidth = 3;
+  ctx.lineJoin = 'round';
+  ctx.strokeStyle = solid ? palette.platform : palette.broken;
+  ctx.setLineDash(solid ? NO_DASH : BROKEN_DASH);
+  ctx.stroke();
+  ctx.lineJoin = 'miter';
+}
+
+/** Lines DA, EB, FC extended across the panel, and a ring where they (nearly) meet. */
+function drawAid(ctx: Sketch, t: ViewTransform, lines: readonly (readonly [Vec2, Vec2])[], point: Vec2 | null, w: number, h: number): void {
+  const reach = 2 * Math.hypot(w, h);
+  ctx.save();
+  ctx.strokeStyle = palette.singularAid;
+  ctx.lineWidth = 1.5;
+  ctx.setLineDash(AID_DASH);
+  ctx.beginPath();
+  for (const [from, to] of lines) {
+    const a = t.toView(from);
+    const b = t.toView(to);
+    const n = Math.hypot(b.x - a.x, b.y - a.y);
+    if (n === 0) continue;
+    const ux = (b.x - a.x) / n;
+    const uy = (b.y - a.y) / n;
+    ctx.moveTo(a.x - ux * reach, a.y - uy * reach);
+    ctx.lineTo(a.x + ux * reach, a.y + uy * reach);
+  }
+  ctx.stroke();
+  if (point) {
+    const v = t.toView(point);
+    ctx.setLineDash(NO_DASH);
+    ctx.lineWidth = 2;
+    ctx.beginPath();
+    ctx.arc(v.x, v.y, 7, 0, 2 * Math.PI);
+    ctx.moveTo(v.x - 11, v.y);
+    ctx.lineTo(v.x + 11, v.y);
+    ctx.moveTo(v.x, v.y - 11);
+    ctx.lineTo(v.x, v.y + 11);
+    ctx.stroke();
+  }
+  ctx.restore();
+}
