@@ -2,8 +2,109 @@
 import js from '@eslint/js';
 import tseslint from 'typescript-eslint';
 import globals from 'globals';
+import { existsSync, readdirSync } from 'node:fs';
+import { dirname, join, relative, sep } from 'node:path';
 
 const domGlobals = Object.keys(globals.browser).filter((name) => !(name in globals.es2021));
+
+// Robot folders (issue 21): every folder in src/core (its kinematics) and in src/robots (its lab) belongs to one robot;
+// the files beside them are shared. A new robot's folders count as soon as they exist.
+const folders = (dir) => {
+  const path = join(import.meta.dirname, dir);
+  return existsSync(path) ? readdirSync(path, { withFileTypes: true }).filter((e) => e.isDirectory()).map((e) => e.name) : [];
+};
+const robotNames = new Set([...folders('src/core'), ...folders('src/robots')]);
+
+// Imports that cross the robot boundaries today, each one listed so the rule is real and the list only shrinks: a
+// target is a path without extension, or a folder ending in '/'. An entry that is no longer used is reported, so it
+// goes when its import goes.
+const robotImportExceptions = {
+  // The page's wiring and the core's public index name every robot (issue 21 keeps them: main.ts until the registry).
+  'src/main.ts': ['src/robots/'],
+  'src/core/index.ts': ['src/core/fiveBar', 'src/core/threeRRR', 'src/core/threeRPR'],
+  // Shared code that still switches on the robot (next on issue 21's list: capabilities from the declaration).
+  'src/model/warmUp.ts': ['src/robots/fiveBar/model/FiveBarModel', 'src/robots/threeRRR/model/ThreeRRRModel'],
+  'src/view/dexterity/types.ts': ['src/robots/fiveBar/model/FiveBarModel', 'src/robots/threeRRR/model/ThreeRRRModel'],
+  'src/view/paths/types.ts': ['src/robots/fiveBar/model/FiveBarModel', 'src/robots/threeRRR/model/ThreeRRRModel'],
+  'src/view/lazyParts.ts': [
+    'src/robots/threeRRR/lazy/slicePart', 'src/robots/threeRRR/lazy/taskCurvesPart', 'src/robots/threeRRR/lazy/ticksPart',
+  ],
+  // Shared or 3RRR code reusing five-bar types and helpers (Sign, chainAngle, JointTorques, Preset): to move to shared files.
+  'src/core/paths.ts': ['src/core/fiveBar/fiveBar'],
+  'src/core/pathTracking.ts': ['src/core/fiveBar/fiveBar'],
+  'src/core/threeRRR/threeRRR.ts': ['src/core/fiveBar/fiveBar'],
+  'src/core/threeRRR/threeRRRPaths.ts': ['src/core/fiveBar/fiveBar'],
+  'src/core/threeRRR/threeRRRStatics.ts': ['src/core/fiveBar/fiveBarStatics'],
+  'src/core/threeRRR/threeRRRTaskSingular.ts': ['src/core/fiveBar/fiveBar'],
+  'src/robots/threeRRR/model/threeRRRPresets.ts': ['src/robots/fiveBar/model/fiveBarPresets'],
+};
+
+/** The robot a path (repo-relative, '/'-separated) belongs to, or null for shared code. */
+function robotOf(path) {
+  const m = /^src\/(?:core|robots)\/([^/]+)(?:\/|$)/.exec(path);
+  return m && m[1] && robotNames.has(m[1]) ? m[1] : null;
+}
+
+/** Why `from` may not import `to` (both repo-relative, without extension), or null when it may. */
+function boundaryBroken(from, to) {
+  if (from.startsWith('src/core/') && !to.startsWith('src/core/')) return 'src/core imports nothing outside src/core.';
+  const mine = robotOf(from);
+  const theirs = robotOf(to);
+  if (mine && theirs && mine !== theirs) return `the ${mine} folders may not import another robot's folder (${theirs}).`;
+  if (/^src\/robots\/[^/]+\/model\//.test(from) && /^src\/(?:view|lazy|robots\/[^/]+\/(?:view|lazy))(?:\/|$)|^src\/main$/.test(to)) {
+    return "a robot's model may not import view code (views, lazy parts, main).";
+  }
+  // Shared code: everything in src outside the robot folders but the registry beside them in src/robots/.
+  if (!mine && !/^src\/robots\/[^/]+$/.test(from) && theirs) return `shared code may not import a robot's folder (${theirs}).`;
+  return null;
+}
+
+const layers = {
+  rules: {
+    'robot-boundaries': {
+      meta: {
+        type: 'problem',
+        schema: [],
+        docs: { description: 'Import boundaries between shared code and the robot folders (issue 21).' },
+      },
+      create(context) {
+        const from = relative(import.meta.dirname, context.filename).split(sep).join('/');
+        const allowed = robotImportExceptions[from] ?? [];
+        const used = new Set();
+        const check = (node) => {
+          const spec = node && typeof node.value === 'string' ? node.value : null;
+          if (spec === null) return;
+          if (!spec.startsWith('.')) {
+            if (from.startsWith('src/core/')) {
+              context.report({ node, message: `${from} may not import '${spec}': src/core imports nothing outside src/core.` });
+            }
+            return;
+          }
+          const to = join(dirname(from), spec).split(sep).join('/').replace(/\.(?:ts|js)$/, '').replace(/\/index$/, '');
+          const reason = boundaryBroken(from, to);
+          if (reason === null) return;
+          const exception = allowed.find((a) => (a.endsWith('/') ? to.startsWith(a) : to === a));
+          if (exception) used.add(exception);
+          else context.report({ node, message: `${from} may not import ${to}: ${reason}` });
+        };
+        return {
+          ImportDeclaration: (node) => check(node.source),
+          ExportNamedDeclaration: (node) => check(node.source),
+          ExportAllDeclaration: (node) => check(node.source),
+          ImportExpression: (node) => check(node.source),
+          TSImportType: (node) => check(node.source ?? node.argument?.literal),
+          'Program:exit': (node) => {
+            for (const a of allowed) {
+              if (used.has(a)) continue;
+              const message = `eslint.config.js lists ${a} as an import exception of ${from}, which no longer needs it: remove it.`;
+              context.report({ node, message });
+            }
+          },
+        };
+      },
+    },
+  },
+};
 
 export default tseslint.config(
   { ignores: ['dist/', 'node_modules/', 'test-results/', 'playwright-report/', 'coverage/', 'shots/', 'scripts/_*'] },
@@ -30,13 +131,19 @@ export default tseslint.config(
     },
   },
   {
-    // The model derives state from the core; it never touches views.
-    files: ['src/model/**/*.ts'],
+    // The models (shared and each robot's) derive state from the core; they never touch views.
+    files: ['src/model/**/*.ts', 'src/robots/*/model/**/*.ts'],
     rules: {
       'no-restricted-imports': ['error', { patterns: [
-        { group: ['**/view/**', '../view', '**/main'], message: 'src/model may not import view code.' },
+        { group: ['**/view/**', '../view', '**/main'], message: 'A model may not import view code.' },
       ] }],
     },
+  },
+  {
+    // Robot folders and shared code (issue 21): see robotImportExceptions above for today's crossings.
+    files: ['src/**/*.ts'],
+    plugins: { layers },
+    rules: { 'layers/robot-boundaries': 'error' },
   },
   {
     files: ['**/*.js', '**/*.mjs'],
