@@ -148,9 +148,9 @@ test('away from the loop’s start, the shown root is followed by continuity on 
     const u = (s.theta1 - press[0]) / (START.t1 - press[0]);
     return u >= 0 && u <= 1 && Math.abs(s.theta2 - (press[1] + u * (START.t2 - press[1]))) < 1e-9;
   });
-  // One sample per drawn frame of a move that lasts 0.7–3 s: a loaded CI machine draws few of them, and each one is
-  // checked against the test's own continuation below (the move's end, at the loop's start, is checked after).
-  expect(onLine.length).toBeGreaterThanOrEqual(3);
+  // One sample per drawn frame: a frame advances the run by at most 50 ms, so even a loaded machine draws the shortest
+  // move (0.7 s) in 14 frames or more.
+  expect(onLine.length).toBeGreaterThan(10);
   for (const s of onLine) {
     expect(s.root).toBe(root);
     const own = follow(g, before.theta3, press, [s.theta1, s.theta2], before.phi);

@@ -33,7 +33,7 @@ function expectRun(plan: CuspPlan): CuspRunPlan {
 type Moved = { theta: Triple<number>; phi: number; slot: number };
 
 /** Runs a plan on the model to its end with 60 fake frames a second; returns the result and every move the model made. */
-function runToEnd(m: ThreeRRRModel, plan: CuspRunPlan, stopAfterMs = Infinity): { run: CuspRunResult; moves: Moved[]; frames: number } {
+function runToEnd(m: ThreeRRRModel, plan: CuspRunPlan, stopAfterMs = Infinity, frameMs = 1000 / 60): { run: CuspRunResult; moves: Moved[]; frames: number } {
   const queue: ((now: number) => void)[] = [];
   const moves: Moved[] = [];
   const ended: { result: CuspRunResult | null } = { result: null };
@@ -60,7 +60,7 @@ function runToEnd(m: ThreeRRRModel, plan: CuspRunPlan, stopAfterMs = Infinity): 
       break;
     }
     task(now);
-    now += 1000 / 60;
+    now += frameMs;
     frames++;
   }
   if (!ended.result) throw new Error('the run did not end');
@@ -223,6 +223,18 @@ describe('the run on the lab model', () => {
     if (!p.pose) throw new Error('no pose');
     expect(run.minInverseKappa).toBeLessThanOrEqual(1 / threeRRRConditionNumber(G, p.theta, p.pose));
     expect(Math.sign(threeRRRJacobians(G, p.theta, p.pose).type2)).toBe(run.type2Sign);
+  });
+
+  test('on a slow device (2 frames a second) the run slows down instead of skipping: 50 ms of run per frame, the same end', () => {
+    const fast = runToEnd(new ThreeRRRModel(CUSP), expectRun(planFor(new ThreeRRRModel(CUSP))));
+    const m = new ThreeRRRModel(CUSP);
+    const slow = runToEnd(m, expectRun(planFor(m)), Infinity, 500);
+    expect(slow.run.outcome).toBe('done');
+    expect(slow.frames).toBeGreaterThanOrEqual(LOOP_MS / 50);
+    expect(slow.frames).toBeLessThan(LOOP_MS / 50 + 3);
+    expect(slow.frames).toBeLessThan(fast.frames);
+    expect(slow.run.endSlot).toBe(fast.run.endSlot);
+    expect(Math.abs(wrapAngle(slow.run.endPhi - fast.run.endPhi))).toBeLessThan(1e-9);
   });
 
   test('two loops bring the robot back to the solution it started on, at the same cranks, with the same number', () => {

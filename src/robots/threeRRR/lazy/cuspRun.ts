@@ -11,6 +11,11 @@ import type { Angles, CuspRunPlan } from './cuspPlan';
 export const LOOP_MS = 5000;
 /** The straight move to the loop's start takes the loop's pace, within these bounds (ms). */
 const APPROACH_MS = { min: 700, max: 3000 };
+/**
+ * The most run time one frame advances (ms): a slow or busy device slows the run down instead of skipping through it,
+ * so the student sees every part of the move (at least 14 frames of the shortest approach, 100 of the loop).
+ */
+const MAX_FRAME_MS = 50;
 
 export type CuspRunResult = {
   /** 'done': the loop was completed; 'stopped': an input stopped it where it was. */
@@ -107,6 +112,9 @@ export function runCuspPlan(plan: CuspRunPlan, deps: CuspRunDeps): { stop: () =>
 
   let over = false;
   let t0 = -1;
+  /** The run's own clock (ms since its first frame), advanced by at most MAX_FRAME_MS per frame. */
+  let runMs = 0;
+  let lastNow = 0;
   /** Index of the last vertex the model was moved to. */
   let reached = 0;
   const moveTo = (a: Angles): void => {
@@ -132,10 +140,13 @@ export function runCuspPlan(plan: CuspRunPlan, deps: CuspRunDeps): { stop: () =>
     if (over) return;
     if (t0 < 0) {
       t0 = now;
+      lastNow = now;
       // At the loop's start already: the "before" is the press.
       if (plan.loopFrom === 0) passVertex(0);
     }
-    const s = lengthAt(now - t0);
+    runMs += Math.min(MAX_FRAME_MS, Math.max(0, now - lastNow));
+    lastNow = now;
+    const s = lengthAt(runMs);
     // Through every vertex passed since the last frame (the planned polyline exactly), then to the point between two.
     while (reached + 1 < path.length && (lengths[reached + 1] as number) <= s) passVertex(reached + 1);
     if (reached + 1 < path.length) {
