@@ -1,5 +1,5 @@
 // Tracks a robot along a sampled path and locates its events in s (issue 13 §2): the same sample loop and bisection for both robots and both modes.
-import type { Sign } from './fiveBar/fiveBar';
+import type { Sign } from './chains';
 import { MAX_PATH_SAMPLES } from './paths';
 import { assertFinite } from './validate';
 import { signOf } from './vec';

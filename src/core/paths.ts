@@ -1,5 +1,5 @@
 // Path definitions of issue 13 and their sampling over s ∈ [0, 1]: task-space shapes of P or G (inverse mode) and straight joint-space segments (forward mode).
-import type { Sign } from './fiveBar/fiveBar';
+import type { Sign } from './chains';
 import { assertFinite } from './validate';
 import type { Vec2 } from './vec';
 

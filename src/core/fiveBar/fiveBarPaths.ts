@@ -5,16 +5,15 @@
 // label is therefore the continuous branch, and the posture at any s is solved directly, with no stepping.
 import {
   assertFiveBarGeometry,
-  chainAngle,
   fiveBarA1,
   fiveBarA2,
   fiveBarAssemblyMode,
   fiveBarForwardBranch,
   fiveBarWorkingModes,
   type FiveBarGeometry,
-  type Sign,
   type WorkingModes,
 } from './fiveBar';
+import { chainAngle, type Sign } from '../chains';
 import { fiveBarConditionNumber } from './fiveBarConditioning';
 import { fiveBarJacobians } from './fiveBarJacobian';
 import { jointPathFunction, pathParameters, taskPathFunction, type JointPath, type PathFunction, type TaskPath } from '../paths';

@@ -14,7 +14,7 @@
 //     until the curve closes or reaches an end.
 import { annulusIntersectionBoundary, type Arc } from '../annulusBoundary';
 import { circleIntersectionPoints, intersectionPoints } from '../circleIntersection';
-import type { Sign } from '../fiveBar/fiveBar';
+import type { Sign } from '../chains';
 import { assertThreeRRRGeometry, platformRadius, threeRRRInternal, type ThreeRRRGeometry } from './threeRRR';
 import { threeRRRWorkspaceAnnuli } from './threeRRRWorkspace';
 import { assertFinite } from '../validate';

@@ -24,7 +24,8 @@ import {
 import { Emitter } from '../../../model/Emitter';
 import { fiveBarPosture, type FiveBarInputs, type FiveBarPosture } from './fiveBarPosture';
 import type { KinematicsMode, LabChange } from '../../../model/labTypes';
-import { FIVE_BAR_PRESETS, type Preset } from './fiveBarPresets';
+import { FIVE_BAR_PRESETS } from './fiveBarPresets';
+import type { Preset } from '../../../model/preset';
 import { lengthOk, offsetOk, POSITION_RANGE } from '../../../model/limits';
 
 export const FIVE_BAR_DEFAULT: FiveBarInputs = (FIVE_BAR_PRESETS[0] as Preset<FiveBarInputs>).state;

@@ -1,8 +1,7 @@
 // Named five-bar designs a teacher can link to (preset=…): each is a full, closed starting posture.
 import { fiveBarForwardBranch } from '../../../core';
 import type { FiveBarInputs } from './fiveBarPosture';
-
-export type Preset<T> = { id: string; state: T };
+import type { Preset } from '../../../model/preset';
 
 function closed(state: Omit<FiveBarInputs, 'target'>): FiveBarInputs {
   const p = fiveBarForwardBranch(state.geometry, state.theta[0], state.theta[1], state.assemblyMode);

@@ -1,6 +1,6 @@
 // Named 3RRR designs a teacher can link to (preset=…), each with a starting posture that the forward kinematics closes.
 import { threeRRRForward, threeRRRWorkingModes, type Sign } from '../../../core';
-import type { Preset } from '../../fiveBar/model/fiveBarPresets';
+import type { Preset } from '../../../model/preset';
 import { THREE_RRR_DEFAULT } from './ThreeRRRModel';
 import type { ThreeRRRInputs } from './threeRRRPosture';
 
