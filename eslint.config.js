@@ -19,16 +19,12 @@ const robotNames = new Set([...folders('src/core'), ...folders('src/robots')]);
 // target is a path without extension, or a folder ending in '/'. An entry that is no longer used is reported, so it
 // goes when its import goes.
 const robotImportExceptions = {
-  // The page's wiring and the core's public index name every robot (issue 21 keeps them: main.ts until the registry).
-  'src/main.ts': ['src/robots/'],
+  // The core's public index names every robot (issue 21 keeps it: outside code imports the core through it).
   'src/core/index.ts': ['src/core/fiveBar', 'src/core/threeRRR', 'src/core/threeRPR'],
   // Shared code that still switches on the robot (next on issue 21's list: capabilities from the declaration).
   'src/model/warmUp.ts': ['src/robots/fiveBar/model/FiveBarModel', 'src/robots/threeRRR/model/ThreeRRRModel'],
   'src/view/dexterity/types.ts': ['src/robots/fiveBar/model/FiveBarModel', 'src/robots/threeRRR/model/ThreeRRRModel'],
   'src/view/paths/types.ts': ['src/robots/fiveBar/model/FiveBarModel', 'src/robots/threeRRR/model/ThreeRRRModel'],
-  'src/view/lazyParts.ts': [
-    'src/robots/threeRRR/lazy/slicePart', 'src/robots/threeRRR/lazy/taskCurvesPart', 'src/robots/threeRRR/lazy/ticksPart',
-  ],
 };
 
 /** The robot a path (repo-relative, '/'-separated) belongs to, or null for shared code. */
@@ -51,6 +47,18 @@ function boundaryBroken(from, to) {
   return null;
 }
 
+/**
+ * A robot's view code (its declaration, its part, its views) takes the page's view modules and words only through
+ * src/view/robotKit.ts: a robot built as a lazy part gets the kit from the page, and any other import of the page's
+ * modules would be a copy with its own state (a second frame scheduler, panel set, drag count, loaded-parts map).
+ * Types may come from anywhere; a robot's model and its worker-capable lazy parts never see the kit.
+ */
+function kitBroken(from, to, typeOnly) {
+  if (typeOnly || !/^src\/robots\/[^/]+\/(?:view\/.+|[^/]+)$/.test(from)) return null;
+  if (!/^src\/(?:view|i18n)(?:\/|$)/.test(to) || to === 'src/view/robotKit') return null;
+  return "a robot's view code takes the page's view modules and words from src/view/robotKit.ts (types aside).";
+}
+
 const layers = {
   rules: {
     'robot-boundaries': {
@@ -63,7 +71,7 @@ const layers = {
         const from = relative(import.meta.dirname, context.filename).split(sep).join('/');
         const allowed = robotImportExceptions[from] ?? [];
         const used = new Set();
-        const check = (node) => {
+        const check = (node, typeOnly = false) => {
           const spec = node && typeof node.value === 'string' ? node.value : null;
           if (spec === null) return;
           if (!spec.startsWith('.')) {
@@ -73,6 +81,8 @@ const layers = {
             return;
           }
           const to = join(dirname(from), spec).split(sep).join('/').replace(/\.(?:ts|js)$/, '').replace(/\/index$/, '');
+          const kit = kitBroken(from, to, typeOnly);
+          if (kit) context.report({ node, message: `${from} may not import ${to}: ${kit}` });
           const reason = boundaryBroken(from, to);
           if (reason === null) return;
           const exception = allowed.find((a) => (a.endsWith('/') ? to.startsWith(a) : to === a));
@@ -80,11 +90,11 @@ const layers = {
           else context.report({ node, message: `${from} may not import ${to}: ${reason}` });
         };
         return {
-          ImportDeclaration: (node) => check(node.source),
-          ExportNamedDeclaration: (node) => check(node.source),
-          ExportAllDeclaration: (node) => check(node.source),
+          ImportDeclaration: (node) => check(node.source, node.importKind === 'type' || (node.specifiers.length > 0 && node.specifiers.every((x) => x.importKind === 'type'))),
+          ExportNamedDeclaration: (node) => check(node.source, node.exportKind === 'type'),
+          ExportAllDeclaration: (node) => check(node.source, node.exportKind === 'type'),
           ImportExpression: (node) => check(node.source),
-          TSImportType: (node) => check(node.source ?? node.argument?.literal),
+          TSImportType: (node) => check(node.source ?? node.argument?.literal, true),
           'Program:exit': (node) => {
             for (const a of allowed) {
               if (used.has(a)) continue;

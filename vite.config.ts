@@ -23,6 +23,8 @@ export default defineConfig({
       hint: 'src/lazy/hintPart.ts',
       ticks: 'src/robots/threeRRR/lazy/ticksPart.ts',
       notice: 'src/lazy/noticePart.ts',
+      // Robots other than the default one (issue 21 §3): they use the page's modules through src/view/robotKit.ts.
+      threeRRR: { entry: 'src/robots/threeRRR/threeRRRPart.ts', kit: true },
     }),
     inlineEntryPlugin(),
     serviceWorkerPlugin(),

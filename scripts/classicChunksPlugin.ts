@@ -3,7 +3,9 @@
 // Why not import(): a sandboxed frame has an opaque origin, and module scripts (dynamic imports included) are fetched with
 // CORS, which most static hosts do not grant; a classic <script src> is not. Each part is built on its own with its own
 // copy of what it imports, so a lazy part must not rely on module state shared with the page (it gets what it needs as
-// arguments). The page finds the files through the virtual module `virtual:lazy-parts` (name → hashed file name).
+// arguments) — except a robot part (`kit: true`), whose src/view/robotKit.ts is left out of it and read from the global
+// the page sets (the page's own instances: frame scheduler, panels, drag state, loaded parts). The page finds the files
+// through the virtual module `virtual:lazy-parts` (name → hashed file name).
 import { createHash } from 'node:crypto';
 import type { OutputChunk, RolldownOutput } from 'rolldown';
 import { build, type Plugin } from 'vite';
@@ -14,7 +16,16 @@ const RESOLVED_ID = `\0${VIRTUAL_ID}`;
 /** The global a part's IIFE assigns its exports to (a top-level `var` in a classic script is a property of window). */
 export const lazyGlobal = (name: string): string => `__mparolaLazy_${name}`;
 
-async function buildPart(name: string, entry: string): Promise<string> {
+/** A part's entry, and whether it is a robot part that takes the page's kit (src/view/robotKit.ts) from a global. */
+export type PartEntry = string | { entry: string; kit: true };
+
+/** The robot kit module, by its resolved path or its import specifier (the global is ROBOT_KIT_GLOBAL in robotKit.ts). */
+const KIT = /(?:^|[\\/])view[\\/]robotKit(?:\.ts)?$/;
+const KIT_GLOBAL = '__mparolaKit';
+
+async function buildPart(name: string, part: PartEntry): Promise<string> {
+  const entry = typeof part === 'string' ? part : part.entry;
+  const kit = typeof part !== 'string';
   const result = await build({
     configFile: false,
     logLevel: 'warn',
@@ -26,15 +37,18 @@ async function buildPart(name: string, entry: string): Promise<string> {
       emptyOutDir: false,
       copyPublicDir: false,
       lib: { entry, formats: ['iife'], name: lazyGlobal(name), fileName: () => `${name}.js` },
+      ...(kit ? { rolldownOptions: { external: (id: string) => KIT.test(id), output: { globals: (id: string) => (KIT.test(id) ? KIT_GLOBAL : id) } } } : {}),
     },
   });
   const outputs = (Array.isArray(result) ? result : [result]) as RolldownOutput[];
   const chunk = outputs.flatMap((o) => o.output).find((o): o is OutputChunk => o.type === 'chunk' && o.isEntry);
   if (!chunk) throw new Error(`lazy part ${name}: the build produced no script`);
+  // A part that imported the kit by another path would carry a second copy of the page's modules, with their own state.
+  if (kit && !chunk.code.includes(KIT_GLOBAL)) throw new Error(`robot part ${name}: the kit is not taken from ${KIT_GLOBAL}`);
   return chunk.code;
 }
 
-export function classicChunksPlugin(parts: Record<string, string>): Plugin {
+export function classicChunksPlugin(parts: Record<string, PartEntry>): Plugin {
   const files = new Map<string, { fileName: string; code: string }>();
   let isBuild = false;
   return {

@@ -3,13 +3,9 @@ import './view/styles.css';
 import { completeCatalogue, formatNotice, pickLanguage } from './i18n';
 import { fill } from './i18n/en';
 import { notice, type Notice } from './model/notice';
-import { FiveBarModel } from './robots/fiveBar/model/FiveBarModel';
-import { ThreeRRRModel } from './robots/threeRRR/model/ThreeRRRModel';
 import { pageOptionEntries, parsePageOptions, type PageOptions } from './model/pageOptions';
 import { buildQuery } from './model/queryValues';
 import { keyNotices, PAGE_KEYS } from './model/queryKeys';
-import { FIVE_BAR_KEYS } from './robots/fiveBar/model/fiveBarQuery';
-import { THREE_RRR_KEYS } from './robots/threeRRR/model/threeRRRQuery';
 import { registerServiceWorker } from './registerServiceWorker';
 import { warmUpSteps } from './model/warmUp';
 import { runWhenIdle } from './view/runWhenIdle';
@@ -19,13 +15,17 @@ import { AppShell, type LabFactory } from './view/AppShell';
 import { copyText } from './view/clipboard';
 import type { EmbedBridge } from './view/embedBridge';
 import type { FirstHint } from './view/FirstHint';
-import { FiveBarLab } from './robots/fiveBar/view/FiveBarLab';
-import { ThreeRRRLab } from './robots/threeRRR/view/ThreeRRRLab';
 import { onFrameWork } from './view/frameScheduler';
-import type { LabController, LabViewOptions, RobotId } from './view/LabController';
+import type { LabController, LabViewOptions } from './view/LabController';
 import { ParameterSheet } from './view/ParameterSheet';
 import type { ShareChoice, ShareDialog } from './view/ShareDialog';
 import { loadPart } from './view/lazyParts';
+import { Lab } from './view/Lab';
+import * as robotKit from './view/robotKit';
+import { ROBOTS } from './robots';
+
+// A robot part (a classic script) uses the page's own modules through this global (src/view/robotKit.ts).
+(globalThis as unknown as Record<string, unknown>)[robotKit.ROBOT_KIT_GLOBAL] = robotKit;
 
 const params = new URLSearchParams(window.location.search);
 const page = parsePageOptions(params);
@@ -133,10 +133,11 @@ const viewOptions: LabViewOptions = {
   },
 };
 
-const factories: LabFactory[] = [
-  { robot: 'five-bar', label: text.fiveBar, create: () => new FiveBarLab(new FiveBarModel(), text, viewOptions) },
-  { robot: '3rrr', label: text.threeRRR, create: () => new ThreeRRRLab(new ThreeRRRModel(), text, viewOptions) },
-];
+const factories: LabFactory[] = ROBOTS.map((r) => ({
+  robot: r.id,
+  label: text[r.label],
+  load: () => r.load().then((robot) => robot.use<() => LabController>((declaration) => () => new Lab(declaration, declaration.createModel(), text, viewOptions))),
+}));
 
 const sheet = new ParameterSheet(text, language);
 /** The Share dialog's code loads on first use (a classic script, so also in sandboxed frames): the first load stays small. */
@@ -211,6 +212,9 @@ const shell: AppShell = new AppShell(
       showPathState();
       stateChanged();
     },
+    loadFailed: (robot) => {
+      shell.showMessage(formatNotice(text, notice('noticeRobotUnavailable', { raw: robot })));
+    },
   },
   language,
   options.embed,
@@ -258,16 +262,36 @@ function applyQuery(query: URLSearchParams, fromLink: boolean): Notice[] {
   const requested = query.get('robot');
   const known = factories.some((f) => f.robot === requested);
   if (requested !== null && !known) notices.push(notice('noticeUnknownRobot', { raw: requested, choices: factories.map((f) => f.robot).join(', ') }));
-  const lab: LabController = known ? shell.show(requested as RobotId) : (shell.active ?? shell.show('five-bar'));
+  // Offline before the robot's part was cached: said, and the lab on screen stays.
+  const loaded = requested !== null && known && shell.isLoaded(requested);
+  if (requested !== null && known && !loaded) notices.push(notice('noticeRobotUnavailable', { raw: requested }));
+  const lab: LabController = loaded ? shell.show(requested) : (shell.active ?? shell.show(ROBOTS[0]?.id ?? ''));
   const preset = query.get('preset');
   if (preset !== null && !lab.applyPreset(preset)) {
     notices.push(notice('noticeUnknownPreset', { raw: preset, choices: lab.presets.map((p) => p.id).join(', ') }));
   }
-  const labKeys = lab.robot === '3rrr' ? THREE_RRR_KEYS : FIVE_BAR_KEYS;
-  const keys = keyNotices(query, lab.robot, labKeys, fromLink ? PAGE_KEYS : ['robot', 'preset']);
+  const keys = keyNotices(query, lab.robot, lab.linkKeys, fromLink ? PAGE_KEYS : ['robot', 'preset']);
   return [...notices, ...keys, ...lab.applyQuery(query)];
 }
 
+/** applyQuery once the robot the query names is loaded: at once when it is (or is no robot of the lab), else after its part loads. */
+function applyQueryLoaded(query: URLSearchParams, fromLink: boolean): Notice[] | Promise<Notice[]> {
+  const requested = query.get('robot');
+  if (requested === null || shell.isLoaded(requested) || !factories.some((f) => f.robot === requested)) return applyQuery(query, fromLink);
+  return shell.load(requested).then(
+    () => applyQuery(query, fromLink),
+    () => applyQuery(query, fromLink),
+  );
+}
+/** Calls `then` with the value, at once when it is not a promise. */
+function whenDone<T>(value: T | Promise<T>, then: (v: T) => void): void {
+  if (value instanceof Promise) void value.then(then);
+  else then(value);
+}
+
+// The default robot, and the one a link asks for, are loaded before the first lab is built: no flash of another robot.
+const firstRobots = [...new Set([ROBOTS[0]?.id, params.get('robot')])].filter((id): id is string => id !== undefined && id !== null && factories.some((f) => f.robot === id));
+await Promise.all(firstRobots.map((id) => shell.load(id).catch(() => undefined)));
 shell.showNotices([...page.notices, ...applyQuery(params, true)].map((n) => formatNotice(text, n)));
 // Only a lab in a frame has a course page to talk to: the bridge is a lazy part (it loads in sandboxed frames too).
 if (embeddedInFrame) {
@@ -275,7 +299,11 @@ if (embeddedInFrame) {
     (part) => {
       bridge = new part.EmbedBridge(options.parents, {
         current: () => ({ robot: shell.active?.robot ?? '', query: currentQuery() }),
-        apply: (query) => applyQuery(query, false).map((n) => formatNotice(text, n)),
+        apply: (query) => {
+          const said = (notices: Notice[]): string[] => notices.map((n) => formatNotice(text, n));
+          const notices = applyQueryLoaded(query, false);
+          return notices instanceof Promise ? notices.then(said) : said(notices);
+        },
         reachable: () => shell.active?.closed ?? false,
       });
       // The bridge has just posted "ready" with this query: a first "state" would only repeat it.
@@ -342,12 +370,13 @@ document.addEventListener('keydown', (e) => {
 
 // Back and Forward: the entry's link is applied (designs, modes and robots the student moved between).
 window.addEventListener('popstate', () => {
-  const notices = applyQuery(new URLSearchParams(window.location.search), true);
-  shell.showNotices(notices.map((n) => formatNotice(text, n)));
-  publishedQuery = `?${currentQuery()}`;
-  // Recorded now (an undo step), so the frame's change report does not take it for a new discrete step to push.
-  history.changed(false);
-  pushEntry = false;
+  whenDone(applyQueryLoaded(new URLSearchParams(window.location.search), true), (notices) => {
+    shell.showNotices(notices.map((n) => formatNotice(text, n)));
+    publishedQuery = `?${currentQuery()}`;
+    // Recorded now (an undo step), so the frame's change report does not take it for a new discrete step to push.
+    history.changed(false);
+    pushEntry = false;
+  });
 });
 
 // ?bench collects each frame's main-thread work for `npm run bench:browser`.

@@ -6,7 +6,8 @@ import { setA11yWords } from './a11yWords';
 import { forgetPanelRects } from './CanvasPanel';
 import type { LabController, RobotId } from './LabController';
 
-export type LabFactory = { robot: RobotId; label: string; create: () => LabController };
+/** A robot of the switcher: its label, and how to load it (at once for one in the first load, a lazy part for another) and get its lab's maker. */
+export type LabFactory = { robot: RobotId; label: string; load: () => Promise<() => LabController> };
 
 export type ShellActions = {
   undo: () => void;
@@ -17,6 +18,8 @@ export type ShellActions = {
   share: () => void;
   language: (lang: Language) => void;
   switched: (lab: LabController) => void;
+  /** The switcher's robot could not be loaded (offline before its part was cached): the lab on screen stays. */
+  loadFailed: (robot: RobotId) => void;
 };
 
 export class AppShell {
@@ -29,8 +32,12 @@ export class AppShell {
   private readonly undoButton: HTMLButtonElement;
   private readonly redoButton: HTMLButtonElement;
   private readonly labs = new Map<RobotId, LabController>();
+  /** The robots loaded so far, each one's lab maker. */
+  private readonly makers = new Map<RobotId, () => LabController>();
   private readonly switchInputs = new Map<RobotId, HTMLInputElement>();
   private current: LabController | null = null;
+  /** Counts show() and open() calls: a robot that finishes loading after a later choice is not shown over it. */
+  private choices = 0;
 
   constructor(
     private readonly text: Catalogue,
@@ -126,15 +133,33 @@ export class AppShell {
     container.replaceChildren(this.root);
   }
 
-  /** Shows the lab of `robot`, creating it the first time; the others stay, hidden, with their state. */
+  /** Loads `robot` (its part, once; a failed load is tried again next time). */
+  async load(robot: RobotId): Promise<void> {
+    if (this.makers.has(robot)) return;
+    const factory = this.factories.find((f) => f.robot === robot);
+    if (!factory) throw new Error(`no robot ${robot}`);
+    this.makers.set(robot, await factory.load());
+  }
+
+  /** True when `robot` is loaded, so show() builds or shows its lab at once. */
+  isLoaded(robot: RobotId): boolean {
+    return this.makers.has(robot);
+  }
+
+  /**
+   * Shows the lab of a loaded `robot`, creating it the first time; the others stay, hidden, with their state. A robot
+   * not loaded yet shows the lab on screen (or the first loaded robot's) instead: load() it first.
+   */
   show(robot: RobotId): LabController {
+    this.choices++;
     let lab = this.labs.get(robot);
     if (!lab) {
-      const factory = this.factories.find((f) => f.robot === robot) ?? this.factories[0];
-      if (!factory) throw new Error('no lab registered');
-      lab = factory.create();
-      this.labs.set(factory.robot, lab);
-      this.main.append(lab.element);
+      const id = this.makers.has(robot) ? robot : (this.current?.robot ?? [...this.makers.keys()][0]);
+      const make = id === undefined ? undefined : this.makers.get(id);
+      if (id === undefined || !make) throw new Error('no lab loaded');
+      lab = this.labs.get(id) ?? make();
+      this.labs.set(id, lab);
+      if (!lab.element.isConnected) this.main.append(lab.element);
     }
     for (const other of this.labs.values()) other.element.hidden = other !== lab;
     const input = this.switchInputs.get(lab.robot);
@@ -145,6 +170,23 @@ export class AppShell {
       this.actions.switched(lab);
     }
     return lab;
+  }
+
+  /** Loads `robot` if need be, then shows it; null (the lab on screen stays, its radio checked again) when it cannot load. */
+  async open(robot: RobotId): Promise<LabController | null> {
+    const choice = ++this.choices;
+    try {
+      await this.load(robot);
+      if (choice !== this.choices) return null;
+    } catch {
+      if (choice !== this.choices) return null;
+      const current = this.current;
+      const input = current ? this.switchInputs.get(current.robot) : undefined;
+      if (input) input.checked = true;
+      this.actions.loadFailed(robot);
+      return null;
+    }
+    return this.show(robot);
   }
 
   showNotices(list: readonly string[]): void {
@@ -239,7 +281,10 @@ export class AppShell {
       input.name = 'robot';
       input.value = f.robot;
       input.addEventListener('change', () => {
-        if (input.checked) this.show(f.robot);
+        if (!input.checked) return;
+        // A loaded robot shows at once; another loads first (its part), the lab on screen staying meanwhile.
+        if (this.makers.has(f.robot)) this.show(f.robot);
+        else void this.open(f.robot);
       });
       const span = document.createElement('span');
       span.textContent = f.label;

@@ -8,7 +8,9 @@ import type { ParameterKind } from '../model/typedValue';
 /** One value the parameter sheet can set: its URL key (angles in degrees, as in the URL), label and current value. */
 export type ParameterSpec = { key: string; label: string; kind: ParameterKind; value: () => number | null };
 
-export type RobotId = 'five-bar' | '3rrr';
+/** The `robot=` value of a link (src/view/robot.ts). */
+export type { RobotId } from './robot';
+import type { RobotId } from './robot';
 
 export type LabViewOptions = {
   /** BCP 47 tag for number formatting. */
@@ -34,6 +36,8 @@ export interface LabController {
   readonly robotPanel: CanvasPanel;
   /** True while a pointer drags one of its handles. */
   readonly dragging: boolean;
+  /** Every key the lab reads from a link (page options aside), for the notices on the others. */
+  readonly linkKeys: readonly string[];
   /** The lab's state as a URL query (no leading "?"); with `mode`, the state it would have after switching to that mode (for a one-mode link). */
   query(mode?: KinematicsMode): string;
   /** Returns a function that puts the lab back exactly as it is now (no rounding, the same branches and roots). */

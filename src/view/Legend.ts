@@ -13,8 +13,8 @@ export type LegendItem = {
   /** Words and sample of the row when they are not the catalogue's (a lazy part brings its own). */
   label?: string;
   sample?: () => SVGElement;
-  /** The row is a switch (aria-pressed) that shows or hides what it names, e.g. the 3RRR's type-2 curves in forward mode. */
-  toggle?: { label: keyof Catalogue; pressed: () => boolean; set: (on: boolean) => void };
+  /** The row is a switch (aria-pressed) that shows or hides what it names (its words are `label`), e.g. the 3RRR's type-2 curves in forward mode. */
+  toggle?: { pressed: () => boolean; set: (on: boolean) => void };
 };
 
 const SVG = 'http://www.w3.org/2000/svg';
@@ -70,7 +70,7 @@ export function addLegend(panel: CanvasPanel, text: Catalogue, items: readonly L
     if (item.only) row.dataset.only = item.only;
     const label = document.createElement('span');
     const toggle = item.toggle;
-    const key = toggle ? toggle.label : LABELS[item.kind];
+    const key = LABELS[item.kind];
     label.textContent = item.label ?? (key ? text[key] : '');
     if (toggle) {
       const button = document.createElement('button');

@@ -15,8 +15,8 @@ export type OutgoingMessage =
 export type BridgeHooks = {
   /** The active lab and its state as a URL query. */
   current: () => { robot: string; query: string };
-  /** Applies a query (validated exactly like a URL); returns the refusal notices. */
-  apply: (params: URLSearchParams) => string[];
+  /** Applies a query (validated exactly like a URL); returns the refusal notices (later, when it must load the robot first). */
+  apply: (params: URLSearchParams) => string[] | Promise<string[]>;
   /** True when the drawn posture is a real, closed solution. */
   reachable: () => boolean;
 };
@@ -105,7 +105,12 @@ export class EmbedBridge {
       this.send(result(false, [read.error]));
       return;
     }
-    const notices = this.hooks.apply(read.params);
-    this.send(result(notices.length === 0, notices));
+    const applied = this.hooks.apply(read.params);
+    const answer = (notices: string[]): void => {
+      this.send(result(notices.length === 0, notices));
+    };
+    // A robot that is not loaded yet answers once its part has loaded (and the state is applied).
+    if (Array.isArray(applied)) answer(applied);
+    else void applied.then(answer);
   }
 }

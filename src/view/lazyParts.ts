@@ -5,47 +5,41 @@ import type * as DexterityPart from '../lazy/dexterityPart';
 import type * as ExpressionPart from '../lazy/expressionPart';
 import type * as SharePart from '../lazy/sharePart';
 import type * as SpanishPart from '../lazy/spanishPart';
-import type * as TaskCurvesPart from '../robots/threeRRR/lazy/taskCurvesPart';
-import type * as SlicePart from '../robots/threeRRR/lazy/slicePart';
 import type * as PathsPart from '../lazy/pathsPart';
 import type * as EmbedPart from '../lazy/embedPart';
 import type * as HintPart from '../lazy/hintPart';
-import type * as TicksPart from '../robots/threeRRR/lazy/ticksPart';
 import type * as NoticePart from '../lazy/noticePart';
 
-/** Every lazy part, by name: each one's exports. The entries are listed in vite.config.ts. */
+/**
+ * Every lazy part, by name: each one's exports. The entries are listed in vite.config.ts; a robot's parts (its lazy
+ * views, the robot itself) are added by its folder (src/robots/<robot>/parts.ts, a declaration merge), so that shared
+ * code names no robot.
+ */
 export interface LazyParts {
   share: typeof SharePart;
   expression: typeof ExpressionPart;
   spanish: typeof SpanishPart;
   dexterity: typeof DexterityPart;
-  taskCurves: typeof TaskCurvesPart;
-  slice: typeof SlicePart;
   paths: typeof PathsPart;
   embed: typeof EmbedPart;
   hint: typeof HintPart;
-  ticks: typeof TicksPart;
   notice: typeof NoticePart;
 }
 
 type PartName = keyof LazyParts;
 
-// Folded away in a build (import.meta.env.DEV is false there), so the sources do not become module chunks.
-const devSources: { [K in PartName]: () => Promise<LazyParts[K]> } | null = import.meta.env.DEV
-  ? {
-      share: () => import('../lazy/sharePart'),
-      expression: () => import('../lazy/expressionPart'),
-      spanish: () => import('../lazy/spanishPart'),
-      dexterity: () => import('../lazy/dexterityPart'),
-      taskCurves: () => import('../robots/threeRRR/lazy/taskCurvesPart'),
-      slice: () => import('../robots/threeRRR/lazy/slicePart'),
-      paths: () => import('../lazy/pathsPart'),
-      embed: () => import('../lazy/embedPart'),
-      hint: () => import('../lazy/hintPart'),
-      ticks: () => import('../robots/threeRRR/lazy/ticksPart'),
-      notice: () => import('../lazy/noticePart'),
-    }
+// Folded away in a build (import.meta.env.DEV is false there), so the sources do not become module chunks. A part's
+// source is src/lazy/<name>Part.ts, a robot's lazy view src/robots/<robot>/lazy/<name>Part.ts, a robot src/robots/<robot>/<name>Part.ts.
+const devSources: Record<string, () => Promise<unknown>> | null = import.meta.env.DEV
+  ? import.meta.glob(['../lazy/*Part.ts', '../robots/*/lazy/*Part.ts', '../robots/*/*Part.ts'])
   : null;
+
+/** A part's source in dev, by its name. */
+function devSource(sources: Record<string, () => Promise<unknown>>, name: string): Promise<unknown> {
+  const path = Object.keys(sources).find((p) => p.endsWith(`/${name}Part.ts`));
+  const load = path === undefined ? undefined : sources[path];
+  return load ? load() : Promise.reject(new Error(`lazy part ${name} has no source`));
+}
 
 /**
  * The URL of a built part's script, for a part that runs as a Web Worker (it defines no exports for the page); in dev
@@ -83,7 +77,8 @@ function loadScript<K extends PartName>(name: K): Promise<LazyParts[K]> {
 export function loadPart<K extends PartName>(name: K): Promise<LazyParts[K]> {
   const known = loading.get(name) as Promise<LazyParts[K]> | undefined;
   if (known) return known;
-  const promise = devSources ? devSources[name]() : loadScript(name);
+  // The module's exports are the part's (a dev server runs the sources as they are built).
+  const promise = devSources ? (devSource(devSources, name) as Promise<LazyParts[K]>) : loadScript(name);
   loading.set(name, promise);
   promise.catch(() => loading.delete(name));
   return promise;

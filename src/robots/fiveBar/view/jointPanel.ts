@@ -1,28 +1,37 @@
 // Five-bar panel p2: the (θ1, θ2) square [−π, π]² with the red joint-space singular curves and the yellow point of the current angles.
 import { wrapAngle, type Vec2 } from '../../../core';
 import type { FiveBarModel } from '../model/FiveBarModel';
-import { CanvasPanel, type DrawLayer } from '../../../view/CanvasPanel';
-import { axisFont, inputHandles, strokePolylines } from '../../../view/draw';
-import { Handle } from '../../../view/Handle';
-import { palette, SINGULAR_DASH } from '../../../view/palette';
+import type { DrawLayer } from '../../../view/CanvasPanel';
+import type { HandleTableOptions } from '../../../view/handleTable';
+import type { HandleDecl } from '../../../view/robot';
+import { axisFont, CanvasPanel, Handle, handleSpec, inputHandles, palette, SINGULAR_DASH, strokePolylines } from '../../../view/robotKit';
 import type { Catalogue } from '../../../i18n/en';
 
 const PI = Math.PI;
 const DEG = PI / 180;
 const clampAngle = (a: number): number => Math.max(-PI, Math.min(PI, a));
 
-export function fiveBarJointPanel(model: FiveBarModel, text: Catalogue, onDrag: (active: boolean) => void, pathLayer?: DrawLayer): { panel: CanvasPanel; handle: Handle } {
-  let handle: Handle | null = null;
-  /**
-   * In inverse mode outside the workspace there are no angles to show: the chains keep their last ones (p1 draws them
-   * broken), and a point at those would claim a solution. No point then, and the handle leaves the panel.
-   */
-  const solved = (): boolean => model.state.mode === 'fk' || model.posture.closed;
-  const point = (): Vec2 => {
-    const [t1, t2] = model.posture.theta;
-    return { x: wrapAngle(t1), y: wrapAngle(t2) };
-  };
-  const NOWHERE: Vec2 = { x: Number.NaN, y: Number.NaN };
+/**
+ * In inverse mode outside the workspace there are no angles to show: the chains keep their last ones (p1 draws them
+ * broken), and a point at those would claim a solution. No point then, and the handle leaves the panel.
+ */
+export const jointSolved = (model: FiveBarModel): boolean => model.state.mode === 'fk' || model.posture.closed;
+
+/** The current angles as a point of the square [−π, π]². */
+export function jointPoint(model: FiveBarModel): Vec2 {
+  const [t1, t2] = model.posture.theta;
+  return { x: wrapAngle(t1), y: wrapAngle(t2) };
+}
+
+export function fiveBarJointPanel(
+  model: FiveBarModel,
+  text: Catalogue,
+  onDrag: (active: boolean) => void,
+  pathLayer: DrawLayer | undefined,
+  rows: readonly HandleDecl<FiveBarModel>[],
+  table: HandleTableOptions,
+): { panel: CanvasPanel; handles: Handle[] } {
+  const handles: Handle[] = [];
   const setFromPointer = (q: Vec2): void => {
     if (model.state.mode === 'fk') model.setTheta(clampAngle(q.x), clampAngle(q.y));
   };
@@ -31,7 +40,9 @@ export function fiveBarJointPanel(model: FiveBarModel, text: Catalogue, onDrag: 
     label: text.jointPanel,
     zoomable: false,
     home: () => ({ xMin: -PI * 1.34, xMax: PI * 1.06, yMin: -PI * 1.2, yMax: PI * 1.06 }),
-    onViewChange: () => handle?.refresh(),
+    onViewChange: () => {
+      for (const h of handles) h.refresh();
+    },
     onBackgroundDrag: (q, phase) => {
       if (model.state.mode !== 'fk' || Math.abs(q.x) > PI * 1.02 || Math.abs(q.y) > PI * 1.02) return;
       if (phase === 'start') onDrag(true);
@@ -95,23 +106,10 @@ export function fiveBarJointPanel(model: FiveBarModel, text: Catalogue, onDrag: 
         }
         ctx.stroke();
       }
-      if (!solved()) return;
-      inputHandles(ctx, t, [point()], 8);
+      if (!jointSolved(model)) return;
+      inputHandles(ctx, t, [jointPoint(model)], 8);
     },
   });
-  handle = new Handle(panel, {
-    name: 'θ1θ2',
-    // A non-finite position puts the handle off the panel (Handle.refresh).
-    position: () => (solved() ? point() : NOWHERE),
-    role: () => (model.state.mode === 'fk' ? 'drag' : 'inactive'),
-    hint: () => (model.state.mode === 'fk' ? text.hintDragBoth : solved() ? text.hintShowsSolution : text.hintNoSolution),
-    drag: setFromPointer,
-    nudge: (dx, dy, fine) => {
-      const d = (fine ? 0.1 : 1) * DEG;
-      const p = point();
-      model.setTheta(wrapAngle(p.x + dx * d), wrapAngle(p.y + dy * d));
-    },
-    dragState: onDrag,
-  });
-  return { panel, handle };
+  for (const row of rows) handles.push(new Handle(panel, handleSpec(row, model, table)));
+  return { panel, handles };
 }

@@ -1,27 +1,37 @@
-// Five-bar panel p1: the robot in the XY plane, the blue workspace boundary, the red task-space singular curves (inverse mode), and its six handles.
-import { fiveBarA2, type Vec2 } from '../../../core';
+// Five-bar panel p1: the robot in the XY plane, the blue workspace boundary, the red task-space singular curves (inverse mode), and its six handles (rows of the interaction table in FiveBarRobot.ts).
+import type { Vec2 } from '../../../core';
 import type { FiveBarModel } from '../model/FiveBarModel';
-import { CanvasPanel, type DrawLayer } from '../../../view/CanvasPanel';
-import { baseGrounds, geometryHandles, grid, inputHandles, joints, openEnds, strokeArcs, strokePolylines, strokeSegments } from '../../../view/draw';
-import { Handle, type HandleSpec } from '../../../view/Handle';
-import { addLegend } from '../../../view/Legend';
-import { BROKEN_DASH, NO_DASH, palette, SINGULAR_DASH } from '../../../view/palette';
+import type { DrawLayer } from '../../../view/CanvasPanel';
+import type { HandleTableOptions } from '../../../view/handleTable';
+import type { HandleDecl } from '../../../view/robot';
+import {
+  addLegend, baseGrounds, BROKEN_DASH, CanvasPanel, geometryHandles, grid, Handle, handleSpec, inputHandles, joints, NO_DASH, openEnds, palette,
+  SINGULAR_DASH, strokeArcs, strokePolylines, strokeSegments,
+} from '../../../view/robotKit';
 import type { Bounds } from '../../../view/ViewTransform';
 import type { Catalogue } from '../../../i18n/en';
 
-const DEG = Math.PI / 180;
 const mid = (a: Vec2, b: Vec2): Vec2 => ({ x: (a.x + b.x) / 2, y: (a.y + b.y) / 2 });
 /** The base line A1A2 is dashed: it is the frame, not a bar. */
 const BASE_DASH = [4, 4];
 
 export type RobotPanelOptions = {
   geometryLocked: () => boolean;
-  onDrag: (active: boolean) => void;
+  /** Its rows of the interaction table (FiveBarRobot.ts), and what they need to become handles. */
+  handles: readonly HandleDecl<FiveBarModel>[];
+  table: HandleTableOptions;
   /** Drawn over the robot in the moving layer (issue 12's ellipses and load). */
   overlay?: DrawLayer;
   /** Drawn over the curves (issue 13's path and its events: they change with the path, not with every frame). */
   pathLayer?: DrawLayer;
 };
+
+/** Where the P handle sits: the gripper, or the target / the gap's middle when the loop is open. */
+export function gripper(model: FiveBarModel): Vec2 {
+  const p = model.posture;
+  if (p.P) return p.P;
+  return model.state.mode === 'ik' ? model.state.target : mid(p.ends[0], p.ends[1]);
+}
 
 /** The model rectangle that holds the reachable workspace, the robot and every handle (the gripper target too, when outside). */
 function fiveBarHome(model: FiveBarModel): Bounds {
@@ -66,7 +76,7 @@ export function fiveBarRobotPanel(model: FiveBarModel, text: Catalogue, options:
       const p = model.posture;
       const ik = model.state.mode === 'ik';
       const [end1, end2] = p.ends;
-      const grip = gripper();
+      const grip = gripper(model);
       // Grouped by style, each group one path: style changes and strokes are most of a phone's frame.
       ctx.lineCap = 'round';
       strokeSegments(ctx, t, [[p.A1, p.A2]], palette.axis, 2, BASE_DASH);
@@ -89,102 +99,7 @@ export function fiveBarRobotPanel(model: FiveBarModel, text: Catalogue, options:
     },
   });
 
-  /** Where the P handle sits: the gripper, or the target / the gap's middle when the loop is open. */
-  const gripper = (): Vec2 => {
-    const p = model.posture;
-    if (p.P) return p.P;
-    return model.state.mode === 'ik' ? model.state.target : mid(p.ends[0], p.ends[1]);
-  };
-  const fk = (): boolean => model.state.mode === 'fk';
-  const geometryRole = (): 'drag' | 'inactive' => (options.geometryLocked() ? 'inactive' : 'drag');
-  const angleStep = (fine: boolean): number => (fine ? 0.1 : 1) * DEG;
-  const pointStep = (fine: boolean): number => (fine ? 0.002 : 0.02);
-
-  const crank = (chain: 0 | 1): HandleSpec => ({
-    name: chain === 0 ? 'θ1' : 'θ2',
-    position: () => {
-      const p = model.posture;
-      return chain === 0 ? mid(p.A1, p.B1) : mid(p.A2, p.B2);
-    },
-    role: () => (fk() ? 'drag' : 'tap'),
-    hint: () => (fk() ? text.hintDragAngle : text.hintFlipWorkingMode),
-    drag: (q) => {
-      const base = chain === 0 ? { x: 0, y: 0 } : fiveBarA2(model.state.geometry);
-      if (q.x === base.x && q.y === base.y) return;
-      const angle = Math.atan2(q.y - base.y, q.x - base.x);
-      const [t1, t2] = model.state.theta;
-      model.setTheta(chain === 0 ? angle : t1, chain === 0 ? t2 : angle);
-    },
-    nudge: (dx, dy, fine) => {
-      const d = (dx + dy) * angleStep(fine);
-      const [t1, t2] = model.state.theta;
-      model.setTheta(chain === 0 ? t1 + d : t1, chain === 0 ? t2 : t2 + d);
-    },
-    tap: () => {
-      model.flipWorkingMode(chain);
-    },
-    dragState: options.onDrag,
-  });
-
-  const specs: HandleSpec[] = [
-    crank(0),
-    crank(1),
-    {
-      name: 'P',
-      position: gripper,
-      // In forward mode with the loop open there is no assembly mode to flip (the model refuses), so no tap is offered.
-      role: () => (!fk() ? 'drag' : model.posture.closed ? 'tap' : 'inactive'),
-      hint: () => (!fk() ? text.hintDragP : model.posture.closed ? text.hintFlipAssembly : text.hintNoAssemblyToFlip),
-      drag: (q) => {
-        model.setTarget(q);
-      },
-      nudge: (dx, dy, fine) => {
-        const p = model.state.target;
-        model.setTarget({ x: p.x + dx * pointStep(fine), y: p.y + dy * pointStep(fine) });
-      },
-      tap: () => {
-        model.flipAssemblyMode();
-      },
-      dragState: options.onDrag,
-    },
-    {
-      name: 'A2',
-      kind: 'geometry',
-      position: () => model.posture.A2,
-      role: geometryRole,
-      hint: () => text.hintDragGeometry,
-      drag: (q) => model.moveA2(q.x),
-      nudge: (dx, _dy, fine) => model.moveA2(model.state.geometry.b + dx * pointStep(fine)),
-      dragState: options.onDrag,
-    },
-    {
-      name: 'B1',
-      kind: 'geometry',
-      position: () => model.posture.B1,
-      role: geometryRole,
-      hint: () => text.hintDragGeometry,
-      drag: (q) => model.moveB1(q),
-      nudge: (dx, dy, fine) => {
-        const b = model.posture.B1;
-        model.moveB1({ x: b.x + dx * pointStep(fine), y: b.y + dy * pointStep(fine) });
-      },
-      dragState: options.onDrag,
-    },
-    {
-      name: 'B2',
-      kind: 'geometry',
-      position: () => model.posture.B2,
-      role: geometryRole,
-      hint: () => text.hintDragGeometry,
-      drag: (q) => model.moveB2(q),
-      nudge: (dx, dy, fine) => {
-        const b = model.posture.B2;
-        model.moveB2({ x: b.x + dx * pointStep(fine), y: b.y + dy * pointStep(fine) });
-      },
-      dragState: options.onDrag,
-    },
-  ];
-  for (const spec of specs) handles.push(new Handle(panel, spec));
+  for (const row of options.handles) handles.push(new Handle(panel, handleSpec(row, model, options.table)));
   const legend = addLegend(panel, text, [
     { kind: 'workspace' },
     { kind: 'singular', only: 'ik' },

@@ -11,7 +11,7 @@ import { RasterImage } from '../../../view/rasterImage';
 import { realCountGrid, realCountGridAngle } from '../../../core/threeRRR/threeRRRRealCount';
 import type { ThreeRRRGeometry } from '../../../core/threeRRR/threeRRR';
 import { wrapAngle } from '../../../core/vec';
-import type { Catalogue } from '../../../i18n/en';
+import type { ThreeRRRText } from '../view/words';
 import { sliceWords, type SliceWords } from '../../../i18n/sliceWords';
 import type { ThreeRRRModel } from '../model/ThreeRRRModel';
 import type { CanvasPanel, DrawLayer } from '../../../view/CanvasPanel';
@@ -632,7 +632,7 @@ export type SlicePanelDeps = {
   model: ThreeRRRModel;
   language: 'en' | 'es';
   /** The page's catalogue, for the words it already has (reset view, the drag hint, the switch back). */
-  text: Catalogue;
+  text: ThreeRRRText;
   CanvasPanel: typeof CanvasPanel;
   Handle: typeof Handle;
   addLegend: (panel: CanvasPanel, items: readonly LegendItem[]) => HTMLElement;

@@ -2,11 +2,11 @@
 import { wrapAngle, type Vec2 } from '../../../core';
 import type { ThreeRRRModel } from '../model/ThreeRRRModel';
 import type { TrackedRoot } from '../model/threeRRRPosture';
-import { CanvasPanel } from '../../../view/CanvasPanel';
-import { loadPart, type LazyParts } from '../../../view/lazyParts';
-import { Handle } from '../../../view/Handle';
-import { palette } from '../../../view/palette';
-import type { Catalogue } from '../../../i18n/en';
+import type { LazyParts } from '../../../view/lazyParts';
+import type { HandleTableOptions } from '../../../view/handleTable';
+import type { HandleDecl } from '../../../view/robot';
+import { CanvasPanel, Handle, handleSpec, loadPart, palette } from '../../../view/robotKit';
+import type { ThreeRRRText } from './words';
 import { rootColour, rootName } from './rootStyle';
 import type { Sketch } from '../../../view/vectorSketch';
 import type { ViewTransform } from '../../../view/ViewTransform';
@@ -81,9 +81,12 @@ const LABEL_INTERVAL_MS = 300;
 
 export function complexPlanePanel(
   model: ThreeRRRModel,
-  text: Catalogue,
+  text: ThreeRRRText,
   format: (v: number, digits: number) => string,
   dragging: () => boolean,
+  /** The six root rows of the interaction table (ThreeRRRRobot.ts), by slot. */
+  rows: readonly HandleDecl<ThreeRRRModel>[],
+  table: HandleTableOptions,
 ): { panel: CanvasPanel; handles: Handle[]; setOverlay: (layer: RootOverlay | null) => void } {
   const handles: Handle[] = [];
   /** The plot's box, grid, axes and tick labels (a lazy part: the ticks adapt to the zoom, issue 20 §2), drawn once it has loaded. */
@@ -175,31 +178,28 @@ export function complexPlanePanel(
       });
     },
   });
-  for (let slot = 0; slot < 6; slot++) {
+  rows.forEach((row, slot) => {
     const root = (): TrackedRoot | undefined => model.roots[slot];
     handles.push(
-      new Handle(panel, {
-        name: `root${slot + 1}`,
-        kind: 'root',
-        label: () => {
-          const now = performance.now();
-          if (dragging() && names[slot] !== '' && now - (namedAt[slot] ?? 0) < LABEL_INTERVAL_MS) return names[slot] ?? '';
-          const r = root();
-          const name = r ? rootName(text, r, format) : `root ${slot + 1}`;
-          names[slot] = name;
-          namedAt[slot] = now;
-          return name;
-        },
-        position: () => {
-          const r = root();
-          return r ? (shown(panel.transform.scale)[r.slot] ?? rootPoint(r)) : { x: Number.NaN, y: Number.NaN };
-        },
-        role: () => (model.state.mode === 'fk' && root() ? 'tap' : 'inactive'),
-        hint: () => text.hintTapRoot,
-        tap: () => {
-          model.chooseRoot(slot);
-        },
-      }),
+      new Handle(
+        panel,
+        handleSpec(row, model, table, {
+          label: () => {
+            const now = performance.now();
+            if (dragging() && names[slot] !== '' && now - (namedAt[slot] ?? 0) < LABEL_INTERVAL_MS) return names[slot] ?? '';
+            const r = root();
+            const name = r ? rootName(text, r, format) : `root ${slot + 1}`;
+            names[slot] = name;
+            namedAt[slot] = now;
+            return name;
+          },
+          // Fanned out from its neighbours where they would hide each other.
+          position: () => {
+            const r = root();
+            return r ? (shown(panel.transform.scale)[r.slot] ?? rootPoint(r)) : { x: Number.NaN, y: Number.NaN };
+          },
+        }),
+      ),
     );
     const element = (handles[slot] as Handle).element;
     const disc = document.createElement('span');
@@ -210,7 +210,7 @@ export function complexPlanePanel(
     disc.style.color = NUMBER_INK[slot] ?? '#000000';
     element.append(disc);
     discs.push(element);
-  }
+  });
   void loadPart('ticks').then(
     (part) => {
       plot = part.complexPlanePlot;

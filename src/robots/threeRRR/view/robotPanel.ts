@@ -1,22 +1,25 @@
-// 3RRR panel p1: the robot in the XY plane, the blue constant-orientation workspace at the current φ, the singularity aid, and its eleven handles.
+// 3RRR panel p1: the robot in the XY plane, the blue constant-orientation workspace at the current φ, the singularity aid, and its eleven handles (rows of the interaction table in ThreeRRRRobot.ts).
 import type { Arc, Vec2 } from '../../../core';
 import type { ThreeRRRModel } from '../model/ThreeRRRModel';
-import { CanvasPanel, type DrawLayer } from '../../../view/CanvasPanel';
-import { baseGrounds, geometryHandles, grid, inputHandles, joints, openEnds, strokeArcs, strokeSegments } from '../../../view/draw';
-import { Handle, type HandleSpec } from '../../../view/Handle';
-import { addLegend } from '../../../view/Legend';
-import { AID_DASH, BROKEN_DASH, NO_DASH, palette } from '../../../view/palette';
+import type { DrawLayer } from '../../../view/CanvasPanel';
+import type { HandleTableOptions } from '../../../view/handleTable';
+import type { HandleDecl } from '../../../view/robot';
+import {
+  addLegend, AID_DASH, baseGrounds, BROKEN_DASH, CanvasPanel, geometryHandles, grid, Handle, handleSpec, inputHandles, joints, NO_DASH, openEnds,
+  palette, strokeArcs, strokeSegments,
+} from '../../../view/robotKit';
 import type { Bounds, ViewTransform } from '../../../view/ViewTransform';
 import type { Sketch } from '../../../view/vectorSketch';
-import type { Catalogue } from '../../../i18n/en';
+import type { ThreeRRRText } from './words';
 import { taskCurvesLayer, type TaskCurvesLayer } from './taskCurvesLayer';
 
-const DEG = Math.PI / 180;
 const mid = (a: Vec2, b: Vec2): Vec2 => ({ x: (a.x + b.x) / 2, y: (a.y + b.y) / 2 });
 
 export type RobotPanelOptions = {
   geometryLocked: () => boolean;
-  onDrag: (active: boolean) => void;
+  /** Its rows of the interaction table (ThreeRRRRobot.ts), and what they need to become handles. */
+  handles: readonly HandleDecl<ThreeRRRModel>[];
+  table: HandleTableOptions;
   /** Drawn over the robot in the moving layer (issue 12's ellipses, gauge and load). */
   overlay?: DrawLayer;
   /** Drawn over the curves (issue 13's path and its events: they change with the path, not with every frame). */
@@ -65,7 +68,7 @@ function label(ctx: Sketch, t: ViewTransform, p: Vec2, centre: Vec2, text: strin
   ctx.fillText(text, v.x + (15 * dx) / n, v.y + (15 * dy) / n);
 }
 
-export function threeRRRRobotPanel(model: ThreeRRRModel, text: Catalogue, options: RobotPanelOptions): { panel: CanvasPanel; handles: Handle[]; legend: HTMLElement; taskCurves: TaskCurvesLayer } {
+export function threeRRRRobotPanel(model: ThreeRRRModel, text: ThreeRRRText, options: RobotPanelOptions): { panel: CanvasPanel; handles: Handle[]; legend: HTMLElement; taskCurves: TaskCurvesLayer } {
   const handles: Handle[] = [];
   let taskCurves: TaskCurvesLayer | null = null;
   const panel = new CanvasPanel({
@@ -137,96 +140,14 @@ export function threeRRRRobotPanel(model: ThreeRRRModel, text: Catalogue, option
     },
   });
 
-  const fk = (): boolean => model.state.mode === 'fk';
-  const geometryRole = (): 'drag' | 'inactive' => (options.geometryLocked() ? 'inactive' : 'drag');
-  const angleStep = (fine: boolean): number => (fine ? 0.1 : 1) * DEG;
-  const pointStep = (fine: boolean): number => (fine ? 0.002 : 0.02);
-  const nudged = (q: Vec2, dx: number, dy: number, fine: boolean): Vec2 => ({ x: q.x + dx * pointStep(fine), y: q.y + dy * pointStep(fine) });
-  const base = (chain: 0 | 1 | 2): Vec2 => [model.posture.P, model.posture.Q, model.posture.R][chain] as Vec2;
-  const elbow = (chain: 0 | 1 | 2): Vec2 => [model.posture.D, model.posture.E, model.posture.F][chain] as Vec2;
-  const withAngle = (chain: 0 | 1 | 2, angle: number): [number, number, number] => {
-    const t: [number, number, number] = [model.state.theta[0], model.state.theta[1], model.state.theta[2]];
-    t[chain] = angle;
-    return t;
-  };
-
-  const crank = (chain: 0 | 1 | 2): HandleSpec => ({
-    name: `θ${chain + 1}`,
-    position: () => mid(base(chain), elbow(chain)),
-    role: () => (fk() ? 'drag' : 'tap'),
-    hint: () => (fk() ? text.hintDragAngle : text.hintFlipWorkingMode),
-    drag: (q) => {
-      const o = base(chain);
-      if (q.x === o.x && q.y === o.y) return;
-      model.setTheta(withAngle(chain, Math.atan2(q.y - o.y, q.x - o.x)));
-    },
-    nudge: (dx, dy, fine) => {
-      model.setTheta(withAngle(chain, model.state.theta[chain] + (dx + dy) * angleStep(fine)));
-    },
-    tap: () => {
-      model.flipWorkingMode(chain);
-    },
-    dragState: options.onDrag,
-  });
-
-  const geometry = (name: string, position: () => Vec2, move: (q: Vec2) => boolean): HandleSpec => ({
-    name,
-    kind: 'geometry',
-    position,
-    role: geometryRole,
-    hint: () => text.hintDragGeometry,
-    drag: (q) => move(q),
-    nudge: (dx, dy, fine) => move(nudged(position(), dx, dy, fine)),
-    dragState: options.onDrag,
-  });
-
-  const specs: HandleSpec[] = [
-    crank(0),
-    crank(1),
-    crank(2),
-    {
-      name: 'G',
-      position: () => model.posture.G,
-      role: () => (fk() ? 'inactive' : 'drag'),
-      hint: () => (fk() ? text.hintInactiveInFk : text.hintDragG),
-      drag: (q) => {
-        model.setTarget({ ...model.state.target, x: q.x, y: q.y });
-      },
-      nudge: (dx, dy, fine) => {
-        const p = model.state.target;
-        model.setTarget({ ...p, ...nudged(p, dx, dy, fine) });
-      },
-      dragState: options.onDrag,
-    },
-    {
-      name: 'B',
-      position: () => model.posture.B,
-      role: () => (fk() ? 'inactive' : 'drag'),
-      hint: () => (fk() ? text.hintInactiveInFk : text.hintDragB),
-      drag: (q) => {
-        model.rotateTowards(q);
-      },
-      nudge: (dx, dy, fine) => {
-        const p = model.state.target;
-        model.setTarget({ ...p, phi: p.phi + (dx + dy) * angleStep(fine) });
-      },
-      dragState: options.onDrag,
-    },
-    geometry('Q', () => model.posture.Q, (q) => model.moveQ(q.x)),
-    geometry('R', () => model.posture.R, (q) => model.moveR(q)),
-    geometry('D', () => model.posture.D, (q) => model.moveElbow(0, q)),
-    geometry('E', () => model.posture.E, (q) => model.moveElbow(1, q)),
-    geometry('F', () => model.posture.F, (q) => model.moveElbow(2, q)),
-    geometry('A', () => model.posture.A, (q) => model.moveA(q)),
-  ];
-  for (const spec of specs) handles.push(new Handle(panel, spec));
+  for (const row of options.handles) handles.push(new Handle(panel, handleSpec(row, model, options.table)));
   const curves = taskCurvesLayer(model, panel);
   taskCurves = curves;
-  const showCurves = { label: 'legendTaskCurvesShow', pressed: () => curves.shownInForward, set: curves.setShownInForward } as const;
+  const showCurves = { pressed: () => curves.shownInForward, set: curves.setShownInForward };
   const legend = addLegend(panel, text, [
     { kind: 'workspace' },
     { kind: 'singular', only: 'ik' },
-    { kind: 'singular', only: 'fk', toggle: showCurves },
+    { kind: 'singular', only: 'fk', label: text.legendTaskCurvesShow, toggle: showCurves },
     { kind: 'input' }, ...(options.geometryLocked() ? [] : [{ kind: 'geometry' } as const]), { kind: 'broken' }, { kind: 'aid' }]);
   return { panel, handles, legend, taskCurves: curves };
 }

@@ -1,14 +1,11 @@
 // p2's switch in forward mode between the complex φ plane and the joint-space slice (θ1, θ2) at θ3 (issue 11 §2), both at once where the screen has room: the slice panel, its drawing and computing are the lazy part "slice", loaded on first show; the page lends it what is page-wide.
-import type { Catalogue } from '../../../i18n/en';
+import type { ThreeRRRText } from './words';
 import type { RootOverlay } from './complexPlanePanel';
 import type { ThreeRRRModel } from '../model/ThreeRRRModel';
 import type { P2View } from '../model/threeRRRQuery';
 import type { CuspNotice, SliceParts } from '../lazy/slicePart';
-import { CanvasPanel, type DrawLayer } from '../../../view/CanvasPanel';
-import { requestFrame } from '../../../view/frameScheduler';
-import { Handle } from '../../../view/Handle';
-import { loadPart } from '../../../view/lazyParts';
-import { addLegend } from '../../../view/Legend';
+import type { DrawLayer } from '../../../view/CanvasPanel';
+import { addLegend, CanvasPanel, Handle, loadPart, requestFrame } from '../../../view/robotKit';
 
 export type SliceSwitch = {
   readonly view: P2View;
@@ -30,7 +27,7 @@ export type SliceHooks = {
   pathLayer: DrawLayer;
 };
 
-export function threeRRRSliceSwitch(model: ThreeRRRModel, text: Catalogue, complex: CanvasPanel, hooks: SliceHooks): SliceSwitch {
+export function threeRRRSliceSwitch(model: ThreeRRRModel, text: ThreeRRRText, complex: CanvasPanel, hooks: SliceHooks): SliceSwitch {
   let view: P2View = 'complex';
   let slice: SliceParts | null = null;
   let loading = false;

@@ -2,7 +2,7 @@
 import type { ThreeRRRModel } from '../model/ThreeRRRModel';
 import type { TaskCurves } from '../lazy/taskCurvesPart';
 import type { CanvasPanel } from '../../../view/CanvasPanel';
-import { loadPart } from '../../../view/lazyParts';
+import { loadPart } from '../../../view/robotKit';
 
 export type TaskCurvesLayer = Pick<TaskCurves, 'draw' | 'update' | 'setShownInForward'> & { readonly shownInForward: boolean };
 
