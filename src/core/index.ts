@@ -1,9 +1,9 @@
 // Public API of the kinematics core (DESIGN.md §2): re-exports only.
 export * from './vec';
-export * from './chains';
-export * from './statics';
 export * from './validate';
 export * from './circleIntersection';
+export * from './chainAngle';
+export * from './statics';
 export * from './annulusBoundary';
 export * from './polynomialRoots';
 export * from './legsTriangleForward';

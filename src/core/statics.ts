@@ -1,4 +1,4 @@
-// What every robot's statics gives: the motor torques that hold a load (τ = −Jᵀ·load).
+// What every robot's statics returns (issue 12 point 4): the actuator efforts that hold a load, and whether one is unbounded.
 
 /**
  * Motor torques, counter-clockwise positive, in model length × force units. `unbounded` is true when some torque is

@@ -1,8 +1,8 @@
 // Five-bar forward and inverse kinematics with branch labels (DESIGN.md §1–2, paper §3).
 import { circleIntersection, circleIntersectionPoints, intersectionPoints } from '../circleIntersection';
-import { angleFrom, cross, polar, sub, type Vec2 } from '../vec';
+import { angleFrom, cross, polar, sub, type Sign, type Vec2 } from '../vec';
+import { chainAngle } from '../chainAngle';
 import { assertFinite, assertGeometry } from '../validate';
-import { chainAngle, type Sign } from '../chains';
 
 export type FiveBarGeometry = { b: number; L1: number; L2: number; L3: number; L4: number };
 export type WorkingModes = readonly [Sign, Sign];

@@ -5,7 +5,7 @@
 import { circleIntersectionPoints, intersectionPoints } from '../circleIntersection';
 import { OUTSIDE_WORKSPACE, dexterityMapArray, type DexterityGrid } from '../dexterityGrid';
 import { assertFiveBarGeometry, type FiveBarGeometry, type WorkingModes } from './fiveBar';
-import type { Sign } from '../chains';
+import type { Sign } from '../vec';
 import { fiveBarKappaOf } from './fiveBarConditioning';
 
 // Module-local handles (see fiveBar.ts: one lookup at load rather than one per cell where imports are property reads).

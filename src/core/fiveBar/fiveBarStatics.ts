@@ -5,9 +5,9 @@
 import { fiveBarPostureTerms } from './fiveBarConditioning';
 import type { FiveBarGeometry } from './fiveBar';
 import { ratioOrInfinity } from '../gainEllipse';
+import type { JointTorques } from '../statics';
 import { assertFinite } from '../validate';
 import type { Vec2 } from '../vec';
-import type { JointTorques } from '../statics';
 
 /** A force on the gripper, in force units, components along +x and +y. */
 export type ForceLoad = { Fx: number; Fy: number };

@@ -1,9 +1,6 @@
-// What every robot's chains share: the sign that labels a branch, and one RR chain's inverse solution.
+// One RR chain's inverse solution (a crank from its base joint and a distal bar to a point): the crank angle of a working mode, shared by every robot built of such chains (the five-bar's two, the 3RRR's three).
 import { circleIntersection } from './circleIntersection';
-import { angleOf, type Vec2 } from './vec';
-
-/** +1 / −1: the sign of a branch's defining cross product (0 counts as +1). */
-export type Sign = 1 | -1;
+import { angleOf, type Sign, type Vec2 } from './vec';
 
 /**
  * One chain's inverse solution: the angle of the crank from its base `a` (length `crank`) to the elbow,
