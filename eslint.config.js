@@ -21,8 +21,7 @@ const robotNames = new Set([...folders('src/core'), ...folders('src/robots')]);
 const robotImportExceptions = {
   // The core's public index names every robot (issue 21 keeps it: outside code imports the core through it).
   'src/core/index.ts': ['src/core/fiveBar', 'src/core/threeRRR', 'src/core/threeRPR'],
-  // Shared code that still switches on the robot (next on issue 21's list: capabilities from the declaration).
-  'src/model/warmUp.ts': ['src/robots/fiveBar/model/FiveBarModel', 'src/robots/threeRRR/model/ThreeRRRModel'],
+  // Shared code that still switches on the robot (h21-tools: the dexterity and path features take the robot's adapters).
   'src/view/dexterity/types.ts': ['src/robots/fiveBar/model/FiveBarModel', 'src/robots/threeRRR/model/ThreeRRRModel'],
   'src/view/paths/types.ts': ['src/robots/fiveBar/model/FiveBarModel', 'src/robots/threeRRR/model/ThreeRRRModel'],
 };

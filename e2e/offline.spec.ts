@@ -61,6 +61,27 @@ test('after one visit the lab loads and works with the network off', async ({ pa
   await context.setOffline(false);
 });
 
+test('after one visit to the five-bar, the 3RRR opens offline too: its part was precached', async ({ page, context }) => {
+  await page.goto('./?robot=five-bar');
+  await expect(page.locator('[data-param="theta1"]')).toHaveAttribute('data-value', /\d/);
+  await untilControlled(page);
+  // Installed means precached: the worker activates only once every file of the build is in its cache.
+  await context.setOffline(true);
+  await page.getByRole('radio', { name: '3RRR' }).check();
+  await expect(page.locator('.lab:not([hidden]).lab-3rrr')).toBeVisible();
+  await expect(page.locator('.lab:not([hidden]) [data-param="theta3"]')).toHaveAttribute('data-value', /\d/);
+  // A link to it, opened offline: the 3RRR from the cache, with the link's state.
+  await page.goto('./?robot=3rrr&t1=40');
+  await expect(page.locator('.lab:not([hidden]).lab-3rrr')).toBeVisible();
+  await expect(page.locator('[data-param="theta1"]')).toHaveAttribute('data-value', /\d/);
+  expect(await readValue(page, 'theta1')).toBeCloseTo(40, 9);
+  const at = await handleCentre(page, 'θ2');
+  const before = await readValue(page, 'theta2');
+  await drag(page, at, { x: at.x - 20, y: at.y + 15 });
+  expect(angleGap(await readValue(page, 'theta2'), before)).toBeGreaterThan(2);
+  await context.setOffline(false);
+});
+
 test('a visit, service worker install included, requests nothing from another origin', async ({ page, context, baseURL }) => {
   const origin = new URL(baseURL ?? '').origin;
   const urls: string[] = [];
@@ -79,10 +100,12 @@ test('a visit, service worker install included, requests nothing from another or
 
 // Tagged @desktop-only: these read dist/ from disk, so once is enough (the phone and tablet projects leave them out).
 test.describe('build output @desktop-only', () => {
-  test('the first load (index.html with its inlined script and styles) is at most 50 KB gzip', () => {
+  test('the first load (index.html with its inlined script and styles) is at most 45 KB gzip', () => {
     // The same measure as scripts/report-size.mjs (npm run build prints it): gzip level 9 of the page as served.
+    // Issue 21 §3: the shell and the default robot only; every other robot is a lazy part.
     const size = gzipSync(readFileSync(join(DIST, 'index.html')), { level: 9 }).length;
-    expect(size).toBeLessThanOrEqual(50 * 1024);
+    expect(size).toBeLessThanOrEqual(45 * 1024);
+    expect(readdirSync(join(DIST, 'lazy')).some((name) => /^threeRRR-[0-9a-f]+\.js$/.test(name))).toBe(true);
     // Nothing else is needed to start: no script or style linked from it, other than the lazy parts loaded later.
     expect(readFileSync(join(DIST, 'index.html'), 'utf8')).not.toMatch(/<script[^>]+src=|<link[^>]+stylesheet/);
   });

@@ -7,7 +7,7 @@ import { pageOptionEntries, parsePageOptions, type PageOptions } from './model/p
 import { buildQuery } from './model/queryValues';
 import { keyNotices, PAGE_KEYS } from './model/queryKeys';
 import { registerServiceWorker } from './registerServiceWorker';
-import { warmUpSteps } from './model/warmUp';
+import { warmUpSteps, type WarmUp } from './model/warmUp';
 import { runWhenIdle } from './view/runWhenIdle';
 import { UndoHistory, type Snapshot } from './model/undoHistory';
 import { Announcer } from './view/Announcer';
@@ -133,10 +133,22 @@ const viewOptions: LabViewOptions = {
   },
 };
 
+/** The warm-up rounds of the robots loaded so far (run in idle time: see the end of this file). */
+const warmUps: WarmUp[] = [];
+/** Set once the first warm-up is scheduled: a robot loaded after it warms up on its own. */
+let warmingStarted = false;
 const factories: LabFactory[] = ROBOTS.map((r) => ({
   robot: r.id,
   label: text[r.label],
-  load: () => r.load().then((robot) => robot.use<() => LabController>((declaration) => () => new Lab(declaration, declaration.createModel(), text, viewOptions))),
+  load: () =>
+    r.load().then((robot) =>
+      robot.use<() => LabController>((declaration) => {
+        const warmUp = declaration.capabilities.warmUp;
+        if (warmUp && warmingStarted) runWhenIdle(warmUpSteps([warmUp]));
+        else if (warmUp) warmUps.push(warmUp);
+        return () => new Lab(declaration, declaration.createModel(), text, viewOptions);
+      }),
+    ),
 }));
 
 const sheet = new ParameterSheet(text, language);
@@ -389,7 +401,9 @@ if (params.has('bench')) {
 registerServiceWorker();
 // Compile the drag paths in idle time, so a student's first drag is as fluid as the rest (src/model/warmUp.ts).
 // (Warming the drawing code too, by redrawing the panels in idle time, was measured and made drags slower.)
-runWhenIdle(warmUpSteps(), () => {
+// The robots the page opened with (the default one, and the one a link named); a robot loaded later warms up then.
+warmingStarted = true;
+runWhenIdle(warmUpSteps(warmUps), () => {
   // ?bench: the browser benchmark starts its drags once this idle work is done, as a student's first drag comes after load.
   if (params.has('bench')) (window as unknown as { __idleWorkDone: boolean }).__idleWorkDone = true;
 });

@@ -171,6 +171,11 @@ export type RobotCapabilities<M> = {
   readonly toolModel: (m: M) => DexterityHost['model'] & PathHost['model'];
   /** Actuated joints: the readout's torque rows τ1…τn. */
   readonly chains: number;
+  /**
+   * Its rounds of the idle-time JIT warm-up (src/model/warmUp.ts WarmUp): makes a throwaway model and returns round k.
+   * Run after load for the robots the page opened with, and in idle time once a robot is loaded later.
+   */
+  readonly warmUp?: () => (k: number) => number;
 };
 
 /** Everything the shell needs of one robot. */

@@ -9,6 +9,7 @@
 export { CanvasPanel } from './CanvasPanel';
 export { Handle } from './Handle';
 export { handleSpec } from './handleTable';
+export { robotCanvas, robotCanvasOptions } from './robotCanvas';
 export { addLegend } from './Legend';
 export { baseGrounds, geometryHandles, grid, inputHandles, joints, openEnds, strokeArcs, strokePolylines, strokeSegments, axisFont } from './draw';
 export { AID_DASH, BROKEN_DASH, NO_DASH, palette, SINGULAR_DASH } from './palette';

@@ -4,8 +4,9 @@ import type { Catalogue } from '../../i18n/en';
 import { FiveBarModel } from './model/FiveBarModel';
 import { FIVE_BAR_KEYS, fiveBarQuery, parseFiveBarQuery } from './model/fiveBarQuery';
 import { FIVE_BAR_PRESETS } from './model/fiveBarPresets';
+import { fiveBarWarmUp } from './model/warmUp';
 import type { HandleDecl, PresetDecl, RobotDeclaration } from '../../view/robot';
-import { fill, fiveBarUnreachable } from '../../view/robotKit';
+import { fill, fiveBarUnreachable, robotCanvasOptions } from '../../view/robotKit';
 import { fiveBarJointPanel, jointPoint, jointSolved } from './view/jointPanel';
 import { fiveBarRobotPanel, gripper } from './view/robotPanel';
 import type { FiveBarInputs } from './model/fiveBarPosture';
@@ -166,15 +167,9 @@ export const fiveBarRobot: RobotDeclaration<FiveBarModel> = {
   handles,
   views: (model, context) => {
     const { text } = context;
-    const table = { text, geometryLocked: () => context.options.geometryLocked, onDrag: context.onDrag };
-    const robot = fiveBarRobotPanel(model, text, {
-      geometryLocked: table.geometryLocked,
-      overlay: context.overlay,
-      pathLayer: context.pathP1,
-      handles: handles.filter((h) => h.panel === 'p1'),
-      table,
-    });
-    const joint = fiveBarJointPanel(model, text, context.onDrag, context.pathP2, handles.filter((h) => h.panel === 'p2'), table);
+    const p1 = robotCanvasOptions(context, handles, text);
+    const robot = fiveBarRobotPanel(model, text, p1);
+    const joint = fiveBarJointPanel(model, text, context.onDrag, context.pathP2, handles.filter((h) => h.panel === 'p2'), p1.table);
     return {
       robotPanel: robot.panel,
       sidePanel: joint.panel,
@@ -220,5 +215,6 @@ export const fiveBarRobot: RobotDeclaration<FiveBarModel> = {
   capabilities: {
     toolModel: (model) => ({ robot: 'five-bar', model }),
     chains: 2,
+    warmUp: fiveBarWarmUp,
   },
 };

@@ -2,9 +2,10 @@
 import type { Sign, Vec2 } from '../../core';
 import type { Catalogue } from '../../i18n/en';
 import type { HandleAction, HandleDecl, PresetDecl, RobotDeclaration } from '../../view/robot';
-import { fill } from '../../view/robotKit';
+import { fill, robotCanvasOptions } from '../../view/robotKit';
 import { ThreeRRRModel } from './model/ThreeRRRModel';
 import { THREE_RRR_PRESETS } from './model/threeRRRPresets';
+import { threeRRRWarmUp } from './model/warmUp';
 import type { ThreeRRRInputs, Triple } from './model/threeRRRPosture';
 import { parseP2View, parseThreeRRRQuery, THREE_RRR_KEYS, threeRRRQuery } from './model/threeRRRQuery';
 import type { CuspNotice } from './lazy/slicePart';
@@ -207,19 +208,13 @@ export const threeRRRRobot: RobotDeclaration<ThreeRRRModel> = {
   handles,
   views: (model, context) => {
     const text = threeRRRText(context.text);
-    const table = { text, geometryLocked: () => context.options.geometryLocked, onDrag: context.onDrag };
+    const p1 = robotCanvasOptions(context, handles, text);
     /** What the last cusp loop did, said while the cranks stay where it ended. */
     let cuspNotice: CuspNotice | null = null;
     /** Qx, Rx, Ry of the base drawn on p1's static layer. */
     let drawnBase: readonly [number, number, number] = [Number.NaN, Number.NaN, Number.NaN];
-    const robot = threeRRRRobotPanel(model, text, {
-      geometryLocked: table.geometryLocked,
-      overlay: context.overlay,
-      pathLayer: context.pathP1,
-      handles: handles.filter((h) => h.panel === 'p1'),
-      table,
-    });
-    const complex = complexPlanePanel(model, text, context.format, context.dragging, handles.filter((h) => h.panel === 'p2'), table);
+    const robot = threeRRRRobotPanel(model, text, p1);
+    const complex = complexPlanePanel(model, text, context.format, context.dragging, handles.filter((h) => h.panel === 'p2'), p1.table);
     const slice = threeRRRSliceSwitch(model, text, complex.panel, {
       language: context.options.locale.startsWith('es') ? 'es' : 'en',
       setComplexOverlay: complex.setOverlay,
@@ -325,5 +320,6 @@ export const threeRRRRobot: RobotDeclaration<ThreeRRRModel> = {
   capabilities: {
     toolModel: (model) => ({ robot: '3rrr', model }),
     chains: 3,
+    warmUp: threeRRRWarmUp,
   },
 };

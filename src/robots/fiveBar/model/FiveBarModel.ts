@@ -100,12 +100,11 @@ export class FiveBarModel {
 
   setMode(mode: KinematicsMode): void {
     if (mode === this.inputs.mode) return;
+    // The drawn posture stays: inverse mode starts from its gripper and working modes, forward from its angles and assembly mode.
     const p = this.posture;
-    if (mode === 'ik') {
-      this.update({ mode, target: p.P ?? this.inputs.target, workingModes: p.workingModes ?? this.inputs.workingModes }, 'mode');
-    } else {
-      this.update({ mode, theta: p.theta, assemblyMode: p.assemblyMode ?? this.inputs.assemblyMode }, 'mode');
-    }
+    const kept: Partial<FiveBarInputs> =
+      mode === 'ik' ? { target: p.P ?? this.inputs.target, workingModes: p.workingModes ?? this.inputs.workingModes } : { theta: p.theta, assemblyMode: p.assemblyMode ?? this.inputs.assemblyMode };
+    this.update({ mode, ...kept }, 'mode');
   }
 
   /** Crank angles, kept in (−π, π] so that keyboard steps past ±180° still give a link that restores them. */

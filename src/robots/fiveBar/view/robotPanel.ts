@@ -1,12 +1,12 @@
 // Five-bar panel p1: the robot in the XY plane, the blue workspace boundary, the red task-space singular curves (inverse mode), and its six handles (rows of the interaction table in FiveBarRobot.ts).
 import type { Vec2 } from '../../../core';
 import type { FiveBarModel } from '../model/FiveBarModel';
-import type { DrawLayer } from '../../../view/CanvasPanel';
-import type { HandleTableOptions } from '../../../view/handleTable';
-import type { HandleDecl } from '../../../view/robot';
+import type { CanvasPanel } from '../../../view/CanvasPanel';
+import type { Handle } from '../../../view/Handle';
+import type { RobotCanvasOptions } from '../../../view/robotCanvas';
 import {
-  addLegend, baseGrounds, BROKEN_DASH, CanvasPanel, geometryHandles, grid, Handle, handleSpec, inputHandles, joints, NO_DASH, openEnds, palette,
-  SINGULAR_DASH, strokeArcs, strokePolylines, strokeSegments,
+  addLegend, baseGrounds, BROKEN_DASH, geometryHandles, inputHandles, joints, NO_DASH, openEnds, palette, robotCanvas, SINGULAR_DASH, strokeArcs,
+  strokePolylines, strokeSegments,
 } from '../../../view/robotKit';
 import type { Bounds } from '../../../view/ViewTransform';
 import type { Catalogue } from '../../../i18n/en';
@@ -15,16 +15,6 @@ const mid = (a: Vec2, b: Vec2): Vec2 => ({ x: (a.x + b.x) / 2, y: (a.y + b.y) / 
 /** The base line A1A2 is dashed: it is the frame, not a bar. */
 const BASE_DASH = [4, 4];
 
-export type RobotPanelOptions = {
-  geometryLocked: () => boolean;
-  /** Its rows of the interaction table (FiveBarRobot.ts), and what they need to become handles. */
-  handles: readonly HandleDecl<FiveBarModel>[];
-  table: HandleTableOptions;
-  /** Drawn over the robot in the moving layer (issue 12's ellipses and load). */
-  overlay?: DrawLayer;
-  /** Drawn over the curves (issue 13's path and its events: they change with the path, not with every frame). */
-  pathLayer?: DrawLayer;
-};
 
 /** Where the P handle sits: the gripper, or the target / the gap's middle when the loop is open. */
 export function gripper(model: FiveBarModel): Vec2 {
@@ -46,18 +36,9 @@ function fiveBarHome(model: FiveBarModel): Bounds {
   return { xMin: Math.min(...xs), xMax: Math.max(...xs), yMin: Math.min(...ys), yMax: Math.max(...ys) };
 }
 
-export function fiveBarRobotPanel(model: FiveBarModel, text: Catalogue, options: RobotPanelOptions): { panel: CanvasPanel; handles: Handle[]; legend: HTMLElement } {
-  const handles: Handle[] = [];
-  const panel = new CanvasPanel({
-    className: 'panel-robot',
-    label: text.robotPanel,
-    zoomable: true,
-    resetLabel: text.resetView,
+export function fiveBarRobotPanel(model: FiveBarModel, text: Catalogue, options: RobotCanvasOptions<FiveBarModel>): { panel: CanvasPanel; handles: Handle[]; legend: HTMLElement } {
+  const { panel, handles } = robotCanvas(model, text, options, {
     home: () => fiveBarHome(model),
-    onViewChange: () => {
-      for (const h of handles) h.refresh();
-    },
-    drawStatic: grid,
     drawCurves: (ctx, t, w, h) => {
       ctx.lineWidth = 2.5;
       ctx.strokeStyle = palette.workspace;
@@ -70,7 +51,7 @@ export function fiveBarRobotPanel(model: FiveBarModel, text: Catalogue, options:
         strokePolylines(ctx, t, model.taskSingularCurves.map((c) => c.points));
         ctx.setLineDash(NO_DASH);
       }
-      options.pathLayer?.(ctx, t, w, h);
+      options.pathLayer(ctx, t, w, h);
     },
     drawDynamic: (ctx, t, w, h) => {
       const p = model.posture;
@@ -95,11 +76,9 @@ export function fiveBarRobotPanel(model: FiveBarModel, text: Catalogue, options:
       if (!p.closed) openEnds(ctx, t, [end1, end2]);
       inputHandles(ctx, t, [mid(p.A1, p.B1), mid(p.A2, p.B2), grip], [7, 7, 9]);
       if (!options.geometryLocked()) geometryHandles(ctx, t, [p.A2, p.B1, p.B2], [8, 7]);
-      options.overlay?.(ctx, t, w, h);
+      options.overlay(ctx, t, w, h);
     },
   });
-
-  for (const row of options.handles) handles.push(new Handle(panel, handleSpec(row, model, options.table)));
   const legend = addLegend(panel, text, [
     { kind: 'workspace' },
     { kind: 'singular', only: 'ik' },

@@ -1,12 +1,12 @@
 // 3RRR panel p1: the robot in the XY plane, the blue constant-orientation workspace at the current φ, the singularity aid, and its eleven handles (rows of the interaction table in ThreeRRRRobot.ts).
 import type { Arc, Vec2 } from '../../../core';
 import type { ThreeRRRModel } from '../model/ThreeRRRModel';
-import type { DrawLayer } from '../../../view/CanvasPanel';
-import type { HandleTableOptions } from '../../../view/handleTable';
-import type { HandleDecl } from '../../../view/robot';
+import type { CanvasPanel } from '../../../view/CanvasPanel';
+import type { Handle } from '../../../view/Handle';
+import type { RobotCanvasOptions } from '../../../view/robotCanvas';
 import {
-  addLegend, AID_DASH, baseGrounds, BROKEN_DASH, CanvasPanel, geometryHandles, grid, Handle, handleSpec, inputHandles, joints, NO_DASH, openEnds,
-  palette, strokeArcs, strokeSegments,
+  addLegend, AID_DASH, baseGrounds, BROKEN_DASH, geometryHandles, inputHandles, joints, NO_DASH, openEnds, palette, robotCanvas, strokeArcs,
+  strokeSegments,
 } from '../../../view/robotKit';
 import type { Bounds, ViewTransform } from '../../../view/ViewTransform';
 import type { Sketch } from '../../../view/vectorSketch';
@@ -15,16 +15,6 @@ import { taskCurvesLayer, type TaskCurvesLayer } from './taskCurvesLayer';
 
 const mid = (a: Vec2, b: Vec2): Vec2 => ({ x: (a.x + b.x) / 2, y: (a.y + b.y) / 2 });
 
-export type RobotPanelOptions = {
-  geometryLocked: () => boolean;
-  /** Its rows of the interaction table (ThreeRRRRobot.ts), and what they need to become handles. */
-  handles: readonly HandleDecl<ThreeRRRModel>[];
-  table: HandleTableOptions;
-  /** Drawn over the robot in the moving layer (issue 12's ellipses, gauge and load). */
-  overlay?: DrawLayer;
-  /** Drawn over the curves (issue 13's path and its events: they change with the path, not with every frame). */
-  pathLayer?: DrawLayer;
-};
 
 /** Points bounding an arc: its ends and the circle's extreme points that lie on it. */
 function arcExtremes(arc: Arc, out: Vec2[]): void {
@@ -68,19 +58,14 @@ function label(ctx: Sketch, t: ViewTransform, p: Vec2, centre: Vec2, text: strin
   ctx.fillText(text, v.x + (15 * dx) / n, v.y + (15 * dy) / n);
 }
 
-export function threeRRRRobotPanel(model: ThreeRRRModel, text: ThreeRRRText, options: RobotPanelOptions): { panel: CanvasPanel; handles: Handle[]; legend: HTMLElement; taskCurves: TaskCurvesLayer } {
-  const handles: Handle[] = [];
+export function threeRRRRobotPanel(
+  model: ThreeRRRModel,
+  text: ThreeRRRText,
+  options: RobotCanvasOptions<ThreeRRRModel>,
+): { panel: CanvasPanel; handles: Handle[]; legend: HTMLElement; taskCurves: TaskCurvesLayer } {
   let taskCurves: TaskCurvesLayer | null = null;
-  const panel = new CanvasPanel({
-    className: 'panel-robot',
-    label: text.robotPanel,
-    zoomable: true,
-    resetLabel: text.resetView,
+  const { panel, handles } = robotCanvas(model, text, options, {
     home: () => home(model),
-    onViewChange: () => {
-      for (const h of handles) h.refresh();
-    },
-    drawStatic: grid,
     // The base (triangle PQR and its labels) only moves with the design: the curves layer.
     drawCurves: (ctx, t, w, h) => {
       taskCurves?.draw(ctx, t);
@@ -92,7 +77,7 @@ export function threeRRRRobotPanel(model: ThreeRRRModel, text: ThreeRRRText, opt
       label(ctx, t, p.P, centre, 'P');
       label(ctx, t, p.Q, centre, 'Q');
       label(ctx, t, p.R, centre, 'R');
-      options.pathLayer?.(ctx, t, w, h);
+      options.pathLayer(ctx, t, w, h);
     },
     // The workspace depends on φ, which changes on nearly every frame, so it is drawn with the robot (cleared by dirty rect).
     drawDynamic: (ctx, t, w, h) => {
@@ -136,11 +121,9 @@ export function threeRRRRobotPanel(model: ThreeRRRModel, text: ThreeRRRText, opt
       label(ctx, t, p.A, p.G, 'A');
       label(ctx, t, p.B, p.G, 'B');
       label(ctx, t, p.C, p.G, 'C');
-      options.overlay?.(ctx, t, w, h);
+      options.overlay(ctx, t, w, h);
     },
   });
-
-  for (const row of options.handles) handles.push(new Handle(panel, handleSpec(row, model, options.table)));
   const curves = taskCurvesLayer(model, panel);
   taskCurves = curves;
   const showCurves = { pressed: () => curves.shownInForward, set: curves.setShownInForward };
