@@ -6,8 +6,8 @@ import type { LazyParts } from '../../../view/lazyParts';
 import type { HandleTableOptions } from '../../../view/handleTable';
 import type { HandleDecl } from '../../../view/robot';
 import { CanvasPanel, Handle, handleSpec, loadPart, palette } from '../../../view/robotKit';
-import type { ThreeRRRText } from './words';
-import { rootColour, rootName } from './rootStyle';
+import { rootName, type ThreeRRRText } from './words';
+import { rootColour } from './rootStyle';
 import type { Sketch } from '../../../view/vectorSketch';
 import type { ViewTransform } from '../../../view/ViewTransform';
 

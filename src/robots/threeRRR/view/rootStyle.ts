@@ -1,20 +1,6 @@
-// How forward roots look in both panels: six colour-blind-safe colours (Okabe–Ito) plus a number, and the root's spoken name.
-import type { TrackedRoot } from '../model/threeRRRPosture';
-import { fill } from '../../../view/robotKit';
-import type { ThreeRRRText } from './words';
+// How forward roots look in both panels: six colour-blind-safe colours (Okabe–Ito) plus a number (their spoken names: words.ts rootName).
 
 /** Okabe & Ito (2008) palette without its yellow (too light on white); every root also carries its number. */
 export const ROOT_COLOURS = ['#e69f00', '#56b4e9', '#009e73', '#0072b2', '#d55e00', '#cc79a7'] as const;
 
 export const rootColour = (slot: number): string => ROOT_COLOURS[slot % ROOT_COLOURS.length] ?? '#000000';
-
-const DEGREE = 180 / Math.PI;
-
-/** "root 2: φ = 35.2°, real" or "root 3: φ = 12.0° + 48.1°i, complex". */
-export function rootName(text: ThreeRRRText, root: TrackedRoot, format: (v: number, digits: number) => string): string {
-  const n = String(root.slot + 1);
-  const re = format(root.phi.re * DEGREE, 1);
-  if (root.real) return fill(text.rootReal, { n, re });
-  const im = root.phi.im * DEGREE;
-  return fill(text.rootComplex, { n, re, sign: im < 0 ? '−' : '+', im: format(Math.abs(im), 1) });
-}
