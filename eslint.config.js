@@ -29,13 +29,7 @@ const robotImportExceptions = {
   'src/view/lazyParts.ts': [
     'src/robots/threeRRR/lazy/slicePart', 'src/robots/threeRRR/lazy/taskCurvesPart', 'src/robots/threeRRR/lazy/ticksPart',
   ],
-  // Shared or 3RRR code reusing five-bar types and helpers (Sign, chainAngle, JointTorques, Preset): to move to shared files.
-  'src/core/paths.ts': ['src/core/fiveBar/fiveBar'],
-  'src/core/pathTracking.ts': ['src/core/fiveBar/fiveBar'],
-  'src/core/threeRRR/threeRRR.ts': ['src/core/fiveBar/fiveBar'],
-  'src/core/threeRRR/threeRRRPaths.ts': ['src/core/fiveBar/fiveBar'],
-  'src/core/threeRRR/threeRRRStatics.ts': ['src/core/fiveBar/fiveBarStatics'],
-  'src/core/threeRRR/threeRRRTaskSingular.ts': ['src/core/fiveBar/fiveBar'],
+  // 3RRR code reusing five-bar types (Preset): to move to a shared file.
   'src/robots/threeRRR/model/threeRRRPresets.ts': ['src/robots/fiveBar/model/fiveBarPresets'],
 };
 

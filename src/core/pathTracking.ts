@@ -1,8 +1,7 @@
 // Tracks a robot along a sampled path and locates its events in s (issue 13 §2): the same sample loop and bisection for both robots and both modes.
-import type { Sign } from './fiveBar/fiveBar';
 import { MAX_PATH_SAMPLES } from './paths';
 import { assertFinite } from './validate';
-import { signOf } from './vec';
+import { signOf, type Sign } from './vec';
 
 /** P (five-bar: no φ) or the platform pose G, φ (3RRR; the real parts for a complex forward root). */
 export type PathPose = { x: number; y: number; phi?: number };

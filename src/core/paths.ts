@@ -1,7 +1,6 @@
 // Path definitions of issue 13 and their sampling over s ∈ [0, 1]: task-space shapes of P or G (inverse mode) and straight joint-space segments (forward mode).
-import type { Sign } from './fiveBar/fiveBar';
 import { assertFinite } from './validate';
-import type { Vec2 } from './vec';
+import type { Sign, Vec2 } from './vec';
 
 /** A straight segment from → to, a full circle about `centre` starting at `start` (direction +1 counter-clockwise), or a freehand polyline. */
 export type PathShape =

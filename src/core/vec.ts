@@ -34,5 +34,8 @@ export function wrapAngle(alpha: number): number {
 /** Signed difference a − b folded into (−π, π]: the short way round. */
 export const angleDiff = (a: number, b: number): number => wrapAngle(a - b);
 
+/** +1 / −1: the sign of a branch's defining cross product (0 counts as +1); every robot's branch labels. */
+export type Sign = 1 | -1;
+
 /** Sign as ±1 with 0 counted as +1, for branch labels. */
-export const signOf = (v: number): 1 | -1 => (v < 0 ? -1 : 1);
+export const signOf = (v: number): Sign => (v < 0 ? -1 : 1);

@@ -1,11 +1,10 @@
 // Five-bar forward and inverse kinematics with branch labels (DESIGN.md §1–2, paper §3).
 import { circleIntersection, circleIntersectionPoints, intersectionPoints } from '../circleIntersection';
-import { angleFrom, angleOf, cross, polar, sub, type Vec2 } from '../vec';
+import { angleFrom, cross, polar, sub, type Sign, type Vec2 } from '../vec';
+import { chainAngle } from '../chainAngle';
 import { assertFinite, assertGeometry } from '../validate';
 
 export type FiveBarGeometry = { b: number; L1: number; L2: number; L3: number; L4: number };
-/** +1 / −1: the sign of a branch's defining cross product (0 counts as +1). */
-export type Sign = 1 | -1;
 export type WorkingModes = readonly [Sign, Sign];
 
 export const FIVE_BAR_LENGTHS = ['L1', 'L2', 'L3', 'L4'] as const;
@@ -44,16 +43,6 @@ export function fiveBarForward(g: FiveBarGeometry, theta1: number, theta2: numbe
     { x: points[0] as number, y: points[1] as number },
     { x: points[2] as number, y: points[3] as number },
   ];
-}
-
-/**
- * One chain's inverse solution: the angle of the crank from its base `a` (length `crank`) to the elbow,
- * for the working mode w = sign of cross(B − A, P − B). Since cross(B − A, P − B) = −cross(P − A, B − A),
- * w is the opposite side in circleIntersection(A, crank, P, distal).
- */
-export function chainAngle(a: Vec2, crank: number, p: Vec2, distal: number, workingMode: Sign): number | null {
-  const elbow = circleIntersection(a, crank, p, distal, workingMode === 1 ? -1 : 1);
-  return elbow ? angleOf(a, elbow) : null;
 }
 
 /** Inverse solution for the given working modes [w1, w2], or null when P is out of reach of either chain. */

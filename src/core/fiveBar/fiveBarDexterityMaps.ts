@@ -4,7 +4,8 @@
 // elbows (task map) or P (joint map) come straight from the intersection, so a cell costs no trigonometry.
 import { circleIntersectionPoints, intersectionPoints } from '../circleIntersection';
 import { OUTSIDE_WORKSPACE, dexterityMapArray, type DexterityGrid } from '../dexterityGrid';
-import { assertFiveBarGeometry, type FiveBarGeometry, type Sign, type WorkingModes } from './fiveBar';
+import { assertFiveBarGeometry, type FiveBarGeometry, type WorkingModes } from './fiveBar';
+import type { Sign } from '../vec';
 import { fiveBarKappaOf } from './fiveBarConditioning';
 
 // Module-local handles (see fiveBar.ts: one lookup at load rather than one per cell where imports are property reads).

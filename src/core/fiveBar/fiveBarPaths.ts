@@ -5,22 +5,21 @@
 // label is therefore the continuous branch, and the posture at any s is solved directly, with no stepping.
 import {
   assertFiveBarGeometry,
-  chainAngle,
   fiveBarA1,
   fiveBarA2,
   fiveBarAssemblyMode,
   fiveBarForwardBranch,
   fiveBarWorkingModes,
   type FiveBarGeometry,
-  type Sign,
   type WorkingModes,
 } from './fiveBar';
+import { chainAngle } from '../chainAngle';
 import { fiveBarConditionNumber } from './fiveBarConditioning';
 import { fiveBarJacobians } from './fiveBarJacobian';
 import { jointPathFunction, pathParameters, taskPathFunction, type JointPath, type PathFunction, type TaskPath } from '../paths';
 import { trackedPath, type PathMeasures, type PathSample, type PathSolver, type TrackedPath } from '../pathTracking';
 import { assertFinite } from '../validate';
-import { wrapAngle, type Vec2 } from '../vec';
+import { wrapAngle, type Sign, type Vec2 } from '../vec';
 
 function measures(g: FiveBarGeometry, theta1: number, theta2: number, p: Vec2): PathMeasures {
   const { type1, type2 } = fiveBarJacobians(g, theta1, theta2, p);

@@ -5,18 +5,13 @@
 import { fiveBarPostureTerms } from './fiveBarConditioning';
 import type { FiveBarGeometry } from './fiveBar';
 import { ratioOrInfinity } from '../gainEllipse';
+import type { JointTorques } from '../statics';
 import { assertFinite } from '../validate';
 import type { Vec2 } from '../vec';
 
 /** A force on the gripper, in force units, components along +x and +y. */
 export type ForceLoad = { Fx: number; Fy: number };
 
-/**
- * Motor torques, counter-clockwise positive, in model length × force units. `unbounded` is true when some torque is
- * ±Infinity: at a type-2 singularity (det A = 0) a load with a component the structure cannot carry (the sign of an
- * infinite torque there is the limit from det A > 0, not physical). A component whose numerator is 0 is 0.
- */
-export type JointTorques<T extends number[]> = { torques: T; unbounded: boolean };
 
 /**
  * τ = −Jᵀ·(Fx, Fy) at the posture (θ1, θ2, P): the torques the two motors apply to their cranks to hold the load.

@@ -1,8 +1,7 @@
 // 3RRR geometry (base, platform, elbows), inverse kinematics with working-mode labels and loop closure (DESIGN.md §1–2, paper Fig. 4).
 import { circleIntersectionPoints, intersectionPoints } from '../circleIntersection';
-import type { Sign } from '../fiveBar/fiveBar';
 import type { Pose } from '../legsTriangleForward';
-import { angleFrom, cross, signOf, sub, type Vec2 } from '../vec';
+import { angleFrom, cross, signOf, sub, type Sign, type Vec2 } from '../vec';
 import { assertFinite, assertPositiveLength } from '../validate';
 
 export type ThreeRRRGeometry = {

@@ -13,7 +13,7 @@ import {
   type ThreeRRRGeometry,
   type ThreeRRRWorkingModes,
 } from './threeRRR';
-import { chainAngle } from '../fiveBar/fiveBar';
+import { chainAngle } from '../chainAngle';
 import { jointPathFunction, pathParameters, taskPathFunction, type JointPath, type PathFunction, type TaskPath } from '../paths';
 import { trackedPath, type PathMeasures, type PathSample, type PathSolver, type TrackedPath } from '../pathTracking';
 import { assertFinite } from '../validate';

@@ -3,7 +3,7 @@
 // Virtual work: τ·δθ + F·δG + M·δφ = 0 for every small motion and (δG, δφ) = J·δθ, so τ = −Jᵀ·w with w = (Fx, Fy, M);
 // Jᵀ = (adj(A)·B)ᵀ/det A, so τi = −ci·w/det A with ci the columns of adj(A)·B (threeRRRConditioning.ts).
 import { ADJUGATE_LENGTH, threeRRRPostureAdjugate } from './threeRRRConditioning';
-import type { JointTorques } from '../fiveBar/fiveBarStatics';
+import type { JointTorques } from '../statics';
 import { jointEffortsOfAdjugate } from '../planarJacobian3';
 import type { Pose, ThreeRRRGeometry } from './threeRRR';
 import { assertFinite } from '../validate';

@@ -14,11 +14,10 @@
 //     until the curve closes or reaches an end.
 import { annulusIntersectionBoundary, type Arc } from '../annulusBoundary';
 import { circleIntersectionPoints, intersectionPoints } from '../circleIntersection';
-import type { Sign } from '../fiveBar/fiveBar';
 import { assertThreeRRRGeometry, platformRadius, threeRRRInternal, type ThreeRRRGeometry } from './threeRRR';
 import { threeRRRWorkspaceAnnuli } from './threeRRRWorkspace';
 import { assertFinite } from '../validate';
-import type { Vec2 } from '../vec';
+import type { Sign, Vec2 } from '../vec';
 
 const DEG = Math.PI / 180;
 /** Grid cells per workspace size (the larger side of its bounding box), and the most when a thin annulus asks for more. */
