@@ -22,10 +22,7 @@ const robotImportExceptions = {
   // The page's wiring and the core's public index name every robot (issue 21 keeps them: main.ts until the registry).
   'src/main.ts': ['src/robots/'],
   'src/core/index.ts': ['src/core/fiveBar', 'src/core/threeRRR', 'src/core/threeRPR'],
-  // Shared code that still switches on the robot (next on issue 21's list: capabilities from the declaration).
-  'src/model/warmUp.ts': ['src/robots/fiveBar/model/FiveBarModel', 'src/robots/threeRRR/model/ThreeRRRModel'],
-  'src/view/dexterity/types.ts': ['src/robots/fiveBar/model/FiveBarModel', 'src/robots/threeRRR/model/ThreeRRRModel'],
-  'src/view/paths/types.ts': ['src/robots/fiveBar/model/FiveBarModel', 'src/robots/threeRRR/model/ThreeRRRModel'],
+  // The lazy-part registry still lists the 3RRR's own parts by name (next on issue 21's list: robot parts).
   'src/view/lazyParts.ts': [
     'src/robots/threeRRR/lazy/slicePart', 'src/robots/threeRRR/lazy/taskCurvesPart', 'src/robots/threeRRR/lazy/ticksPart',
   ],

@@ -3,13 +3,17 @@
 // Why not import(): a sandboxed frame has an opaque origin, and module scripts (dynamic imports included) are fetched with
 // CORS, which most static hosts do not grant; a classic <script src> is not. Each part is built on its own with its own
 // copy of what it imports, so a lazy part must not rely on module state shared with the page (it gets what it needs as
-// arguments). The page finds the files through the virtual module `virtual:lazy-parts` (name → hashed file name).
+// arguments). The page finds the files through the virtual module `virtual:lazy-parts` (name → the hash in its file
+// name lazy/<name>-<hash>.js: the map is in the first load, and the file names would repeat what it can rebuild).
 import { createHash } from 'node:crypto';
 import type { OutputChunk, RolldownOutput } from 'rolldown';
 import { build, type Plugin } from 'vite';
 
 const VIRTUAL_ID = 'virtual:lazy-parts';
 const RESOLVED_ID = `\0${VIRTUAL_ID}`;
+
+/** A built part's file in dist/ (src/view/lazyParts.ts builds the same name from the virtual module's hash). */
+export const lazyFile = (name: string, hash: string): string => `lazy/${name}-${hash}.js`;
 
 /** The global a part's IIFE assigns its exports to (a top-level `var` in a classic script is a property of window). */
 export const lazyGlobal = (name: string): string => `__mparolaLazy_${name}`;
@@ -35,7 +39,7 @@ async function buildPart(name: string, entry: string): Promise<string> {
 }
 
 export function classicChunksPlugin(parts: Record<string, string>): Plugin {
-  const files = new Map<string, { fileName: string; code: string }>();
+  const files = new Map<string, { hash: string; code: string }>();
   let isBuild = false;
   return {
     name: 'm-parola:classic-chunks',
@@ -47,7 +51,7 @@ export function classicChunksPlugin(parts: Record<string, string>): Plugin {
       for (const [name, entry] of Object.entries(parts)) {
         const code = await buildPart(name, entry);
         const hash = createHash('sha256').update(code).digest('hex').slice(0, 8);
-        files.set(name, { fileName: `lazy/${name}-${hash}.js`, code });
+        files.set(name, { hash, code });
       }
     },
     resolveId(id) {
@@ -56,11 +60,11 @@ export function classicChunksPlugin(parts: Record<string, string>): Plugin {
     load(id) {
       if (id !== RESOLVED_ID) return null;
       // In dev the page imports the sources directly (see src/view/lazyParts.ts), so the map is empty there.
-      const map = Object.fromEntries([...files].map(([name, f]) => [name, f.fileName]));
+      const map = Object.fromEntries([...files].map(([name, f]) => [name, f.hash]));
       return `export default ${JSON.stringify(map)};`;
     },
     generateBundle() {
-      for (const { fileName, code } of files.values()) this.emitFile({ type: 'asset', fileName, source: code });
+      for (const [name, { hash, code }] of files) this.emitFile({ type: 'asset', fileName: lazyFile(name, hash), source: code });
     },
   };
 }

@@ -12,6 +12,8 @@ import { FIVE_BAR_KEYS } from './robots/fiveBar/model/fiveBarQuery';
 import { THREE_RRR_KEYS } from './robots/threeRRR/model/threeRRRQuery';
 import { registerServiceWorker } from './registerServiceWorker';
 import { warmUpSteps } from './model/warmUp';
+import { fiveBarWarmUp } from './robots/fiveBar/model/warmUp';
+import { threeRRRWarmUp } from './robots/threeRRR/model/warmUp';
 import { runWhenIdle } from './view/runWhenIdle';
 import { UndoHistory, type Snapshot } from './model/undoHistory';
 import { Announcer } from './view/Announcer';
@@ -360,7 +362,7 @@ if (params.has('bench')) {
 registerServiceWorker();
 // Compile the drag paths in idle time, so a student's first drag is as fluid as the rest (src/model/warmUp.ts).
 // (Warming the drawing code too, by redrawing the panels in idle time, was measured and made drags slower.)
-runWhenIdle(warmUpSteps(), () => {
+runWhenIdle(warmUpSteps([fiveBarWarmUp, threeRRRWarmUp]), () => {
   // ?bench: the browser benchmark starts its drags once this idle work is done, as a student's first drag comes after load.
   if (params.has('bench')) (window as unknown as { __idleWorkDone: boolean }).__idleWorkDone = true;
 });

@@ -1,4 +1,4 @@
-// Types of the build's map from lazy part name to its classic script (scripts/classicChunksPlugin.ts).
+// Types of the build's map from lazy part name to the hash in its classic script's name, lazy/<name>-<hash>.js (scripts/classicChunksPlugin.ts).
 declare module 'virtual:lazy-parts' {
   const files: Readonly<Record<string, string>>;
   export default files;

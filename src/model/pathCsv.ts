@@ -2,23 +2,14 @@
 import type { PathEvent, PathSample, Sign, TrackedPath } from '../core';
 import { MAX_PATH_SAMPLES } from '../core';
 import { notice, type Notice } from './notice';
+import { pathJointColumns, pathPoseColumns, type PathRobotSpec } from './pathRobot';
 import { formatSigns } from './queryValues';
-
-export type PathRobot = 'five-bar' | '3rrr';
 
 const DEG = 180 / Math.PI;
 
-/** Pose and angle columns of each robot (the importer reads these; the exporter writes these and more). */
-export const PATH_CSV_POSE_COLUMNS: Readonly<Record<PathRobot, readonly string[]>> = { 'five-bar': ['x', 'y'], '3rrr': ['x', 'y', 'phi_deg'] };
-export const PATH_CSV_ANGLE_COLUMNS: Readonly<Record<PathRobot, readonly string[]>> = {
-  'five-bar': ['theta1_deg', 'theta2_deg'],
-  '3rrr': ['theta1_deg', 'theta2_deg', 'theta3_deg'],
-};
-
-/** Every exported column, in order: s, the pose, the angles, branch labels, reachable, singular and 1/κ. */
-export function pathCsvColumns(robot: PathRobot): string[] {
-  const labels = robot === 'five-bar' ? ['assembly_mode', 'working_modes'] : ['working_modes'];
-  return ['s', ...PATH_CSV_POSE_COLUMNS[robot], ...PATH_CSV_ANGLE_COLUMNS[robot], ...labels, 'reachable', 'singular', 'inverse_kappa'];
+/** Every exported column, in order: s, the pose, the joint variables, branch labels, reachable, singular and 1/κ (the importer reads the pose and joint columns). */
+export function pathCsvColumns(robot: PathRobotSpec): string[] {
+  return ['s', ...pathPoseColumns(robot), ...pathJointColumns(robot), ...robot.labels, 'reachable', 'singular', 'inverse_kappa'];
 }
 
 /** 12 significant digits, '.' decimals whatever the locale (toPrecision never localises), no trailing zeros, 0 for −0. */
@@ -42,15 +33,15 @@ export function pathCsvRows(path: TrackedPath): PathCsvRow[] {
 
 const signCell = (signs: readonly Sign[] | null): string => (signs ? formatSigns(signs) : '');
 
-function rowCells(robot: PathRobot, { sample, event }: PathCsvRow): string[] {
+function rowCells(robot: PathRobotSpec, { sample, event }: PathCsvRow): string[] {
   const p = sample.pose;
-  const pose = robot === 'five-bar' ? [p.x, p.y] : [p.x, p.y, (p.phi ?? 0) * DEG];
-  const labels = robot === 'five-bar' ? [sample.assemblyMode === null ? '' : signCell([sample.assemblyMode]), signCell(sample.workingModes)] : [signCell(sample.workingModes)];
+  const pose = robot.orientation ? [p.x, p.y, (p.phi ?? 0) * DEG] : [p.x, p.y];
+  const labels = robot.labels.map((l) => (l === 'assembly_mode' ? (sample.assemblyMode === null ? '' : signCell([sample.assemblyMode])) : signCell(sample.workingModes)));
   const singular = event !== null && (event.kind === 'type1' || event.kind === 'type2');
   return [
     formatCsvNumber(sample.s),
     ...pose.map(formatCsvNumber),
-    ...sample.theta.map((t) => formatCsvNumber(t * DEG)),
+    ...sample.theta.map((t, i) => formatCsvNumber(robot.joints[i]?.unit === 'length' ? t : t * DEG)),
     ...labels,
     sample.reachable ? '1' : '0',
     singular ? '1' : '0',
@@ -59,13 +50,13 @@ function rowCells(robot: PathRobot, { sample, event }: PathCsvRow): string[] {
 }
 
 /** The whole file: header, then pathCsvRows, '\n' line ends, ',' separators; no cell ever needs quoting. */
-export function pathCsv(robot: PathRobot, path: TrackedPath): string {
+export function pathCsv(robot: PathRobotSpec, path: TrackedPath): string {
   const lines = [pathCsvColumns(robot).join(',')];
   for (const row of pathCsvRows(path)) lines.push(rowCells(robot, row).join(','));
   return `${lines.join('\n')}\n`;
 }
 
-/** What a file holds: s (its column, or even spacing), and poses (radians) and/or crank angles (radians) when their columns are there. */
+/** What a file holds: s (its column, or even spacing), and poses (radians) and/or joint values (angles in radians, lengths as they are) when their columns are there. */
 export type PathCsvTable = { s: number[]; poses: { x: number; y: number; phi: number }[] | null; angles: number[][] | null };
 
 /** The table, or why the file was refused: the first bad line (1 = header) and column. Never throws. */
@@ -118,7 +109,7 @@ const refuse = (line: number, column: string | null, n: Notice): PathCsvResult =
  * Parses an exported (or hand-made, or spreadsheet-written) file of `robot`: the header names the columns, in any
  * order, other columns ignored; its separator (',' or ';') is the one the header line uses.
  */
-export function parsePathCsv(text: string, robot: PathRobot): PathCsvResult {
+export function parsePathCsv(text: string, robot: PathRobotSpec): PathCsvResult {
   const lines = text.replace(/^\uFEFF/, '').split(/\r?\n/);
   const sepLine = SEP_LINE.exec((lines[0] ?? '').trim());
   // Lines are numbered as an editor numbers them: the header is line 1, or 2 after a "sep=" line.
@@ -145,7 +136,7 @@ export function parsePathCsv(text: string, robot: PathRobot): PathCsvResult {
   }
   if (rows.length === 0) return refuse(headerLine, null, notice('noticeCsvEmpty'));
   const at = (name: string): number => header.indexOf(name);
-  const poseColumns = PATH_CSV_POSE_COLUMNS[robot], angleColumns = PATH_CSV_ANGLE_COLUMNS[robot];
+  const poseColumns = pathPoseColumns(robot), angleColumns = pathJointColumns(robot);
   const hasPose = poseColumns.every((c) => at(c) >= 0), hasAngles = angleColumns.every((c) => at(c) >= 0);
   if (!hasPose && !hasAngles) {
     // Name the first missing column of the set the header began (x → poses), else of the joint angles.
@@ -189,14 +180,14 @@ export function parsePathCsv(text: string, robot: PathRobot): PathCsvResult {
     }
   } else s = values.map((_, k) => k / (values.length - 1));
   const xs = hasPose ? column('x') : [], ys = hasPose ? column('y') : [];
-  const phis = hasPose && robot === '3rrr' ? column('phi_deg') : [];
+  const phis = hasPose && robot.orientation ? column('phi_deg') : [];
   const angleValues = hasAngles ? angleColumns.map(column) : [];
   return {
     ok: true,
     table: {
       s,
       poses: hasPose ? xs.map((x, k) => ({ x, y: ys[k] as number, phi: (phis[k] ?? 0) / DEG })) : null,
-      angles: hasAngles ? values.map((_, k) => angleValues.map((c) => (c[k] as number) / DEG)) : null,
+      angles: hasAngles ? values.map((_, k) => angleValues.map((c, i) => (robot.joints[i]?.unit === 'length' ? (c[k] as number) : (c[k] as number) / DEG))) : null,
     },
   };
 }

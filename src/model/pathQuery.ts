@@ -2,7 +2,7 @@
 import type { JointPath, PathShape, TaskPath, Vec2 } from '../core';
 import { POSITION_RANGE } from './limits';
 import { notice } from './notice';
-import type { PathRobot } from './pathCsv';
+import type { PathRobotSpec } from './pathRobot';
 import { degrees, formatQueryNumber, parseNumber, radians, type Parsed } from './queryValues';
 
 export const PATH_KEY = 'path';
@@ -21,11 +21,6 @@ const PHI_RANGE = { min: -3600, max: 3600 } as const;
 // Separators that encodeURIComponent leaves alone ('_' between numbers, '~' before the φ ends), so the value is written as is.
 const NUMBER_SEPARATOR = '_';
 const PHI_SEPARATOR = '~phi_';
-
-const EXAMPLES: Record<PathRobot, string> = {
-  'five-bar': 'seg_0_1_1_1.5, circ_0.5_1_1_1_1, poly_0_1_0.5_1.2_1_1 or joint_30_120_60_90',
-  '3rrr': 'seg_1_0.6_1.2_0.8~phi_10_30, circ_1_0.6_1.2_0.6_-1~phi_10_10 or joint_30_120_200_40_100_210',
-};
 
 const join = (values: readonly string[]): string => values.join(NUMBER_SEPARATOR);
 const fixed = (v: number): string => formatQueryNumber(Number(v.toFixed(POLYLINE_DECIMALS)));
@@ -98,9 +93,15 @@ export function linkPolyline(points: readonly Vec2[], fits: (points: readonly Ve
   return best;
 }
 
-/** The `path` value of a definition; a freehand path is simplified to fit (see linkPolyline). */
-export function pathQueryValue(def: PathDefinition, maxLength = MAX_PATH_VALUE_LENGTH): string {
-  if (def.mode === 'fk') return join(['joint', ...[...def.path.from, ...def.path.to].map((t) => formatQueryNumber(degrees(t)))]);
+/**
+ * The `path` value of a definition; a freehand path is simplified to fit (see linkPolyline). A joint path's values are
+ * written in degrees, but those `lengths` marks as lengths (a prismatic input; by default none).
+ */
+export function pathQueryValue(def: PathDefinition, maxLength = MAX_PATH_VALUE_LENGTH, lengths: readonly boolean[] = []): string {
+  if (def.mode === 'fk') {
+    const n = def.path.from.length;
+    return join(['joint', ...[...def.path.from, ...def.path.to].map((t, i) => formatQueryNumber(lengths[i % n] === true ? t : degrees(t)))]);
+  }
   const { shape } = def.path;
   if (shape.kind !== 'polyline') return taskValue(def.path);
   const value = (points: readonly Vec2[]): string => taskValue({ ...def.path, shape: { kind: 'polyline', points } });
@@ -109,31 +110,34 @@ export function pathQueryValue(def: PathDefinition, maxLength = MAX_PATH_VALUE_L
 }
 
 /** Reads a `path` value for `robot`: every number checked, counts and kinds named in the notice. */
-export function parsePathQuery(raw: string, robot: PathRobot): Parsed<PathDefinition> {
-  const refused = (): Parsed<PathDefinition> => ({ ok: false, notice: notice('noticePath', { key: PATH_KEY, raw, example: EXAMPLES[robot] }) });
+export function parsePathQuery(raw: string, robot: PathRobotSpec): Parsed<PathDefinition> {
+  const refused = (): Parsed<PathDefinition> => ({ ok: false, notice: notice('noticePath', { key: PATH_KEY, raw, example: robot.example }) });
   const [shapePart = '', phiPart, ...rest] = raw.trim().split('~');
   if (rest.length > 0) return refused();
   const [kind = '', ...texts] = shapePart.split(NUMBER_SEPARATOR);
+  const angles = robot.joints.length;
+  // A joint value is an angle in degrees, or a length (a prismatic input) within the positions' range.
+  const jointIsAngle = (i: number): boolean => robot.joints[i % angles]?.unit !== 'length';
   const numbers: number[] = [];
-  for (const text of texts) {
-    const parsed = parseNumber(PATH_KEY, text, kind === 'joint' ? ANGLE_RANGE : POSITION_RANGE, kind === 'joint' ? '°' : '');
+  for (const [i, text] of texts.entries()) {
+    const angle = kind === 'joint' && jointIsAngle(i);
+    const parsed = parseNumber(PATH_KEY, text, angle ? ANGLE_RANGE : POSITION_RANGE, angle ? '°' : '');
     if (!parsed.ok) return parsed;
     numbers.push(parsed.value);
   }
   let phi: [number, number] | undefined;
   if (phiPart !== undefined) {
     const [label, ...ends] = phiPart.split(NUMBER_SEPARATOR);
-    if (robot !== '3rrr' || kind === 'joint' || label !== 'phi' || ends.length !== 2) return refused();
+    if (!robot.orientation || kind === 'joint' || label !== 'phi' || ends.length !== 2) return refused();
     const parsedEnds = ends.map((e) => parseNumber(PATH_KEY, e, PHI_RANGE, '°'));
     for (const p of parsedEnds) if (!p.ok) return p;
     phi = parsedEnds.map((p) => (p.ok ? radians(p.value) : 0)) as [number, number];
   }
   const at = (i: number): number => numbers[i] as number;
   const withPhi = (shape: PathShape): Parsed<PathDefinition> => ({ ok: true, value: { mode: 'ik', path: phi ? { shape, phi } : { shape } } });
-  const angles = robot === '3rrr' ? 3 : 2;
   if (kind === 'joint') {
     if (numbers.length !== 2 * angles) return refused();
-    const r = numbers.map(radians);
+    const r = numbers.map((v, i) => (jointIsAngle(i) ? radians(v) : v));
     return { ok: true, value: { mode: 'fk', path: { from: r.slice(0, angles), to: r.slice(angles) } } };
   }
   if (kind === 'seg' && numbers.length === 4) return withPhi({ kind: 'segment', from: { x: at(0), y: at(1) }, to: { x: at(2), y: at(3) } });

@@ -1,6 +1,7 @@
 // The pure logic of issue 13's path tool: a new path from the current posture, s → sample lookup, steps that stop at events, playback advance, and the series the plots draw.
 import type { PathEvent, PathSample, PathShape, Vec2 } from '../core';
 import type { PathDefinition } from './pathQuery';
+import type { PathRobotSpec } from './pathRobot';
 
 /** Seconds a path takes to play at 1×. */
 export const PLAY_SECONDS = 6;
@@ -69,21 +70,21 @@ export type PlotSeries = { key: string; label: string; unit: 'deg' | 'length' | 
 const DEG = 180 / Math.PI;
 
 /**
- * What the plots draw over s: the crank angles in inverse mode, the pose in forward mode (φ for the 3RRR), and 1/κ;
- * null where the tracked posture does not close (a gap in the plot, never NaN).
+ * What the plots draw over s: the joint variables in inverse mode, the pose in forward mode (φ for a robot with an
+ * orientation), and 1/κ; null where the tracked posture does not close (a gap in the plot, never NaN).
  */
-export function plotSeries(samples: readonly PathSample[], mode: 'ik' | 'fk', robot: 'five-bar' | '3rrr'): PlotSeries[] {
+export function plotSeries(samples: readonly PathSample[], mode: 'ik' | 'fk', robot: PathRobotSpec): PlotSeries[] {
   const closed = (p: PathSample): boolean => p.reachable;
   const series: PlotSeries[] = [];
   if (mode === 'ik') {
-    const count = robot === '3rrr' ? 3 : 2;
-    for (let i = 0; i < count; i++) {
-      series.push({ key: `theta${String(i + 1)}`, label: `θ${String(i + 1)}`, unit: 'deg', values: samples.map((p) => (closed(p) ? (p.theta[i] as number) * DEG : null)) });
-    }
+    robot.joints.forEach((j, i) => {
+      const scale = j.unit === 'deg' ? DEG : 1;
+      series.push({ key: j.key, label: j.label, unit: j.unit, values: samples.map((p) => (closed(p) ? (p.theta[i] as number) * scale : null)) });
+    });
   } else {
     series.push({ key: 'x', label: 'x', unit: 'length', values: samples.map((p) => (closed(p) ? p.pose.x : null)) });
     series.push({ key: 'y', label: 'y', unit: 'length', values: samples.map((p) => (closed(p) ? p.pose.y : null)) });
-    if (robot === '3rrr') series.push({ key: 'phi', label: 'φ', unit: 'deg', values: samples.map((p) => (closed(p) ? (p.pose.phi ?? 0) * DEG : null)) });
+    if (robot.orientation) series.push({ key: 'phi', label: 'φ', unit: 'deg', values: samples.map((p) => (closed(p) ? (p.pose.phi ?? 0) * DEG : null)) });
   }
   series.push({ key: 'inverseKappa', label: '1/κ', unit: 'ratio', values: samples.map((p) => (p.measures ? p.measures.inverseKappa : null)) });
   return series;

@@ -3,13 +3,16 @@ import { DEXTERITY_DEFAULT, dexterityQueryEntries, parseDexterityQuery, type Dex
 import type { Notice } from '../model/notice';
 import type { DrawLayer } from './CanvasPanel';
 import type { DexterityDeps, DexterityView } from './dexterity/types';
+import type { RobotTools } from './robotTools';
 import { requestFrame } from './frameScheduler';
 import { Handle } from './Handle';
-import { lazyPartUrl, loadPart } from './lazyParts';
+import { loadPart } from './lazyParts';
 import type { ReadoutField } from './Readout';
 import { runWhenIdle } from './runWhenIdle';
 
-export type DexterityHost = Pick<DexterityDeps, 'robotPanel' | 'jointPanel' | 'legend' | 'language' | 'format' | 'model' | 'dragging' | 'onDrag'> & {
+export type DexterityHost = Pick<DexterityDeps, 'robotPanel' | 'jointPanel' | 'legend' | 'language' | 'format' | 'dragging' | 'onDrag'> & {
+  /** The robot's capabilities: its dexterity adapter and map worker come with the part. */
+  tools: RobotTools;
   /** The lab's readout refresh. */
   refreshReadout: () => void;
   /** The lab's "state changed" (URL, undo). */
@@ -26,7 +29,7 @@ export class DexterityHook {
   };
 
   constructor(private readonly host: DexterityHost) {
-    this.withMoment = host.model.robot === '3rrr';
+    this.withMoment = host.tools.withMoment;
     // κ, the GCI and the legend's switches come with the part, in idle time after the first frames.
     runWhenIdle([
       () => {
@@ -35,8 +38,9 @@ export class DexterityHook {
     ]);
   }
 
-  /** The readout rows: κ, 1/κ, GCI, and the torques of the `chains` motors (null, shown "—", until the part is in). */
+  /** The readout rows: κ, 1/κ, GCI, and the efforts of the `chains` actuators (null, shown "—", until the part is in). */
   fields(chains: number): ReadoutField[] {
+    const effort = this.host.tools.effort ?? { param: 'tau', label: 'τ' };
     const kappa = (): number | null => this.view?.kappa() ?? null;
     const rows: ReadoutField[] = [
       { param: 'kappa', label: 'κ', kind: 'ratio', group: 'posture', infinite: '∞', value: kappa },
@@ -44,7 +48,7 @@ export class DexterityHook {
       { param: 'gci', label: 'GCI', kind: 'ratio', group: 'posture', value: () => this.view?.gci() ?? null },
     ];
     for (let i = 1; i <= chains; i++) {
-      rows.push({ param: `tau${String(i)}`, label: `τ${String(i)}`, kind: 'torque', group: 'posture', infinite: '→ ∞', value: () => this.view?.torque(i - 1) ?? null });
+      rows.push({ param: `${effort.param}${String(i)}`, label: `${effort.label}${String(i)}`, kind: 'torque', group: 'posture', infinite: '→ ∞', value: () => this.view?.torque(i - 1) ?? null });
     }
     return rows;
   }
@@ -79,11 +83,13 @@ export class DexterityHook {
   }
 
   private load(): void {
-    const host = this.host;
-    void loadPart('dexterity').then(
-      (part) => {
+    const { tools, ...host } = this.host;
+    void Promise.all([loadPart('dexterity'), tools.dexterity()]).then(
+      ([part, robot]) => {
         this.view ??= part.createDexterityView({
           ...host,
+          robot,
+          withMoment: this.withMoment,
           options: () => this.options,
           setOptions: (o) => {
             this.options = o;
@@ -91,7 +97,7 @@ export class DexterityHook {
           },
           schedule: requestFrame,
           addHandle: (spec) => new Handle(host.robotPanel, spec),
-          workerUrl: lazyPartUrl('dexterityWorker'),
+          workerUrl: tools.mapWorker(),
         });
       },
       // Offline before the part was cached: the next switch in a link tries again.

@@ -49,26 +49,27 @@ const devSources: { [K in PartName]: () => Promise<LazyParts[K]> } | null = impo
 
 /**
  * The URL of a built part's script, for a part that runs as a Web Worker (it defines no exports for the page); in dev
- * the source, run as a module worker. Null when the build has no such part.
+ * the source (`devSource`, by default src/lazy/<name>.ts), run as a module worker. Null when the build has no such part.
  */
-export function lazyPartUrl(name: string): string | null {
-  if (import.meta.env.DEV) return new URL(`src/lazy/${name}.ts`, document.baseURI).href;
-  const file = lazyFiles[name];
-  return file ? new URL(`./${file}`, document.baseURI).href : null;
+export function lazyPartUrl(name: string, devSource?: string): string | null {
+  if (import.meta.env.DEV) return new URL(devSource ?? `src/lazy/${name}.ts`, document.baseURI).href;
+  const hash = lazyFiles[name];
+  // The file name classicChunksPlugin gives the part (lazyFile there).
+  return hash ? new URL(`./lazy/${name}-${hash}.js`, document.baseURI).href : null;
 }
 
-const loading = new Map<PartName, Promise<unknown>>();
+const loading = new Map<string, Promise<unknown>>();
 
-function loadScript<K extends PartName>(name: K): Promise<LazyParts[K]> {
-  const file = lazyFiles[name];
-  if (!file) return Promise.reject(new Error(`lazy part ${name} is not in this build`));
+function loadScript<T>(name: string): Promise<T> {
+  const src = lazyPartUrl(name);
+  if (!src) return Promise.reject(new Error(`lazy part ${name} is not in this build`));
   return new Promise((resolve, reject) => {
     const script = document.createElement('script');
-    script.src = new URL(`./${file}`, document.baseURI).href;
+    script.src = src;
     script.async = true;
     script.onload = () => {
       const part = (window as unknown as Record<string, unknown>)[`__mparolaLazy_${name}`];
-      if (part) resolve(part as LazyParts[K]);
+      if (part) resolve(part as T);
       else reject(new Error(`lazy part ${name} loaded but defined nothing`));
     };
     script.onerror = () => {
@@ -81,9 +82,18 @@ function loadScript<K extends PartName>(name: K): Promise<LazyParts[K]> {
 
 /** The part's exports, loaded once; a failed load (offline before the first visit cached it) is retried next time. */
 export function loadPart<K extends PartName>(name: K): Promise<LazyParts[K]> {
-  const known = loading.get(name) as Promise<LazyParts[K]> | undefined;
+  return loadNamedPart(name, devSources ? devSources[name] : null);
+}
+
+/**
+ * A part its owner names and types (a robot's tools, issue 21: src/robots/<robot>/tools/, listed in vite.config.ts),
+ * loaded once like the parts above. `dev` imports its source in dev; pass `import.meta.env.DEV ? () => import(…) : null`,
+ * which a build folds to null, so the source does not become a module chunk.
+ */
+export function loadNamedPart<T>(name: string, dev: (() => Promise<T>) | null): Promise<T> {
+  const known = loading.get(name) as Promise<T> | undefined;
   if (known) return known;
-  const promise = devSources ? devSources[name]() : loadScript(name);
+  const promise = dev ? dev() : loadScript<T>(name);
   loading.set(name, promise);
   promise.catch(() => loading.delete(name));
   return promise;

@@ -5,6 +5,7 @@ import { requestFrame } from './frameScheduler';
 import { Handle } from './Handle';
 import { loadPart } from './lazyParts';
 import type { PathDeps, PathView } from './paths/types';
+import type { RobotTools } from './robotTools';
 import type { Notice } from '../model/notice';
 import { formatQueryNumber, parseNumber } from '../model/queryValues';
 
@@ -14,7 +15,12 @@ import { formatQueryNumber, parseNumber } from '../model/queryValues';
  */
 export const PATH_AT_KEY = 'at';
 
-export type PathHost = Omit<PathDeps, 'schedule' | 'Handle' | 'setValue' | 'panels'> & { onStateChange: () => void; onStateCorrected: (() => void) | undefined };
+export type PathHost = Omit<PathDeps, 'schedule' | 'Handle' | 'setValue' | 'panels' | 'robot'> & {
+  /** The robot's capabilities: its path adapter is loaded with the tool. */
+  tools: RobotTools;
+  onStateChange: () => void;
+  onStateCorrected: (() => void) | undefined;
+};
 
 export class PathHook {
   private value: string | null = null;
@@ -91,17 +97,19 @@ export class PathHook {
   }
 
   private load(then: (view: PathView) => void): void {
-    void loadPart('paths').then(
-      (part) => {
+    const { tools, ...host } = this.host;
+    void Promise.all([loadPart('paths'), tools.paths()]).then(
+      ([part, robot]) => {
         this.view ??= part.createPathView({
-          ...this.host,
+          ...host,
+          robot,
           schedule: requestFrame,
           Handle,
           panels: allPanels,
           setValue: (v, corrected) => {
             this.value = v;
-            if (corrected && this.host.onStateCorrected) this.host.onStateCorrected();
-            else this.host.onStateChange();
+            if (corrected && host.onStateCorrected) host.onStateCorrected();
+            else host.onStateChange();
           },
         });
         then(this.view);

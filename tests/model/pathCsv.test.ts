@@ -11,7 +11,18 @@ import {
   trackedPath,
   type TrackedPath,
 } from '../../src/core';
-import { formatCsvNumber, parsePathCsv, pathCsv, pathCsvColumns, pathCsvRows, type PathRobot } from '../../src/model/pathCsv';
+import { formatCsvNumber, parsePathCsv as parseWith, pathCsv as csvWith, pathCsvColumns as columnsWith, pathCsvRows } from '../../src/model/pathCsv';
+import { FIVE_BAR_PATH_SPEC } from '../../src/robots/fiveBar/tools/pathTools';
+import { THREE_RRR_PATH_SPEC } from '../../src/robots/threeRRR/tools/pathTools';
+
+
+
+// The shared path code is handed each robot's spec (issue 21); the cases name the robot by its id.
+const SPECS = { 'five-bar': FIVE_BAR_PATH_SPEC, '3rrr': THREE_RRR_PATH_SPEC } as const;
+type PathRobot = keyof typeof SPECS;
+const pathCsv = (robot: PathRobot, path: TrackedPath): string => csvWith(SPECS[robot], path);
+const parsePathCsv = (text: string, robot: PathRobot): ReturnType<typeof parseWith> => parseWith(text, SPECS[robot]);
+const pathCsvColumns = (robot: PathRobot): string[] => columnsWith(SPECS[robot]);
 
 const fiveBar = { b: 1, L1: 1, L2: 1.2, L3: 1.2, L4: 1 };
 const threeRRR = { Qx: 2, Rx: 1, Ry: 1.75, h: 0.7, a1: 0.8, b1: 0.8, a2: 0.8, b2: 0.8, a3: 0.8, b3: 0.8 };

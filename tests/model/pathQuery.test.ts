@@ -3,9 +3,18 @@ import fc from 'fast-check';
 import { describe, expect, test } from 'vitest';
 import type { Vec2 } from '../../src/core';
 import { THREE_RRR_DEFAULT } from '../../src/robots/threeRRR/model/ThreeRRRModel';
-import { MAX_LINK_POINTS, parsePathQuery, pathQueryValue, simplifyPolyline } from '../../src/model/pathQuery';
+import { MAX_LINK_POINTS, parsePathQuery as parseWith, pathQueryValue, simplifyPolyline } from '../../src/model/pathQuery';
+import { FIVE_BAR_PATH_SPEC } from '../../src/robots/fiveBar/tools/pathTools';
+import { THREE_RRR_PATH_SPEC } from '../../src/robots/threeRRR/tools/pathTools';
+
 import { threeRRRQuery } from '../../src/robots/threeRRR/model/threeRRRQuery';
 import { uniformArb } from '../core/fiveBar/fiveBarArbitraries';
+
+
+// The shared path code is handed each robot's spec (issue 21); the cases name the robot by its id.
+const SPECS = { 'five-bar': FIVE_BAR_PATH_SPEC, '3rrr': THREE_RRR_PATH_SPEC } as const;
+type PathRobot = keyof typeof SPECS;
+const parsePathQuery = (raw: string, robot: PathRobot): ReturnType<typeof parseWith> => parseWith(raw, SPECS[robot]);
 
 /** Distance from p to the polyline `line`. */
 function distanceToPolyline(p: Vec2, line: readonly Vec2[]): number {

@@ -4,7 +4,16 @@ import { describe, expect, test } from 'vitest';
 import { fiveBarInversePath, threeRRRForwardPath, type PathEvent, type PathSample, type TrackedPath } from '../../src/core';
 import { FIVE_BAR_DEFAULT } from '../../src/robots/fiveBar/model/FiveBarModel';
 import { ThreeRRRModel, THREE_RRR_DEFAULT } from '../../src/robots/threeRRR/model/ThreeRRRModel';
-import { advanceS, eventNear, newJointPath, newTaskShape, PLAY_SECONDS, plotAxis, plotSeries, readEndPhi, sampleIndexAt, seriesRange, STEP_S, stepS, sTicks } from '../../src/model/pathSession';
+import { advanceS, eventNear, newJointPath, newTaskShape, PLAY_SECONDS, plotAxis, plotSeries as seriesWith, readEndPhi, sampleIndexAt, seriesRange, STEP_S, stepS, sTicks } from '../../src/model/pathSession';
+import { FIVE_BAR_PATH_SPEC } from '../../src/robots/fiveBar/tools/pathTools';
+import { THREE_RRR_PATH_SPEC } from '../../src/robots/threeRRR/tools/pathTools';
+
+
+
+// The shared path code is handed each robot's spec (issue 21); the cases name the robot by its id.
+const SPECS = { 'five-bar': FIVE_BAR_PATH_SPEC, '3rrr': THREE_RRR_PATH_SPEC } as const;
+type PathRobot = keyof typeof SPECS;
+const plotSeries = (samples: readonly PathSample[], mode: 'ik' | 'fk', robot: PathRobot): ReturnType<typeof seriesWith> => seriesWith(samples, mode, SPECS[robot]);
 
 const samplesAt = (s: readonly number[]): { s: number }[] => s.map((v) => ({ s: v }));
 const event = (s: number, kind: PathEvent['kind'] = 'type2'): PathEvent => ({ s, kind, chain: null, sample: {} as PathSample });

@@ -1,4 +1,4 @@
-// The map job the worker and the main-thread fallback share: its grid holds the whole workspace with square cells, bands computed apart equal the whole map, and the image is viridis, flipped, transparent outside; the 64-cell GCI shown while the map is hidden is within 1 % of the 1024-cell one.
+// The map job the worker and the main-thread fallback share, with the robots' kernels: its grid holds the whole workspace with square cells, bands computed apart equal the whole map, and the image is viridis, flipped, transparent outside; the 64-cell GCI shown while the map is hidden is within 1 % of the 1024-cell one.
 import { describe, expect, test } from 'vitest';
 import {
   arcsBounds,
@@ -8,12 +8,17 @@ import {
   threeRRRDexterityMap,
   type DexterityGrid,
 } from '../../src/core';
-import { colourise, computeMap, computeRows, mapGrid, squareImage, type MapRequest } from '../../src/view/dexterity/mapJob';
+import { colourise, computeMap, computeRows, mapGrid, squareImage } from '../../src/view/dexterity/mapJob';
+import { FIVE_BAR_MAP_KERNELS, type FiveBarJointMap, type FiveBarTaskMap } from '../../src/robots/fiveBar/tools/mapKernels';
+import { THREE_RRR_MAP_KERNELS, type ThreeRRRTaskMap } from '../../src/robots/threeRRR/tools/mapKernels';
 import { VIRIDIS_STOPS, VIRIDIS_TABLE } from '../../src/view/dexterity/viridis';
 import { THREE_RRR_DEFAULT } from '../../src/robots/threeRRR/model/ThreeRRRModel';
 import { threeRRRCases } from '../core/conditionTestUtils';
 import { namedGeometries } from '../core/fiveBar/fiveBarArbitraries';
 
+// The shared job with both robots' kernels (issue 21: the kernels live with each robot).
+const KERNELS = { ...FIVE_BAR_MAP_KERNELS, ...THREE_RRR_MAP_KERNELS };
+type MapRequest = FiveBarTaskMap | FiveBarJointMap | ThreeRRRTaskMap;
 const fiveBar = { b: 1, L1: 1, L2: 1.4, L3: 1.4, L4: 1 };
 const threeRRR = { Qx: 2, Rx: 1, Ry: 1.75, h: 0.7, a1: 0.8, b1: 0.8, a2: 0.8, b2: 0.8, a3: 0.8, b3: 0.8 };
 const requests: MapRequest[] = [
@@ -24,7 +29,7 @@ const requests: MapRequest[] = [
 
 describe('mapGrid', () => {
   test('the five-bar task grid holds the workspace with a margin, square cells, 64 along the longer side', () => {
-    const grid = mapGrid(requests[0] as MapRequest) as DexterityGrid;
+    const grid = mapGrid(KERNELS, requests[0] as MapRequest) as DexterityGrid;
     const b = arcsBounds(fiveBarWorkspace(fiveBar));
     expect(b).not.toBeNull();
     if (!b) return;
@@ -39,19 +44,19 @@ describe('mapGrid', () => {
   test('an empty workspace gives no grid and no map', () => {
     const far = { ...threeRRR, Qx: 20 };
     const request: MapRequest = { kind: '3rrr-task', geometry: far, workingModes: [1, 1, 1], phi: 0, size: 32 };
-    expect(mapGrid(request)).toBeNull();
-    expect(computeMap(request)).toBeNull();
+    expect(mapGrid(KERNELS, request)).toBeNull();
+    expect(computeMap(KERNELS, request)).toBeNull();
   });
 });
 
 describe('computeRows', () => {
   test.each(requests)('$kind: bands of rows equal the map computed at once', (request) => {
-    const grid = mapGrid(request) as DexterityGrid;
+    const grid = mapGrid(KERNELS, request) as DexterityGrid;
     const banded = new Float32Array(grid.columns * grid.rows);
-    for (let j = 0; j < grid.rows; j += 7) computeRows(request, grid, banded, j, Math.min(grid.rows, j + 7));
+    for (let j = 0; j < grid.rows; j += 7) computeRows(KERNELS, request, grid, banded, j, Math.min(grid.rows, j + 7));
     const whole = request.kind === '3rrr-task' ? threeRRRDexterityMap(threeRRR, 0.2, [1, 1, 1], grid) : null;
     const once = new Float32Array(grid.columns * grid.rows);
-    computeRows(request, grid, once, 0, grid.rows);
+    computeRows(KERNELS, request, grid, once, 0, grid.rows);
     for (let k = 0; k < once.length; k++) expect(Math.abs((banded[k] as number) - (once[k] as number)), `cell ${String(k)}`).toBeLessThan(1e-6);
     if (whole) for (let k = 0; k < once.length; k++) expect(Math.abs((whole[k] as number) - (once[k] as number))).toBeLessThan(1e-6);
     expect(once.some((v) => v === OUTSIDE_WORKSPACE)).toBe(true);
@@ -59,7 +64,7 @@ describe('computeRows', () => {
   });
 
   test('the task map is the core map of that grid, and its GCI is the mean of the cells inside', () => {
-    const result = computeMap(requests[0] as MapRequest);
+    const result = computeMap(KERNELS, requests[0] as MapRequest);
     expect(result).not.toBeNull();
     if (!result) return;
     const core = fiveBarDexterityMap(fiveBar, [-1, 1], result.grid);
@@ -89,12 +94,12 @@ describe('squareImage', () => {
     const sides = new Set<number>();
     for (let phi = -1; phi <= 1; phi += 0.05) {
       for (const Qx of [1.6, 2, 2.4]) {
-        const grid = mapGrid({ kind: '3rrr-task', geometry: { ...threeRRR, Qx }, workingModes: [1, 1, 1], phi, size: 64 });
+        const grid = mapGrid(KERNELS, { kind: '3rrr-task', geometry: { ...threeRRR, Qx }, workingModes: [1, 1, 1], phi, size: 64 });
         if (grid) sides.add(squareImage(new Uint8ClampedArray(4 * grid.columns * grid.rows), grid.columns, grid.rows).side);
       }
     }
     for (const g of [fiveBar, { ...fiveBar, b: 1.7 }, { ...fiveBar, L2: 2 }]) {
-      const grid = mapGrid({ kind: 'five-bar-task', geometry: g, workingModes: [1, 1], size: 64 });
+      const grid = mapGrid(KERNELS, { kind: 'five-bar-task', geometry: g, workingModes: [1, 1], size: 64 });
       if (grid) sides.add(squareImage(new Uint8ClampedArray(4 * grid.columns * grid.rows), grid.columns, grid.rows).side);
     }
     expect([...sides]).toEqual([65]);
@@ -134,8 +139,8 @@ describe('the GCI while the map is hidden (issue 12)', () => {
     ['3RRR lab default', { kind: '3rrr-task', geometry: THREE_RRR_DEFAULT.geometry, workingModes: THREE_RRR_DEFAULT.workingModes, phi: THREE_RRR_DEFAULT.rootPhi.re, size: 0 }],
   ];
   test.each([...fiveBars, ...threeRRRs, ...labs])('%s: the 64-cell index is within 1 percent of the 1024-cell one', (_name, request) => {
-    const coarse = computeMap({ ...request, size: 64 });
-    const fine = computeMap({ ...request, size: 1024 });
+    const coarse = computeMap(KERNELS, { ...request, size: 64 });
+    const fine = computeMap(KERNELS, { ...request, size: 1024 });
     expect(coarse && fine).toBeTruthy();
     if (!coarse || !fine) return;
     expect(Math.max(coarse.grid.columns, coarse.grid.rows)).toBeLessThanOrEqual(66);

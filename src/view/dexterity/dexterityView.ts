@@ -1,26 +1,18 @@
-// The dexterity view a lab composes when first needed (issue 12): the 1/κ maps under p1 (and the five-bar's p2), their colour scale, κ and the GCI for the readout, the velocity and force ellipses at the gripper, and the load with its motor torques.
+// The dexterity view a lab composes when first needed (issue 12): the 1/κ maps under p1 (and p2 where the robot has a joint panel), their colour scale, κ and the GCI for the readout, the velocity and force ellipses at the gripper, and the load with its actuator efforts.
 //
 // Lives in a lazy part with its own copy of every module it imports, so whatever is shared with the page (the frame
-// scheduler, the Handle class, the options) comes in through DexterityDeps.
-import {
-  fiveBarConditionNumber,
-  fiveBarEllipses,
-  fiveBarJointTorques,
-  threeRRRConditionNumber,
-  threeRRREllipses,
-  threeRRRJointTorques,
-  wrapAngle,
-  type Vec2,
-} from '../../core';
+// scheduler, the Handle class, the options) comes in through DexterityDeps; what it knows of the robot comes through
+// the robot's DexterityAdapter (issue 21: no robot is named here).
+import { wrapAngle, type Vec2 } from '../../core';
 import { fill } from '../../i18n/en';
 import type { ViewTransform } from '../ViewTransform';
 import type { Sketch } from '../vectorSketch';
 import { ColourScale } from './colourScale';
 import { DIAL_PX, drawArrow, drawDial, drawEllipse, drawGauge } from './gripperMarks';
 import { MapClient, type MapTarget } from './mapClient';
-import type { MapRequest, MapResult } from './mapJob';
+import type { MapResult } from './mapJob';
 import { RasterLayer } from './rasterLayer';
-import type { DexterityDeps, DexteritySource, DexterityView } from './types';
+import type { DexterityDeps, DexterityView } from './types';
 import type { DexterityOptions } from '../../model/dexterityQuery';
 import { dexterityEn, type DexterityWords } from '../../i18n/en';
 import { dexterityEs } from '../../i18n/es';
@@ -48,47 +40,14 @@ export const FORCE_DRAWN = 0.5;
 const MOMENT_MAX = 3;
 const COLOUR = { velocity: '#d35400', force: '#00796b', load: '#263238' } as const;
 
-/** ℓ: the mean bar length, the unit the ellipses and the load are drawn in (so they scale with the robot). */
-export function characteristicLength(s: DexteritySource): number {
-  if (s.robot === 'five-bar') {
-    const g = s.geometry;
-    return (g.L1 + g.L2 + g.L3 + g.L4) / 4;
-  }
-  const g = s.geometry;
-  return (g.a1 + g.b1 + g.a2 + g.b2 + g.a3 + g.b3) / 6;
-}
-
-/** The lab's current design, branches and posture (P / pose null while the loop is open). */
-export function sourceOf(m: DexterityDeps['model']): DexteritySource {
-  if (m.robot === 'five-bar') {
-    const p = m.model.posture;
-    const s = m.model.state;
-    return { robot: 'five-bar', geometry: s.geometry, workingModes: p.workingModes ?? s.workingModes, assemblyMode: p.assemblyMode ?? s.assemblyMode, theta: p.theta, P: p.closed ? p.P : null };
-  }
-  const p = m.model.posture;
-  return { robot: '3rrr', geometry: m.model.state.geometry, workingModes: p.workingModes ?? m.model.state.workingModes, phi: p.phi, theta: p.theta, pose: p.closed ? p.pose : null };
-}
-
-/** The gripper (P or G), or null while the loop is open. */
-const gripperOf = (s: DexteritySource): Vec2 | null => (s.robot === 'five-bar' ? s.P : s.pose);
-
-/** The map requests of the current state, by target (p1, and the five-bar's p2). */
-function requests(s: DexteritySource, size: number): { task: MapRequest; joint: MapRequest | null } {
-  if (s.robot === 'five-bar') {
-    return {
-      task: { kind: 'five-bar-task', geometry: { ...s.geometry }, workingModes: [s.workingModes[0], s.workingModes[1]], size },
-      joint: { kind: 'five-bar-joint', geometry: { ...s.geometry }, assemblyMode: s.assemblyMode, size },
-    };
-  }
-  return { task: { kind: '3rrr-task', geometry: { ...s.geometry }, workingModes: [...s.workingModes], phi: s.phi, size }, joint: null };
-}
-
 /** What a request depends on, without its resolution. */
-const keyOf = (r: MapRequest): string => JSON.stringify({ ...r, size: 0 });
+const keyOf = (r: object): string => JSON.stringify({ ...r, size: 0 });
 
 export function createDexterityView(deps: DexterityDeps): DexterityView {
-  const { robotPanel, jointPanel } = deps;
-  const source = (): DexteritySource => sourceOf(deps.model);
+  const { robotPanel, jointPanel, robot } = deps;
+  /** ℓ and the gripper (P, G…; null while the loop is open), read from the robot now. */
+  const characteristicLength = (): number => robot.characteristicLength();
+  const gripper = (): Vec2 | null => robot.gripper();
   const text = wordsFor(deps.language);
   const opt = deps.options;
   const layers: Record<MapTarget, RasterLayer | null> = { task: new RasterLayer(robotPanel), joint: jointPanel ? new RasterLayer(jointPanel) : null };
@@ -104,7 +63,7 @@ export function createDexterityView(deps: DexterityDeps): DexterityView {
   const refreshNote = (): void => {
     const o = opt();
     note.hidden = !(o.velocity || o.force || o.load);
-    const t = fill(text.dexScales, { l: deps.format(characteristicLength(source()), 2) });
+    const t = fill(text.dexScales, { l: deps.format(characteristicLength(), 2) });
     if (note.textContent !== t) note.textContent = t;
   };
   const asked: Record<MapTarget, { key: string; size: number }> = { task: { key: '', size: 0 }, joint: { key: '', size: 0 } };
@@ -161,7 +120,7 @@ export function createDexterityView(deps: DexterityDeps): DexterityView {
   };
   const hasArrived = (): boolean => arrived.size > 0;
 
-  const client = new MapClient(deps.workerUrl, (target: MapTarget, result: MapResult | null) => {
+  const client = new MapClient(deps.workerUrl, robot.mapKernels, (target: MapTarget, result: MapResult | null) => {
     arrived.set(target, result);
     // A draft was refused while this one was computed: ask for it now (outside a frame: no DOM is touched).
     if (owed) {
@@ -223,7 +182,7 @@ export function createDexterityView(deps: DexterityDeps): DexterityView {
       cancelRetry();
     }
     const size = dragging ? DRAFT_SIZE : shown ? FINE_SIZE : HIDDEN_SIZE;
-    const wanted = requests(source(), size);
+    const wanted = robot.mapRequests(size);
     for (const target of ['task', 'joint'] as const) {
       const request = wanted[target];
       if (!request) continue;
@@ -265,23 +224,21 @@ export function createDexterityView(deps: DexterityDeps): DexterityView {
   // The scales' line under the switches.
   deps.legend.querySelector('ul')?.append(note);
 
-  const ell = (): number => characteristicLength(source());
+  const ell = (): number => characteristicLength();
   const loadHandle = deps.addHandle({
     name: 'load F',
     position: () => {
-      const s = source();
-      const p = gripperOf(s);
+      const p = gripper();
       if (!opt().load || !p) return { x: Number.NaN, y: Number.NaN };
-      const k = FORCE_DRAWN * characteristicLength(s);
+      const k = FORCE_DRAWN * characteristicLength();
       return { x: p.x + k * opt().Fx, y: p.y + k * opt().Fy };
     },
-    role: () => (opt().load && gripperOf(source()) ? 'drag' : 'inactive'),
+    role: () => (opt().load && gripper() ? 'drag' : 'inactive'),
     hint: () => text.hintDragLoad,
     drag: (q) => {
-      const s = source();
-      const p = gripperOf(s);
+      const p = gripper();
       if (!p) return;
-      const k = FORCE_DRAWN * characteristicLength(s);
+      const k = FORCE_DRAWN * characteristicLength();
       setLoad(clampForce((q.x - p.x) / k), clampForce((q.y - p.y) / k), opt().M);
     },
     nudge: (dx, dy, fine) => {
@@ -291,22 +248,22 @@ export function createDexterityView(deps: DexterityDeps): DexterityView {
     dragState: deps.onDrag,
   });
   const momentHandles: { refresh: () => void }[] = [];
-  if (source().robot === '3rrr') {
+  if (deps.withMoment) {
     const dialAngle = (): number => Math.PI / 2 + (opt().M / ell()) * (Math.PI / 4);
     momentHandles.push(
       deps.addHandle({
         name: 'load M',
         position: () => {
-          const p = gripperOf(source());
+          const p = gripper();
           if (!opt().load || !p) return { x: Number.NaN, y: Number.NaN };
           const r = DIAL_PX / robotPanel.transform.scale;
           const a = dialAngle();
           return { x: p.x + r * Math.cos(a), y: p.y + r * Math.sin(a) };
         },
-        role: () => (opt().load && gripperOf(source()) ? 'drag' : 'inactive'),
+        role: () => (opt().load && gripper() ? 'drag' : 'inactive'),
         hint: () => text.hintDragMoment,
         drag: (q) => {
-          const p = gripperOf(source());
+          const p = gripper();
           if (!p || (q.x === p.x && q.y === p.y)) return;
           const turns = wrapAngle(Math.atan2(q.y - p.y, q.x - p.x) - Math.PI / 2) / (Math.PI / 4);
           setLoad(opt().Fx, opt().Fy, ell() * Math.max(-MOMENT_MAX, Math.min(MOMENT_MAX, turns)));
@@ -326,21 +283,18 @@ export function createDexterityView(deps: DexterityDeps): DexterityView {
   robotPanel.onViewChanged(refreshHandles);
 
   const kappa = (): number | null => {
-    const s = source();
     try {
-      if (s.robot === 'five-bar') return s.P ? fiveBarConditionNumber(s.geometry, s.theta[0], s.theta[1], s.P) : null;
-      return s.pose ? threeRRRConditionNumber(s.geometry, s.theta, s.pose) : null;
+      return robot.kappa();
     } catch {
       return null;
     }
   };
 
-  const torques = (): number[] | null => {
-    const s = source();
+  const efforts = (): readonly number[] | null => {
     if (!opt().load) return null;
     try {
-      if (s.robot === 'five-bar') return s.P ? fiveBarJointTorques(s.geometry, s.theta[0], s.theta[1], s.P, { Fx: opt().Fx, Fy: opt().Fy }).torques : null;
-      return s.pose ? threeRRRJointTorques(s.geometry, s.theta, s.pose, { Fx: opt().Fx, Fy: opt().Fy, M: opt().M }).torques : null;
+      // A robot without a moment is handed M = 0 whatever the options hold (its link never sets one).
+      return robot.efforts({ Fx: opt().Fx, Fy: opt().Fy, M: deps.withMoment ? opt().M : 0 });
     } catch {
       return null;
     }
@@ -348,21 +302,14 @@ export function createDexterityView(deps: DexterityDeps): DexterityView {
 
   const drawOverlay = (ctx: Sketch, t: ViewTransform, w: number, h: number): void => {
     if (!opt().velocity && !opt().force && !opt().load) return;
-    const s = source();
-    const p = gripperOf(s);
+    const p = gripper();
     if (!p) return;
-    const l = characteristicLength(s);
+    const l = characteristicLength();
     const at = t.toView(p);
     const reach = 2 * Math.hypot(w, h);
-    let e: ReturnType<typeof fiveBarEllipses>;
-    let rotation = 0;
+    let e: ReturnType<typeof robot.ellipses>;
     try {
-      if (s.robot === 'five-bar') e = fiveBarEllipses(s.geometry, s.theta[0], s.theta[1], p);
-      else {
-        const r = threeRRREllipses(s.geometry, s.theta, s.pose ?? { x: p.x, y: p.y, phi: s.phi });
-        e = r;
-        rotation = r.rotationGain;
-      }
+      e = robot.ellipses();
     } catch {
       return;
     }
@@ -372,13 +319,13 @@ export function createDexterityView(deps: DexterityDeps): DexterityView {
     ctx.textAlign = 'left';
     if (opt().velocity) {
       drawEllipse(ctx, at, e.velocity, VELOCITY_STEP * t.scale, reach, COLOUR.velocity, [], 'v');
-      if (s.robot === '3rrr') drawGauge(ctx, at, rotation * VELOCITY_STEP, COLOUR.velocity);
+      if (e.rotationGain !== null) drawGauge(ctx, at, e.rotationGain * VELOCITY_STEP, COLOUR.velocity);
     }
     if (opt().force) drawEllipse(ctx, at, e.force, l * l * FORCE_DRAWN * t.scale, reach, COLOUR.force, [6, 4], 'f');
     if (opt().load) {
       const k = FORCE_DRAWN * l * t.scale;
       drawArrow(ctx, at, { x: at.x + k * opt().Fx, y: at.y - k * opt().Fy }, COLOUR.load);
-      if (s.robot === '3rrr') drawDial(ctx, at, opt().M / l, COLOUR.load);
+      if (deps.withMoment) drawDial(ctx, at, opt().M / l, COLOUR.load);
     }
     ctx.restore();
   };
@@ -390,8 +337,8 @@ export function createDexterityView(deps: DexterityDeps): DexterityView {
   deps.schedule(deps.refreshReadout);
   return {
     update: (design) => {
-      // A 3RRR posture change may change φ (forward mode) and so the map: the key comparison decides.
-      if (design || s3rrr()) deps.schedule(refreshMaps);
+      // A posture change may change the map where it follows the posture (the 3RRR's φ in forward mode): the key comparison decides.
+      if (design || robot.mapsFollowPosture) deps.schedule(refreshMaps);
       // A frame is coming for this change: the maps that arrived meanwhile are drawn in it.
       if (hasArrived()) deps.schedule(paintArrived);
       if (design) deps.schedule(refreshNote);
@@ -401,12 +348,8 @@ export function createDexterityView(deps: DexterityDeps): DexterityView {
     drawOverlay,
     kappa,
     gci: () => gci,
-    torque: (i) => torques()?.[i] ?? null,
+    torque: (i) => efforts()?.[i] ?? null,
   };
-
-  function s3rrr(): boolean {
-    return source().robot === '3rrr';
-  }
 }
 
 /** A force component within what the link accepts. */

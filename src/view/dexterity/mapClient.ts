@@ -1,5 +1,5 @@
 // Runs map jobs in a Web Worker, latest request per target wins; where no worker can start (a sandboxed frame with an opaque origin) it computes them on the main thread in bands of at most 4 ms between frames.
-import { computeRows, finishMap, mapGrid, type MapRequest, type MapResult } from './mapJob';
+import { computeRows, finishMap, mapGrid, type MapKernels, type MapRequest, type MapResult } from './mapJob';
 
 export type MapTarget = 'task' | 'joint';
 type Job = { target: MapTarget; request: MapRequest };
@@ -13,9 +13,10 @@ export class MapClient {
   private nextId = 0;
   private runningId = -1;
 
-  /** `workerUrl`: the worker script, or null to compute on the main thread. */
+  /** `workerUrl`: the robot's map worker script, or null to compute on the main thread with `kernels` (the same as the worker's). */
   constructor(
     workerUrl: string | null,
+    private readonly kernels: MapKernels,
     private readonly done: (target: MapTarget, result: MapResult | null) => void,
   ) {
     if (!workerUrl) return;
@@ -78,7 +79,7 @@ export class MapClient {
     const job = this.running;
     if (!job) return;
     const started = performance.now();
-    const grid = mapGrid(job.request);
+    const grid = mapGrid(this.kernels, job.request);
     if (!grid) {
       this.finish(id, null);
       return;
@@ -97,7 +98,7 @@ export class MapClient {
       }
       const t0 = performance.now();
       const end = Math.min(grid.rows, row + rowsPerSlice);
-      computeRows(job.request, grid, values, row, end);
+      computeRows(this.kernels, job.request, grid, values, row, end);
       const spent = performance.now() - t0;
       busy += spent;
       // Next band sized from this one's rate, to land near (and under) the budget.

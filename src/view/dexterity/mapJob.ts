@@ -1,25 +1,32 @@
-// One dexterity map job, pure and DOM-free so the worker and the main-thread fallback run the same code: the grid a request covers, its rows computed in bands by the core, and its colouring.
-import {
-  arcsBounds,
-  fiveBarDexterityMap,
-  fiveBarJointDexterityMap,
-  fiveBarWorkspace,
-  globalConditioningIndex,
-  OUTSIDE_WORKSPACE,
-  threeRRRDexterityMap,
-  threeRRRWorkspace,
-  type DexterityGrid,
-  type FiveBarGeometry,
-  type Sign,
-  type ThreeRRRGeometry,
-} from '../../core';
+// One dexterity map job, pure and DOM-free so the worker and the main-thread fallback run the same code: the grid a request covers, its rows computed in bands by the robot's kernel, and its colouring. The kernels live with each robot (src/robots/<robot>/tools/mapKernels.ts, issue 21).
+import { globalConditioningIndex, OUTSIDE_WORKSPACE, type DexterityGrid } from '../../core';
 import { VIRIDIS_TABLE } from './viridis';
 
-/** What a map shows: p1 of either robot (task space, working modes fixed; 3RRR at φ), or the five-bar's p2 (joint space, assembly mode fixed). */
-export type MapRequest =
-  | { kind: 'five-bar-task'; geometry: FiveBarGeometry; workingModes: readonly [Sign, Sign]; size: number }
-  | { kind: 'five-bar-joint'; geometry: FiveBarGeometry; assemblyMode: Sign; size: number }
-  | { kind: '3rrr-task'; geometry: ThreeRRRGeometry; workingModes: readonly [Sign, Sign, Sign]; phi: number; size: number };
+/**
+ * What a map shows, as a robot asks for it: `kind` names the robot's kernel, `size` the longer side in cells; the rest
+ * (design, branches, φ) is the kernel's. Plain data: it is posted to the worker and compared as JSON.
+ */
+export type MapRequest = { readonly kind: string; readonly size: number; readonly [field: string]: unknown };
+
+/** A robot's map: the rectangle a request covers (null for an empty workspace), and 1/κ per cell of a band of it. */
+export type MapKernel<R extends MapRequest = MapRequest> = {
+  /** The grid of the request with `size` cells along its longer side (fittedGrid for a workspace, a fixed box for joint space). */
+  grid: (request: R, size: number) => DexterityGrid | null;
+  /** Fills `out` (row-major, `band.columns × band.rows`) with 1/κ, OUTSIDE_WORKSPACE outside. */
+  fill: (request: R, band: DexterityGrid, out: Float32Array) => void;
+};
+
+/** A robot's kernels by request kind (what its worker part runs and its dexterity adapter hands the main-thread fallback). */
+export type MapKernels = Readonly<Record<string, MapKernel>>;
+
+/** A kernel over its own request type, as the shared code keeps it (each request reaches only the kernel of its kind). */
+export const mapKernel = <R extends MapRequest>(kernel: MapKernel<R>): MapKernel => kernel as unknown as MapKernel;
+
+function kernelOf(kernels: MapKernels, request: MapRequest): MapKernel {
+  const kernel = kernels[request.kind];
+  if (!kernel) throw new RangeError(`no map kernel for ${request.kind}`);
+  return kernel;
+}
 
 /**
  * A computed map: 1/κ per cell (OUTSIDE_WORKSPACE outside), its RGBA image (row 0 at the top, yMax, as a canvas
@@ -32,11 +39,16 @@ export type MapResult = { grid: DexterityGrid; values: Float32Array; rgba: Uint8
 const FIELD_ALPHA = 215;
 
 /** The rectangle a request covers, cells square, the longer side `size` cells; null when the workspace is empty. */
-export function mapGrid(request: MapRequest): DexterityGrid | null {
+export function mapGrid(kernels: MapKernels, request: MapRequest): DexterityGrid | null {
   const size = Math.max(8, Math.min(1024, Math.round(request.size)));
-  if (request.kind === 'five-bar-joint') return { xMin: -Math.PI, xMax: Math.PI, yMin: -Math.PI, yMax: Math.PI, columns: size, rows: size };
-  const arcs = request.kind === 'five-bar-task' ? fiveBarWorkspace(request.geometry) : threeRRRWorkspace(request.geometry, request.phi);
-  const b = arcsBounds(arcs);
+  return kernelOf(kernels, request).grid(request, size);
+}
+
+/**
+ * The grid around a workspace's bounds (arcsBounds of its boundary): cells square, the longer side `size` cells, one
+ * cell of margin each side; null when the workspace is empty.
+ */
+export function fittedGrid(b: { xMin: number; xMax: number; yMin: number; yMax: number } | null, size: number): DexterityGrid | null {
   if (!b || !(b.xMax > b.xMin) || !(b.yMax > b.yMin)) return null;
   const w = b.xMax - b.xMin;
   const h = b.yMax - b.yMin;
@@ -49,14 +61,12 @@ export function mapGrid(request: MapRequest): DexterityGrid | null {
   return { xMin: cx - (columns * cell) / 2, xMax: cx + (columns * cell) / 2, yMin: cy - (rows * cell) / 2, yMax: cy + (rows * cell) / 2, columns, rows };
 }
 
-/** Fills rows [j0, j1) of `values` (the whole grid's array) by asking the core for that band of the grid. */
-export function computeRows(request: MapRequest, grid: DexterityGrid, values: Float32Array, j0: number, j1: number): void {
+/** Fills rows [j0, j1) of `values` (the whole grid's array) by asking the robot's kernel for that band of the grid. */
+export function computeRows(kernels: MapKernels, request: MapRequest, grid: DexterityGrid, values: Float32Array, j0: number, j1: number): void {
   const dy = (grid.yMax - grid.yMin) / grid.rows;
   const band: DexterityGrid = { ...grid, yMin: grid.yMin + j0 * dy, yMax: grid.yMin + j1 * dy, rows: j1 - j0 };
   const out = values.subarray(j0 * grid.columns, j1 * grid.columns);
-  if (request.kind === 'five-bar-task') fiveBarDexterityMap(request.geometry, request.workingModes, band, out);
-  else if (request.kind === 'five-bar-joint') fiveBarJointDexterityMap(request.geometry, request.assemblyMode, band, out);
-  else threeRRRDexterityMap(request.geometry, request.phi, request.workingModes, band, out);
+  kernelOf(kernels, request).fill(request, band, out);
 }
 
 /** The RGBA image of a map: viridis of 1/κ, transparent outside; flipped so the image's top row is yMax. */
@@ -88,12 +98,12 @@ export function finishMap(grid: DexterityGrid, values: Float32Array, ms: number)
 }
 
 /** The whole job at once (the worker's way); null for an empty workspace. */
-export function computeMap(request: MapRequest): MapResult | null {
+export function computeMap(kernels: MapKernels, request: MapRequest): MapResult | null {
   const start = performance.now();
-  const grid = mapGrid(request);
+  const grid = mapGrid(kernels, request);
   if (!grid) return null;
   const values = new Float32Array(grid.columns * grid.rows);
-  computeRows(request, grid, values, 0, grid.rows);
+  computeRows(kernels, request, grid, values, 0, grid.rows);
   return finishMap(grid, values, performance.now() - start);
 }
 

@@ -1,15 +1,39 @@
-// What the page and the dexterity lazy part pass each other (issue 12): types only, so neither copies the other's code.
-import type { FiveBarGeometry, Pose, Sign, ThreeRRRGeometry, Vec2 } from '../../core';
+// What the page and the dexterity lazy part pass each other (issue 12), and what a robot supplies them (issue 21): types only, so neither copies the other's code.
+import type { GainEllipse, Vec2 } from '../../core';
 import type { CanvasPanel, DrawLayer } from '../CanvasPanel';
 import type { HandleSpec } from '../Handle';
 import type { DexterityOptions } from '../../model/dexterityQuery';
-import type { FiveBarModel } from '../../robots/fiveBar/model/FiveBarModel';
-import type { ThreeRRRModel } from '../../robots/threeRRR/model/ThreeRRRModel';
+import type { MapKernels, MapRequest } from './mapJob';
 
-/** The lab's current design, branches and posture, as the part reads it (P / pose null while the loop is open). */
-export type DexteritySource =
-  | { robot: 'five-bar'; geometry: FiveBarGeometry; workingModes: readonly [Sign, Sign]; assemblyMode: Sign; theta: readonly [number, number]; P: Vec2 | null }
-  | { robot: '3rrr'; geometry: ThreeRRRGeometry; workingModes: readonly [Sign, Sign, Sign]; phi: number; theta: readonly [number, number, number]; pose: Pose | null };
+/** A load on the gripper: a force (Fx, Fy), and a moment M where the robot's platform turns (0 otherwise). */
+export type DexterityLoad = { Fx: number; Fy: number; M: number };
+
+/**
+ * What the dexterity view needs of a robot (issue 21: each robot implements it in its own folder,
+ * src/robots/<robot>/tools/dexterityTools.ts, a lazy part loaded with the view). Every reading is of the lab's model
+ * now; a method may throw for a refused design (the view reads that as "nothing to show").
+ */
+export type DexterityAdapter = {
+  /** ℓ: the mean bar length, the unit the ellipses and the load are drawn in (so they scale with the robot). */
+  characteristicLength: () => number;
+  /** Where the load acts and the ellipses are drawn (P, G, B1…), or null while the loop is open. */
+  gripper: () => Vec2 | null;
+  /** κ of the posture (Infinity at a singularity), or null while the loop is open. */
+  kappa: () => number | null;
+  /**
+   * The actuator efforts that hold the load, −Jᵀ·load: motor torques (length × force), or forces for prismatic legs
+   * (force units); ±Infinity where unbounded, null while the loop is open.
+   */
+  efforts: (load: DexterityLoad) => readonly number[] | null;
+  /** The velocity and force ellipses at the gripper, and the rotation gain |φ̇| per unit joint speed of a platform that turns (else null). */
+  ellipses: () => { velocity: GainEllipse; force: GainEllipse; rotationGain: number | null };
+  /** The maps of the current state: p1's (task space), and p2's (joint space) where the robot has a joint panel. */
+  mapRequests: (size: number) => { task: MapRequest; joint: MapRequest | null };
+  /** The kernels of those requests, for the main-thread fallback (the robot's map worker part runs the same). */
+  mapKernels: MapKernels;
+  /** A posture change alone (not the design or a branch) can change the maps (the 3RRR's forward φ). */
+  mapsFollowPosture: boolean;
+};
 
 
 export type DexterityDeps = {
@@ -25,10 +49,12 @@ export type DexterityDeps = {
   schedule: (task: () => void) => void;
   /** Makes a handle on p1 with the page's Handle class (its picking, keys and words). */
   addHandle: (spec: HandleSpec) => { refresh: () => void };
-  /** The worker script, or null to compute on the main thread. */
+  /** The robot's map worker script, or null to compute on the main thread. */
   workerUrl: string | null;
-  /** The lab's model (its posture and state are read through sourceOf, in the part). */
-  model: { robot: 'five-bar'; model: FiveBarModel } | { robot: '3rrr'; model: ThreeRRRModel };
+  /** The robot, through its dexterity adapter. */
+  robot: DexterityAdapter;
+  /** The load has a moment M (a platform that turns): its dial handle and drawing. */
+  withMoment: boolean;
   /** What is shown and the load, now (the page replaces its options on every change). */
   options: () => Readonly<DexterityOptions>;
   dragging: () => boolean;

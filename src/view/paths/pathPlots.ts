@@ -1,6 +1,7 @@
 // The plots view of issue 13 §3: one small canvas per series over s ∈ [0, 1] with the event markers as vertical lines, a cursor at the current s (a moved element, not a redrawn canvas), and a tap that moves the scrubber; one plot at a time on a phone (a selector), all on a desktop.
 import type { PathEvent, TrackedPath } from '../../core';
 import { plotAxis, plotSeries, sTicks, type PlotSeries } from '../../model/pathSession';
+import type { PathRobotSpec } from '../../model/pathRobot';
 import type { PathWords } from '../../i18n/pathWords';
 import { eventGlyph, PATH_COLOUR } from './pathDraw';
 
@@ -21,7 +22,7 @@ export type PathPlots = {
 /** `left`: where the plot area starts, PAD.left or more when a value label is wider (the cursor and a tap follow it). */
 type Plot = { series: PlotSeries; wrap: HTMLElement; canvas: HTMLCanvasElement; cursor: HTMLElement; width: number; height: number; left: number };
 
-export function pathPlots(text: PathWords, robot: 'five-bar' | '3rrr', format: (v: number, d: number) => string, onScrub: (s: number) => void): PathPlots {
+export function pathPlots(text: PathWords, robot: PathRobotSpec, format: (v: number, d: number) => string, onScrub: (s: number) => void): PathPlots {
   const element = document.createElement('section');
   element.className = 'path-plots';
   element.setAttribute('aria-label', text.plotPanel);

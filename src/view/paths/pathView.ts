@@ -18,13 +18,10 @@ import { drawEvents, legendSample, pathPoints, strokePath, type SamplePoint } fr
 import { download, panelsPng, panelSvg, showCopyDialog } from './pathFiles';
 import { pathPlots } from './pathPlots';
 import { PATH_STYLES } from './pathStyles';
-import { robotAdapter } from './robotAdapter';
 import type { PathDeps, PathView } from './types';
 
 const DEG = Math.PI / 180;
 const NOWHERE: Vec2 = { x: Number.NaN, y: Number.NaN };
-/** A new forward path turns each crank this far (radians). */
-const JOINT_DELTA = 40 * DEG;
 /** The scrubber's steps over s ∈ [0, 1]. */
 const SCRUB_STEPS = 1000;
 /** The path bar names an event while s is within this of it. */
@@ -70,13 +67,15 @@ function button(label: string, name: string, onClick: () => void, aria?: string)
 export function createPathView(deps: PathDeps): PathView {
   const spanish = deps.language.startsWith('es');
   const text: PathWords = spanish ? pathWords.es : pathWords.en;
-  const adapter = robotAdapter(deps.model);
+  const adapter = deps.robot;
+  const spec = adapter.spec;
+  /** The joint values the link writes as lengths (prismatic inputs), not degrees. */
+  const lengths = spec.joints.map((j) => j.unit === 'length');
   /** The end φ (degrees) as the field shows it: to 0.1°, with the page's decimal mark. */
   const endPhiText = (degrees: number): string => {
     const v = Math.round(degrees * 10) / 10;
     return deps.format(v, Number.isInteger(v) ? 0 : 1);
   };
-  const robot = adapter.robot;
   const { robotPanel, jointPanel } = deps;
   if (!document.getElementById('path-styles')) {
     const style = document.createElement('style');
@@ -192,7 +191,10 @@ export function createPathView(deps: PathDeps): PathView {
   const row2 = document.createElement('div');
   row2.className = 'path-row';
   row2.append(scrub, plotsButton);
-  if (robot === '3rrr') row2.append(endPhiLabel, setEnd);
+  // The end φ of a task path for a robot with an orientation; the end of a joint path set by moving the robot where
+  // no joint panel holds its handles.
+  if (spec.orientation) row2.append(endPhiLabel);
+  if (!jointPanel) row2.append(setEnd);
   bar.append(row1, row2, status);
   const main = deps.labElement.querySelector('.lab-main');
   main?.prepend(bar);
@@ -201,7 +203,7 @@ export function createPathView(deps: PathDeps): PathView {
     deps.labElement.style.setProperty('--path-bar-h', `${String(bar.offsetHeight)}px`);
   }).observe(bar);
 
-  const plots = pathPlots(text, robot, deps.format, (v) => {
+  const plots = pathPlots(text, spec, deps.format, (v) => {
     pause();
     setS(v, true);
   });
@@ -235,11 +237,11 @@ export function createPathView(deps: PathDeps): PathView {
       return o;
     }));
     shape.value = '';
-    endPhiLabel.hidden = robot !== '3rrr' || adapter.mode() !== 'ik';
-    setEnd.hidden = robot !== '3rrr' || adapter.mode() !== 'fk';
+    endPhiLabel.hidden = !spec.orientation || adapter.mode() !== 'ik';
+    setEnd.hidden = jointPanel !== null || adapter.mode() !== 'fk';
   };
 
-  const valueOf = (x: Session | null): string | null => (x?.kind === 'def' ? pathQueryValue(x.def) : null);
+  const valueOf = (x: Session | null): string | null => (x?.kind === 'def' ? pathQueryValue(x.def, undefined, lengths) : null);
 
   /**
    * A new path (or none): s goes back to 0, the tracked path is recomputed, the robot goes to its start (`andShow`),
@@ -361,7 +363,7 @@ export function createPathView(deps: PathDeps): PathView {
     setData(bar, 'event', e ? e.kind : '');
     setData(bar, 'events', tracked ? String(tracked.events.length) : '');
     setData(bar, 'samples', tracked ? String(tracked.samples.length) : '');
-    if (robot === '3rrr' && session?.kind === 'def' && session.def.mode === 'ik') {
+    if (spec.orientation && session?.kind === 'def' && session.def.mode === 'ik') {
       const phi = session.def.path.phi?.[1] ?? 0;
       const v = endPhiText(phi / DEG);
       if (document.activeElement !== endPhi && endPhi.value !== v) endPhi.value = v;
@@ -425,14 +427,14 @@ export function createPathView(deps: PathDeps): PathView {
     if (kind === 'segment' || kind === 'circle') {
       const at = adapter.gripper();
       const phi = adapter.phi();
-      const def: PathDefinition = { mode: 'ik', path: robot === '3rrr' ? { shape: newTaskShape(kind, at, adapter.size()), phi: [phi, phi] } : { shape: newTaskShape(kind, at, adapter.size()) } };
+      const def: PathDefinition = { mode: 'ik', path: spec.orientation ? { shape: newTaskShape(kind, at, adapter.size()), phi: [phi, phi] } : { shape: newTaskShape(kind, at, adapter.size()) } };
       setSession({ kind: 'def', def, phi0: phi });
     } else if (kind === 'freehand') {
       setSession(null);
       freehand = [];
       refreshBar();
     } else if (kind === 'joint') {
-      setSession({ kind: 'def', def: newJointPath(adapter.theta(), JOINT_DELTA), phi0: adapter.phi() });
+      setSession({ kind: 'def', def: newJointPath(adapter.theta(), spec.jointDelta), phi0: adapter.phi() });
     }
   });
   const setEndPhi = (v: number): void => {
@@ -504,7 +506,7 @@ export function createPathView(deps: PathDeps): PathView {
       return;
     }
     const phi = adapter.phi();
-    const def: PathDefinition = { mode: 'ik', path: robot === '3rrr' ? { shape: { kind: 'polyline', points }, phi: [phi, phi] } : { shape: { kind: 'polyline', points } } };
+    const def: PathDefinition = { mode: 'ik', path: spec.orientation ? { shape: { kind: 'polyline', points }, phi: [phi, phi] } : { shape: { kind: 'polyline', points } } };
     setSession({ kind: 'def', def, phi0: phi });
   };
   panelEl.addEventListener('pointerup', endFreehand, { capture: true });
@@ -587,10 +589,10 @@ export function createPathView(deps: PathDeps): PathView {
   });
 
   // ——— Files ———
-  const fileName = (ext: string): string => `m-parola-${robot}-path.${ext}`;
+  const fileName = (ext: string): string => `m-parola-${adapter.id}-path.${ext}`;
   function exportCsv(): void {
     if (!tracked) return;
-    const csv = pathCsv(robot, tracked);
+    const csv = pathCsv(spec, tracked);
     if (!download(fileName('csv'), new Blob([csv], { type: 'text/csv' }))) showCopyDialog(text, text.copyTitle, { text: csv });
   }
   function exportSvg(): void {
@@ -616,7 +618,7 @@ export function createPathView(deps: PathDeps): PathView {
   });
   const modeName = (mode: 'fk' | 'ik'): string => (mode === 'fk' ? text.modeFk : text.modeIk);
   function importCsv(content: string): void {
-    const result = parsePathCsv(content, robot);
+    const result = parsePathCsv(content, spec);
     if (!result.ok) {
       message = text.csvRefused.replace('{notice}', deps.formatNotice(result.notice, spanish ? csvNoticeWords.es : csvNoticeWords.en));
       status.setAttribute('role', 'alert');
@@ -714,7 +716,7 @@ export function createPathView(deps: PathDeps): PathView {
         const path = session.def.path;
         if (theta.some((v, i) => v !== path.to[i])) {
           session = { ...session, def: { mode: 'fk', path: { ...path, to: theta } } };
-          deps.setValue(pathQueryValue(session.def));
+          deps.setValue(pathQueryValue(session.def, undefined, lengths));
         }
       }
       if (session && (change.geometry || change.mode || editingEnd)) deps.schedule(refresh);
@@ -728,7 +730,7 @@ export function createPathView(deps: PathDeps): PathView {
       return session ? s : 0;
     },
     applyValue: (raw, at) => {
-      const parsed = parsePathQuery(raw, robot);
+      const parsed = parsePathQuery(raw, spec);
       if (!parsed.ok) {
         deps.notify([deps.formatNotice(parsed.notice)]);
         // The page took the value at once (so undo starts from it): the path kept is the link's value again.

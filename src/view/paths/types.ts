@@ -3,8 +3,38 @@ import type { CanvasPanel, DrawLayer } from '../CanvasPanel';
 import type { Handle } from '../Handle';
 import type { LabChange } from '../../model/labTypes';
 import type { Notice, NoticeId } from '../../model/notice';
-import type { FiveBarModel } from '../../robots/fiveBar/model/FiveBarModel';
-import type { ThreeRRRModel } from '../../robots/threeRRR/model/ThreeRRRModel';
+import type { PathSample, TrackedPath, Vec2 } from '../../core';
+import type { PathCsvTable } from '../../model/pathCsv';
+import type { PathDefinition } from '../../model/pathQuery';
+import type { PathRobotSpec } from '../../model/pathRobot';
+
+/**
+ * What the path tool needs of a robot (issue 13; issue 21: each robot supplies it from its own folder,
+ * src/robots/<robot>/tools/pathTools.ts, a lazy part loaded with the tool): its current posture and branches, its
+ * tracked paths from the core, and how a sample is shown (set as a drag would set it).
+ */
+export type PathRobot = {
+  /** The `robot=` id (the exported files' names). */
+  id: string;
+  /** Its joint variables, orientation, CSV labels and link example. */
+  spec: PathRobotSpec;
+  mode: () => 'ik' | 'fk';
+  /** The point a task path moves (P, G, B1): the inverse input (the target), or where it is in forward mode. */
+  gripper: () => Vec2;
+  /** The platform angle now (the target's in inverse mode, the chosen root's real part in forward mode); 0 without an orientation. */
+  phi: () => number;
+  /** The joint variables now (radians for angles, model units for lengths). */
+  theta: () => number[];
+  /** A length that makes a new path visible but not huge: half the mean bar length. */
+  size: () => number;
+  /** What a tracked path depends on besides the path: the design and the branches (compared by identity and text). */
+  key: () => unknown[];
+  track: (def: PathDefinition, count: number, phi0: number) => TrackedPath;
+  /** A file's table: poses with the current working modes, joint values with the forward solution tracked from the current one. */
+  trackTable: (table: PathCsvTable, kind: 'pose' | 'angles', phi0: number) => TrackedPath;
+  show: (sample: PathSample) => void;
+  setMode: (mode: 'ik' | 'fk') => void;
+};
 
 export type PathDeps = {
   robotPanel: CanvasPanel;
@@ -25,7 +55,8 @@ export type PathDeps = {
   schedule: (task: () => void) => void;
   /** The page's Handle class (its picking, keys and words), bound to the page's panels. */
   Handle: typeof Handle;
-  model: { robot: 'five-bar'; model: FiveBarModel } | { robot: '3rrr'; model: ThreeRRRModel };
+  /** The robot, through its path tools. */
+  robot: PathRobot;
   onDrag: (active: boolean) => void;
   /** A gesture is in progress (a drag of a handle, a playback): the tracked path is a draft until it ends. */
   dragging: () => boolean;

@@ -8,6 +8,7 @@ import { formatFixed as formatFixedLocale } from '../../../view/formatNumber';
 import { requestFrame } from '../../../view/frameScheduler';
 import { DexterityHook } from '../../../view/dexterityHook';
 import { PathHook } from '../../../view/pathHook';
+import { fiveBarTools } from '../tools/fiveBarTools';
 import { formatNotice } from '../../../i18n';
 import { ModeSelector } from '../../../view/ModeSelector';
 import { Readout } from '../../../view/Readout';
@@ -85,13 +86,14 @@ export class FiveBarLab implements LabController {
     });
     this.joint = joint.panel;
     this.jointHandle = joint.handle;
+    const tools = fiveBarTools(model);
     this.dexterity = new DexterityHook({
       robotPanel: this.robotPanel,
       jointPanel: this.joint,
       legend: robot.legend,
       language: options.locale,
       format: (v, digits) => formatFixedLocale(options.locale, v, digits),
-      model: { robot: 'five-bar', model },
+      tools,
       dragging: () => this.dragging,
       onDrag,
       refreshReadout: () => {
@@ -143,7 +145,7 @@ export class FiveBarLab implements LabController {
       language: options.locale,
       format: (v, digits) => formatFixedLocale(options.locale, v, digits),
       formatNotice: (n, words) => formatNotice(text, n, words),
-      model: { robot: 'five-bar', model },
+      tools,
       onDrag,
       dragging: () => this.dragging,
       notify: (m) => options.notify?.(m),

@@ -15,6 +15,7 @@ import { notice, type Notice } from '../../../model/notice';
 import { THREE_RRR_PRESETS } from '../model/threeRRRPresets';
 import { DexterityHook } from '../../../view/dexterityHook';
 import { PathHook } from '../../../view/pathHook';
+import { threeRRRTools } from '../tools/threeRRRTools';
 import { formatNotice } from '../../../i18n';
 import { ModeSelector } from '../../../view/ModeSelector';
 import { Readout, type ReadoutField } from '../../../view/Readout';
@@ -90,13 +91,14 @@ export class ThreeRRRLab implements LabController {
     });
     this.robotPanel = robot.panel;
     this.handles = robot.handles;
+    const tools = threeRRRTools(model);
     this.dexterity = new DexterityHook({
       robotPanel: this.robotPanel,
       jointPanel: null,
       legend: robot.legend,
       language: options.locale,
       format: this.format,
-      model: { robot: '3rrr', model },
+      tools,
       dragging: () => this.dragging,
       onDrag,
       refreshReadout: () => {
@@ -153,7 +155,7 @@ export class ThreeRRRLab implements LabController {
       language: options.locale,
       format: this.format,
       formatNotice: (n, words) => formatNotice(text, n, words),
-      model: { robot: '3rrr', model },
+      tools,
       onDrag,
       dragging: () => this.dragging,
       notify: (m) => options.notify?.(m),

@@ -1,0 +1,6 @@
+// The five-bar's tools for the shared dexterity and path features (issue 21 "Capabilities"): the loaders of its lazy parts (dexterityPart, also its map worker, and pathTools in this folder, listed in vite.config.ts as fiveBarDexterity and fiveBarPaths), loaded when a feature first needs them.
+import { robotTools, type RobotTools } from '../../../view/robotTools';
+import type { FiveBarModel } from '../model/FiveBarModel';
+
+export const fiveBarTools = (model: FiveBarModel): RobotTools =>
+  robotTools(model, 'fiveBar', false, import.meta.env.DEV ? { dexterity: () => import('./dexterityPart'), paths: () => import('./pathTools'), worker: 'src/robots/fiveBar/tools/dexterityPart.ts' } : null);
