@@ -38,9 +38,11 @@ export class DexterityHook {
     ]);
   }
 
-  /** The readout rows: κ, 1/κ, GCI, and the efforts of the `chains` actuators (null, shown "—", until the part is in). */
-  fields(chains: number): ReadoutField[] {
-    const effort = this.host.tools.effort ?? { param: 'tau', label: 'τ' };
+  /**
+   * The readout rows: κ, 1/κ, GCI, and the efforts of the `chains` actuators (null, shown "—", until the part is in),
+   * named `param`1… and `label`1…: motor torques τ by default (a robot with prismatic legs names its forces).
+   */
+  fields(chains: number, param = 'tau', label = 'τ'): ReadoutField[] {
     const kappa = (): number | null => this.view?.kappa() ?? null;
     const rows: ReadoutField[] = [
       { param: 'kappa', label: 'κ', kind: 'ratio', group: 'posture', infinite: '∞', value: kappa },
@@ -48,7 +50,7 @@ export class DexterityHook {
       { param: 'gci', label: 'GCI', kind: 'ratio', group: 'posture', value: () => this.view?.gci() ?? null },
     ];
     for (let i = 1; i <= chains; i++) {
-      rows.push({ param: `${effort.param}${String(i)}`, label: `${effort.label}${String(i)}`, kind: 'torque', group: 'posture', infinite: '→ ∞', value: () => this.view?.torque(i - 1) ?? null });
+      rows.push({ param: `${param}${String(i)}`, label: `${label}${String(i)}`, kind: 'torque', group: 'posture', infinite: '→ ∞', value: () => this.view?.torque(i - 1) ?? null });
     }
     return rows;
   }
@@ -97,7 +99,6 @@ export class DexterityHook {
           },
           schedule: requestFrame,
           addHandle: (spec) => new Handle(host.robotPanel, spec),
-          workerUrl: tools.mapWorker(),
         });
       },
       // Offline before the part was cached: the next switch in a link tries again.

@@ -47,25 +47,15 @@ const devSources: { [K in PartName]: () => Promise<LazyParts[K]> } | null = impo
     }
   : null;
 
-/**
- * The URL of a built part's script, for a part that runs as a Web Worker (it defines no exports for the page); in dev
- * the source (`devSource`, by default src/lazy/<name>.ts), run as a module worker. Null when the build has no such part.
- */
-export function lazyPartUrl(name: string, devSource?: string): string | null {
-  if (import.meta.env.DEV) return new URL(devSource ?? `src/lazy/${name}.ts`, document.baseURI).href;
-  const hash = lazyFiles[name];
-  // The file name classicChunksPlugin gives the part (lazyFile there).
-  return hash ? new URL(`./lazy/${name}-${hash}.js`, document.baseURI).href : null;
-}
-
 const loading = new Map<string, Promise<unknown>>();
 
 function loadScript<T>(name: string): Promise<T> {
-  const src = lazyPartUrl(name);
-  if (!src) return Promise.reject(new Error(`lazy part ${name} is not in this build`));
+  const hash = lazyFiles[name];
+  if (!hash) return Promise.reject(new Error(`lazy part ${name} is not in this build`));
   return new Promise((resolve, reject) => {
     const script = document.createElement('script');
-    script.src = src;
+    // The file name classicChunksPlugin gives the part (lazyFile there).
+    script.src = new URL(`./lazy/${name}-${hash}.js`, document.baseURI).href;
     script.async = true;
     script.onload = () => {
       const part = (window as unknown as Record<string, unknown>)[`__mparolaLazy_${name}`];

@@ -1,6 +1,6 @@
 // What a robot hands the shared dexterity and path features (issue 21 "Capabilities"): a fact the first load needs, and loaders of its adapters, which live in the robot's own folder (src/robots/<robot>/tools/) as lazy parts loaded when a feature first needs them.
 import type { DexterityAdapter } from './dexterity/types';
-import { lazyPartUrl, loadNamedPart } from './lazyParts';
+import { loadNamedPart } from './lazyParts';
 import type { PathRobot } from './paths/types';
 
 export type RobotTools = {
@@ -9,12 +9,8 @@ export type RobotTools = {
    * rotation gauge. Known before the part loads: the link keys depend on it.
    */
   withMoment: boolean;
-  /** The readout rows of the actuator efforts: their data-param prefix and label, numbered 1…; motor torques (`tau`, τ) when absent. */
-  effort?: { param: string; label: string };
   /** The robot's dexterity adapter (κ, statics, ellipses, map requests and kernels), its part loaded once. */
   dexterity: () => Promise<DexterityAdapter>;
-  /** The map worker's script (the generic worker loop with the robot's kernels: its dexterity part), or null to compute on the main thread. */
-  mapWorker: () => string | null;
   /** The robot's path adapter (posture, tracked paths, its columns and link example), its part loaded once. */
   paths: () => Promise<PathRobot>;
 };
@@ -24,23 +20,17 @@ export type DexterityToolsPart<M> = { dexterityAdapter: (model: M) => DexterityA
 /** A robot's path tools part (src/robots/<robot>/tools/pathTools.ts): its adapter over the lab's model. */
 export type PathToolsPart<M> = { pathRobot: (model: M) => PathRobot };
 
-/**
- * The sources of a robot's tools parts, for dev (a build has the parts `<robot>Dexterity` and `<robot>Paths`):
- * `worker` is the dexterity part's source path, which dev runs as a module worker.
- */
-export type RobotToolSources<M> = { dexterity: () => Promise<DexterityToolsPart<M>>; paths: () => Promise<PathToolsPart<M>>; worker: string };
+/** The sources of a robot's tools parts, for dev (a build has the parts `<robot>Dexterity` and `<robot>Paths`). */
+export type RobotToolSources<M> = { dexterity: () => Promise<DexterityToolsPart<M>>; paths: () => Promise<PathToolsPart<M>> };
 
 /**
  * The tools of robot `robot` (the prefix of its parts' names in vite.config.ts) over `model`. `dev`: pass
- * `import.meta.env.DEV ? { … } : null`, which a build folds to null (lazyParts.ts, loadNamedPart). A robot whose
- * actuators are not motors adds its `effort` rows' names: `{ ...robotTools(…), effort: { param, label } }`.
+ * `import.meta.env.DEV ? { … } : null`, which a build folds to null (lazyParts.ts, loadNamedPart).
  */
 export function robotTools<M>(model: M, robot: string, withMoment: boolean, dev: RobotToolSources<M> | null): RobotTools {
   return {
     withMoment,
     dexterity: () => loadNamedPart(`${robot}Dexterity`, dev ? dev.dexterity : null).then((part) => part.dexterityAdapter(model)),
-    // The dexterity part is its own map worker (src/view/dexterity/inWorker.ts).
-    mapWorker: () => lazyPartUrl(`${robot}Dexterity`, dev?.worker),
     paths: () => loadNamedPart(`${robot}Paths`, dev ? dev.paths : null).then((part) => part.pathRobot(model)),
   };
 }

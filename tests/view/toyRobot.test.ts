@@ -51,6 +51,8 @@ const toyDexterity: DexterityAdapter = {
   ellipses: () => ({ velocity: { major: Math.max(toy.rho, 1), minor: Math.min(toy.rho, 1), angle: 0, unbounded: false }, force: { major: 1, minor: 1, angle: 0, unbounded: false }, rotationGain: null }),
   mapRequests: (size) => ({ task: { kind: 'toy-task', rhoMin: RHO_MIN, rhoMax: RHO_MAX, size } satisfies ToyMap, joint: null }),
   mapKernels: TOY_KERNELS,
+  // No worker in a unit test: the client's main-thread fallback runs the kernel.
+  mapWorker: null,
   mapsFollowPosture: false,
 };
 

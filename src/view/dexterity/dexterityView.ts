@@ -120,7 +120,7 @@ export function createDexterityView(deps: DexterityDeps): DexterityView {
   };
   const hasArrived = (): boolean => arrived.size > 0;
 
-  const client = new MapClient(deps.workerUrl, robot.mapKernels, (target: MapTarget, result: MapResult | null) => {
+  const client = new MapClient(robot.mapWorker, robot.mapKernels, (target: MapTarget, result: MapResult | null) => {
     arrived.set(target, result);
     // A draft was refused while this one was computed: ask for it now (outside a frame: no DOM is touched).
     if (owed) {

@@ -29,8 +29,10 @@ export type DexterityAdapter = {
   ellipses: () => { velocity: GainEllipse; force: GainEllipse; rotationGain: number | null };
   /** The maps of the current state: p1's (task space), and p2's (joint space) where the robot has a joint panel. */
   mapRequests: (size: number) => { task: MapRequest; joint: MapRequest | null };
-  /** The kernels of those requests, for the main-thread fallback (the robot's map worker part runs the same). */
+  /** The kernels of those requests, for the main-thread fallback (the robot's map worker runs the same). */
   mapKernels: MapKernels;
+  /** The script of the robot's map worker (its dexterity part: the shared loop with these kernels), or null to compute on the main thread. */
+  mapWorker: string | null;
   /** A posture change alone (not the design or a branch) can change the maps (the 3RRR's forward φ). */
   mapsFollowPosture: boolean;
 };
@@ -49,8 +51,6 @@ export type DexterityDeps = {
   schedule: (task: () => void) => void;
   /** Makes a handle on p1 with the page's Handle class (its picking, keys and words). */
   addHandle: (spec: HandleSpec) => { refresh: () => void };
-  /** The robot's map worker script, or null to compute on the main thread. */
-  workerUrl: string | null;
   /** The robot, through its dexterity adapter. */
   robot: DexterityAdapter;
   /** The load has a moment M (a platform that turns): its dial handle and drawing. */

@@ -4,8 +4,8 @@ import type { DexterityAdapter } from '../../../view/dexterity/types';
 import type { FiveBarModel } from '../model/FiveBarModel';
 import { FIVE_BAR_MAP_KERNELS, type FiveBarJointMap, type FiveBarTaskMap } from './mapKernels';
 
-/** The adapter over the lab's model (the part's export every robot names alike: src/view/robotTools.ts). */
-export function dexterityAdapter(model: FiveBarModel): DexterityAdapter {
+/** The adapter over the lab's model; `mapWorker`: the script of its map worker (dexterityPart.ts), or null. */
+export function fiveBarDexterity(model: FiveBarModel, mapWorker: string | null): DexterityAdapter {
   /** P, or null while the loop is open. */
   const gripper = (): Vec2 | null => (model.posture.closed ? model.posture.P : null);
   const closedP = (): Vec2 => {
@@ -43,6 +43,7 @@ export function dexterityAdapter(model: FiveBarModel): DexterityAdapter {
       return { task, joint };
     },
     mapKernels: FIVE_BAR_MAP_KERNELS,
+    mapWorker,
     mapsFollowPosture: false,
   };
 }

@@ -4,8 +4,8 @@ import type { DexterityAdapter } from '../../../view/dexterity/types';
 import type { ThreeRRRModel } from '../model/ThreeRRRModel';
 import { THREE_RRR_MAP_KERNELS, type ThreeRRRTaskMap } from './mapKernels';
 
-/** The adapter over the lab's model (the part's export every robot names alike: src/view/robotTools.ts). */
-export function dexterityAdapter(model: ThreeRRRModel): DexterityAdapter {
+/** The adapter over the lab's model; `mapWorker`: the script of its map worker (dexterityPart.ts), or null. */
+export function threeRRRDexterity(model: ThreeRRRModel, mapWorker: string | null): DexterityAdapter {
   /** The pose (G, φ), or null while the loops are open. */
   const pose = (): Pose | null => (model.posture.closed ? model.posture.pose : null);
   const closedPose = (): Pose => {
@@ -37,6 +37,7 @@ export function dexterityAdapter(model: ThreeRRRModel): DexterityAdapter {
       return { task, joint: null };
     },
     mapKernels: THREE_RRR_MAP_KERNELS,
+    mapWorker,
     // In forward mode the shown root's φ moves with the cranks, and the map is drawn at that φ.
     mapsFollowPosture: true,
   };
