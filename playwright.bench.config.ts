@@ -2,7 +2,8 @@
 import { defineConfig, devices } from '@playwright/test';
 import { chromiumLaunchOptions } from './e2e/support/browser';
 
-const port = 4174;
+// BENCH_PORT serves it elsewhere when 4174 is taken (several checkouts on one machine).
+const port = Number(process.env.BENCH_PORT ?? 4174);
 
 export default defineConfig({
   testDir: 'bench/browser',
