@@ -50,7 +50,8 @@ export function classicChunksPlugin(parts: Record<string, string>): Plugin {
       if (!isBuild) return;
       for (const [name, entry] of Object.entries(parts)) {
         const code = await buildPart(name, entry);
-        const hash = createHash('sha256').update(code).digest('hex').slice(0, 8);
+        // Six hex digits tell a part's versions apart (the map of hashes is in the first load).
+        const hash = createHash('sha256').update(code).digest('hex').slice(0, 6);
         files.set(name, { hash, code });
       }
     },

@@ -49,9 +49,11 @@ const devSources: { [K in PartName]: () => Promise<LazyParts[K]> } | null = impo
 
 const loading = new Map<string, Promise<unknown>>();
 
+/** Loads a part's script; a part not in the build, not loaded or defining nothing is refused with its name. */
 function loadScript<T>(name: string): Promise<T> {
   const hash = lazyFiles[name];
-  if (!hash) return Promise.reject(new Error(`lazy part ${name} is not in this build`));
+  const refused = new Error(`lazy part ${name}`);
+  if (!hash) return Promise.reject(refused);
   return new Promise((resolve, reject) => {
     const script = document.createElement('script');
     // The file name classicChunksPlugin gives the part (lazyFile there).
@@ -60,11 +62,11 @@ function loadScript<T>(name: string): Promise<T> {
     script.onload = () => {
       const part = (window as unknown as Record<string, unknown>)[`__mparolaLazy_${name}`];
       if (part) resolve(part as T);
-      else reject(new Error(`lazy part ${name} loaded but defined nothing`));
+      else reject(refused);
     };
     script.onerror = () => {
       script.remove();
-      reject(new Error(`lazy part ${name} could not be loaded`));
+      reject(refused);
     };
     document.head.append(script);
   });

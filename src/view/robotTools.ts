@@ -20,17 +20,21 @@ export type DexterityToolsPart<M> = { dexterityAdapter: (model: M) => DexterityA
 /** A robot's path tools part (src/robots/<robot>/tools/pathTools.ts): its adapter over the lab's model. */
 export type PathToolsPart<M> = { pathRobot: (model: M) => PathRobot };
 
-/** The sources of a robot's tools parts, for dev (a build has the parts `<robot>Dexterity` and `<robot>Paths`). */
-export type RobotToolSources<M> = { dexterity: () => Promise<DexterityToolsPart<M>>; paths: () => Promise<PathToolsPart<M>> };
-
 /**
- * The tools of robot `robot` (the prefix of its parts' names in vite.config.ts) over `model`. `dev`: pass
- * `import.meta.env.DEV ? { … } : null`, which a build folds to null (lazyParts.ts, loadNamedPart).
+ * The tools of robot `robot` (the prefix of its parts' names in vite.config.ts: `<robot>Dexterity`, `<robot>Paths`)
+ * over `model`. `dexterity` and `paths` import the parts' sources in dev: pass `import.meta.env.DEV ? () => import(…) :
+ * null`, which a build folds to null (lazyParts.ts, loadNamedPart).
  */
-export function robotTools<M>(model: M, robot: string, withMoment: boolean, dev: RobotToolSources<M> | null): RobotTools {
+export function robotTools<M>(
+  model: M,
+  robot: string,
+  withMoment: boolean,
+  dexterity: (() => Promise<DexterityToolsPart<M>>) | null,
+  paths: (() => Promise<PathToolsPart<M>>) | null,
+): RobotTools {
   return {
     withMoment,
-    dexterity: () => loadNamedPart(`${robot}Dexterity`, dev ? dev.dexterity : null).then((part) => part.dexterityAdapter(model)),
-    paths: () => loadNamedPart(`${robot}Paths`, dev ? dev.paths : null).then((part) => part.pathRobot(model)),
+    dexterity: () => loadNamedPart(`${robot}Dexterity`, dexterity).then((part) => part.dexterityAdapter(model)),
+    paths: () => loadNamedPart(`${robot}Paths`, paths).then((part) => part.pathRobot(model)),
   };
 }

@@ -3,4 +3,4 @@ import { robotTools, type RobotTools } from '../../../view/robotTools';
 import type { FiveBarModel } from '../model/FiveBarModel';
 
 export const fiveBarTools = (model: FiveBarModel): RobotTools =>
-  robotTools(model, 'fiveBar', false, import.meta.env.DEV ? { dexterity: () => import('./dexterityPart'), paths: () => import('./pathTools') } : null);
+  robotTools(model, 'fiveBar', false, import.meta.env.DEV ? () => import('./dexterityPart') : null, import.meta.env.DEV ? () => import('./pathTools') : null);

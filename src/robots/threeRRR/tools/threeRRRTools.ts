@@ -3,4 +3,4 @@ import { robotTools, type RobotTools } from '../../../view/robotTools';
 import type { ThreeRRRModel } from '../model/ThreeRRRModel';
 
 export const threeRRRTools = (model: ThreeRRRModel): RobotTools =>
-  robotTools(model, 'threeRRR', true, import.meta.env.DEV ? { dexterity: () => import('./dexterityPart'), paths: () => import('./pathTools') } : null);
+  robotTools(model, 'threeRRR', true, import.meta.env.DEV ? () => import('./dexterityPart') : null, import.meta.env.DEV ? () => import('./pathTools') : null);
