@@ -5,13 +5,17 @@
 // copy of what it imports, so a lazy part must not rely on module state shared with the page (it gets what it needs as
 // arguments) — except a robot part (`kit: true`), whose src/view/robotKit.ts is left out of it and read from the global
 // the page sets (the page's own instances: frame scheduler, panels, drag state, loaded parts). The page finds the files
-// through the virtual module `virtual:lazy-parts` (name → hashed file name).
+// through the virtual module `virtual:lazy-parts` (name → the hash in its file name lazy/<name>-<hash>.js: the map is in
+// the first load, and the file names would repeat what it can rebuild).
 import { createHash } from 'node:crypto';
 import type { OutputChunk, RolldownOutput } from 'rolldown';
 import { build, type Plugin } from 'vite';
 
 const VIRTUAL_ID = 'virtual:lazy-parts';
 const RESOLVED_ID = `\0${VIRTUAL_ID}`;
+
+/** A built part's file in dist/ (src/view/lazyParts.ts builds the same name from the virtual module's hash). */
+export const lazyFile = (name: string, hash: string): string => `lazy/${name}-${hash}.js`;
 
 /** The global a part's IIFE assigns its exports to (a top-level `var` in a classic script is a property of window). */
 export const lazyGlobal = (name: string): string => `__mparolaLazy_${name}`;
@@ -49,7 +53,7 @@ async function buildPart(name: string, part: PartEntry): Promise<string> {
 }
 
 export function classicChunksPlugin(parts: Record<string, PartEntry>): Plugin {
-  const files = new Map<string, { fileName: string; code: string }>();
+  const files = new Map<string, { hash: string; code: string }>();
   let isBuild = false;
   return {
     name: 'm-parola:classic-chunks',
@@ -60,8 +64,9 @@ export function classicChunksPlugin(parts: Record<string, PartEntry>): Plugin {
       if (!isBuild) return;
       for (const [name, entry] of Object.entries(parts)) {
         const code = await buildPart(name, entry);
-        const hash = createHash('sha256').update(code).digest('hex').slice(0, 8);
-        files.set(name, { fileName: `lazy/${name}-${hash}.js`, code });
+        // Six hex digits tell a part's versions apart (the map of hashes is in the first load).
+        const hash = createHash('sha256').update(code).digest('hex').slice(0, 6);
+        files.set(name, { hash, code });
       }
     },
     resolveId(id) {
@@ -70,11 +75,11 @@ export function classicChunksPlugin(parts: Record<string, PartEntry>): Plugin {
     load(id) {
       if (id !== RESOLVED_ID) return null;
       // In dev the page imports the sources directly (see src/view/lazyParts.ts), so the map is empty there.
-      const map = Object.fromEntries([...files].map(([name, f]) => [name, f.fileName]));
+      const map = Object.fromEntries([...files].map(([name, f]) => [name, f.hash]));
       return `export default ${JSON.stringify(map)};`;
     },
     generateBundle() {
-      for (const { fileName, code } of files.values()) this.emitFile({ type: 'asset', fileName, source: code });
+      for (const [name, { hash, code }] of files) this.emitFile({ type: 'asset', fileName: lazyFile(name, hash), source: code });
     },
   };
 }

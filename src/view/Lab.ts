@@ -79,14 +79,14 @@ export class Lab<M extends RobotModel> implements LabController {
     });
     const views = this.views;
     this.robotPanel = views.robotPanel;
-    const toolModel = d.capabilities.toolModel(model);
+    const tools = d.capabilities.tools(model);
     this.dexterity = new DexterityHook({
       robotPanel: views.robotPanel,
       jointPanel: views.toolPanel,
       legend: views.legend,
       language: options.locale,
       format,
-      model: toolModel,
+      tools,
       dragging: () => this.dragging,
       onDrag,
       refreshReadout: () => {
@@ -120,7 +120,7 @@ export class Lab<M extends RobotModel> implements LabController {
       language: options.locale,
       format,
       formatNotice: (n, words) => formatNotice(text, n, words),
-      model: toolModel,
+      tools,
       onDrag,
       dragging: () => this.dragging,
       notify: (m) => options.notify?.(m),

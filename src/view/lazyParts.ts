@@ -41,33 +41,26 @@ function devSource(sources: Record<string, () => Promise<unknown>>, name: string
   return load ? load() : Promise.reject(new Error(`lazy part ${name} has no source`));
 }
 
-/**
- * The URL of a built part's script, for a part that runs as a Web Worker (it defines no exports for the page); in dev
- * the source, run as a module worker. Null when the build has no such part.
- */
-export function lazyPartUrl(name: string): string | null {
-  if (import.meta.env.DEV) return new URL(`src/lazy/${name}.ts`, document.baseURI).href;
-  const file = lazyFiles[name];
-  return file ? new URL(`./${file}`, document.baseURI).href : null;
-}
+const loading = new Map<string, Promise<unknown>>();
 
-const loading = new Map<PartName, Promise<unknown>>();
-
-function loadScript<K extends PartName>(name: K): Promise<LazyParts[K]> {
-  const file = lazyFiles[name];
-  if (!file) return Promise.reject(new Error(`lazy part ${name} is not in this build`));
+/** Loads a part's script; a part not in the build, not loaded or defining nothing is refused with its name. */
+function loadScript<T>(name: string): Promise<T> {
+  const hash = lazyFiles[name];
+  const refused = new Error(`lazy part ${name}`);
+  if (!hash) return Promise.reject(refused);
   return new Promise((resolve, reject) => {
     const script = document.createElement('script');
-    script.src = new URL(`./${file}`, document.baseURI).href;
+    // The file name classicChunksPlugin gives the part (lazyFile there).
+    script.src = new URL(`./lazy/${name}-${hash}.js`, document.baseURI).href;
     script.async = true;
     script.onload = () => {
       const part = (window as unknown as Record<string, unknown>)[`__mparolaLazy_${name}`];
-      if (part) resolve(part as LazyParts[K]);
-      else reject(new Error(`lazy part ${name} loaded but defined nothing`));
+      if (part) resolve(part as T);
+      else reject(refused);
     };
     script.onerror = () => {
       script.remove();
-      reject(new Error(`lazy part ${name} could not be loaded`));
+      reject(refused);
     };
     document.head.append(script);
   });
@@ -75,10 +68,19 @@ function loadScript<K extends PartName>(name: K): Promise<LazyParts[K]> {
 
 /** The part's exports, loaded once; a failed load (offline before the first visit cached it) is retried next time. */
 export function loadPart<K extends PartName>(name: K): Promise<LazyParts[K]> {
-  const known = loading.get(name) as Promise<LazyParts[K]> | undefined;
-  if (known) return known;
   // The module's exports are the part's (a dev server runs the sources as they are built).
-  const promise = devSources ? (devSource(devSources, name) as Promise<LazyParts[K]>) : loadScript(name);
+  return loadNamedPart(name, devSources ? () => devSource(devSources, name) as Promise<LazyParts[K]> : null);
+}
+
+/**
+ * A part its owner names and types (a robot's tools, issue 21: src/robots/<robot>/tools/, listed in vite.config.ts),
+ * loaded once like the parts above. `dev` imports its source in dev; pass `import.meta.env.DEV ? () => import(…) : null`,
+ * which a build folds to null, so the source does not become a module chunk.
+ */
+export function loadNamedPart<T>(name: string, dev: (() => Promise<T>) | null): Promise<T> {
+  const known = loading.get(name) as Promise<T> | undefined;
+  if (known) return known;
+  const promise = dev ? dev() : loadScript<T>(name);
   loading.set(name, promise);
   promise.catch(() => loading.delete(name));
   return promise;

@@ -10,9 +10,8 @@ import type { KinematicsMode, LabChange } from '../model/labTypes';
 import type { Notice } from '../model/notice';
 import type { ParameterKind } from '../model/typedValue';
 import type { CanvasPanel, DrawLayer } from './CanvasPanel';
-import type { DexterityHost } from './dexterityHook';
 import type { LabViewOptions } from './LabController';
-import type { PathHost } from './pathHook';
+import type { RobotTools } from './robotTools';
 import type { ReadoutField } from './Readout';
 
 /** The `robot=` value of a link, e.g. 'five-bar', '3rrr', '3rpr'. */
@@ -167,8 +166,8 @@ export type RobotQuery<M extends RobotModel> = {
 
 /** What the shared features (dexterity, paths) are given of the robot, and its counts. */
 export type RobotCapabilities<M> = {
-  /** The dexterity and path hooks' view of the model (until they take an adapter from the robot). */
-  readonly toolModel: (m: M) => DexterityHost['model'] & PathHost['model'];
+  /** The robot's tools for the shared dexterity and path features: its adapters, loaded from its own lazy parts. */
+  readonly tools: (m: M) => RobotTools;
   /** Actuated joints: the readout's torque rows τ1…τn. */
   readonly chains: number;
   /**

@@ -15,6 +15,7 @@ export { baseGrounds, geometryHandles, grid, inputHandles, joints, openEnds, str
 export { AID_DASH, BROKEN_DASH, NO_DASH, palette, SINGULAR_DASH } from './palette';
 export { requestFrame } from './frameScheduler';
 export { loadPart } from './lazyParts';
+export { robotTools } from './robotTools';
 export { fiveBarUnreachable } from './chainWords';
 export { fill } from '../i18n/en';
 

@@ -10,6 +10,7 @@ import { fill, fiveBarUnreachable, robotCanvasOptions } from '../../view/robotKi
 import { fiveBarJointPanel, jointPoint, jointSolved } from './view/jointPanel';
 import { fiveBarRobotPanel, gripper } from './view/robotPanel';
 import type { FiveBarInputs } from './model/fiveBarPosture';
+import { fiveBarTools } from './tools/fiveBarTools';
 
 const DEG = Math.PI / 180;
 const deg = (r: number): number => (r * 180) / Math.PI;
@@ -213,7 +214,7 @@ export const fiveBarRobot: RobotDeclaration<FiveBarModel> = {
     };
   },
   capabilities: {
-    toolModel: (model) => ({ robot: 'five-bar', model }),
+    tools: fiveBarTools,
     chains: 2,
     warmUp: fiveBarWarmUp,
   },

@@ -13,6 +13,7 @@ import { complexPlanePanel } from './view/complexPlanePanel';
 import { threeRRRRobotPanel } from './view/robotPanel';
 import { threeRRRSliceSwitch } from './view/slicePanel';
 import { threeRRRText, threeRRRUnreachable, type ThreeRRRText } from './view/words';
+import { threeRRRTools } from './tools/threeRRRTools';
 
 const DEG = Math.PI / 180;
 const deg = (r: number): number => (r * 180) / Math.PI;
@@ -318,7 +319,7 @@ export const threeRRRRobot: RobotDeclaration<ThreeRRRModel> = {
     };
   },
   capabilities: {
-    toolModel: (model) => ({ robot: '3rrr', model }),
+    tools: threeRRRTools,
     chains: 3,
     warmUp: threeRRRWarmUp,
   },
