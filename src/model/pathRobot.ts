@@ -19,6 +19,10 @@ export type PathRobotSpec = {
   jointDelta: number;
 };
 
+/** Crank angles θ1…θn as joint variables (degrees in the CSV): the robots whose inputs are turning joints. */
+export const crankJoints = (count: number): PathJoint[] =>
+  Array.from({ length: count }, (_, i) => ({ key: `theta${String(i + 1)}`, label: `θ${String(i + 1)}`, column: `theta${String(i + 1)}_deg`, unit: 'deg' }));
+
 /** The pose columns of the CSV: x, y (P or the platform's point), and φ in degrees for a robot with an orientation. */
 export const pathPoseColumns = (spec: PathRobotSpec): string[] => (spec.orientation ? ['x', 'y', 'phi_deg'] : ['x', 'y']);
 

@@ -1,5 +1,6 @@
 // The five-bar's capabilities for the dexterity view (issue 12; issue 21: supplied from the robot's folder, a lazy part loaded with the view): ℓ, the gripper P, κ, the motor torques of a load, the ellipses, and its two maps.
 import { fiveBarConditionNumber, fiveBarEllipses, fiveBarJointTorques, type Vec2 } from '../../../core';
+import { requireClosed } from '../../../model/requireClosed';
 import type { DexterityAdapter } from '../../../view/dexterity/types';
 import type { FiveBarModel } from '../model/FiveBarModel';
 import { FIVE_BAR_MAP_KERNELS, type FiveBarJointMap, type FiveBarTaskMap } from './mapKernels';
@@ -8,11 +9,7 @@ import { FIVE_BAR_MAP_KERNELS, type FiveBarJointMap, type FiveBarTaskMap } from 
 export function fiveBarDexterity(model: FiveBarModel, mapWorker: string | null): DexterityAdapter {
   /** P, or null while the loop is open. */
   const gripper = (): Vec2 | null => (model.posture.closed ? model.posture.P : null);
-  const closedP = (): Vec2 => {
-    const P = gripper();
-    if (!P) throw new RangeError('the loop is open');
-    return P;
-  };
+  const closedP = requireClosed(gripper, 'the loop is open');
   return {
     characteristicLength: () => {
       const g = model.state.geometry;

@@ -7,17 +7,14 @@ import {
   tablePathFunction,
   trackedPath,
 } from '../../../core';
-import type { PathRobotSpec } from '../../../model/pathRobot';
+import { crankJoints, type PathRobotSpec } from '../../../model/pathRobot';
 import type { PathRobot } from '../../../view/paths/types';
 import type { FiveBarModel } from '../model/FiveBarModel';
 
 const DEG = Math.PI / 180;
 
 export const FIVE_BAR_PATH_SPEC: PathRobotSpec = {
-  joints: [
-    { key: 'theta1', label: 'θ1', column: 'theta1_deg', unit: 'deg' },
-    { key: 'theta2', label: 'θ2', column: 'theta2_deg', unit: 'deg' },
-  ],
+  joints: crankJoints(2),
   orientation: false,
   labels: ['assembly_mode', 'working_modes'],
   example: 'seg_0_1_1_1.5, circ_0.5_1_1_1_1, poly_0_1_0.5_1.2_1_1 or joint_30_120_60_90',

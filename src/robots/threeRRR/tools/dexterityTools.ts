@@ -1,5 +1,6 @@
 // The 3RRR's capabilities for the dexterity view (issue 12; issue 21: supplied from the robot's folder, a lazy part loaded with the view): ℓ, the platform centre G, κ, the motor torques of a load with its moment, the ellipses with the rotation gain, and its map at the current φ.
 import { threeRRRConditionNumber, threeRRREllipses, threeRRRJointTorques, type Pose } from '../../../core';
+import { requireClosed } from '../../../model/requireClosed';
 import type { DexterityAdapter } from '../../../view/dexterity/types';
 import type { ThreeRRRModel } from '../model/ThreeRRRModel';
 import { THREE_RRR_MAP_KERNELS, type ThreeRRRTaskMap } from './mapKernels';
@@ -8,11 +9,7 @@ import { THREE_RRR_MAP_KERNELS, type ThreeRRRTaskMap } from './mapKernels';
 export function threeRRRDexterity(model: ThreeRRRModel, mapWorker: string | null): DexterityAdapter {
   /** The pose (G, φ), or null while the loops are open. */
   const pose = (): Pose | null => (model.posture.closed ? model.posture.pose : null);
-  const closedPose = (): Pose => {
-    const p = pose();
-    if (!p) throw new RangeError('the loops are open');
-    return p;
-  };
+  const closedPose = requireClosed(pose, 'the loops are open');
   return {
     characteristicLength: () => {
       const g = model.state.geometry;

@@ -7,18 +7,14 @@ import {
   threeRRRInverseSolver,
   trackedPath,
 } from '../../../core';
-import type { PathRobotSpec } from '../../../model/pathRobot';
+import { crankJoints, type PathRobotSpec } from '../../../model/pathRobot';
 import type { PathRobot } from '../../../view/paths/types';
 import type { ThreeRRRModel } from '../model/ThreeRRRModel';
 
 const DEG = Math.PI / 180;
 
 export const THREE_RRR_PATH_SPEC: PathRobotSpec = {
-  joints: [
-    { key: 'theta1', label: 'θ1', column: 'theta1_deg', unit: 'deg' },
-    { key: 'theta2', label: 'θ2', column: 'theta2_deg', unit: 'deg' },
-    { key: 'theta3', label: 'θ3', column: 'theta3_deg', unit: 'deg' },
-  ],
+  joints: crankJoints(3),
   orientation: true,
   labels: ['working_modes'],
   example: 'seg_1_0.6_1.2_0.8~phi_10_30, circ_1_0.6_1.2_0.6_-1~phi_10_10 or joint_30_120_200_40_100_210',
