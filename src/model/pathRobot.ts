@@ -23,6 +23,18 @@ export type PathRobotSpec = {
 export const crankJoints = (count: number): PathJoint[] =>
   Array.from({ length: count }, (_, i) => ({ key: `theta${String(i + 1)}`, label: `θ${String(i + 1)}`, column: `theta${String(i + 1)}_deg`, unit: 'deg' }));
 
+/** A new forward path turns each crank this far (radians). */
+const CRANK_PATH_TURN = (40 * Math.PI) / 180;
+
+/** The spec of a robot whose inputs are `count` cranks: angle columns, a new forward path turning each crank 40°. */
+export const crankPathSpec = (count: number, orientation: boolean, labels: readonly PathBranchLabel[], example: string): PathRobotSpec => ({
+  joints: crankJoints(count),
+  orientation,
+  labels,
+  example,
+  jointDelta: CRANK_PATH_TURN,
+});
+
 /** The pose columns of the CSV: x, y (P or the platform's point), and φ in degrees for a robot with an orientation. */
 export const pathPoseColumns = (spec: PathRobotSpec): string[] => (spec.orientation ? ['x', 'y', 'phi_deg'] : ['x', 'y']);
 

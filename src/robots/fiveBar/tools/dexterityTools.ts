@@ -1,9 +1,12 @@
 // The five-bar's capabilities for the dexterity view (issue 12; issue 21: supplied from the robot's folder, a lazy part loaded with the view): ℓ, the gripper P, κ, the motor torques of a load, the ellipses, and its two maps.
-import { fiveBarConditionNumber, fiveBarEllipses, fiveBarJointTorques, type Vec2 } from '../../../core';
+import { fiveBarConditionNumber, fiveBarEllipses, fiveBarJointTorques, type FiveBarGeometry, type Vec2 } from '../../../core';
 import { requireClosed } from '../../../model/requireClosed';
 import type { DexterityAdapter } from '../../../view/dexterity/types';
 import type { FiveBarModel } from '../model/FiveBarModel';
 import { FIVE_BAR_MAP_KERNELS, type FiveBarJointMap, type FiveBarTaskMap } from './mapKernels';
+
+/** ℓ: the mean of the four links (issue 12). */
+const meanLink = (g: FiveBarGeometry): number => (g.L1 + g.L2 + g.L3 + g.L4) / 4;
 
 /** The adapter over the lab's model; `mapWorker`: the script of its map worker (dexterityPart.ts), or null. */
 export function fiveBarDexterity(model: FiveBarModel, mapWorker: string | null): DexterityAdapter {
@@ -11,10 +14,7 @@ export function fiveBarDexterity(model: FiveBarModel, mapWorker: string | null):
   const gripper = (): Vec2 | null => (model.posture.closed ? model.posture.P : null);
   const closedP = requireClosed(gripper, 'the loop is open');
   return {
-    characteristicLength: () => {
-      const g = model.state.geometry;
-      return (g.L1 + g.L2 + g.L3 + g.L4) / 4;
-    },
+    characteristicLength: () => meanLink(model.state.geometry),
     gripper,
     kappa: () => {
       const P = gripper();

@@ -7,27 +7,17 @@ import {
   tablePathFunction,
   trackedPath,
 } from '../../../core';
-import { crankJoints, type PathRobotSpec } from '../../../model/pathRobot';
+import { crankPathSpec, type PathRobotSpec } from '../../../model/pathRobot';
+import { pathRobotBase } from '../../../view/paths/pathRobotBase';
 import type { PathRobot } from '../../../view/paths/types';
 import type { FiveBarModel } from '../model/FiveBarModel';
 
-const DEG = Math.PI / 180;
-
-export const FIVE_BAR_PATH_SPEC: PathRobotSpec = {
-  joints: crankJoints(2),
-  orientation: false,
-  labels: ['assembly_mode', 'working_modes'],
-  example: 'seg_0_1_1_1.5, circ_0.5_1_1_1_1, poly_0_1_0.5_1.2_1_1 or joint_30_120_60_90',
-  // A new forward path turns each crank this far.
-  jointDelta: 40 * DEG,
-};
+export const FIVE_BAR_PATH_SPEC: PathRobotSpec = crankPathSpec(2, false, ['assembly_mode', 'working_modes'], 'seg_0_1_1_1.5, circ_0.5_1_1_1_1, poly_0_1_0.5_1.2_1_1 or joint_30_120_60_90');
 
 /** The adapter over the lab's model (the part's export every robot names alike: src/view/robotTools.ts). */
 export function pathRobot(model: FiveBarModel): PathRobot {
   return {
-    id: 'five-bar',
-    spec: FIVE_BAR_PATH_SPEC,
-    mode: () => model.state.mode,
+    ...pathRobotBase('five-bar', FIVE_BAR_PATH_SPEC, model),
     gripper: () => (model.state.mode === 'ik' ? model.state.target : (model.posture.P ?? model.state.target)),
     phi: () => 0,
     theta: () => [...model.posture.theta],
@@ -51,9 +41,6 @@ export function pathRobot(model: FiveBarModel): PathRobot {
     show: (p) => {
       if (model.state.mode === 'ik') model.setTarget(p.pose);
       else model.setTheta(p.theta[0] as number, p.theta[1] as number);
-    },
-    setMode: (mode) => {
-      model.setMode(mode);
     },
   };
 }

@@ -1,9 +1,12 @@
 // The 3RRR's capabilities for the dexterity view (issue 12; issue 21: supplied from the robot's folder, a lazy part loaded with the view): ℓ, the platform centre G, κ, the motor torques of a load with its moment, the ellipses with the rotation gain, and its map at the current φ.
-import { threeRRRConditionNumber, threeRRREllipses, threeRRRJointTorques, type Pose } from '../../../core';
+import { threeRRRConditionNumber, threeRRREllipses, threeRRRJointTorques, type Pose, type ThreeRRRGeometry } from '../../../core';
 import { requireClosed } from '../../../model/requireClosed';
 import type { DexterityAdapter } from '../../../view/dexterity/types';
 import type { ThreeRRRModel } from '../model/ThreeRRRModel';
 import { THREE_RRR_MAP_KERNELS, type ThreeRRRTaskMap } from './mapKernels';
+
+/** ℓ: the mean of the six chain links (issue 12). */
+const meanLink = (g: ThreeRRRGeometry): number => (g.a1 + g.b1 + g.a2 + g.b2 + g.a3 + g.b3) / 6;
 
 /** The adapter over the lab's model; `mapWorker`: the script of its map worker (dexterityPart.ts), or null. */
 export function threeRRRDexterity(model: ThreeRRRModel, mapWorker: string | null): DexterityAdapter {
@@ -11,10 +14,7 @@ export function threeRRRDexterity(model: ThreeRRRModel, mapWorker: string | null
   const pose = (): Pose | null => (model.posture.closed ? model.posture.pose : null);
   const closedPose = requireClosed(pose, 'the loops are open');
   return {
-    characteristicLength: () => {
-      const g = model.state.geometry;
-      return (g.a1 + g.b1 + g.a2 + g.b2 + g.a3 + g.b3) / 6;
-    },
+    characteristicLength: () => meanLink(model.state.geometry),
     gripper: pose,
     kappa: () => {
       const p = pose();

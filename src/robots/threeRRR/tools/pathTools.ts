@@ -7,27 +7,17 @@ import {
   threeRRRInverseSolver,
   trackedPath,
 } from '../../../core';
-import { crankJoints, type PathRobotSpec } from '../../../model/pathRobot';
+import { crankPathSpec, type PathRobotSpec } from '../../../model/pathRobot';
+import { pathRobotBase } from '../../../view/paths/pathRobotBase';
 import type { PathRobot } from '../../../view/paths/types';
 import type { ThreeRRRModel } from '../model/ThreeRRRModel';
 
-const DEG = Math.PI / 180;
-
-export const THREE_RRR_PATH_SPEC: PathRobotSpec = {
-  joints: crankJoints(3),
-  orientation: true,
-  labels: ['working_modes'],
-  example: 'seg_1_0.6_1.2_0.8~phi_10_30, circ_1_0.6_1.2_0.6_-1~phi_10_10 or joint_30_120_200_40_100_210',
-  // A new forward path turns each crank this far.
-  jointDelta: 40 * DEG,
-};
+export const THREE_RRR_PATH_SPEC: PathRobotSpec = crankPathSpec(3, true, ['working_modes'], 'seg_1_0.6_1.2_0.8~phi_10_30, circ_1_0.6_1.2_0.6_-1~phi_10_10 or joint_30_120_200_40_100_210');
 
 /** The adapter over the lab's model (the part's export every robot names alike: src/view/robotTools.ts). */
 export function pathRobot(model: ThreeRRRModel): PathRobot {
   return {
-    id: '3rrr',
-    spec: THREE_RRR_PATH_SPEC,
-    mode: () => model.state.mode,
+    ...pathRobotBase('3rrr', THREE_RRR_PATH_SPEC, model),
     gripper: () => (model.state.mode === 'ik' ? model.state.target : (model.posture.pose ?? model.state.target)),
     phi: () => (model.state.mode === 'ik' ? model.state.target.phi : (model.chosenRoot?.phi.re ?? model.posture.phi)),
     theta: () => [...model.posture.theta],
@@ -51,9 +41,6 @@ export function pathRobot(model: ThreeRRRModel): PathRobot {
     show: (p) => {
       if (model.state.mode === 'ik') model.setTarget({ x: p.pose.x, y: p.pose.y, phi: p.pose.phi ?? 0 });
       else model.showPathSample([p.theta[0] as number, p.theta[1] as number, p.theta[2] as number], { re: p.pose.phi ?? 0, im: p.phiIm });
-    },
-    setMode: (mode) => {
-      model.setMode(mode);
     },
   };
 }
