@@ -133,10 +133,14 @@ describe('symmetricLargestEigenvalue3', SLOW, () => {
   });
 });
 
+// An entry's square enters the Gram matrix: below 1e-150 it would be subnormal (a few digits left, as in the
+// counterexample c = −2.7e-160, c² = 7.47e-320, with no relative tolerance to absorb its rounding), so such entries are 0.
+const gramEntryArb = uniformArb(-3, 3).map((x) => (Math.abs(x) < 1e-150 ? 0 : x));
+
 describe('2×2 Gram closed forms', SLOW, () => {
   test('largest eigenvalue and its eigenvector direction match a direct rotation (random symmetric PSD matrices)', () => {
     fc.assert(
-      fc.property(uniformArb(-3, 3), uniformArb(-3, 3), uniformArb(-3, 3), uniformArb(-3, 3), (a, b, c, d) => {
+      fc.property(gramEntryArb, gramEntryArb, gramEntryArb, gramEntryArb, (a, b, c, d) => {
         // Gram matrix of the rows (a, b) and (c, d).
         const p = a * a + b * b, q = a * c + b * d, r = c * c + d * d;
         const lambda = gramLargestEigenvalue(p, q, r);
