@@ -1,7 +1,7 @@
 // Issue 10 §1: the thing under the finger is the thing picked — the drawn centre nearest the press, inputs winning near ties; p2 zooms like p1.
 import { expect, test, type Page } from '@playwright/test';
 import { drag, settle, tap, usesTouch, type Point } from './support/gestures';
-import { handleCentre, readValue, watchConsole } from './support/lab';
+import { handleCentre, readValue, watchConsole, withHintsDone } from './support/lab';
 
 const lab = '.lab:not([hidden])';
 
@@ -136,6 +136,9 @@ for (const { url, handle } of [
 
 // Two fingers need a touch screen: @touch-only keeps it out of the desktop (mouse) project.
 test('a second finger pressed on a handle that moved under the first finger’s drag picks that handle @touch-only', async ({ page }) => {
+  // The first-visit hint loads in idle time and, on a phone, has p1 make room for it: arriving between the handles'
+  // measuring and the second finger (as on a loaded CI machine) it would move D away from where the test presses.
+  await withHintsDone(page);
   await page.goto('./?robot=3rrr');
   await settle(page);
   // The view transform from the two base handles, which a crank drag does not move (P is the origin, Q on the x axis).
