@@ -15,7 +15,6 @@ export default defineConfig({
       expression: 'src/lazy/expressionPart.ts',
       spanish: 'src/lazy/spanishPart.ts',
       dexterity: 'src/lazy/dexterityPart.ts',
-      dexterityWorker: 'src/lazy/dexterityWorker.ts',
       taskCurves: 'src/robots/threeRRR/lazy/taskCurvesPart.ts',
       slice: 'src/robots/threeRRR/lazy/slicePart.ts',
       paths: 'src/lazy/pathsPart.ts',
@@ -23,6 +22,13 @@ export default defineConfig({
       hint: 'src/lazy/hintPart.ts',
       ticks: 'src/robots/threeRRR/lazy/ticksPart.ts',
       notice: 'src/lazy/noticePart.ts',
+      // Robots other than the default one (issue 21 §3): they use the page's modules through src/view/robotKit.ts.
+      threeRRR: { entry: 'src/robots/threeRRR/threeRRRPart.ts', kit: true },
+      // Each robot's tools for the shared features (issue 21): its dexterity adapter (also its map worker) and its path adapter.
+      fiveBarDexterity: 'src/robots/fiveBar/tools/dexterityPart.ts',
+      fiveBarPaths: 'src/robots/fiveBar/tools/pathTools.ts',
+      threeRRRDexterity: 'src/robots/threeRRR/tools/dexterityPart.ts',
+      threeRRRPaths: 'src/robots/threeRRR/tools/pathTools.ts',
     }),
     inlineEntryPlugin(),
     serviceWorkerPlugin(),

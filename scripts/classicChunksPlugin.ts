@@ -3,7 +3,10 @@
 // Why not import(): a sandboxed frame has an opaque origin, and module scripts (dynamic imports included) are fetched with
 // CORS, which most static hosts do not grant; a classic <script src> is not. Each part is built on its own with its own
 // copy of what it imports, so a lazy part must not rely on module state shared with the page (it gets what it needs as
-// arguments). The page finds the files through the virtual module `virtual:lazy-parts` (name → hashed file name).
+// arguments) — except a robot part (`kit: true`), whose src/view/robotKit.ts is left out of it and read from the global
+// the page sets (the page's own instances: frame scheduler, panels, drag state, loaded parts). The page finds the files
+// through the virtual module `virtual:lazy-parts` (name → the hash in its file name lazy/<name>-<hash>.js: the map is in
+// the first load, and the file names would repeat what it can rebuild).
 import { createHash } from 'node:crypto';
 import type { OutputChunk, RolldownOutput } from 'rolldown';
 import { build, type Plugin } from 'vite';
@@ -11,10 +14,22 @@ import { build, type Plugin } from 'vite';
 const VIRTUAL_ID = 'virtual:lazy-parts';
 const RESOLVED_ID = `\0${VIRTUAL_ID}`;
 
+/** A built part's file in dist/ (src/view/lazyParts.ts builds the same name from the virtual module's hash). */
+export const lazyFile = (name: string, hash: string): string => `lazy/${name}-${hash}.js`;
+
 /** The global a part's IIFE assigns its exports to (a top-level `var` in a classic script is a property of window). */
 export const lazyGlobal = (name: string): string => `__mparolaLazy_${name}`;
 
-async function buildPart(name: string, entry: string): Promise<string> {
+/** A part's entry, and whether it is a robot part that takes the page's kit (src/view/robotKit.ts) from a global. */
+export type PartEntry = string | { entry: string; kit: true };
+
+/** The robot kit module, by its resolved path or its import specifier (the global is ROBOT_KIT_GLOBAL in robotKit.ts). */
+const KIT = /(?:^|[\\/])view[\\/]robotKit(?:\.ts)?$/;
+const KIT_GLOBAL = '__mparolaKit';
+
+async function buildPart(name: string, part: PartEntry): Promise<string> {
+  const entry = typeof part === 'string' ? part : part.entry;
+  const kit = typeof part !== 'string';
   const result = await build({
     configFile: false,
     logLevel: 'warn',
@@ -26,16 +41,19 @@ async function buildPart(name: string, entry: string): Promise<string> {
       emptyOutDir: false,
       copyPublicDir: false,
       lib: { entry, formats: ['iife'], name: lazyGlobal(name), fileName: () => `${name}.js` },
+      ...(kit ? { rolldownOptions: { external: (id: string) => KIT.test(id), output: { globals: (id: string) => (KIT.test(id) ? KIT_GLOBAL : id) } } } : {}),
     },
   });
   const outputs = (Array.isArray(result) ? result : [result]) as RolldownOutput[];
   const chunk = outputs.flatMap((o) => o.output).find((o): o is OutputChunk => o.type === 'chunk' && o.isEntry);
   if (!chunk) throw new Error(`lazy part ${name}: the build produced no script`);
+  // A part that imported the kit by another path would carry a second copy of the page's modules, with their own state.
+  if (kit && !chunk.code.includes(KIT_GLOBAL)) throw new Error(`robot part ${name}: the kit is not taken from ${KIT_GLOBAL}`);
   return chunk.code;
 }
 
-export function classicChunksPlugin(parts: Record<string, string>): Plugin {
-  const files = new Map<string, { fileName: string; code: string }>();
+export function classicChunksPlugin(parts: Record<string, PartEntry>): Plugin {
+  const files = new Map<string, { hash: string; code: string }>();
   let isBuild = false;
   return {
     name: 'm-parola:classic-chunks',
@@ -46,8 +64,9 @@ export function classicChunksPlugin(parts: Record<string, string>): Plugin {
       if (!isBuild) return;
       for (const [name, entry] of Object.entries(parts)) {
         const code = await buildPart(name, entry);
-        const hash = createHash('sha256').update(code).digest('hex').slice(0, 8);
-        files.set(name, { fileName: `lazy/${name}-${hash}.js`, code });
+        // Six hex digits tell a part's versions apart (the map of hashes is in the first load).
+        const hash = createHash('sha256').update(code).digest('hex').slice(0, 6);
+        files.set(name, { hash, code });
       }
     },
     resolveId(id) {
@@ -56,11 +75,11 @@ export function classicChunksPlugin(parts: Record<string, string>): Plugin {
     load(id) {
       if (id !== RESOLVED_ID) return null;
       // In dev the page imports the sources directly (see src/view/lazyParts.ts), so the map is empty there.
-      const map = Object.fromEntries([...files].map(([name, f]) => [name, f.fileName]));
+      const map = Object.fromEntries([...files].map(([name, f]) => [name, f.hash]));
       return `export default ${JSON.stringify(map)};`;
     },
     generateBundle() {
-      for (const { fileName, code } of files.values()) this.emitFile({ type: 'asset', fileName, source: code });
+      for (const [name, { hash, code }] of files) this.emitFile({ type: 'asset', fileName: lazyFile(name, hash), source: code });
     },
   };
 }

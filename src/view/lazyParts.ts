@@ -5,75 +5,62 @@ import type * as DexterityPart from '../lazy/dexterityPart';
 import type * as ExpressionPart from '../lazy/expressionPart';
 import type * as SharePart from '../lazy/sharePart';
 import type * as SpanishPart from '../lazy/spanishPart';
-import type * as TaskCurvesPart from '../robots/threeRRR/lazy/taskCurvesPart';
-import type * as SlicePart from '../robots/threeRRR/lazy/slicePart';
 import type * as PathsPart from '../lazy/pathsPart';
 import type * as EmbedPart from '../lazy/embedPart';
 import type * as HintPart from '../lazy/hintPart';
-import type * as TicksPart from '../robots/threeRRR/lazy/ticksPart';
 import type * as NoticePart from '../lazy/noticePart';
 
-/** Every lazy part, by name: each one's exports. The entries are listed in vite.config.ts. */
+/**
+ * Every lazy part, by name: each one's exports. The entries are listed in vite.config.ts; a robot's parts (its lazy
+ * views, the robot itself) are added by its folder (src/robots/<robot>/parts.ts, a declaration merge), so that shared
+ * code names no robot.
+ */
 export interface LazyParts {
   share: typeof SharePart;
   expression: typeof ExpressionPart;
   spanish: typeof SpanishPart;
   dexterity: typeof DexterityPart;
-  taskCurves: typeof TaskCurvesPart;
-  slice: typeof SlicePart;
   paths: typeof PathsPart;
   embed: typeof EmbedPart;
   hint: typeof HintPart;
-  ticks: typeof TicksPart;
   notice: typeof NoticePart;
 }
 
 type PartName = keyof LazyParts;
 
-// Folded away in a build (import.meta.env.DEV is false there), so the sources do not become module chunks.
-const devSources: { [K in PartName]: () => Promise<LazyParts[K]> } | null = import.meta.env.DEV
-  ? {
-      share: () => import('../lazy/sharePart'),
-      expression: () => import('../lazy/expressionPart'),
-      spanish: () => import('../lazy/spanishPart'),
-      dexterity: () => import('../lazy/dexterityPart'),
-      taskCurves: () => import('../robots/threeRRR/lazy/taskCurvesPart'),
-      slice: () => import('../robots/threeRRR/lazy/slicePart'),
-      paths: () => import('../lazy/pathsPart'),
-      embed: () => import('../lazy/embedPart'),
-      hint: () => import('../lazy/hintPart'),
-      ticks: () => import('../robots/threeRRR/lazy/ticksPart'),
-      notice: () => import('../lazy/noticePart'),
-    }
+// Folded away in a build (import.meta.env.DEV is false there), so the sources do not become module chunks. A part's
+// source is src/lazy/<name>Part.ts, a robot's lazy view src/robots/<robot>/lazy/<name>Part.ts, a robot src/robots/<robot>/<name>Part.ts.
+const devSources: Record<string, () => Promise<unknown>> | null = import.meta.env.DEV
+  ? import.meta.glob(['../lazy/*Part.ts', '../robots/*/lazy/*Part.ts', '../robots/*/*Part.ts'])
   : null;
 
-/**
- * The URL of a built part's script, for a part that runs as a Web Worker (it defines no exports for the page); in dev
- * the source, run as a module worker. Null when the build has no such part.
- */
-export function lazyPartUrl(name: string): string | null {
-  if (import.meta.env.DEV) return new URL(`src/lazy/${name}.ts`, document.baseURI).href;
-  const file = lazyFiles[name];
-  return file ? new URL(`./${file}`, document.baseURI).href : null;
+/** A part's source in dev, by its name. */
+function devSource(sources: Record<string, () => Promise<unknown>>, name: string): Promise<unknown> {
+  const path = Object.keys(sources).find((p) => p.endsWith(`/${name}Part.ts`));
+  const load = path === undefined ? undefined : sources[path];
+  return load ? load() : Promise.reject(new Error(`lazy part ${name} has no source`));
 }
 
-const loading = new Map<PartName, Promise<unknown>>();
+const loading = new Map<string, Promise<unknown>>();
 
-function loadScript<K extends PartName>(name: K): Promise<LazyParts[K]> {
-  const file = lazyFiles[name];
-  if (!file) return Promise.reject(new Error(`lazy part ${name} is not in this build`));
+/** Loads a part's script; a part not in the build, not loaded or defining nothing is refused with its name. */
+function loadScript<T>(name: string): Promise<T> {
+  const hash = lazyFiles[name];
+  const refused = new Error(`lazy part ${name}`);
+  if (!hash) return Promise.reject(refused);
   return new Promise((resolve, reject) => {
     const script = document.createElement('script');
-    script.src = new URL(`./${file}`, document.baseURI).href;
+    // The file name classicChunksPlugin gives the part (lazyFile there).
+    script.src = new URL(`./lazy/${name}-${hash}.js`, document.baseURI).href;
     script.async = true;
     script.onload = () => {
       const part = (window as unknown as Record<string, unknown>)[`__mparolaLazy_${name}`];
-      if (part) resolve(part as LazyParts[K]);
-      else reject(new Error(`lazy part ${name} loaded but defined nothing`));
+      if (part) resolve(part as T);
+      else reject(refused);
     };
     script.onerror = () => {
       script.remove();
-      reject(new Error(`lazy part ${name} could not be loaded`));
+      reject(refused);
     };
     document.head.append(script);
   });
@@ -81,9 +68,19 @@ function loadScript<K extends PartName>(name: K): Promise<LazyParts[K]> {
 
 /** The part's exports, loaded once; a failed load (offline before the first visit cached it) is retried next time. */
 export function loadPart<K extends PartName>(name: K): Promise<LazyParts[K]> {
-  const known = loading.get(name) as Promise<LazyParts[K]> | undefined;
+  // The module's exports are the part's (a dev server runs the sources as they are built).
+  return loadNamedPart(name, devSources ? () => devSource(devSources, name) as Promise<LazyParts[K]> : null);
+}
+
+/**
+ * A part its owner names and types (a robot's tools, issue 21: src/robots/<robot>/tools/, listed in vite.config.ts),
+ * loaded once like the parts above. `dev` imports its source in dev; pass `import.meta.env.DEV ? () => import(…) : null`,
+ * which a build folds to null, so the source does not become a module chunk.
+ */
+export function loadNamedPart<T>(name: string, dev: (() => Promise<T>) | null): Promise<T> {
+  const known = loading.get(name) as Promise<T> | undefined;
   if (known) return known;
-  const promise = devSources ? devSources[name]() : loadScript(name);
+  const promise = dev ? dev() : loadScript<T>(name);
   loading.set(name, promise);
   promise.catch(() => loading.delete(name));
   return promise;
