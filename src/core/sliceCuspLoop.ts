@@ -15,18 +15,22 @@ import type { SliceProblem } from './sliceProblem';
 import { sliceFollowRoot, type SliceType2 } from './sliceRootFollow';
 import { wrapAngle } from './vec';
 
-export type SliceCuspLoop = {
-  cusp: SliceCusp;
-  /** Unit vector in (u, v) from the cusp into its horn. */
+/**
+ * A loop round a cusp, in the coordinates of the function that returns it: (u, v) normalised to [−π, π]² here, the
+ * robot's own joints (crank angles in radians, leg lengths) in each robot's adapter (threeRRRCuspLoop, threeRPRCuspLoop).
+ */
+export type SliceCuspLoop<Cusp = SliceCusp> = {
+  cusp: Cusp;
+  /** Unit vector in the joint plane from the cusp into its horn. */
   axis: [number, number];
-  /** Radius of the loop (radians in u, v). */
+  /** Radius of the loop, in the joints' unit. */
   radius: number;
-  /** The closed loop, counter-clockwise, first vertex = last = the start inside the horn, ≤ 0.5° apart (angles in (−π, π] on a torus). */
+  /** The closed loop, counter-clockwise, first vertex = last = the start inside the horn, ≤ 0.5° of the period (or of the stroke) apart, inside the box. */
   points: [number, number][];
   /** The outer solution to start on (φ at the start) and the one it comes back as after one turn. */
   startPhi: number;
   endPhi: number;
-  /** Smallest |type2| of the followed solution along the loop. */
+  /** Smallest |type2| of the followed solution along the loop (det A with unit leg directions over the circumradius). */
   minType2: number;
 };
 

@@ -4,27 +4,15 @@
 // step rule is the 3RRR's: at most 1/1440 of the stroke between forward solves. The loop is a circle in (ρ1, ρ2) that
 // must stay within the stroke; its radius is one of CUSP_LOOP_RADII times the stroke over 2π.
 import type { SliceCusp } from '../sliceCusps';
-import { nearestSliceCusp, sliceCuspAxis, sliceCuspLoop } from '../sliceCuspLoop';
+import { nearestSliceCusp, sliceCuspAxis, sliceCuspLoop, type SliceCuspLoop } from '../sliceCuspLoop';
 import { sliceFollowRoot, type SliceRootFollowing, type SliceType2 } from '../sliceRootFollow';
 import { assertFinite } from '../validate';
 import { assertThreeRPRGeometry, threeRPRDesignSize, threeRPRShape, type ThreeRPRGeometry } from './threeRPR';
 import { threeRPRType2At } from './threeRPRJacobian';
 import { threeRPRCuspsUnchecked, threeRPRSliceProblem, threeRPRSliceScale, type ThreeRPRCusp } from './threeRPRSlice';
 
-export type ThreeRPRCuspLoop = {
-  cusp: ThreeRPRCusp;
-  /** Unit vector in (ρ1, ρ2) from the cusp into its horn. */
-  axis: [number, number];
-  /** Radius of the loop, a length. */
-  radius: number;
-  /** The closed loop of (ρ1, ρ2), counter-clockwise, first vertex = last = the start inside the horn, within the stroke. */
-  points: [number, number][];
-  /** The outer solution to start on (φ at the start) and the one it comes back as after one turn. */
-  startPhi: number;
-  endPhi: number;
-  /** Smallest |type2| (det A with unit leg directions over the circumradius) of the followed solution along the loop. */
-  minType2: number;
-};
+/** A loop round a cusp of the slice, in the robot's joints. */
+export type ThreeRPRCuspLoop = SliceCuspLoop<ThreeRPRCusp>;
 
 /** The 3-RPR's type-2 measure as the followers ask for it (the pose's own legs; u, v not needed). */
 function type2Of(g: ThreeRPRGeometry): SliceType2 {

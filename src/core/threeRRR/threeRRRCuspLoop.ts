@@ -3,7 +3,7 @@
 // The loop is the circle about the cusp, started on the horn's axis and run counter-clockwise, of the largest radius in
 // CUSP_LOOP_RADII for which the outer solution, followed by continuation, crosses singular curves exactly twice, stays
 // real with |type2| ≥ 1e-3 and comes back as the other outer solution.
-import { nearestSliceCusp, sliceCuspAxis, sliceCuspLoop } from '../sliceCuspLoop';
+import { nearestSliceCusp, sliceCuspAxis, sliceCuspLoop, type SliceCuspLoop } from '../sliceCuspLoop';
 import type { SliceCusp } from '../sliceCusps';
 import { threeRRRCuspOf, threeRRRCuspsUnchecked, type ThreeRRRCusp } from './threeRRRCusps';
 import { threeRRRType2Of } from './threeRRRRootFollow';
@@ -13,20 +13,8 @@ import { assertFinite } from '../validate';
 
 export { CUSP_LOOP_MIN_TYPE2, CUSP_LOOP_RADII } from '../sliceCuspLoop';
 
-export type ThreeRRRCuspLoop = {
-  cusp: ThreeRRRCusp;
-  /** Unit vector in (θ1, θ2) from the cusp into its horn. */
-  axis: [number, number];
-  /** Radius of the loop (radians in θ1, θ2). */
-  radius: number;
-  /** The closed loop, counter-clockwise, first vertex = last = the start inside the horn, ≤ 0.5° apart, angles in (−π, π]. */
-  points: [number, number][];
-  /** The outer solution to start on (φ at the start) and the one it comes back as after one turn. */
-  startPhi: number;
-  endPhi: number;
-  /** Smallest |type2| of the followed solution along the loop. */
-  minType2: number;
-};
+/** A loop round a cusp of the slice, in the robot's joints. */
+export type ThreeRRRCuspLoop = SliceCuspLoop<ThreeRRRCusp>;
 
 const sliceCuspOf = (c: ThreeRRRCusp): SliceCusp => ({ u: c.theta1, v: c.theta2, phi: c.phi });
 
