@@ -1,0 +1,120 @@
+// The 3-RPR lab's URL schema: robot=3rpr, mode, the eight design keys, r1..r3 (leg lengths), x, y, phi (degrees), view; read and written by the one query mechanism (robotQuery.ts).
+//
+// What the mechanism cannot check key by key is checked here, each refused value leaving the state's with a notice
+// in the words every robot uses (noticeOutOfRange): d1, d2, d3 must make a triangle (each side within the range the
+// other two leave), rmin must be below rmax, and each r within the stroke [rmin, rmax].
+import { threeRPRForward, threeRPRInverse, threeRPRInStroke, type Pose, type ThreeRPRGeometry } from '../../../core';
+import { LENGTH_RANGE } from '../../../model/limits';
+import { notice, type Notice } from '../../../model/notice';
+import { buildQuery, parseChoice, readValue } from '../../../model/queryValues';
+import { IK_ANGLE, IK_POSITION, LENGTH, OFFSET, readRobotQuery, robotQueryKeys, writeRobotQuery, type PostureRule, type QueryResult, type RobotQuerySchema } from '../../../model/robotQuery';
+import { phiDistance, type Triple } from '../../../model/rootTracker';
+import type { ThreeRPRInputs } from './threeRPRPosture';
+
+/** A leg length may be 0 (Bi on Ai) up to the longest length the lab accepts. */
+const LEG_RANGE = { min: 0, max: 10 } as const;
+const FK_LENGTH = { kind: 'length', input: 'fk', range: LEG_RANGE } as const;
+const FK_DERIVED_POSITION = { ...IK_POSITION, derivedIn: 'fk' } as const;
+
+export const THREE_RPR_QUERY = {
+  robot: '3rpr',
+  geometry: { A2x: OFFSET, A3x: OFFSET, A3y: OFFSET, d1: LENGTH, d2: LENGTH, d3: LENGTH, rmin: { kind: 'length', range: LEG_RANGE }, rmax: LENGTH },
+  // In forward mode the lengths set the pose: x and y are then only what the lab wrote of the drawn pose, and φ only
+  // picks the assembly (the root nearest it).
+  posture: { r1: FK_LENGTH, r2: FK_LENGTH, r3: FK_LENGTH, x: FK_DERIVED_POSITION, y: FK_DERIVED_POSITION, phi: IK_ANGLE },
+  labKeys: ['view'],
+} as const satisfies RobotQuerySchema;
+
+/** Every key the 3-RPR reads from a link (page options aside). */
+export const THREE_RPR_KEYS = robotQueryKeys(THREE_RPR_QUERY);
+
+const shown = (v: number): string => String(Number(v.toFixed(4)));
+const outOfRange = (params: URLSearchParams, key: string, min: number, max: number): Notice =>
+  notice('noticeOutOfRange', { key, raw: params.get(key) ?? '', min: shown(min), max: shown(max), unit: '' });
+
+/**
+ * The keys of the link's design that do not fit together go back to the state's: the sides (d1, d2, d3) that make no
+ * triangle, a stroke with rmin ≥ rmax. Each given key of a refused group gets a notice with the range the others leave.
+ */
+function checkDesign(params: URLSearchParams, g: ThreeRPRGeometry, base: ThreeRPRGeometry, notices: Notice[]): void {
+  const sides = ['d1', 'd2', 'd3'] as const;
+  if (!(g.d1 < g.d2 + g.d3 && g.d2 < g.d1 + g.d3 && g.d3 < g.d1 + g.d2)) {
+    for (const [i, key] of sides.entries()) {
+      if (!params.has(key)) continue;
+      const a = g[sides[(i + 1) % 3] as 'd1'], b = g[sides[(i + 2) % 3] as 'd1'];
+      notices.push(outOfRange(params, key, Math.abs(a - b), a + b));
+    }
+    for (const key of sides) if (params.has(key)) g[key] = base[key];
+  }
+  if (!(g.rmin < g.rmax)) {
+    if (params.has('rmin')) notices.push(outOfRange(params, 'rmin', LEG_RANGE.min, g.rmax));
+    if (params.has('rmax')) notices.push(outOfRange(params, 'rmax', g.rmin, LENGTH_RANGE.max));
+    if (params.has('rmin')) g.rmin = base.rmin;
+    if (params.has('rmax')) g.rmax = base.rmax;
+  }
+}
+
+/** The 3-RPR query read on top of a state; every refused value leaves the state's and adds a notice. */
+export function parseThreeRPRQuery(params: URLSearchParams, base: ThreeRPRInputs): QueryResult<ThreeRPRInputs> {
+  const late: Notice[] = [];
+  /**
+   * Forward: the lengths (each within the stroke) close on the root nearest φ, real or complex (drawn broken from a
+   * complex root's real parts); as the fallback input of inverse mode they must have a real one. Inverse: the pose
+   * closes when its legs are within the stroke, or is kept, drawn broken, as after a drag.
+   */
+  const posture: PostureRule<typeof THREE_RPR_QUERY, ThreeRPRInputs> = (v, state) => {
+    // The cast: readRobotQuery built this geometry from the state's, key by key.
+    const geometry = state.geometry as ThreeRPRGeometry;
+    checkDesign(params, geometry, base.geometry, late);
+    const { rho: r, target: p } = state;
+    const leg = (i: 0 | 1 | 2, given: number | undefined): number => {
+      if (given === undefined) return r[i];
+      if (given >= geometry.rmin && given <= geometry.rmax) return given;
+      late.push(outOfRange(params, `r${i + 1}`, geometry.rmin, geometry.rmax));
+      return r[i];
+    };
+    const rho: Triple<number> = [leg(0, v.r1), leg(1, v.r2), leg(2, v.r3)];
+    const target: Pose = { x: v.x ?? p.x, y: v.y ?? p.y, phi: v.phi ?? p.phi };
+    const set = (lengths: Triple<number>, pose: Pose, im = 0): true => {
+      state.rho = lengths;
+      state.target = pose;
+      state.rootPhi = { re: pose.phi, im };
+      return true;
+    };
+    return {
+      fk: {
+        close: (own) => {
+          const roots = threeRPRForward(geometry, rho);
+          if (!own && !roots.some((root) => root.real)) return false;
+          const near = { re: target.phi, im: 0 };
+          let best = roots[0];
+          for (const root of roots) if (best && phiDistance(root.phi, near) < phiDistance(best.phi, near)) best = root;
+          return best !== undefined && set(rho, best.pose, best.phi.im);
+        },
+      },
+      ik: {
+        close: () => {
+          const lengths = threeRPRInverse(geometry, target);
+          return threeRPRInStroke(geometry, lengths) && set(lengths, target);
+        },
+        keep: () => set(rho, target),
+      },
+    };
+  };
+  const read = readRobotQuery(THREE_RPR_QUERY, params, base, posture);
+  return { state: read.state, notices: [...read.notices, ...late] };
+}
+
+/** The lab state as a query: `rho` the drawn lengths, `pose` the drawn pose (the real parts for a complex root). */
+export function threeRPRQuery(s: ThreeRPRInputs, rho: Triple<number>, pose: Pose): string {
+  return buildQuery(writeRobotQuery(THREE_RPR_QUERY, s.mode, s.geometry, { r1: rho[0], r2: rho[1], r3: rho[2], ...pose }));
+}
+
+/** What p2 shows in forward mode: the complex φ plane or the joint-space slice (ρ1, ρ2) at ρ3. */
+export type P2View = 'complex' | 'slice';
+const P2_VIEWS: readonly P2View[] = ['complex', 'slice'];
+
+/** The `view` key: p2's view, or undefined (absent, or refused with a notice in `notices`). */
+export function parseP2View(params: URLSearchParams, notices: Notice[]): P2View | undefined {
+  return readValue(params, 'view', (raw) => parseChoice('view', raw, P2_VIEWS), notices);
+}

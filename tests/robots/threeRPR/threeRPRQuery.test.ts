@@ -1,0 +1,116 @@
+// The 3-RPR URL schema: write → read round trips in both modes (φ choosing the assembly), refused values with notices that keep the state, and the view key.
+import { describe, expect, test } from 'vitest';
+import { threeRPRForward, wrapAngle } from '../../../src/core';
+import { formatNotice } from '../../../src/i18n';
+import { en } from '../../../src/i18n/en';
+import type { Notice } from '../../../src/model/notice';
+import { ThreeRPRModel } from '../../../src/robots/threeRPR/model/ThreeRPRModel';
+import { parseP2View, parseThreeRPRQuery, threeRPRQuery, THREE_RPR_KEYS } from '../../../src/robots/threeRPR/model/threeRPRQuery';
+
+const DEG = Math.PI / 180;
+
+const queryOf = (m: ThreeRPRModel): string => {
+  const p = m.posture;
+  return threeRPRQuery(m.state, p.rho, { x: p.B1.x, y: p.B1.y, phi: p.phi });
+};
+
+function restore(query: string, into = new ThreeRPRModel()): { m: ThreeRPRModel; notices: string[] } {
+  const { state, notices } = parseThreeRPRQuery(new URLSearchParams(query), into.state);
+  into.apply(state);
+  return { m: into, notices: notices.map((n) => formatNotice(en, n)) };
+}
+
+describe('round trip', () => {
+  test('forward mode, on another real assembly, after a stretched design', () => {
+    const m = new ThreeRPRModel();
+    m.moveB3({ x: m.posture.B3.x + 0.02, y: m.posture.B3.y + 0.03 });
+    m.setLeg(1, m.state.rho[1] + 0.05);
+    const other = m.roots.find((r) => r.real && r.slot !== m.chosenSlot);
+    if (!other) throw new Error('needs two real roots');
+    m.chooseRoot(other.slot);
+    const q = queryOf(m);
+    expect(q.startsWith('robot=3rpr&mode=fk&A2x=')).toBe(true);
+    const { m: back, notices } = restore(q);
+    expect(notices).toEqual([]);
+    for (const [k, v] of Object.entries(m.state.geometry)) expect(back.state.geometry[k as keyof typeof m.state.geometry]).toBeCloseTo(v, 9);
+    back.state.rho.forEach((r, i) => { expect(r).toBeCloseTo(m.state.rho[i] ?? NaN, 9); });
+    const a = back.posture.pose, b = m.posture.pose;
+    if (!a || !b) throw new Error('open');
+    expect(a.x).toBeCloseTo(b.x, 8);
+    expect(a.y).toBeCloseTo(b.y, 8);
+    expect(wrapAngle(a.phi - b.phi)).toBeCloseTo(0, 8);
+  });
+
+  test('inverse mode', () => {
+    const m = new ThreeRPRModel();
+    m.setMode('ik');
+    m.setTarget({ x: 1.47, y: 0.22, phi: 73 * DEG });
+    const q = queryOf(m);
+    expect(q).toContain('mode=ik');
+    expect(q).toContain('phi=73');
+    const { m: back, notices } = restore(q);
+    expect(notices).toEqual([]);
+    expect(back.state.mode).toBe('ik');
+    expect(back.state.target.x).toBeCloseTo(1.47, 12);
+    expect(back.state.target.phi).toBeCloseTo(73 * DEG, 12);
+    expect(back.posture.closed).toBe(true);
+  });
+
+  test('φ picks the forward root nearest it', () => {
+    const m = new ThreeRPRModel();
+    const { rho, geometry } = m.state;
+    const real = threeRPRForward(geometry, rho).filter((r) => r.real);
+    expect(real.length).toBeGreaterThan(1);
+    for (const root of real) {
+      const { m: back } = restore(`r1=${rho[0]}&r2=${rho[1]}&r3=${rho[2]}&phi=${(root.pose.phi / DEG).toFixed(6)}`);
+      expect(wrapAngle((back.posture.pose?.phi ?? 99) - root.pose.phi)).toBeCloseTo(0, 6);
+    }
+  });
+
+  test('the keys the lab reads', () => {
+    for (const key of ['mode', 'A2x', 'A3x', 'A3y', 'd1', 'd2', 'd3', 'rmin', 'rmax', 'r1', 'r2', 'r3', 'x', 'y', 'phi', 'view']) expect(THREE_RPR_KEYS).toContain(key);
+  });
+});
+
+describe('refused values keep the state and say why', () => {
+  const cases: [string, string, RegExp][] = [
+    ['not a number', 'd1=abc', /^d1=abc is not a number$/],
+    ['a length out of range', 'd2=0.01', /^d2=0.01 is outside 0.05…10$/],
+    ['no triangle', 'd1=3', /^d1=3 is outside 0.2…1.6$/],
+    ['rmin above rmax', 'rmin=3', /^rmin=3 is outside 0…2$/],
+    ['a leg past its stroke', 'r1=2.5', /^r1=2.5 is outside 0.2…2$/],
+    ['a leg below its stroke', 'r3=0.1', /^r3=0.1 is outside 0.2…2$/],
+    ['a bad mode', 'mode=xx', /^mode=xx must be one of: fk, ik$/],
+  ];
+  test.each(cases)('%s', (_, query, message) => {
+    const m = new ThreeRPRModel();
+    const before = m.state;
+    const { m: back, notices } = restore(query, m);
+    expect(notices).toHaveLength(1);
+    expect(notices[0]).toMatch(message);
+    expect(back.state.geometry).toEqual(before.geometry);
+    back.state.rho.forEach((r, i) => { expect(r).toBeCloseTo(before.rho[i] ?? NaN, 12); });
+    expect(back.posture.closed).toBe(true);
+  });
+
+  test('an inverse pose outside the stroke is kept, drawn broken, with no notice (as after a drag)', () => {
+    const { m, notices } = restore('mode=ik&x=6&y=6&phi=0');
+    expect(notices).toEqual([]);
+    expect(m.posture.closed).toBe(false);
+    expect(m.state.target.x).toBe(6);
+  });
+
+  test('forward lengths as the fallback of inverse mode must close', () => {
+    const m = new ThreeRPRModel();
+    m.setMode('ik');
+    const { notices } = restore('mode=ik&r1=0.2&r2=2&r3=0.2', m);
+    expect(notices.some((n) => n.includes('give no real posture'))).toBe(true);
+  });
+
+  test('the view key', () => {
+    const notices: Notice[] = [];
+    expect(parseP2View(new URLSearchParams('view=slice'), notices)).toBe('slice');
+    expect(parseP2View(new URLSearchParams('view=x'), notices)).toBeUndefined();
+    expect(notices).toHaveLength(1);
+  });
+});
