@@ -1,4 +1,4 @@
-// Follows the six forward roots of a three-legs-to-a-triangle robot (the 3RRR, the 3-RPR) by continuity, so the chosen assembly mode never jumps to another by itself (issue 3 §2, issue 22).
+// Follows the six forward roots of a three-legs-to-a-triangle robot by continuity (the 3RRR's tracker, generic in the kernel): the 3-RPR model's, until the shared one of branch h22-slice (model/legsTriangleRoots.ts) replaces it.
 //
 // Each root keeps a slot (its number and colour). After a change of the inputs or of the design the new roots are
 // matched to the slots: the chosen slot first, to the root nearest its previous φ (complex plane) and its platform

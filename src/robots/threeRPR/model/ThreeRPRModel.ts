@@ -134,6 +134,20 @@ export class ThreeRPRModel {
     this.update({}, 'posture');
   }
 
+  /** The drawn posture's inputs (the shared p2 views' name for ρ). */
+  get joints(): Triple<number> {
+    return this.posture.rho;
+  }
+
+  setJoints(joints: Triple<number>): void {
+    this.setRho(joints);
+  }
+
+  /** The drawn pose when the legs close within their stroke, else null. */
+  get closedPose(): Pose | null {
+    return this.posture.pose;
+  }
+
   /** Leg `leg` set to `length` (the others kept). */
   setLeg(leg: 0 | 1 | 2, length: number): void {
     const r: [number, number, number] = [this.inputs.rho[0], this.inputs.rho[1], this.inputs.rho[2]];

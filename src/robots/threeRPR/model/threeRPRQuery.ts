@@ -63,8 +63,7 @@ export function parseThreeRPRQuery(params: URLSearchParams, base: ThreeRPRInputs
    * closes when its legs are within the stroke, or is kept, drawn broken, as after a drag.
    */
   const posture: PostureRule<typeof THREE_RPR_QUERY, ThreeRPRInputs> = (v, state) => {
-    // The cast: readRobotQuery built this geometry from the state's, key by key.
-    const geometry = state.geometry as ThreeRPRGeometry;
+    const geometry = state.geometry;
     checkDesign(params, geometry, base.geometry, late);
     const { rho: r, target: p } = state;
     const leg = (i: 0 | 1 | 2, given: number | undefined): number => {
