@@ -21,6 +21,9 @@ import type { EmbedBridge } from './view/embedBridge';
 import type { FirstHint } from './view/FirstHint';
 import { FiveBarLab } from './robots/fiveBar/view/FiveBarLab';
 import { ThreeRRRLab } from './robots/threeRRR/view/ThreeRRRLab';
+import { ThreeRPRLab } from './robots/threeRPR/view/ThreeRPRLab';
+import { ThreeRPRModel } from './robots/threeRPR/model/ThreeRPRModel';
+import { THREE_RPR_KEYS } from './robots/threeRPR/model/threeRPRQuery';
 import { onFrameWork } from './view/frameScheduler';
 import type { LabController, LabViewOptions, RobotId } from './view/LabController';
 import { ParameterSheet } from './view/ParameterSheet';
@@ -136,6 +139,7 @@ const viewOptions: LabViewOptions = {
 const factories: LabFactory[] = [
   { robot: 'five-bar', label: text.fiveBar, create: () => new FiveBarLab(new FiveBarModel(), text, viewOptions) },
   { robot: '3rrr', label: text.threeRRR, create: () => new ThreeRRRLab(new ThreeRRRModel(), text, viewOptions) },
+  { robot: '3rpr', label: text.threeRPR, create: () => new ThreeRPRLab(new ThreeRPRModel(), text, viewOptions) },
 ];
 
 const sheet = new ParameterSheet(text, language);
@@ -263,7 +267,7 @@ function applyQuery(query: URLSearchParams, fromLink: boolean): Notice[] {
   if (preset !== null && !lab.applyPreset(preset)) {
     notices.push(notice('noticeUnknownPreset', { raw: preset, choices: lab.presets.map((p) => p.id).join(', ') }));
   }
-  const labKeys = lab.robot === '3rrr' ? THREE_RRR_KEYS : FIVE_BAR_KEYS;
+  const labKeys = lab.robot === '3rrr' ? THREE_RRR_KEYS : lab.robot === '3rpr' ? THREE_RPR_KEYS : FIVE_BAR_KEYS;
   const keys = keyNotices(query, lab.robot, labKeys, fromLink ? PAGE_KEYS : ['robot', 'preset']);
   return [...notices, ...keys, ...lab.applyQuery(query)];
 }

@@ -8,6 +8,7 @@ export const en = {
   robotSwitcher: 'Robot',
   fiveBar: 'Five-bar',
   threeRRR: '3RRR',
+  threeRPR: '3-RPR',
   kinematics: 'Kinematics',
   forward: 'Forward kinematics',
   inverse: 'Inverse kinematics',

@@ -8,7 +8,7 @@ import type { ParameterKind } from '../model/typedValue';
 /** One value the parameter sheet can set: its URL key (angles in degrees, as in the URL), label and current value. */
 export type ParameterSpec = { key: string; label: string; kind: ParameterKind; value: () => number | null };
 
-export type RobotId = 'five-bar' | '3rrr';
+export type RobotId = 'five-bar' | '3rrr' | '3rpr';
 
 export type LabViewOptions = {
   /** BCP 47 tag for number formatting. */

@@ -1,0 +1,272 @@
+// 3-RPR panel p1: the robot with prismatic legs (a sleeve at the base joint and a rod sliding out of it to the platform), each leg's stroke, the blue constant-orientation workspace at the current φ, and its handles.
+import type { Arc, Vec2 } from '../../../core';
+import type { Catalogue } from '../../../i18n/en';
+import { CanvasPanel, type DrawLayer } from '../../../view/CanvasPanel';
+import { baseGrounds, geometryHandles, grid, inputHandles, joints, openEnds, strokeArcs, strokeSegments } from '../../../view/draw';
+import { Handle, type HandleSpec } from '../../../view/Handle';
+import { addLegend } from '../../../view/Legend';
+import { BROKEN_DASH, NO_DASH, palette } from '../../../view/palette';
+import type { Bounds, ViewTransform } from '../../../view/ViewTransform';
+import type { Sketch } from '../../../view/vectorSketch';
+import type { ThreeRPRModel } from '../model/ThreeRPRModel';
+import type { ThreeRPRWords } from './words';
+
+const DEG = Math.PI / 180;
+
+export type RobotPanelOptions = {
+  geometryLocked: () => boolean;
+  onDrag: (active: boolean) => void;
+  /** Drawn over the robot in the moving layer (dexterity's ellipses, gauge and load). */
+  overlay?: DrawLayer;
+  /** Drawn over the curves (the path tool's layer). */
+  pathLayer?: DrawLayer;
+  /** Drawn first on the curves layer (the type-2 curves, when they are shown). */
+  curvesLayer?: (ctx: Sketch, t: ViewTransform) => void;
+};
+
+/** Points bounding an arc: its ends and the circle's extreme points that lie on it. */
+function arcExtremes(arc: Arc, out: Vec2[]): void {
+  const { center: c, radius: r } = arc;
+  out.push({ x: c.x + r * Math.cos(arc.start), y: c.y + r * Math.sin(arc.start) });
+  out.push({ x: c.x + r * Math.cos(arc.end), y: c.y + r * Math.sin(arc.end) });
+  for (let k = Math.ceil(arc.start / (Math.PI / 2)); k * (Math.PI / 2) <= arc.end; k++) {
+    out.push({ x: c.x + r * Math.cos((k * Math.PI) / 2), y: c.y + r * Math.sin((k * Math.PI) / 2) });
+  }
+}
+
+/** The model rectangle holding the robot, every handle and the workspace of B1 at the current φ. */
+function home(model: ThreeRPRModel): Bounds {
+  const p = model.posture;
+  const pts: Vec2[] = [p.A1, p.A2, p.A3, p.B1, p.B2, p.B3, ...p.ends];
+  for (const arc of model.workspace) arcExtremes(arc, pts);
+  const xs = pts.map((q) => q.x);
+  const ys = pts.map((q) => q.y);
+  const g = model.state.geometry;
+  const pad = 0.15 * Math.max(g.d1, g.d2, g.d3);
+  return { xMin: Math.min(...xs) - pad, xMax: Math.max(...xs) + pad, yMin: Math.min(...ys) - pad, yMax: Math.max(...ys) + pad };
+}
+
+/** The constant length of each leg's sleeve: the fully retracted leg, at least a sixth of the longest stroke so it shows. */
+export const sleeveLength = (rmin: number, rmax: number): number => Math.max(rmin, rmax / 6);
+
+/** Where a leg from `a` of length `length` towards `end` is at `at` from `a`. */
+const along = (a: Vec2, end: Vec2, length: number, at: number): Vec2 => {
+  const k = length > 0 ? at / length : 0;
+  return { x: a.x + (end.x - a.x) * k, y: a.y + (end.y - a.y) * k };
+};
+
+/** The platform's centroid, where the rotation handle sits. */
+export const centroid = (a: Vec2, b: Vec2, c: Vec2): Vec2 => ({ x: (a.x + b.x + c.x) / 3, y: (a.y + b.y + c.y) / 3 });
+
+const LABEL_FONT = '600 12px system-ui, sans-serif';
+
+/** A label a little outside the robot, away from `centre`. */
+function label(ctx: Sketch, t: ViewTransform, p: Vec2, centre: Vec2, text: string): void {
+  const v = t.toView(p);
+  const c = t.toView(centre);
+  const dx = v.x - c.x;
+  const dy = v.y - c.y;
+  const n = Math.hypot(dx, dy) || 1;
+  ctx.fillText(text, v.x + (16 * dx) / n, v.y + (16 * dy) / n);
+}
+
+export function threeRPRRobotPanel(model: ThreeRPRModel, text: Catalogue, words: () => ThreeRPRWords, options: RobotPanelOptions): { panel: CanvasPanel; handles: Handle[]; legend: HTMLElement } {
+  const handles: Handle[] = [];
+  const panel = new CanvasPanel({
+    className: 'panel-robot',
+    label: text.robotPanel,
+    zoomable: true,
+    resetLabel: text.resetView,
+    home: () => home(model),
+    onViewChange: () => {
+      for (const h of handles) h.refresh();
+    },
+    drawStatic: grid,
+    // The base triangle A1A2A3 and its labels only move with the design: the curves layer.
+    drawCurves: (ctx, t, w, h) => {
+      options.curvesLayer?.(ctx, t);
+      const p = model.posture;
+      strokeSegments(ctx, t, [[p.A1, p.A2], [p.A2, p.A3], [p.A3, p.A1]], palette.axis, 2, [4, 4]);
+      ctx.setLineDash(NO_DASH);
+      const centre = centroid(p.A1, p.A2, p.A3);
+      ctx.font = LABEL_FONT;
+      ctx.fillStyle = palette.text;
+      ctx.textAlign = 'center';
+      ctx.textBaseline = 'middle';
+      label(ctx, t, p.A1, centre, 'A1');
+      label(ctx, t, p.A2, centre, 'A2');
+      label(ctx, t, p.A3, centre, 'A3');
+      options.pathLayer?.(ctx, t, w, h);
+    },
+    // The workspace depends on φ, which changes on nearly every frame, so it is drawn with the robot.
+    drawDynamic: (ctx, t, w, h) => {
+      const p = model.posture;
+      const g = model.state.geometry;
+      const ik = model.state.mode === 'ik';
+      ctx.lineWidth = 2.5;
+      ctx.strokeStyle = palette.workspace;
+      ctx.setLineDash(NO_DASH);
+      strokeArcs(ctx, t, model.workspace);
+
+      const bases = [p.A1, p.A2, p.A3] as const;
+      const sleeve = sleeveLength(g.rmin, g.rmax);
+      // Grouped by style, each group one path: the stroke's reach (to rmax, dotted), the rods, the sleeves, the ends.
+      const reach: [Vec2, Vec2][] = [];
+      const ticks: [Vec2, Vec2][] = [];
+      const rods: [Vec2, Vec2][] = [];
+      const broken: [Vec2, Vec2][] = [];
+      const sleeves: [Vec2, Vec2][] = [];
+      for (let i = 0; i < 3; i++) {
+        const a = bases[i] as Vec2;
+        const end = p.ends[i] as Vec2;
+        const rho = p.rho[i] as number;
+        const far = along(a, end, rho, g.rmax);
+        reach.push([end, far]);
+        // A short cross-bar at each end of the stroke, 6 px either side of the leg's line.
+        const v = t.toView(a), e = t.toView(far);
+        const n = Math.hypot(e.x - v.x, e.y - v.y) || 1;
+        const nx = (-(e.y - v.y) / n) * 6, ny = ((e.x - v.x) / n) * 6;
+        for (const at of [g.rmin, g.rmax]) {
+          const q = t.toView(along(a, end, rho, at));
+          ticks.push([t.toModel({ x: q.x - nx, y: q.y - ny }), t.toModel({ x: q.x + nx, y: q.y + ny })]);
+        }
+        (p.legReaches[i] ? rods : broken).push([a, end]);
+        sleeves.push([a, along(a, end, rho, Math.min(sleeve, rho))]);
+      }
+      ctx.lineCap = 'butt';
+      strokeSegments(ctx, t, reach, palette.axis, 1.5, [2, 4]);
+      strokeSegments(ctx, t, ticks, palette.muted, 2);
+      ctx.lineCap = 'round';
+      strokeSegments(ctx, t, rods, palette.distal, 3.5);
+      strokeSegments(ctx, t, broken, palette.broken, 3.5, BROKEN_DASH);
+      ctx.lineCap = 'butt';
+      strokeSegments(ctx, t, sleeves, palette.bar, 10);
+      ctx.lineCap = 'round';
+      drawPlatform(ctx, t, p.B1, p.B2, p.B3, p.closed || ik);
+      baseGrounds(ctx, t, bases);
+      openEnds(ctx, t, p.ends.filter((_, i) => !p.legReaches[i]));
+      joints(ctx, t, [...bases, p.B1, p.B2, p.B3], [4, 4, 4, 4.5]);
+
+      const legs = [0, 1, 2].map((i) => along(bases[i] as Vec2, p.ends[i] as Vec2, 1, 0.5));
+      if (ik) inputHandles(ctx, t, [p.B1, centroid(p.B1, p.B2, p.B3)], [9, 7]);
+      else inputHandles(ctx, t, legs, 7);
+      if (!options.geometryLocked()) geometryHandles(ctx, t, [p.A2, p.A3, p.B2, p.B3], [8, 8, 7, 7]);
+
+      ctx.font = LABEL_FONT;
+      ctx.fillStyle = palette.text;
+      ctx.textAlign = 'center';
+      ctx.textBaseline = 'middle';
+      const c = centroid(p.B1, p.B2, p.B3);
+      label(ctx, t, p.B1, c, 'B1');
+      label(ctx, t, p.B2, c, 'B2');
+      label(ctx, t, p.B3, c, 'B3');
+      options.overlay?.(ctx, t, w, h);
+    },
+  });
+
+  const fk = (): boolean => model.state.mode === 'fk';
+  const geometryRole = (): 'drag' | 'inactive' => (options.geometryLocked() ? 'inactive' : 'drag');
+  const lengthStep = (fine: boolean): number => (fine ? 0.001 : 0.01);
+  const pointStep = (fine: boolean): number => (fine ? 0.002 : 0.02);
+  const nudged = (q: Vec2, dx: number, dy: number, fine: boolean): Vec2 => ({ x: q.x + dx * pointStep(fine), y: q.y + dy * pointStep(fine) });
+  const base = (leg: 0 | 1 | 2): Vec2 => [model.posture.A1, model.posture.A2, model.posture.A3][leg] as Vec2;
+
+  const legHandle = (leg: 0 | 1 | 2): HandleSpec => ({
+    name: `ρ${leg + 1}`,
+    // The middle of the leg: it moves half as fast as the platform end, along the leg.
+    position: () => along(base(leg), model.posture.ends[leg], 1, 0.5),
+    role: () => (fk() ? 'drag' : 'inactive'),
+    hint: () => (fk() ? words().hintDragLeg : words().hintLegFollows),
+    drag: (q) => {
+      const a = base(leg);
+      const end = model.posture.ends[leg];
+      const ux = end.x - a.x, uy = end.y - a.y;
+      const n = Math.hypot(ux, uy);
+      if (n === 0) return;
+      // Twice the pointer's distance along the leg: the handle stays under the finger.
+      model.setLeg(leg, (2 * ((q.x - a.x) * ux + (q.y - a.y) * uy)) / n);
+    },
+    nudge: (dx, dy, fine) => {
+      model.setLeg(leg, (model.state.rho[leg]) + (dx + dy) * lengthStep(fine));
+    },
+    dragState: options.onDrag,
+  });
+
+  const geometry = (name: string, position: () => Vec2, move: (q: Vec2) => boolean): HandleSpec => ({
+    name,
+    kind: 'geometry',
+    position,
+    role: geometryRole,
+    hint: () => text.hintDragGeometry,
+    drag: (q) => move(q),
+    nudge: (dx, dy, fine) => move(nudged(position(), dx, dy, fine)),
+    dragState: options.onDrag,
+  });
+
+  const specs: HandleSpec[] = [
+    legHandle(0),
+    legHandle(1),
+    legHandle(2),
+    {
+      name: 'B1',
+      position: () => model.posture.B1,
+      role: () => (fk() ? 'inactive' : 'drag'),
+      hint: () => (fk() ? words().hintInactiveInFk : words().hintDragB1),
+      drag: (q) => {
+        model.setTarget({ ...model.state.target, x: q.x, y: q.y });
+      },
+      nudge: (dx, dy, fine) => {
+        const s = model.state.target;
+        model.setTarget({ ...s, ...nudged(s, dx, dy, fine) });
+      },
+      dragState: options.onDrag,
+    },
+    {
+      name: 'φ',
+      position: () => centroid(model.posture.B1, model.posture.B2, model.posture.B3),
+      role: () => (fk() ? 'inactive' : 'drag'),
+      hint: () => (fk() ? words().hintInactiveInFk : words().hintRotate),
+      drag: (q) => {
+        model.rotateTowards(q);
+      },
+      nudge: (dx, dy, fine) => {
+        const s = model.state.target;
+        model.setTarget({ ...s, phi: s.phi + (dx + dy) * (fine ? 0.1 : 1) * DEG });
+      },
+      dragState: options.onDrag,
+    },
+    geometry('A2', () => model.posture.A2, (q) => model.moveA2(q.x)),
+    geometry('A3', () => model.posture.A3, (q) => model.moveA3(q)),
+    geometry('B2', () => model.posture.B2, (q) => model.moveB2(q)),
+    geometry('B3', () => model.posture.B3, (q) => model.moveB3(q)),
+  ];
+  for (const spec of specs) handles.push(new Handle(panel, spec));
+  const legend = addLegend(panel, text, [
+    { kind: 'workspace' },
+    { kind: 'input' },
+    ...(options.geometryLocked() ? [] : [{ kind: 'geometry' } as const]),
+    { kind: 'broken' },
+  ]);
+  return { panel, handles, legend };
+}
+
+function drawPlatform(ctx: Sketch, t: ViewTransform, A: Vec2, B: Vec2, C: Vec2, solid: boolean): void {
+  const a = t.toView(A);
+  const b = t.toView(B);
+  const c = t.toView(C);
+  ctx.beginPath();
+  ctx.moveTo(a.x, a.y);
+  ctx.lineTo(b.x, b.y);
+  ctx.lineTo(c.x, c.y);
+  ctx.closePath();
+  ctx.globalAlpha = solid ? 0.3 : 0.12;
+  ctx.fillStyle = palette.platform;
+  ctx.fill();
+  ctx.globalAlpha = 1;
+  ctx.lineWidth = 3;
+  ctx.lineJoin = 'round';
+  ctx.strokeStyle = solid ? palette.platform : palette.broken;
+  ctx.setLineDash(solid ? NO_DASH : BROKEN_DASH);
+  ctx.stroke();
+  ctx.lineJoin = 'miter';
+}
