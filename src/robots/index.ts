@@ -16,4 +16,5 @@ export type RobotEntry = {
 export const ROBOTS: readonly RobotEntry[] = [
   { id: 'five-bar', label: 'fiveBar', load: () => Promise.resolve(someRobot(fiveBarRobot)) },
   { id: '3rrr', label: 'threeRRR', load: () => loadPart('threeRRR').then((part) => someRobot(part.threeRRRRobot)) },
+  { id: '3rpr', label: 'threeRPR', load: () => loadPart('threeRPR').then((part) => someRobot(part.threeRPRRobot)) },
 ];

@@ -9,7 +9,9 @@ import { lazyPartUrl, loadPart } from './lazyParts';
 import type { ReadoutField } from './Readout';
 import { runWhenIdle } from './runWhenIdle';
 
-export type DexterityHost = Pick<DexterityDeps, 'robotPanel' | 'jointPanel' | 'legend' | 'language' | 'format' | 'model' | 'dragging' | 'onDrag'> & {
+export type DexterityHost = Pick<DexterityDeps, 'robotPanel' | 'jointPanel' | 'legend' | 'language' | 'format' | 'dragging' | 'onDrag'> & {
+  /** The robot's model as the views take it; null for a robot without dexterity tools yet (the 3-RPR, until its adapter): nothing loads. */
+  model: DexterityDeps['model'] | null;
   /** The lab's readout refresh. */
   refreshReadout: () => void;
   /** The lab's "state changed" (URL, undo). */
@@ -26,7 +28,7 @@ export class DexterityHook {
   };
 
   constructor(private readonly host: DexterityHost) {
-    this.withMoment = host.model.robot === '3rrr';
+    this.withMoment = host.model?.robot === '3rrr';
     // κ, the GCI and the legend's switches come with the part, in idle time after the first frames.
     runWhenIdle([
       () => {
@@ -80,10 +82,13 @@ export class DexterityHook {
 
   private load(): void {
     const host = this.host;
+    const model = host.model;
+    if (!model) return;
     void loadPart('dexterity').then(
       (part) => {
         this.view ??= part.createDexterityView({
           ...host,
+          model,
           options: () => this.options,
           setOptions: (o) => {
             this.options = o;

@@ -14,7 +14,12 @@ import { formatQueryNumber, parseNumber } from '../model/queryValues';
  */
 export const PATH_AT_KEY = 'at';
 
-export type PathHost = Omit<PathDeps, 'schedule' | 'Handle' | 'setValue' | 'panels'> & { onStateChange: () => void; onStateCorrected: (() => void) | undefined };
+export type PathHost = Omit<PathDeps, 'schedule' | 'Handle' | 'setValue' | 'panels' | 'model'> & {
+  /** The robot's model as the path tool takes it; null for a robot without a path adapter yet (the 3-RPR): nothing loads. */
+  model: PathDeps['model'] | null;
+  onStateChange: () => void;
+  onStateCorrected: (() => void) | undefined;
+};
 
 export class PathHook {
   private value: string | null = null;
@@ -91,10 +96,13 @@ export class PathHook {
   }
 
   private load(then: (view: PathView) => void): void {
+    const model = this.host.model;
+    if (!model) return;
     void loadPart('paths').then(
       (part) => {
         this.view ??= part.createPathView({
           ...this.host,
+          model,
           schedule: requestFrame,
           Handle,
           panels: allPanels,

@@ -168,7 +168,7 @@ export type RobotQuery<M extends RobotModel> = {
 /** What the shared features (dexterity, paths) are given of the robot, and its counts. */
 export type RobotCapabilities<M> = {
   /** The dexterity and path hooks' view of the model (until they take an adapter from the robot). */
-  readonly toolModel: (m: M) => DexterityHost['model'] & PathHost['model'];
+  readonly toolModel: (m: M) => (DexterityHost['model'] & PathHost['model']) | null;
   /** Actuated joints: the readout's torque rows τ1…τn. */
   readonly chains: number;
 };

@@ -1,21 +1,21 @@
-// 3-RPR panel p1: the robot with prismatic legs (a sleeve at the base joint and a rod sliding out of it to the platform), each leg's stroke, the blue constant-orientation workspace at the current φ, and its handles.
+// 3-RPR panel p1: the robot with prismatic legs (a sleeve at the base joint and a rod sliding out of it to the platform), each leg's stroke, the blue constant-orientation workspace at the current φ, and its handles (rows of the interaction table in ThreeRPRRobot.ts).
 import type { Arc, Vec2 } from '../../../core';
-import type { Catalogue } from '../../../i18n/en';
-import { CanvasPanel, type DrawLayer } from '../../../view/CanvasPanel';
-import { baseGrounds, geometryHandles, grid, inputHandles, joints, openEnds, strokeArcs, strokeSegments } from '../../../view/draw';
-import { Handle, type HandleSpec } from '../../../view/Handle';
-import { addLegend } from '../../../view/Legend';
-import { BROKEN_DASH, NO_DASH, palette } from '../../../view/palette';
+import type { DrawLayer } from '../../../view/CanvasPanel';
+import type { HandleTableOptions } from '../../../view/handleTable';
+import type { HandleDecl } from '../../../view/robot';
+import {
+  addLegend, baseGrounds, BROKEN_DASH, CanvasPanel, geometryHandles, grid, Handle, handleSpec, inputHandles, joints, NO_DASH, openEnds, palette, strokeArcs, strokeSegments,
+} from '../../../view/robotKit';
 import type { Bounds, ViewTransform } from '../../../view/ViewTransform';
 import type { Sketch } from '../../../view/vectorSketch';
 import type { ThreeRPRModel } from '../model/ThreeRPRModel';
-import type { ThreeRPRWords } from './words';
-
-const DEG = Math.PI / 180;
+import type { ThreeRPRText } from './words';
 
 export type RobotPanelOptions = {
   geometryLocked: () => boolean;
-  onDrag: (active: boolean) => void;
+  /** Its rows of the interaction table (ThreeRPRRobot.ts), and what they need to become handles. */
+  handles: readonly HandleDecl<ThreeRPRModel>[];
+  table: HandleTableOptions;
   /** Drawn over the robot in the moving layer (dexterity's ellipses, gauge and load). */
   overlay?: DrawLayer;
   /** Drawn over the curves (the path tool's layer). */
@@ -50,7 +50,7 @@ function home(model: ThreeRPRModel): Bounds {
 export const sleeveLength = (rmin: number, rmax: number): number => Math.max(rmin, rmax / 6);
 
 /** Where a leg from `a` of length `length` towards `end` is at `at` from `a`. */
-const along = (a: Vec2, end: Vec2, length: number, at: number): Vec2 => {
+export const along = (a: Vec2, end: Vec2, length: number, at: number): Vec2 => {
   const k = length > 0 ? at / length : 0;
   return { x: a.x + (end.x - a.x) * k, y: a.y + (end.y - a.y) * k };
 };
@@ -70,7 +70,7 @@ function label(ctx: Sketch, t: ViewTransform, p: Vec2, centre: Vec2, text: strin
   ctx.fillText(text, v.x + (16 * dx) / n, v.y + (16 * dy) / n);
 }
 
-export function threeRPRRobotPanel(model: ThreeRPRModel, text: Catalogue, words: () => ThreeRPRWords, options: RobotPanelOptions): { panel: CanvasPanel; handles: Handle[]; legend: HTMLElement } {
+export function threeRPRRobotPanel(model: ThreeRPRModel, text: ThreeRPRText, options: RobotPanelOptions): { panel: CanvasPanel; handles: Handle[]; legend: HTMLElement } {
   const handles: Handle[] = [];
   const panel = new CanvasPanel({
     className: 'panel-robot',
@@ -164,83 +164,7 @@ export function threeRPRRobotPanel(model: ThreeRPRModel, text: Catalogue, words:
     },
   });
 
-  const fk = (): boolean => model.state.mode === 'fk';
-  const geometryRole = (): 'drag' | 'inactive' => (options.geometryLocked() ? 'inactive' : 'drag');
-  const lengthStep = (fine: boolean): number => (fine ? 0.001 : 0.01);
-  const pointStep = (fine: boolean): number => (fine ? 0.002 : 0.02);
-  const nudged = (q: Vec2, dx: number, dy: number, fine: boolean): Vec2 => ({ x: q.x + dx * pointStep(fine), y: q.y + dy * pointStep(fine) });
-  const base = (leg: 0 | 1 | 2): Vec2 => [model.posture.A1, model.posture.A2, model.posture.A3][leg] as Vec2;
-
-  const legHandle = (leg: 0 | 1 | 2): HandleSpec => ({
-    name: `ρ${leg + 1}`,
-    // The middle of the leg: it moves half as fast as the platform end, along the leg.
-    position: () => along(base(leg), model.posture.ends[leg], 1, 0.5),
-    role: () => (fk() ? 'drag' : 'inactive'),
-    hint: () => (fk() ? words().hintDragLeg : words().hintLegFollows),
-    drag: (q) => {
-      const a = base(leg);
-      const end = model.posture.ends[leg];
-      const ux = end.x - a.x, uy = end.y - a.y;
-      const n = Math.hypot(ux, uy);
-      if (n === 0) return;
-      // Twice the pointer's distance along the leg: the handle stays under the finger.
-      model.setLeg(leg, (2 * ((q.x - a.x) * ux + (q.y - a.y) * uy)) / n);
-    },
-    nudge: (dx, dy, fine) => {
-      model.setLeg(leg, (model.state.rho[leg]) + (dx + dy) * lengthStep(fine));
-    },
-    dragState: options.onDrag,
-  });
-
-  const geometry = (name: string, position: () => Vec2, move: (q: Vec2) => boolean): HandleSpec => ({
-    name,
-    kind: 'geometry',
-    position,
-    role: geometryRole,
-    hint: () => text.hintDragGeometry,
-    drag: (q) => move(q),
-    nudge: (dx, dy, fine) => move(nudged(position(), dx, dy, fine)),
-    dragState: options.onDrag,
-  });
-
-  const specs: HandleSpec[] = [
-    legHandle(0),
-    legHandle(1),
-    legHandle(2),
-    {
-      name: 'B1',
-      position: () => model.posture.B1,
-      role: () => (fk() ? 'inactive' : 'drag'),
-      hint: () => (fk() ? words().hintInactiveInFk : words().hintDragB1),
-      drag: (q) => {
-        model.setTarget({ ...model.state.target, x: q.x, y: q.y });
-      },
-      nudge: (dx, dy, fine) => {
-        const s = model.state.target;
-        model.setTarget({ ...s, ...nudged(s, dx, dy, fine) });
-      },
-      dragState: options.onDrag,
-    },
-    {
-      name: 'φ',
-      position: () => centroid(model.posture.B1, model.posture.B2, model.posture.B3),
-      role: () => (fk() ? 'inactive' : 'drag'),
-      hint: () => (fk() ? words().hintInactiveInFk : words().hintRotate),
-      drag: (q) => {
-        model.rotateTowards(q);
-      },
-      nudge: (dx, dy, fine) => {
-        const s = model.state.target;
-        model.setTarget({ ...s, phi: s.phi + (dx + dy) * (fine ? 0.1 : 1) * DEG });
-      },
-      dragState: options.onDrag,
-    },
-    geometry('A2', () => model.posture.A2, (q) => model.moveA2(q.x)),
-    geometry('A3', () => model.posture.A3, (q) => model.moveA3(q)),
-    geometry('B2', () => model.posture.B2, (q) => model.moveB2(q)),
-    geometry('B3', () => model.posture.B3, (q) => model.moveB3(q)),
-  ];
-  for (const spec of specs) handles.push(new Handle(panel, spec));
+  for (const row of options.handles) handles.push(new Handle(panel, handleSpec(row, model, options.table)));
   const legend = addLegend(panel, text, [
     { kind: 'workspace' },
     { kind: 'input' },

@@ -1,5 +1,5 @@
-// The 3-RPR lab's own words, English and Spanish (issue 22): they travel with the robot, not in the page's catalogue.
-import type { Language } from '../../../model/pageOptions';
+// The 3-RPR lab's own words, English and Spanish (issue 22): they travel with its lazy part, not in the page's first load.
+import type { Catalogue } from '../../../i18n/en';
 
 export const threeRPRWordsEn = {
   name: '3-RPR',
@@ -25,6 +25,12 @@ export const threeRPRWordsEn = {
   legs: 'Legs {list}',
   announce: 'ρ1 {r1}, ρ2 {r2}, ρ3 {r3}, platform B1 at ({x}, {y}), φ {phi}°, root {root}.',
   legendStroke: 'stroke ends rmin, rmax',
+  rootLine: 'Solution: root {n} of 6, {kind} ({count} real)',
+  rootKindReal: 'real',
+  rootKindComplex: 'complex',
+  tabComplexPlane: 'φ plane',
+  complexPanel: 'Complex plane of φ: the six forward solutions',
+  listAnd: '{first} and {second}',
 } as const;
 
 export type ThreeRPRWords = Record<keyof typeof threeRPRWordsEn, string>;
@@ -53,6 +59,24 @@ export const threeRPRWordsEs: ThreeRPRWords = {
   legs: 'Patas {list}',
   announce: 'ρ1 {r1}, ρ2 {r2}, ρ3 {r3}, plataforma B1 en ({x}, {y}), φ {phi}°, raíz {root}.',
   legendStroke: 'extremos de carrera rmin, rmax',
+  rootLine: 'Solución: raíz {n} de 6, {kind} ({count} reales)',
+  rootKindReal: 'real',
+  rootKindComplex: 'compleja',
+  tabComplexPlane: 'plano φ',
+  complexPanel: 'Plano complejo de φ: las seis soluciones directas',
+  listAnd: '{first} y {second}',
 };
 
-export const threeRPRWords = (language: Language): ThreeRPRWords => (language === 'es' ? threeRPRWordsEs : threeRPRWordsEn);
+/** The page's words and the 3-RPR's, in the page's language (one object per catalogue). */
+export type ThreeRPRText = Catalogue & ThreeRPRWords;
+const texts = new WeakMap<object, ThreeRPRText>();
+
+export function threeRPRText(text: Catalogue): ThreeRPRText {
+  let t = texts.get(text);
+  if (!t) {
+    t = { ...text, ...threeRPRWordsEn, ...(text.lang === 'es' ? threeRPRWordsEs : {}) };
+    texts.set(text, t);
+    texts.set(t, t);
+  }
+  return t;
+}
