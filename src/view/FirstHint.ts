@@ -52,6 +52,7 @@ const isObstacle = (child: Element): boolean => !(child instanceof HTMLCanvasEle
 
 function hintText(words: HintWords, robot: string, mode: string, planeShown: boolean): string {
   if (robot === 'five-bar') return mode === 'fk' ? words.fiveBarFk : words.fiveBarIk;
+  if (robot === '3rpr') return mode === 'fk' ? words.threeRPRFk : words.threeRPRIk;
   if (mode === 'ik') return words.threeRRRIk;
   return planeShown ? words.threeRRRFk : words.threeRRRFkNoPlane;
 }

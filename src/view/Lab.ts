@@ -229,7 +229,8 @@ export class Lab<M extends RobotModel> implements LabController {
     return [
       ...d.geometry.map((g): ReadoutField => ({ param: g.key, label: g.key, kind: 'length', group: 'design', value: () => m.state.geometry[g.key] ?? null })),
       ...d.readout.map((r): ReadoutField => ({ ...r, group: 'posture', value: () => r.value(m) })),
-      ...this.dexterity.fields(d.capabilities.chains),
+      // κ, the GCI and the motors' efforts only for a robot whose tools the dexterity part can call.
+      ...(d.capabilities.toolModel(m) ? this.dexterity.fields(d.capabilities.chains) : []),
     ];
   }
 
