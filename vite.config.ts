@@ -26,6 +26,7 @@ export default defineConfig({
       // Robots other than the default one (issue 21 §3): they use the page's modules through src/view/robotKit.ts.
       threeRRR: { entry: 'src/robots/threeRRR/threeRRRPart.ts', kit: true },
       threeRPR: { entry: 'src/robots/threeRPR/threeRPRPart.ts', kit: true },
+      threeRPRTaskCurves: 'src/robots/threeRPR/lazy/taskCurvesPart.ts',
     }),
     inlineEntryPlugin(),
     serviceWorkerPlugin(),

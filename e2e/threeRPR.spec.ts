@@ -199,3 +199,14 @@ test('keyboard: an arrow key slides a leg by 0.01', async ({ page }) => {
   expect(after.rho1 - before.rho1).toBeCloseTo(0.01, 9);
   await expectPoseOnForward(page);
 });
+
+test('inverse mode draws the type-2 curves at the platform’s φ (computed in a worker), and they follow a turn', async ({ page }) => {
+  await setMode(page, 'Inverse kinematics');
+  const panel = page.locator(`${lab} .panel-robot`);
+  await expect(panel).toHaveAttribute('data-task-curves', /^[1-9]/);
+  await expect(panel).toHaveAttribute('data-task-curves-route', 'worker');
+  await page.locator(`${lab} [data-handle="φ"]`).focus();
+  for (let k = 0; k < 5; k++) await page.keyboard.press('ArrowUp');
+  await settle(page);
+  await expect(panel).toHaveAttribute('data-task-curves', /^\d+$/);
+});

@@ -264,8 +264,11 @@ export const threeRPRRobot: RobotDeclaration<ThreeRPRModel> = {
             robot.panel.invalidateCurves();
           }
         }
+        robot.taskCurves.update(context.dragging());
       },
       dragEnded: () => {
+        // The drag's end draws the exact type-2 curves (drafts only while it lasted).
+        robot.taskCurves.update(false);
         context.refresh();
       },
       applyQuery: (params, notices) => {

@@ -10,6 +10,7 @@ import type { Bounds, ViewTransform } from '../../../view/ViewTransform';
 import type { Sketch } from '../../../view/vectorSketch';
 import type { ThreeRPRModel } from '../model/ThreeRPRModel';
 import type { ThreeRPRText } from './words';
+import { taskCurvesLayer, type TaskCurvesLayer } from './taskCurvesLayer';
 
 export type RobotPanelOptions = {
   geometryLocked: () => boolean;
@@ -20,8 +21,6 @@ export type RobotPanelOptions = {
   overlay?: DrawLayer;
   /** Drawn over the curves (the path tool's layer). */
   pathLayer?: DrawLayer;
-  /** Drawn first on the curves layer (the type-2 curves, when they are shown). */
-  curvesLayer?: (ctx: Sketch, t: ViewTransform) => void;
 };
 
 /** Points bounding an arc: its ends and the circle's extreme points that lie on it. */
@@ -70,8 +69,9 @@ function label(ctx: Sketch, t: ViewTransform, p: Vec2, centre: Vec2, text: strin
   ctx.fillText(text, v.x + (16 * dx) / n, v.y + (16 * dy) / n);
 }
 
-export function threeRPRRobotPanel(model: ThreeRPRModel, text: ThreeRPRText, options: RobotPanelOptions): { panel: CanvasPanel; handles: Handle[]; legend: HTMLElement } {
+export function threeRPRRobotPanel(model: ThreeRPRModel, text: ThreeRPRText, options: RobotPanelOptions): { panel: CanvasPanel; handles: Handle[]; legend: HTMLElement; taskCurves: TaskCurvesLayer } {
   const handles: Handle[] = [];
+  let taskCurves: TaskCurvesLayer | null = null;
   const panel = new CanvasPanel({
     className: 'panel-robot',
     label: text.robotPanel,
@@ -84,7 +84,7 @@ export function threeRPRRobotPanel(model: ThreeRPRModel, text: ThreeRPRText, opt
     drawStatic: grid,
     // The base triangle A1A2A3 and its labels only move with the design: the curves layer.
     drawCurves: (ctx, t, w, h) => {
-      options.curvesLayer?.(ctx, t);
+      taskCurves?.draw(ctx, t);
       const p = model.posture;
       strokeSegments(ctx, t, [[p.A1, p.A2], [p.A2, p.A3], [p.A3, p.A1]], palette.axis, 2, [4, 4]);
       ctx.setLineDash(NO_DASH);
@@ -165,13 +165,18 @@ export function threeRPRRobotPanel(model: ThreeRPRModel, text: ThreeRPRText, opt
   });
 
   for (const row of options.handles) handles.push(new Handle(panel, handleSpec(row, model, options.table)));
+  const curves = taskCurvesLayer(model, panel);
+  taskCurves = curves;
+  const showCurves = { pressed: () => curves.shownInForward, set: curves.setShownInForward };
   const legend = addLegend(panel, text, [
     { kind: 'workspace' },
+    { kind: 'singular', only: 'ik' },
+    { kind: 'singular', only: 'fk', label: text.legendTaskCurvesShow, toggle: showCurves },
     { kind: 'input' },
     ...(options.geometryLocked() ? [] : [{ kind: 'geometry' } as const]),
     { kind: 'broken' },
   ]);
-  return { panel, handles, legend };
+  return { panel, handles, legend, taskCurves: curves };
 }
 
 function drawPlatform(ctx: Sketch, t: ViewTransform, A: Vec2, B: Vec2, C: Vec2, solid: boolean): void {

@@ -31,6 +31,7 @@ export const threeRPRWordsEn = {
   tabComplexPlane: 'φ plane',
   complexPanel: 'Complex plane of φ: the six forward solutions',
   listAnd: '{first} and {second}',
+  legendTaskCurvesShow: 'show singular curves',
 } as const;
 
 export type ThreeRPRWords = Record<keyof typeof threeRPRWordsEn, string>;
@@ -65,6 +66,7 @@ export const threeRPRWordsEs: ThreeRPRWords = {
   tabComplexPlane: 'plano φ',
   complexPanel: 'Plano complejo de φ: las seis soluciones directas',
   listAnd: '{first} y {second}',
+  legendTaskCurvesShow: 'mostrar curvas singulares',
 };
 
 /** The page's words and the 3-RPR's, in the page's language (one object per catalogue). */
