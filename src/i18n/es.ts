@@ -9,6 +9,7 @@ export const es: Partial<Catalogue> = {
   robotSwitcher: 'Robot',
   fiveBar: 'Cinco barras',
   threeRRR: '3RRR',
+  threeRPR: '3-RPR',
   kinematics: 'Cinemática',
   forward: 'Cinemática directa',
   inverse: 'Cinemática inversa',
