@@ -26,6 +26,7 @@ const loop = (ax: number, ay: number) => (t: number) => ({ dx: ax * Math.sin(2 *
 const circle = (r: number) => (t: number) => ({ dx: r * Math.sin(2 * Math.PI * t), dy: r * Math.cos(2 * Math.PI * t) - r });
 const FIVE = './?robot=five-bar&bench';
 const RRR = './?robot=3rrr&bench';
+const RPR = './?robot=3rpr&bench';
 /**
  * The control page (floor.html) does the least a drag frame can: one canvas line, one moved element, one text. It is
  * the yardstick: absolute times drift on these shared machines, ratios to it in the same run hold.
@@ -52,6 +53,13 @@ const allScenarios: Scenario[] = [
   { name: '3RRR F', kind: 'geometry', url: RRR, handle: 'F', path: loop(20, 20) },
   { name: '3RRR A', kind: 'geometry', url: RRR, handle: 'A', path: loop(20, 20) },
   { name: '3RRR root tap', kind: 'tap', url: RRR, handle: 'root', path: () => ({ dx: 0, dy: 0 }) },
+  // The 3-RPR's drags, each beside its 3RRR counterpart (a leg like a crank, B1 like G, φ like B, B2 and A3 like D and R).
+  { name: '3-RPR ρ1', kind: 'input', url: RPR, handle: 'ρ1', path: loop(30, 25) },
+  { name: '3-RPR ρ3', kind: 'input', url: RPR, handle: 'ρ3', path: loop(30, 25) },
+  { name: '3-RPR B1 (inverse)', kind: 'input', url: RPR, mode: 'Inverse kinematics', handle: 'B1', path: loop(40, 30) },
+  { name: '3-RPR φ (inverse)', kind: 'input', url: RPR, mode: 'Inverse kinematics', handle: 'φ', path: circle(25) },
+  { name: '3-RPR A3', kind: 'geometry', url: RPR, handle: 'A3', path: loop(20, 20) },
+  { name: '3-RPR B2', kind: 'geometry', url: RPR, handle: 'B2', path: loop(20, 20) },
   // Issue 13: a path played back (a tap on Play, 80 frames, each moving the robot), per update: the target of an input drag.
   { name: 'five-bar path playback (inverse)', kind: 'play', url: `${FIVE}&mode=ik&path=seg_0.5_1.85_1_1.2`, handle: '.path-play', path: () => ({ dx: 0, dy: 0 }) },
   { name: '3RRR path playback (forward)', kind: 'play', url: `${RRR}&path=joint_-35_82.2_-157.2_5_42.2_-117.2`, handle: '.path-play', path: () => ({ dx: 0, dy: 0 }) },
