@@ -10,6 +10,7 @@ export const en = {
   robotSwitcher: 'Robot',
   fiveBar: 'Five-bar',
   threeRRR: '3RRR',
+  threeRPR: '3-RPR',
   kinematics: 'Kinematics',
   forward: 'Forward kinematics',
   inverse: 'Inverse kinematics',
@@ -127,6 +128,7 @@ export const dexterityEn = {
   dexLoad: 'Load',
   dexScaleLabel: 'Colour scale of 1/κ: 0 singular (dark) to 1 isotropic (yellow); GCI {gci}',
   dexScales: 'ℓ = {l}; velocity: ‖δθ‖ = 0.25 rad; force: ‖τ‖ ≤ ℓ; 1 force unit = ℓ/2',
+  dexScalesLegs: 'ℓ = {l} (the platform’s circumradius); velocity: ‖δρ‖ = 0.25; force: leg forces ‖f‖ ≤ ℓ, in the load’s unit; 1 force unit = ℓ/2',
   hintDragLoad: 'Drag to set the load on the gripper',
   hintDragMoment: 'Drag around the dial to set the moment',
 } as const;

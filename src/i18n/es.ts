@@ -9,6 +9,7 @@ export const es: Partial<Catalogue> = {
   robotSwitcher: 'Robot',
   fiveBar: 'Cinco barras',
   threeRRR: '3RRR',
+  threeRPR: '3-RPR',
   kinematics: 'Cinemática',
   forward: 'Cinemática directa',
   inverse: 'Cinemática inversa',
@@ -118,6 +119,7 @@ export const dexterityEs: DexterityWords = {
   dexLoad: 'Carga',
   dexScaleLabel: 'Escala de color de 1/κ: 0 singular (oscuro) a 1 isótropo (amarillo); GCI {gci}',
   dexScales: 'ℓ = {l}; velocidad: ‖δθ‖ = 0,25 rad; fuerza: ‖τ‖ ≤ ℓ; 1 unidad de fuerza = ℓ/2',
+  dexScalesLegs: 'ℓ = {l} (radio circunscrito de la plataforma); velocidad: ‖δρ‖ = 0,25; fuerza: fuerzas de las patas ‖f‖ ≤ ℓ, en la unidad de la carga; 1 unidad de fuerza = ℓ/2',
   hintDragLoad: 'Arrastra para fijar la carga sobre la pinza',
   hintDragMoment: 'Arrastra alrededor del dial para fijar el momento',
 };

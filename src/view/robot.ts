@@ -170,6 +170,8 @@ export type RobotCapabilities<M> = {
   readonly tools: (m: M) => RobotTools;
   /** Actuated joints: the readout's torque rows τ1…τn. */
   readonly chains: number;
+  /** The readout's effort rows, where they are not motor torques τ1…τn (the 3-RPR's leg forces f1…f3): their key and symbol. */
+  readonly efforts?: { readonly param: string; readonly label: string };
   /**
    * Its rounds of the idle-time JIT warm-up (src/model/warmUp.ts WarmUp): makes a throwaway model and returns round k.
    * Run after load for the robots the page opened with, and in idle time once a robot is loaded later.

@@ -4,6 +4,7 @@ import { catalogue } from '../../src/i18n';
 import { ROBOTS } from '../../src/robots';
 import { fiveBarRobot } from '../../src/robots/fiveBar/FiveBarRobot';
 import { threeRRRRobot } from '../../src/robots/threeRRR/ThreeRRRRobot';
+import { threeRPRRobot } from '../../src/robots/threeRPR/ThreeRPRRobot';
 import type { RobotDeclaration, RobotModel } from '../../src/view/robot';
 
 const text = catalogue('en');
@@ -65,10 +66,13 @@ describe('five-bar', () => {
 describe('3RRR', () => {
   checks(threeRRRRobot);
 });
+describe('3-RPR', () => {
+  checks(threeRPRRobot);
+});
 
 describe('the registry', () => {
   test('lists each robot once, the five-bar first (the first load), and loads the five-bar at once', async () => {
-    expect(ROBOTS.map((r) => r.id)).toEqual(['five-bar', '3rrr']);
+    expect(ROBOTS.map((r) => r.id)).toEqual(['five-bar', '3rrr', '3rpr']);
     const five = await ROBOTS[0]?.load();
     expect(five?.use((d) => d.id)).toBe('five-bar');
     expect(five?.use((d) => d.query.keys)).toEqual(fiveBarRobot.query.keys);

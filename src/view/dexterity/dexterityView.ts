@@ -63,7 +63,7 @@ export function createDexterityView(deps: DexterityDeps): DexterityView {
   const refreshNote = (): void => {
     const o = opt();
     note.hidden = !(o.velocity || o.force || o.load);
-    const t = fill(text.dexScales, { l: deps.format(characteristicLength(), 2) });
+    const t = fill(robot.legs === true ? text.dexScalesLegs : text.dexScales, { l: deps.format(characteristicLength(), 2) });
     if (note.textContent !== t) note.textContent = t;
   };
   const asked: Record<MapTarget, { key: string; size: number }> = { task: { key: '', size: 0 }, joint: { key: '', size: 0 } };

@@ -35,6 +35,8 @@ export type DexterityAdapter = {
   mapWorker: string | null;
   /** A posture change alone (not the design or a branch) can change the maps (the 3RRR's forward φ). */
   mapsFollowPosture: boolean;
+  /** The actuators are prismatic legs (the 3-RPR): the legend's scales say δρ and f (forces), not δθ and τ. */
+  legs?: boolean;
 };
 
 
