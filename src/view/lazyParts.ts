@@ -6,11 +6,11 @@ import type * as ExpressionPart from '../lazy/expressionPart';
 import type * as SharePart from '../lazy/sharePart';
 import type * as SpanishPart from '../lazy/spanishPart';
 import type * as TaskCurvesPart from '../robots/threeRRR/lazy/taskCurvesPart';
-import type * as SlicePart from '../robots/threeRRR/lazy/slicePart';
+import type * as SlicePart from '../lazy/slicePart';
 import type * as PathsPart from '../lazy/pathsPart';
 import type * as EmbedPart from '../lazy/embedPart';
 import type * as HintPart from '../lazy/hintPart';
-import type * as TicksPart from '../robots/threeRRR/lazy/ticksPart';
+import type * as TicksPart from '../lazy/ticksPart';
 import type * as NoticePart from '../lazy/noticePart';
 
 /** Every lazy part, by name: each one's exports. The entries are listed in vite.config.ts. */
@@ -38,11 +38,11 @@ const devSources: { [K in PartName]: () => Promise<LazyParts[K]> } | null = impo
       spanish: () => import('../lazy/spanishPart'),
       dexterity: () => import('../lazy/dexterityPart'),
       taskCurves: () => import('../robots/threeRRR/lazy/taskCurvesPart'),
-      slice: () => import('../robots/threeRRR/lazy/slicePart'),
+      slice: () => import('../lazy/slicePart'),
       paths: () => import('../lazy/pathsPart'),
       embed: () => import('../lazy/embedPart'),
       hint: () => import('../lazy/hintPart'),
-      ticks: () => import('../robots/threeRRR/lazy/ticksPart'),
+      ticks: () => import('../lazy/ticksPart'),
       notice: () => import('../lazy/noticePart'),
     }
   : null;

@@ -12,7 +12,7 @@ import { THREE_RRR_DEFAULT } from '../../src/robots/threeRRR/model/ThreeRRRModel
 import type { ThreeRRRInputs } from '../../src/robots/threeRRR/model/threeRRRPosture';
 import { THREE_RRR_PRESETS } from '../../src/robots/threeRRR/model/threeRRRPresets';
 import { parseThreeRRRQuery, PHI_IM_RANGE, THREE_RRR_KEYS, threeRRRQuery } from '../../src/robots/threeRRR/model/threeRRRQuery';
-import { phiDistance } from '../../src/robots/threeRRR/model/threeRRRRoots';
+import { phiDistance } from '../../src/model/legsTriangleRoots';
 
 const DEG = Math.PI / 180;
 

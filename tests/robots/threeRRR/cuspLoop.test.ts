@@ -1,9 +1,9 @@
 // "Go around the cusp" without a page (issue 20 §1): the plan (which loop, which way round, the straight move to its start, or why not), the run on the lab's own model (continuity checked by the test's own follower on the forward solver), two loops back to the first solution, a stop, and the notice's words and numbers.
 import { describe, expect, test } from 'vitest';
 import { threeRRRConditionNumber, threeRRRForward, threeRRRJacobians, wrapAngle, type ThreeRRRGeometry } from '../../../src/core';
-import { cuspRefusalMessage, cuspRunMessage, twoDigits } from '../../../src/robots/threeRRR/lazy/cuspMessage';
-import { APPROACH_STEP, planCuspRun, type Angles, type CuspPlan, type CuspRunPlan } from '../../../src/robots/threeRRR/lazy/cuspPlan';
-import { LOOP_MS, runCuspPlan, type CuspRunResult } from '../../../src/robots/threeRRR/lazy/cuspRun';
+import { cuspRefusalMessage, cuspRunMessage, twoDigits } from '../../../src/lazy/cuspMessage';
+import { APPROACH_STEP, planCuspRun, type Angles, type CuspPlan, type CuspRunPlan } from '../../../src/lazy/cuspPlan';
+import { LOOP_MS, runCuspPlan, type CuspRunResult } from '../../../src/lazy/cuspRun';
 import { sliceWords } from '../../../src/i18n/sliceWords';
 import { ThreeRRRModel } from '../../../src/robots/threeRRR/model/ThreeRRRModel';
 import { THREE_RRR_PRESETS } from '../../../src/robots/threeRRR/model/threeRRRPresets';

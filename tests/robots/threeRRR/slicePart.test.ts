@@ -2,7 +2,7 @@
 import { describe, expect, test } from 'vitest';
 import { threeRRRCusps, threeRRRForward, threeRRRJointSingularCurves, threeRRRRealCountGrid, type ThreeRRRGeometry } from '../../../src/core';
 import { realCountGridDone, realCountGridRows } from '../../../src/core/threeRRR/threeRRRRealCount';
-import { computeSlice, countWindowNodes, regionLabels, SLICE_SIDE, sliceWindow } from '../../../src/robots/threeRRR/lazy/slicePart';
+import { computeSlice, countWindowNodes, regionLabels, SLICE_SIDE, sliceWindow } from '../../../src/lazy/slicePart';
 import { ViewTransform } from '../../../src/view/ViewTransform';
 
 const SIX_REAL: ThreeRRRGeometry = { Qx: 1, Rx: 0.5, Ry: 0.866025, h: 0.38, a1: 0.36, b1: 0.59, a2: 0.36, b2: 0.59, a3: 0.36, b3: 0.59 };

@@ -7,8 +7,8 @@ import { en } from '../../../src/i18n/en';
 import { ThreeRRRModel } from '../../../src/robots/threeRRR/model/ThreeRRRModel';
 import { parseThreeRRRQuery, threeRRRQuery } from '../../../src/robots/threeRRR/model/threeRRRQuery';
 import { THREE_RRR_PRESETS } from '../../../src/robots/threeRRR/model/threeRRRPresets';
-import { linkOrder, parseRootOrder, rootOrderKey } from '../../../src/robots/threeRRR/model/threeRRRRootOrder';
-import { phiDistance } from '../../../src/robots/threeRRR/model/threeRRRRoots';
+import { linkOrder, parseRootOrder, rootOrderKey } from '../../../src/model/rootOrder';
+import { phiDistance } from '../../../src/model/legsTriangleRoots';
 
 const DEG = Math.PI / 180;
 

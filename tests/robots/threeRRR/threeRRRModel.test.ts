@@ -11,7 +11,7 @@ import {
 } from '../../../src/core';
 import type { KinematicsMode } from '../../../src/model/labTypes';
 import { THREE_RRR_DEFAULT, ThreeRRRModel } from '../../../src/robots/threeRRR/model/ThreeRRRModel';
-import { phiDistance } from '../../../src/robots/threeRRR/model/threeRRRRoots';
+import { phiDistance } from '../../../src/model/legsTriangleRoots';
 
 const DEG = Math.PI / 180;
 

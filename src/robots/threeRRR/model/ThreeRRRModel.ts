@@ -19,7 +19,7 @@ import {
 import { Emitter } from '../../../model/Emitter';
 import type { KinematicsMode, LabChange } from '../../../model/labTypes';
 import { lengthOk, offsetOk, POSITION_RANGE } from '../../../model/limits';
-import { RootTracker } from './threeRRRRoots';
+import { RootTracker } from '../../../model/legsTriangleRoots';
 import {
   threeRRRForwardPosture,
   threeRRRInversePosture,

@@ -3,8 +3,8 @@ import { threeRRRForward, threeRRRInverseBranch, type Complex, type Pose, type S
 import type { Notice } from '../../../model/notice';
 import { buildQuery, parseChoice, radians, readValue } from '../../../model/queryValues';
 import { FK_ANGLE, IK_ANGLE, IK_POSITION, LENGTH, OFFSET, readRobotQuery, robotQueryKeys, writeRobotQuery, type PostureRule, type QueryResult, type RobotQuerySchema } from '../../../model/robotQuery';
-import { parseRootOrder, rootOrderKey } from './threeRRRRootOrder';
-import { phiDistance } from './threeRRRRoots';
+import { parseRootOrder, rootOrderKey } from '../../../model/rootOrder';
+import { phiDistance } from '../../../model/legsTriangleRoots';
 import type { ThreeRRRInputs, TrackedRoot, Triple } from './threeRRRPosture';
 
 /**

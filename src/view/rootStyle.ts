@@ -1,6 +1,6 @@
 // How forward roots look in both panels: six colour-blind-safe colours (Okabe–Ito) plus a number, and the root's spoken name.
-import type { TrackedRoot } from '../model/threeRRRPosture';
-import { fill, type Catalogue } from '../../../i18n/en';
+import type { TrackedRoot } from '../robots/threeRRR/model/threeRRRPosture';
+import { fill, type Catalogue } from '../i18n/en';
 
 /** Okabe & Ito (2008) palette without its yellow (too light on white); every root also carries its number. */
 export const ROOT_COLOURS = ['#e69f00', '#56b4e9', '#009e73', '#0072b2', '#d55e00', '#cc79a7'] as const;

@@ -4,10 +4,10 @@
 // the loop's start and then round the loop, counter-clockwise first and clockwise if it must (a solution the cusp
 // exchanges goes round one way only: the other way it meets the horn's middle solution). The animation (cuspRun.ts)
 // then drives the model along exactly the planned vertices, so the lab's own tracker makes the same moves.
-import { CUSP_LOOP_MIN_TYPE2, threeRRRCuspLoop, threeRRRNearestCusp, type ThreeRRRCuspLoop } from '../../../core/threeRRR/threeRRRCuspLoop';
-import { threeRRRFollowRoot, type ThreeRRRRootFollowing } from '../../../core/threeRRR/threeRRRRootFollow';
-import type { ThreeRRRGeometry } from '../../../core/threeRRR/threeRRR';
-import { wrapAngle } from '../../../core/vec';
+import { CUSP_LOOP_MIN_TYPE2, threeRRRCuspLoop, threeRRRNearestCusp, type ThreeRRRCuspLoop } from '../core/threeRRR/threeRRRCuspLoop';
+import { threeRRRFollowRoot, type ThreeRRRRootFollowing } from '../core/threeRRR/threeRRRRootFollow';
+import type { ThreeRRRGeometry } from '../core/threeRRR/threeRRR';
+import { wrapAngle } from '../core/vec';
 
 const DEG = Math.PI / 180;
 /** Largest step between two vertices of the straight move (radians): a drag's pace, well inside the follower's own steps. */

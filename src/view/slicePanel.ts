@@ -1,14 +1,14 @@
 // p2's switch in forward mode between the complex φ plane and the joint-space slice (θ1, θ2) at θ3 (issue 11 §2), both at once where the screen has room: the slice panel, its drawing and computing are the lazy part "slice", loaded on first show; the page lends it what is page-wide.
-import type { Catalogue } from '../../../i18n/en';
+import type { Catalogue } from '../i18n/en';
 import type { RootOverlay } from './complexPlanePanel';
-import type { ThreeRRRModel } from '../model/ThreeRRRModel';
-import type { P2View } from '../model/threeRRRQuery';
+import type { ThreeRRRModel } from '../robots/threeRRR/model/ThreeRRRModel';
+import type { P2View } from '../robots/threeRRR/model/threeRRRQuery';
 import type { CuspNotice, SliceParts } from '../lazy/slicePart';
-import { CanvasPanel, type DrawLayer } from '../../../view/CanvasPanel';
-import { requestFrame } from '../../../view/frameScheduler';
-import { Handle } from '../../../view/Handle';
-import { loadPart } from '../../../view/lazyParts';
-import { addLegend } from '../../../view/Legend';
+import { CanvasPanel, type DrawLayer } from './CanvasPanel';
+import { requestFrame } from './frameScheduler';
+import { Handle } from './Handle';
+import { loadPart } from './lazyParts';
+import { addLegend } from './Legend';
 
 export type SliceSwitch = {
   readonly view: P2View;

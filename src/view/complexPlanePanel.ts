@@ -1,15 +1,15 @@
 // 3RRR panel p2 (forward mode): the complex plane of φ, Re φ over [−π, π] and Im φ, with the six roots as numbered coloured circles and the chosen one in a black square.
-import { wrapAngle, type Vec2 } from '../../../core';
-import type { ThreeRRRModel } from '../model/ThreeRRRModel';
-import type { TrackedRoot } from '../model/threeRRRPosture';
-import { CanvasPanel } from '../../../view/CanvasPanel';
-import { loadPart, type LazyParts } from '../../../view/lazyParts';
-import { Handle } from '../../../view/Handle';
-import { palette } from '../../../view/palette';
-import type { Catalogue } from '../../../i18n/en';
+import { wrapAngle, type Vec2 } from '../core';
+import type { ThreeRRRModel } from '../robots/threeRRR/model/ThreeRRRModel';
+import type { TrackedRoot } from '../robots/threeRRR/model/threeRRRPosture';
+import { CanvasPanel } from './CanvasPanel';
+import { loadPart, type LazyParts } from './lazyParts';
+import { Handle } from './Handle';
+import { palette } from './palette';
+import type { Catalogue } from '../i18n/en';
 import { rootColour, rootName } from './rootStyle';
-import type { Sketch } from '../../../view/vectorSketch';
-import type { ViewTransform } from '../../../view/ViewTransform';
+import type { Sketch } from './vectorSketch';
+import type { ViewTransform } from './ViewTransform';
 
 const PI = Math.PI;
 /** Im φ shown over ±IM; roots beyond are pinned to the border with an arrow. */

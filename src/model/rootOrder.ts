@@ -7,10 +7,10 @@
 // conjugate pair (equal Re φ, up to rounding) is ordered by Im φ; and the circle of Re φ is cut just above −π, so a root
 // at φ = π, which rounding may turn into −π, stays last. Two roots can still swap places in the list only when they
 // agree to about 1e-5 rad (near a double root rounding moves them by its square root), where their drawings agree too.
-import { wrapAngle, type Complex } from '../../../core';
-import { notice } from '../../../model/notice';
-import type { Parsed } from '../../../model/queryValues';
-import type { TrackedRoot } from './threeRRRPosture';
+import { wrapAngle, type Complex } from '../core';
+import { notice } from './notice';
+import type { Parsed } from './queryValues';
+import type { TrackedRoot } from '../robots/threeRRR/model/threeRRRPosture';
 
 /** Roots whose Re φ differ by at most this (radians) are ordered by Im φ: a conjugate pair, as the solver rounds it. */
 export const SAME_RE = 1e-6;

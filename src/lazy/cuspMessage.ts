@@ -1,9 +1,9 @@
 // What "Go around the cusp" says in the lab's notice (issue 20 §1), in the numbers the student saw: the root and its φ before and after at the same cranks, that det A kept its sign, and how close the path came to a singularity — or why nothing moved, or that it was stopped.
-import { CUSP_LOOP_MIN_TYPE2 } from '../../../core/threeRRR/threeRRRCuspLoop';
-import { wrapAngle } from '../../../core/vec';
-import { fill } from '../../../i18n/en';
-import type { SliceWords } from '../../../i18n/sliceWords';
-import { formatFixed } from '../../../view/formatNumber';
+import { CUSP_LOOP_MIN_TYPE2 } from '../core/threeRRR/threeRRRCuspLoop';
+import { wrapAngle } from '../core/vec';
+import { fill } from '../i18n/en';
+import type { SliceWords } from '../i18n/sliceWords';
+import { formatFixed } from '../view/formatNumber';
 import { SAME_SOLUTION, type CuspPlan, type CuspRunPlan } from './cuspPlan';
 import type { CuspRunResult } from './cuspRun';
 

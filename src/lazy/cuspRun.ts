@@ -2,9 +2,9 @@
 //
 // Every move is model.setTheta, the same continuity tracking a drag uses, so the slots keep their numbers; the caller
 // makes the whole run one gesture (one undo step) and stops it on any input.
-import { threeRRRConditionNumber } from '../../../core/threeRRR/threeRRRConditioning';
-import { threeRRRJacobians } from '../../../core/threeRRR/threeRRRJacobian';
-import type { ThreeRRRModel } from '../model/ThreeRRRModel';
+import { threeRRRConditionNumber } from '../core/threeRRR/threeRRRConditioning';
+import { threeRRRJacobians } from '../core/threeRRR/threeRRRJacobian';
+import type { ThreeRRRModel } from '../robots/threeRRR/model/ThreeRRRModel';
 import type { Angles, CuspRunPlan } from './cuspPlan';
 
 /** Time for the loop itself (ms): slow enough to follow the discs and the robot. */

@@ -6,9 +6,9 @@
 // stays local even in a fast drag and around a cusp. G is part of the distance because with equal distal bars distinct
 // assemblies share φ along whole curves of the slice.
 // A link rebuilds the slots from the order it carries (threeRRRRootOrder.ts).
-import { FORWARD_FIELDS, FORWARD_STRIDE, threeRRRForwardInto, wrapAngle, type Complex, type ThreeRRRGeometry } from '../../../core';
-import { linkOrder } from './threeRRRRootOrder';
-import type { TrackedRoot, Triple } from './threeRRRPosture';
+import { FORWARD_FIELDS, FORWARD_STRIDE, threeRRRForwardInto, wrapAngle, type Complex, type ThreeRRRGeometry } from '../core';
+import { linkOrder } from './rootOrder';
+import type { TrackedRoot, Triple } from '../robots/threeRRR/model/threeRRRPosture';
 
 /** Largest step of any joint angle between two matchings (radians). */
 const MAX_STEP = Math.PI / 180;
