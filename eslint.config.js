@@ -27,17 +27,6 @@ const robotImportExceptions = {
   'src/view/dexterity/types.ts': ['src/robots/fiveBar/model/FiveBarModel', 'src/robots/threeRRR/model/ThreeRRRModel'],
   'src/view/paths/types.ts': ['src/robots/fiveBar/model/FiveBarModel', 'src/robots/threeRRR/model/ThreeRRRModel'],
   'src/view/lazyParts.ts': ['src/robots/threeRRR/lazy/taskCurvesPart'],
-  // Temporary, for the move commit only (issue 22 S6: the 3RRR's p2 views moved to shared places before they are made
-  // generic); the next commit removes every one of them.
-  'src/lazy/cuspMessage.ts': ['src/core/threeRRR/'],
-  'src/lazy/cuspPlan.ts': ['src/core/threeRRR/'],
-  'src/lazy/cuspRun.ts': ['src/core/threeRRR/', 'src/robots/threeRRR/'],
-  'src/lazy/slicePart.ts': ['src/core/threeRRR/', 'src/robots/threeRRR/'],
-  'src/model/legsTriangleRoots.ts': ['src/robots/threeRRR/'],
-  'src/model/rootOrder.ts': ['src/robots/threeRRR/'],
-  'src/view/complexPlanePanel.ts': ['src/robots/threeRRR/'],
-  'src/view/rootStyle.ts': ['src/robots/threeRRR/'],
-  'src/view/slicePanel.ts': ['src/robots/threeRRR/'],
   // Shared or 3RRR code reusing five-bar types and helpers (Sign, chainAngle, JointTorques, Preset): to move to shared files.
   'src/core/paths.ts': ['src/core/fiveBar/fiveBar'],
   'src/core/pathTracking.ts': ['src/core/fiveBar/fiveBar'],

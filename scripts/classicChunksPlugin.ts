@@ -55,9 +55,13 @@ export function classicChunksPlugin(parts: Record<string, string>): Plugin {
     },
     load(id) {
       if (id !== RESOLVED_ID) return null;
-      // In dev the page imports the sources directly (see src/view/lazyParts.ts), so the map is empty there.
+      // In dev the page imports the sources directly (see src/view/lazyParts.ts): the map is empty there, and `sources`
+      // imports each part's entry.
       const map = Object.fromEntries([...files].map(([name, f]) => [name, f.fileName]));
-      return `export default ${JSON.stringify(map)};`;
+      const sources = isBuild
+        ? 'null'
+        : `{${Object.entries(parts).map(([name, entry]) => `${JSON.stringify(name)}: () => import(${JSON.stringify(`/${entry}`)})`).join(', ')}}`;
+      return `export default ${JSON.stringify(map)};\nexport const sources = ${sources};`;
     },
     generateBundle() {
       for (const { fileName, code } of files.values()) this.emitFile({ type: 'asset', fileName, source: code });

@@ -1,5 +1,5 @@
-// What "Go around the cusp" says in the lab's notice (issue 20 §1), in the numbers the student saw: the root and its φ before and after at the same cranks, that det A kept its sign, and how close the path came to a singularity — or why nothing moved, or that it was stopped.
-import { CUSP_LOOP_MIN_TYPE2 } from '../core/threeRRR/threeRRRCuspLoop';
+// What "Go around the cusp" says in the lab's notice (issue 20 §1), in the numbers the student saw: the root and its φ before and after at the same joints (cranks or leg lengths), that det A kept its sign, and how close the path came to a singularity — or why nothing moved, or that it was stopped.
+import { CUSP_LOOP_MIN_TYPE2 } from '../core/sliceCuspLoop';
 import { wrapAngle } from '../core/vec';
 import { fill } from '../i18n/en';
 import type { SliceWords } from '../i18n/sliceWords';
@@ -9,8 +9,8 @@ import type { CuspRunResult } from './cuspRun';
 
 const DEG = Math.PI / 180;
 
-/** The words and the number format of the lab's language. */
-export type CuspSpeech = { words: SliceWords; locale: string };
+/** The words and the number format of the lab's language; `jointText` says a joint value (degrees of a crank, degreesText, unless given). */
+export type CuspSpeech = { words: SliceWords; locale: string; jointText?: (locale: string, v: number) => string };
 
 /** Degrees with one decimal in the lab's format, a typographic minus. */
 export const degreesText = (locale: string, radians: number): string => formatFixed(locale, wrapAngle(radians) / DEG, 1).replace('-', '−');
@@ -37,7 +37,8 @@ export function cuspRefusalMessage(say: CuspSpeech, plan: Refusal, pressSlot: nu
   if (plan.kind === 'complex') return fill(words.cuspComplex, { root });
   const start = plan.loop.points[0] as readonly [number, number];
   if (plan.kind === 'middle') return fill(words.cuspMiddle, { root, phi: d(plan.startPhi), phiA: d(plan.loop.startPhi), phiB: d(plan.loop.endPhi) });
-  const at = { t1: d(start[0]), t2: d(start[1]) };
+  const joint = say.jointText ?? degreesText;
+  const at = { t1: joint(locale, start[0]), t2: joint(locale, start[1]) };
   const detour = plan.detour === 'theta1-first' ? words.cuspDetourTheta1 : plan.detour === 'theta2-first' ? words.cuspDetourTheta2 : words.cuspDetourNone;
   const failure = plan.failure === 'meets' ? words.cuspFailureMeets : plan.failure === 'complex' ? words.cuspFailureComplex : words.cuspFailureNear;
   return fill(words.cuspUnreachable, { root, failure, detour: fill(detour, at) });

@@ -1,11 +1,10 @@
-// "Go around the cusp" as it runs (issue 20 §1): drives the lab's model through a plan's vertices over a few seconds, measuring the followed solution (real, |det A| and its sign, 1/κ) at every step, until the end or until it is stopped.
+// "Go around the cusp" as it runs (issue 20 §1): drives the lab's model through a plan's vertices over a few seconds, measuring the followed solution (real, |det A| and its sign, 1/κ, by the robot's core: sliceRobot.ts) at every step, until the end or until it is stopped.
 //
-// Every move is model.setTheta, the same continuity tracking a drag uses, so the slots keep their numbers; the caller
+// Every move is model.setJoints, the same continuity tracking a drag uses, so the slots keep their numbers; the caller
 // makes the whole run one gesture (one undo step) and stops it on any input.
-import { threeRRRConditionNumber } from '../core/threeRRR/threeRRRConditioning';
-import { threeRRRJacobians } from '../core/threeRRR/threeRRRJacobian';
-import type { ThreeRRRModel } from '../robots/threeRRR/model/ThreeRRRModel';
+import type { LegsTriangleModel } from '../model/legsTriangleModel';
 import type { Angles, CuspRunPlan } from './cuspPlan';
+import type { SliceRobot } from './sliceRobot';
 
 /** Time for the loop itself (ms): slow enough to follow the discs and the robot. */
 export const LOOP_MS = 5000;
@@ -33,11 +32,11 @@ export type CuspRunResult = {
   signKept: boolean;
 };
 
-export type CuspRunDeps = {
-  model: ThreeRRRModel;
+export type CuspRunDeps<G> = {
+  model: LegsTriangleModel<G>;
   /** The next animation frame (the page's requestAnimationFrame), with its time stamp (ms). */
   frame: (task: (now: number) => void) => void;
-  /** Turns the cranks (model.setTheta, told apart by the caller from the student's own changes). */
+  /** Moves the joints (model.setJoints, told apart by the caller from the student's own changes). */
   move: (theta: [number, number, number]) => void;
   /** After each frame's moves (the slice's handle follows). */
   onStep: () => void;
@@ -47,7 +46,7 @@ export type CuspRunDeps = {
   onEnd: (result: CuspRunResult) => void;
 };
 
-/** Arc length of a polyline in (θ1, θ2), cumulative per vertex. */
+/** Arc length of a polyline of the slice, cumulative per vertex. */
 function cumulative(path: readonly Angles[]): number[] {
   const out = [0];
   for (let k = 1; k < path.length; k++) {
@@ -58,10 +57,10 @@ function cumulative(path: readonly Angles[]): number[] {
 }
 
 /** Runs `plan` on the model from the next frame; returns stop(), which ends it where it is (no later move). */
-export function runCuspPlan(plan: CuspRunPlan, deps: CuspRunDeps): { stop: () => void } {
+export function runCuspPlan<G, C>(robot: SliceRobot<G, C>, plan: CuspRunPlan<C>, deps: CuspRunDeps<G>): { stop: () => void } {
   const { model } = deps;
   const g = model.state.geometry;
-  const theta3 = model.state.theta[2];
+  const theta3 = model.joints[2];
   const path = plan.path;
   const lengths = cumulative(path);
   const loopStartLength = lengths[plan.loopFrom] as number;
@@ -89,19 +88,20 @@ export function runCuspPlan(plan: CuspRunPlan, deps: CuspRunDeps): { stop: () =>
   };
   const measure = (): void => {
     const root = model.chosenRoot;
-    const p = model.posture;
+    const pose = model.closedPose;
     result.endSlot = model.chosenSlot;
     result.endPhi = root?.phi.re ?? Number.NaN;
-    if (root?.real !== true || !p.pose) {
+    if (root?.real !== true || !pose) {
       result.allReal = false;
       return;
     }
-    const type2 = threeRRRJacobians(g, p.theta, p.pose).type2;
+    const joints = model.joints;
+    const type2 = robot.type2(g, joints, pose);
     const sign = type2 > 0 ? 1 : type2 < 0 ? -1 : 0;
     if (result.type2Sign === 0) result.type2Sign = sign;
     else if (sign !== result.type2Sign) result.signKept = false;
     result.minType2 = Math.min(result.minType2, Math.abs(type2));
-    result.minInverseKappa = Math.min(result.minInverseKappa, 1 / threeRRRConditionNumber(g, p.theta, p.pose));
+    result.minInverseKappa = Math.min(result.minInverseKappa, 1 / robot.conditionNumber(g, joints, pose));
   };
   measure();
 

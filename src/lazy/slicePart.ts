@@ -1,23 +1,18 @@
-// Lazy part: the 3RRR joint-space slice at the current θ3 (issue 11 §2–3) — computed in a worker (this same file run as a classic worker) or, where none can run, by the core's resumable slice task in ≤ 4 ms slices between frames, drawn as a count raster (and, zoomed in, a finer one of the visible window, issue 20 §2) plus retained curves and cusps — and the "Go around the cusp" control (planned in cuspPlan.ts, run by cuspRun.ts, told by cuspMessage.ts; issue 20 §1).
+// The joint-space slice of a legs-triangle robot at its fixed third joint (the 3RRR's (θ1, θ2) at θ3, issue 11 §2–3; the 3-RPR's (ρ1, ρ2) at ρ3, issue 22 S6), shared by each robot's lazy slice part (its adapter, sliceRobot.ts, is all a robot adds) — computed in a worker (this same file run as a classic worker) or, where none can run, by the core's resumable slice task in ≤ 4 ms slices between frames, drawn as a count raster (and, zoomed in, a finer one of the visible window, issue 20 §2) plus retained curves and cusps — and the "Go around the cusp" control (planned in cuspPlan.ts, run by cuspRun.ts, told by cuspMessage.ts; issue 20 §1).
 //
 // A lazy part has its own copy of every module it imports, so everything page-wide (the panel, the frame scheduler,
-// the words) comes in through SliceViewDeps.
-import { threeRRRCuspsUnchecked, type ThreeRRRCusp } from '../core/threeRRR/threeRRRCusps';
-import { FORWARD_FIELDS, FORWARD_STRIDE, threeRRRForwardInto } from '../core/threeRRR/threeRRRForward';
-import { threeRRRJointSingularCurves } from '../core/threeRRR/threeRRRJointSingular';
-import { threeRRRJointSliceTask } from '../core/threeRRR/threeRRRJointSliceTask';
+// the words) comes in through SliceViewDeps. Joint coordinates are the robot's own (radians or lengths).
+import { FORWARD_FIELDS, FORWARD_STRIDE } from '../core/legsTriangleForward';
 import { stepBudget } from '../core/stepBudget';
 import { RasterImage } from '../view/rasterImage';
-import { realCountGrid, realCountGridAngle } from '../core/threeRRR/threeRRRRealCount';
-import type { ThreeRRRGeometry } from '../core/threeRRR/threeRRR';
 import { wrapAngle } from '../core/vec';
 import type { Catalogue } from '../i18n/en';
-import { sliceWords, type SliceWords } from '../i18n/sliceWords';
-import type { ThreeRRRModel } from '../robots/threeRRR/model/ThreeRRRModel';
+import type { SliceWords } from '../i18n/sliceWords';
+import type { LegsTriangleModel } from '../model/legsTriangleModel';
 import type { CanvasPanel, DrawLayer } from '../view/CanvasPanel';
 import type { RootOverlay } from '../view/complexPlanePanel';
 import { axisFont, axisFontPx, inputHandles, labelWidth } from '../view/draw';
-import { angleTicks } from '../view/plotTicks';
+import { ANGLE_TICKS, LENGTH_TICKS, valueTicks } from '../view/plotTicks';
 import type { Handle } from '../view/Handle';
 import type { LegendItem } from '../view/Legend';
 import { NO_DASH, palette } from '../view/palette';
@@ -27,6 +22,7 @@ import type { Bounds, ViewTransform } from '../view/ViewTransform';
 import { cuspOutcome, cuspRefusalMessage, cuspRunMessage, type CuspSpeech, type ExchangedRoots } from './cuspMessage';
 import { planCuspRun, type Angles, type CuspPlan } from './cuspPlan';
 import { runCuspPlan, type CuspRunResult } from './cuspRun';
+import type { SliceBox, SliceData, SliceRobot } from './sliceRobot';
 
 const PI = Math.PI;
 /** The fine grid of the count raster, and the coarse one shown first. */
@@ -40,10 +36,13 @@ const ODD_SHADE: [number, number, number] = [236, 236, 236];
 
 /** Counts on a grid of n columns (and `rows` rows, n by default): entry j·n + i. */
 export type SliceCounts = { n: number; rows?: number; counts: Uint8Array };
-export type SliceResult = SliceCounts & { curves: [number, number][][]; cusps: ThreeRRRCusp[] };
-/** A window of the square in (θ1, θ2) and the grid of cells over it: nx × ny cells, counted at their centres. */
+export type SliceResult<C> = SliceData<C>;
+/** A window of the slice's box and the grid of cells over it: nx × ny cells, counted at their centres. */
 export type SliceWindow = { x0: number; x1: number; y0: number; y1: number; nx: number; ny: number };
-type Request = { id: number; g: ThreeRRRGeometry; theta3: number; window?: SliceWindow };
+/** What the counting needs of a robot's adapter. */
+type SliceSolver<G> = Pick<SliceRobot<G, unknown>, 'forwardInto' | 'box'>;
+/** A request to the worker: the slice (g, fixed joint), or the counts of a window of it. */
+type Request<G> = { id: number; g: G; fixed: number; window?: SliceWindow };
 /** Where the full raster's cells are over this many CSS px on screen, the visible window gets a raster of its own, of cells about WINDOW_CELL_PX. */
 const COARSE_CELL_PX = 3;
 const WINDOW_CELL_PX = 2;
@@ -54,15 +53,16 @@ const WINDOW_SETTLE_MS = 250;
 
 const buffer = new Float64Array(6 * FORWARD_STRIDE);
 
-/** θ1 of column i and θ2 of row j of a window's grid: the cell centres. */
+/** The first joint of column i and the second of row j of a window's grid: the cell centres. */
 const windowX = (w: SliceWindow, i: number): number => w.x0 + ((i + 0.5) * (w.x1 - w.x0)) / w.nx;
 const windowY = (w: SliceWindow, j: number): number => w.y0 + ((j + 0.5) * (w.y1 - w.y0)) / w.ny;
 
 /** Counts real forward solutions at nodes [k0, k1) of a window's grid (node j·nx + i) into `counts`. */
-export function countWindowNodes(g: ThreeRRRGeometry, theta3: number, w: SliceWindow, counts: Uint8Array, k0: number, k1: number): void {
+export function countWindowNodes<G>(robot: SliceSolver<G>, g: G, fixed: number, w: SliceWindow, counts: Uint8Array, k0: number, k1: number): void {
+  const forwardInto = robot.forwardInto;
   for (let node = k0; node < k1; node++) {
     const i = node % w.nx;
-    const solved = threeRRRForwardInto(g, windowX(w, i), windowY(w, (node - i) / w.nx), theta3, buffer);
+    const solved = forwardInto(g, windowX(w, i), windowY(w, (node - i) / w.nx), fixed, buffer);
     let count = 0;
     for (let k = 0; k < solved; k++) if (buffer[k * FORWARD_STRIDE + FORWARD_FIELDS.real] === 1) count++;
     counts[node] = count;
@@ -70,14 +70,14 @@ export function countWindowNodes(g: ThreeRRRGeometry, theta3: number, w: SliceWi
 }
 
 /**
- * The window of the square a view shows (width × height CSS px) and its grid, or null where the full raster is fine
- * enough already (its cells at most COARSE_CELL_PX on screen) or nothing of the square is in view.
+ * The window of the slice's box a view shows (width × height CSS px) and its grid, or null where the full raster is
+ * fine enough already (its cells at most COARSE_CELL_PX on screen) or nothing of the box is in view.
  */
-export function sliceWindow(t: ViewTransform, width: number, height: number): SliceWindow | null {
-  if ((2 * PI * t.scale) / SLICE_SIDE <= COARSE_CELL_PX) return null;
+export function sliceWindow(t: ViewTransform, width: number, height: number, box: SliceBox): SliceWindow | null {
+  if (((box.xMax - box.xMin) * t.scale) / SLICE_SIDE <= COARSE_CELL_PX) return null;
   const seen = t.visible(width, height);
-  const x0 = Math.max(-PI, seen.xMin), x1 = Math.min(PI, seen.xMax);
-  const y0 = Math.max(-PI, seen.yMin), y1 = Math.min(PI, seen.yMax);
+  const x0 = Math.max(box.xMin, seen.xMin), x1 = Math.min(box.xMax, seen.xMax);
+  const y0 = Math.max(box.yMin, seen.yMin), y1 = Math.min(box.yMax, seen.yMax);
   if (!(x1 > x0 && y1 > y0)) return null;
   let nx = Math.ceil(((x1 - x0) * t.scale) / WINDOW_CELL_PX);
   let ny = Math.ceil(((y1 - y0) * t.scale) / WINDOW_CELL_PX);
@@ -87,10 +87,10 @@ export function sliceWindow(t: ViewTransform, width: number, height: number): Sl
   return { x0, x1, y0, y1, nx, ny };
 }
 
-/** A region's number and where it is drawn (θ1, θ2). */
+/** A region's number and where it is drawn (joint coordinates). */
 type RegionLabel = { x: number; y: number; count: number };
 
-/** The raster's pixels (rows top down) of counts on an nx × ny grid (row j up from θ2's low end): a shade per count. */
+/** The raster's pixels (rows top down) of counts on an nx × ny grid (row j up from the second joint's low end): a shade per count. */
 function shades(counts: Uint8Array, nx: number, ny: number): Uint8ClampedArray {
   const rgba = new Uint8ClampedArray(4 * nx * ny);
   for (let j = 0; j < ny; j++) {
@@ -106,22 +106,19 @@ function shades(counts: Uint8Array, nx: number, ny: number): Uint8ClampedArray {
   return rgba;
 }
 
-/** The whole square as a window of n × n cells: threeRRRRealCountGrid's layout (realCountGridAngle's cell centres, to the bit). */
-const squareWindow = (n: number): SliceWindow => ({ x0: -PI, x1: PI, y0: -PI, y1: PI, nx: n, ny: n });
-const COARSE_WINDOW = squareWindow(COARSE_SIDE);
-const FULL_WINDOW = squareWindow(SLICE_SIDE);
+/** The whole box as a window of n × n cells: the core's count grid layout (for the 3RRR's square, realCountGridAngle's cell centres, to the bit). */
+export const boxWindow = (box: SliceBox, n: number): SliceWindow => ({ x0: box.xMin, x1: box.xMax, y0: box.yMin, y1: box.yMax, nx: n, ny: n });
 
-/** The coarse picture: real forward solutions at the centres of an n × n grid (threeRRRRealCountGrid's layout). */
-function countGrid(g: ThreeRRRGeometry, theta3: number, n: number): SliceCounts {
+/** The coarse picture: real forward solutions at the centres of an n × n grid over the box (the core's grid layout). */
+function countGrid<G>(robot: SliceSolver<G>, g: G, fixed: number, n: number): SliceCounts {
   const counts = new Uint8Array(n * n);
-  countWindowNodes(g, theta3, squareWindow(n), counts, 0, n * n);
+  countWindowNodes(robot, g, fixed, boxWindow(robot.box(g), n), counts, 0, n * n);
   return { n, counts };
 }
 
-/** The whole slice at once (the worker's job): the fine grid is the one the curves and cusps are traced from (solved once). */
-export function computeSlice(g: ThreeRRRGeometry, theta3: number): SliceResult {
-  const grid = realCountGrid(g, theta3, SLICE_SIDE);
-  return { n: SLICE_SIDE, counts: grid.counts.slice(), curves: threeRRRJointSingularCurves(g, theta3), cusps: threeRRRCuspsUnchecked(g, theta3) };
+/** The whole slice at once (the worker's job): the robot's core slice, its counts on the SLICE_SIDE² grid the curves and cusps are traced from. */
+export function computeSlice<G, C>(robot: SliceRobot<G, C>, g: G, fixed: number): SliceResult<C> {
+  return robot.slice(g, fixed);
 }
 
 /**
@@ -130,21 +127,24 @@ export function computeSlice(g: ThreeRRRGeometry, theta3: number): SliceResult {
  */
 const OWN_URL = typeof document === 'undefined' ? null : ((document.currentScript as HTMLScriptElement | null)?.src ?? null);
 
-// Run as a classic worker (no document): answer each request with the coarse counts, then the whole slice; a request
-// with a window, with the counts of the window's grid.
-const workerScope = typeof document === 'undefined' && typeof self !== 'undefined' ? (self as unknown as { onmessage: unknown; postMessage: (m: unknown) => void }) : null;
-if (workerScope) {
-  workerScope.onmessage = (e: MessageEvent<Request>) => {
-    const { id, g, theta3, window } = e.data;
+/**
+ * Run as a classic worker (no document), the robot's part answers each request with the coarse counts, then the whole
+ * slice; a request with a window, with the counts of the window's grid. Nothing happens on a page.
+ */
+export function serveSliceWorker<G, C>(robot: SliceRobot<G, C>): void {
+  const workerScope = typeof document === 'undefined' && typeof self !== 'undefined' ? (self as unknown as { onmessage: unknown; postMessage: (m: unknown) => void }) : null;
+  if (!workerScope) return;
+  workerScope.onmessage = (e: MessageEvent<Request<G>>) => {
+    const { id, g, fixed, window } = e.data;
     try {
       if (window) {
         const counts = new Uint8Array(window.nx * window.ny);
-        countWindowNodes(g, theta3, window, counts, 0, counts.length);
+        countWindowNodes(robot, g, fixed, window, counts, 0, counts.length);
         workerScope.postMessage({ id, window, counts });
         return;
       }
-      workerScope.postMessage({ id, coarse: countGrid(g, theta3, COARSE_SIDE) });
-      workerScope.postMessage({ id, slice: computeSlice(g, theta3) });
+      workerScope.postMessage({ id, coarse: countGrid(robot, g, fixed, COARSE_SIDE) });
+      workerScope.postMessage({ id, slice: computeSlice(robot, g, fixed) });
     } catch {
       workerScope.postMessage({ id, failed: true });
     }
@@ -152,8 +152,8 @@ if (workerScope) {
 }
 
 /** What the page lends the slice view. */
-export type SliceViewDeps = {
-  model: ThreeRRRModel;
+export type SliceViewDeps<G> = {
+  model: LegsTriangleModel<G>;
   /** The panel's element (the raster canvas goes into it) and its layers' invalidation. */
   element: HTMLElement;
   invalidateCurves: () => void;
@@ -226,20 +226,20 @@ export function regionLabels(s: SliceCounts): { i: number; j: number; count: num
   return labels;
 }
 
-export type SliceView = {
+export type SliceView<C> = {
   /** Draws the curves, cusps and region numbers (retained SVG, redrawn only with a new slice or view), no number under a button. */
   drawCurves: (ctx: Sketch, t: ViewTransform, buttons?: readonly Box[]) => void;
-  /** Draws the current (θ1, θ2). */
+  /** Draws the current point of the slice. */
   drawDynamic: (ctx: Sketch, t: ViewTransform) => void;
   /** Moves the raster image after a pan or zoom. */
   placeRaster: (t: ViewTransform) => void;
-  /** After a model change: recomputes the slice when the design or θ3 changed. */
+  /** After a model change: recomputes the slice when the design or the fixed joint changed. */
   update: () => void;
-  /** Draws the cusp loop planned, running or run (null: none), until the design or θ3 changes. */
+  /** Draws the cusp loop planned, running or run (null: none), until the design or the fixed joint changes. */
   setLoopMark: (mark: LoopMark | null) => void;
   /** The state for tests: "coarse", "ready", and the slice's counts of curves and cusps. */
   readonly status: string;
-  readonly cusps: readonly ThreeRRRCusp[];
+  readonly cusps: readonly C[];
 };
 
 /** The cusp loop as the slice draws it: the circle in the sense it is (or would be) gone round, the move to its start, where that move fails. */
@@ -257,13 +257,13 @@ export type LoopMark = {
 /** The colour of the cusp loop's marks, on the slice and on the complex plane. */
 const SWAP_COLOUR = '#b4009e';
 
-/** Angles in (−π, π], and a polyline broken where it wraps, so no line crosses the whole square. */
-function polyline(ctx: Sketch, t: ViewTransform, points: readonly Angles[]): void {
+/** A polyline; on a torus of angles in (−π, π], broken where it wraps, so no line crosses the whole square. */
+function polyline(ctx: Sketch, t: ViewTransform, points: readonly Angles[], periodic: boolean): void {
   let last: Angles | null = null;
   for (const p of points) {
-    const a: Angles = [wrapAngle(p[0]), wrapAngle(p[1])];
+    const a: Angles = periodic ? [wrapAngle(p[0]), wrapAngle(p[1])] : p;
     const v = t.toView({ x: a[0], y: a[1] });
-    if (!last || Math.abs(a[0] - last[0]) > PI || Math.abs(a[1] - last[1]) > PI) ctx.moveTo(v.x, v.y);
+    if (!last || (periodic && (Math.abs(a[0] - last[0]) > PI || Math.abs(a[1] - last[1]) > PI))) ctx.moveTo(v.x, v.y);
     else ctx.lineTo(v.x, v.y);
     last = a;
   }
@@ -282,7 +282,7 @@ function arrowhead(ctx: Sketch, x: number, y: number, dx: number, dy: number, si
 }
 
 /** The loop on the slice: its circle with two arrows in its sense, a ring at its start (around the yellow point there), the move to it dashed, a cross where that move fails. */
-function drawLoopMark(ctx: Sketch, t: ViewTransform, mark: LoopMark): void {
+function drawLoopMark(ctx: Sketch, t: ViewTransform, mark: LoopMark, periodic: boolean): void {
   ctx.save();
   ctx.strokeStyle = SWAP_COLOUR;
   ctx.fillStyle = SWAP_COLOUR;
@@ -290,19 +290,19 @@ function drawLoopMark(ctx: Sketch, t: ViewTransform, mark: LoopMark): void {
   if (mark.approach) {
     ctx.setLineDash([5, 4]);
     ctx.beginPath();
-    polyline(ctx, t, mark.approach);
+    polyline(ctx, t, mark.approach, periodic);
     ctx.stroke();
   }
   ctx.setLineDash(NO_DASH);
   ctx.beginPath();
-  polyline(ctx, t, mark.loop);
+  polyline(ctx, t, mark.loop, periodic);
   ctx.stroke();
   const n = mark.loop.length - 1;
   for (const f of [0.3, 0.8]) {
     const k = Math.min(n - 1, Math.round(f * n));
     const a = mark.loop[k] as Angles, b = mark.loop[k + 1] as Angles;
     // No arrow on a step that wraps round the square.
-    if (Math.abs(b[0] - a[0]) > PI || Math.abs(b[1] - a[1]) > PI) continue;
+    if (periodic && (Math.abs(b[0] - a[0]) > PI || Math.abs(b[1] - a[1]) > PI)) continue;
     const va = t.toView({ x: a[0], y: a[1] }), vb = t.toView({ x: b[0], y: b[1] });
     arrowhead(ctx, (va.x + vb.x) / 2, (va.y + vb.y) / 2, vb.x - va.x, vb.y - va.y, 7);
   }
@@ -316,7 +316,7 @@ function drawLoopMark(ctx: Sketch, t: ViewTransform, mark: LoopMark): void {
   ctx.textBaseline = 'bottom';
   ctx.fillText(mark.label, s.x + 10, s.y - 10);
   if (mark.failAt) {
-    const f = t.toView({ x: wrapAngle(mark.failAt[0]), y: wrapAngle(mark.failAt[1]) });
+    const f = periodic ? t.toView({ x: wrapAngle(mark.failAt[0]), y: wrapAngle(mark.failAt[1]) }) : t.toView({ x: mark.failAt[0], y: mark.failAt[1] });
     ctx.lineWidth = 3;
     ctx.beginPath();
     ctx.moveTo(f.x - 6, f.y - 6);
@@ -328,7 +328,7 @@ function drawLoopMark(ctx: Sketch, t: ViewTransform, mark: LoopMark): void {
   ctx.restore();
 }
 
-export function createSliceView(deps: SliceViewDeps): SliceView {
+export function createSliceView<G, C>(robot: SliceRobot<G, C>, deps: SliceViewDeps<G>): SliceView<C> {
   const { model } = deps;
   // Not a 2D canvas: see RasterImage.
   const rasterImage = new RasterImage('slice-raster');
@@ -338,12 +338,15 @@ export function createSliceView(deps: SliceViewDeps): SliceView {
   deps.element.querySelector('.panel-grid')?.before(raster);
   let shown: SliceCounts | null = null;
   let curves: [number, number][][] = [];
-  let cusps: ThreeRRRCusp[] = [];
+  let cusps: C[] = [];
   /** The region numbers (model points) of the full raster, and of the window's. */
   let labels: RegionLabel[] = [];
   let windowLabels: RegionLabel[] = [];
   let status = 'loading';
-  let key: { g: ThreeRRRGeometry; theta3: number } | null = null;
+  let key: { g: G; fixed: number } | null = null;
+  /** The box's full and coarse windows, of the slice last asked for. */
+  let fullWindow = boxWindow(robot.box(model.state.geometry), SLICE_SIDE);
+  let coarseWindow = boxWindow(robot.box(model.state.geometry), COARSE_SIDE);
   let nextId = 0;
   let lastTransform: ViewTransform | null = null;
   let loopMark: LoopMark | null = null;
@@ -363,7 +366,8 @@ export function createSliceView(deps: SliceViewDeps): SliceView {
     shown = s;
     rasterImage.show(shades(s.counts, s.n, s.n), s.n, s.n);
     const n = s.n;
-    labels = regionLabels(s).map((l) => ({ x: realCountGridAngle(n, l.i), y: realCountGridAngle(n, l.j), count: l.count }));
+    const w = boxWindow(robot.box(model.state.geometry), n);
+    labels = regionLabels(s).map((l) => ({ x: windowX(w, l.i), y: windowY(w, l.j), count: l.count }));
     if (lastTransform) placeRaster(lastTransform);
   };
   /** Sizes and places a raster over its window. */
@@ -377,7 +381,7 @@ export function createSliceView(deps: SliceViewDeps): SliceView {
   };
   const placeRaster = (t: ViewTransform): void => {
     lastTransform = t;
-    place(raster, t, FULL_WINDOW);
+    place(raster, t, fullWindow);
     if (shownWindow) place(windowRaster, t, shownWindow);
     // Not on every frame of a pan or zoom: once the view rests.
     if (settleTimer !== null) clearTimeout(settleTimer);
@@ -406,7 +410,7 @@ export function createSliceView(deps: SliceViewDeps): SliceView {
     const t = lastTransform;
     if (!t || status !== 'ready' || !key) return;
     const r = deps.element.getBoundingClientRect();
-    const w = sliceWindow(t, r.width, r.height);
+    const w = sliceWindow(t, r.width, r.height, robot.box(key.g));
     if (!w) {
       deps.element.dataset.sliceWindow = 'none';
       if (shownWindow) {
@@ -420,10 +424,10 @@ export function createSliceView(deps: SliceViewDeps): SliceView {
     if (asked === askedWindow) return;
     askedWindow = asked;
     deps.element.dataset.sliceWindow = 'computing';
-    if (worker) worker.postMessage({ id: nextId, g: key.g, theta3: key.theta3, window: w });
-    else windowInFrames(nextId, key.g, key.theta3, w);
+    if (worker) worker.postMessage({ id: nextId, g: key.g, fixed: key.fixed, window: w });
+    else windowInFrames(nextId, key.g, key.fixed, w);
   };
-  const publish = (s: SliceResult): void => {
+  const publish = (s: SliceResult<C>): void => {
     paint(s);
     curves = s.curves;
     cusps = s.cusps;
@@ -438,13 +442,13 @@ export function createSliceView(deps: SliceViewDeps): SliceView {
   const ask = (): void => {
     if (!worker || inFlight !== 0 || !key) return;
     inFlight = nextId;
-    worker.postMessage({ id: nextId, g: key.g, theta3: key.theta3 });
+    worker.postMessage({ id: nextId, g: key.g, fixed: key.fixed });
   };
   if (deps.workerUrl && typeof Worker !== 'undefined') {
     try {
       worker = new Worker(deps.workerUrl);
       deps.element.dataset.sliceRoute = 'worker';
-      worker.onmessage = (e: MessageEvent<{ id: number; coarse?: SliceCounts; slice?: SliceResult; failed?: boolean; window?: SliceWindow; counts?: Uint8Array }>) => {
+      worker.onmessage = (e: MessageEvent<{ id: number; coarse?: SliceCounts; slice?: SliceResult<C>; failed?: boolean; window?: SliceWindow; counts?: Uint8Array }>) => {
         if (e.data.window && e.data.counts) {
           showWindow(e.data.id, e.data.window, e.data.counts);
           return;
@@ -486,8 +490,8 @@ export function createSliceView(deps: SliceViewDeps): SliceView {
    * at most SLICE_BUDGET_MS of it per frame; the longest slice is kept for tests (data-slice-max-ms).
    */
   let longestSlice = 0;
-  const sliced = (id: number, g: ThreeRRRGeometry, theta3: number): void => {
-    const task = threeRRRJointSliceTask(g, theta3);
+  const sliced = (id: number, g: G, fixed: number): void => {
+    const task = robot.sliceTask(g, fixed);
     const coarse: SliceCounts = { n: COARSE_SIDE, counts: new Uint8Array(COARSE_SIDE * COARSE_SIDE) };
     // A coarse picture of an older request still shown is kept while the fine one is computed.
     let coarseAt = status === 'coarse' ? coarse.counts.length : 0;
@@ -501,7 +505,7 @@ export function createSliceView(deps: SliceViewDeps): SliceView {
       budget.begin();
       if (coarseAt < coarse.counts.length) {
         do {
-          countWindowNodes(g, theta3, COARSE_WINDOW, coarse.counts, coarseAt, Math.min(coarse.counts.length, coarseAt + 4));
+          countWindowNodes(robot, g, fixed, coarseWindow, coarse.counts, coarseAt, Math.min(coarse.counts.length, coarseAt + 4));
           coarseAt += 4;
         } while (coarseAt < coarse.counts.length && !over());
         if (coarseAt >= coarse.counts.length) {
@@ -525,7 +529,7 @@ export function createSliceView(deps: SliceViewDeps): SliceView {
   };
 
   /** The window's counts where no worker runs: a few nodes at a time, at most SLICE_BUDGET_MS of them per frame. */
-  const windowInFrames = (id: number, g: ThreeRRRGeometry, theta3: number, w: SliceWindow): void => {
+  const windowInFrames = (id: number, g: G, fixed: number, w: SliceWindow): void => {
     const counts = new Uint8Array(w.nx * w.ny);
     const asked = askedWindow;
     const budget = stepBudget(SLICE_BUDGET_MS - 0.5, () => performance.now());
@@ -535,7 +539,7 @@ export function createSliceView(deps: SliceViewDeps): SliceView {
       if (asked !== askedWindow) return;
       budget.begin();
       do {
-        countWindowNodes(g, theta3, w, counts, at, Math.min(counts.length, at + 8));
+        countWindowNodes(robot, g, fixed, w, counts, at, Math.min(counts.length, at + 8));
         at += 8;
       } while (at < counts.length && !budget.stop());
       if (at >= counts.length) showWindow(id, w, counts);
@@ -549,9 +553,12 @@ export function createSliceView(deps: SliceViewDeps): SliceView {
 
   const update = (): void => {
     const g = model.state.geometry;
-    const theta3 = model.posture.theta[2];
-    if (key && key.g === g && key.theta3 === theta3) return;
-    key = { g, theta3 };
+    const fixed = model.joints[2];
+    if (key && key.g === g && key.fixed === fixed) return;
+    key = { g, fixed };
+    const box = robot.box(g);
+    fullWindow = boxWindow(box, SLICE_SIDE);
+    coarseWindow = boxWindow(box, COARSE_SIDE);
     // Another slice: the loop drawn belongs to the old one.
     loopMark = null;
     // Another slice: the window's raster is of the old one (the full raster shows until the new window's is computed).
@@ -559,7 +566,7 @@ export function createSliceView(deps: SliceViewDeps): SliceView {
     const id = ++nextId;
     status = status === 'ready' ? 'stale' : status;
     if (worker) ask();
-    else sliced(id, g, theta3);
+    else sliced(id, g, fixed);
   };
 
   return {
@@ -596,7 +603,8 @@ export function createSliceView(deps: SliceViewDeps): SliceView {
       ctx.strokeStyle = '#ffffff';
       ctx.fillStyle = '#000000';
       for (const c of cusps) {
-        const v = t.toView({ x: c.theta1, y: c.theta2 });
+        const [a, b] = robot.cuspAt(c);
+        const v = t.toView({ x: a, y: b });
         ctx.beginPath();
         ctx.moveTo(v.x, v.y - 7);
         ctx.lineTo(v.x + 7, v.y);
@@ -606,10 +614,10 @@ export function createSliceView(deps: SliceViewDeps): SliceView {
         ctx.fill();
         ctx.stroke();
       }
-      if (loopMark) drawLoopMark(ctx, t, loopMark);
+      if (loopMark) drawLoopMark(ctx, t, loopMark, robot.periodic);
     },
     drawDynamic: (ctx, t) => {
-      const [t1, t2] = model.posture.theta;
+      const [t1, t2] = model.joints;
       inputHandles(ctx, t, [{ x: t1, y: t2 }], 8);
     },
     placeRaster,
@@ -628,11 +636,13 @@ export function createSliceView(deps: SliceViewDeps): SliceView {
 }
 
 /** What the page lends the slice panel: its page-wide classes and scheduler, and its words. */
-export type SlicePanelDeps = {
-  model: ThreeRRRModel;
+export type SlicePanelDeps<G> = {
+  model: LegsTriangleModel<G>;
   language: 'en' | 'es';
-  /** The page's catalogue, for the words it already has (reset view, the drag hint, the switch back). */
+  /** The page's catalogue, for the words it already has (reset view, the switch back). */
   text: Catalogue;
+  /** The slice point's hint, in the robot's words (the 3RRR: "Drag to set both angles at once."). */
+  hintDragBoth: string;
   CanvasPanel: typeof CanvasPanel;
   Handle: typeof Handle;
   addLegend: (panel: CanvasPanel, items: readonly LegendItem[]) => HTMLElement;
@@ -654,13 +664,19 @@ export type CuspNotice = { text: string; holds: () => boolean };
 /** `withComplex`: the screen has room for the complex plane above the slice (a desktop's side column). */
 export type SliceParts = { element: HTMLElement; update: () => void; withComplex: () => boolean };
 
+/** What a robot's slice part exports (src/robots/<robot>/lazy/slicePart.ts: slicePart(its adapter)). */
+export type SlicePartModule<G> = { createSlicePanel: (deps: SlicePanelDeps<G>) => SliceParts };
+
+/** A robot's slice part: its panel for the page, and (run as a worker) the slice's computing. */
+export function slicePart<G, C>(robot: SliceRobot<G, C>): SlicePartModule<G> {
+  serveSliceWorker(robot);
+  return { createSlicePanel: (deps) => createSlicePanel(robot, deps) };
+}
+
 /** Screens where p2 shows the complex plane above the slice (SLICE_CSS sizes the two there), so its discs show the cusp loop's swap as it runs. */
 const BOTH_VIEWS = '(min-width: 1100px) and (min-height: 700px)';
 
-const DEG = PI / 180;
-/** The slice's square (θ1, θ2) ∈ [−π, π]². */
-const SQUARE = { xMin: -PI, xMax: PI, yMin: -PI, yMax: PI };
-const clampAngle = (a: number): number => Math.max(-PI, Math.min(PI, a));
+const clamp = (v: number, lo: number, hi: number): number => Math.max(lo, Math.min(hi, v));
 
 function button(label: string, className: string, onClick: () => void): HTMLButtonElement {
   const b = document.createElement('button');
@@ -731,7 +747,7 @@ type SwapMarks = { startPhi: number | null; ended: (() => boolean) | null };
  * that now stands there ("before": the tracked root was that solution) and a ring on the tracked root's disc ("after"),
  * with an arrow from one to the other.
  */
-function swapMarksLayer(model: ThreeRRRModel, words: SliceWords, marks: SwapMarks): RootOverlay {
+function swapMarksLayer(model: LegsTriangleModel<unknown>, words: SliceWords, marks: SwapMarks): RootOverlay {
   return (ctx, t, disc) => {
     const start = marks.startPhi;
     const end = marks.ended;
@@ -799,14 +815,16 @@ function swapMarksLayer(model: ThreeRRRModel, words: SliceWords, marks: SwapMark
   };
 }
 
-/** The slice panel of p2: the page's CanvasPanel with this part's drawing, the (θ1, θ2) handle, its legend and buttons. */
-export function createSlicePanel(deps: SlicePanelDeps): SliceParts {
+/** The slice panel of p2: the page's CanvasPanel with this part's drawing, the slice point's handle (the 3RRR's θ1θ2), its legend and buttons. */
+export function createSlicePanel<G, C>(robot: SliceRobot<G, C>, deps: SlicePanelDeps<G>): SliceParts {
   const { model } = deps;
-  const words: SliceWords = sliceWords[deps.language];
+  const words: SliceWords = robot.words[deps.language];
+  const ticks = robot.ticks === 'angle' ? ANGLE_TICKS : LENGTH_TICKS;
+  const box = (): SliceBox => robot.box(model.state.geometry);
   const style = document.createElement('style');
   style.textContent = SLICE_CSS;
   document.head.append(style);
-  const holder: { view: SliceView | null; handle: Handle | null; focus: Bounds | null } = { view: null, handle: null, focus: null };
+  const holder: { view: SliceView<C> | null; handle: Handle | null; focus: Bounds | null } = { view: null, handle: null, focus: null };
   const roomForBoth = typeof matchMedia === 'function' ? matchMedia(BOTH_VIEWS) : null;
   roomForBoth?.addEventListener('change', deps.onLayoutChange);
   const withComplex = (): boolean => roomForBoth?.matches === true;
@@ -815,19 +833,19 @@ export function createSlicePanel(deps: SlicePanelDeps): SliceParts {
     label: words.slicePanel,
     zoomable: true,
     resetLabel: deps.text.resetView,
-    // The cusp loop's window when it is being shown, else the square.
-    home: () => holder.focus ?? SQUARE,
-    // The tick labels' room around the square (its buttons never cover them, issue 20 §2).
+    // The cusp loop's window when it is being shown, else the slice's box.
+    home: () => holder.focus ?? box(),
+    // The tick labels' room around the box (its buttons never cover them, issue 20 §2).
     room: () => {
       const px = axisFontPx();
-      return { left: labelWidth('−180°', px) + 8, right: labelWidth('180°', px) / 2, top: 4, bottom: px + 6 };
+      return { left: labelWidth(ticks.widest, px) + 8, right: labelWidth(ticks.widest.replace('−', ''), px) / 2, top: 4, bottom: px + 6 };
     },
     onViewChange: () => {
       holder.handle?.refresh();
     },
     // No background fill: the panel's own (the same colour) shows, and the count raster under this layer (see createSliceView).
     drawStatic: (ctx, t, w, h, buttons) => {
-      angleTicks(ctx, t, w, h, buttons, SQUARE, { x: 'θ1', y: 'θ2' });
+      valueTicks(ctx, t, w, h, buttons, box(), robot.axisNames, ticks);
     },
     drawCurves: (ctx, t, _w, _h, buttons) => holder.view?.drawCurves(ctx, t, buttons),
     drawDynamic: (ctx, t, w, h) => {
@@ -835,7 +853,7 @@ export function createSlicePanel(deps: SlicePanelDeps): SliceParts {
       deps.pathLayer?.(ctx, t, w, h);
     },
   });
-  const view = createSliceView({
+  const view = createSliceView(robot, {
     model,
     element: panel.element,
     invalidateCurves: () => {
@@ -850,17 +868,18 @@ export function createSlicePanel(deps: SlicePanelDeps): SliceParts {
   });
   holder.view = view;
   const handle = new deps.Handle(panel, {
-    name: 'θ1θ2',
-    position: () => ({ x: model.posture.theta[0], y: model.posture.theta[1] }),
+    name: robot.handleName,
+    position: () => ({ x: model.joints[0], y: model.joints[1] }),
     role: () => (model.state.mode === 'fk' ? 'drag' : 'inactive'),
-    hint: () => deps.text.hintDragBoth,
+    hint: () => deps.hintDragBoth,
     drag: (q) => {
-      model.setTheta([clampAngle(q.x), clampAngle(q.y), model.state.theta[2]]);
+      const b = box();
+      model.setJoints([clamp(q.x, b.xMin, b.xMax), clamp(q.y, b.yMin, b.yMax), model.joints[2]]);
     },
     nudge: (dx, dy, fine) => {
-      const d = (fine ? 0.1 : 1) * DEG;
-      const t = model.state.theta;
-      model.setTheta([t[0] + dx * d, t[1] + dy * d, t[2]]);
+      const d = robot.nudge(model.state.geometry, fine);
+      const t = model.joints;
+      model.setJoints([t[0] + dx * d, t[1] + dy * d, t[2]]);
     },
     dragState: deps.onDrag,
   });
@@ -892,7 +911,7 @@ export function createSlicePanel(deps: SlicePanelDeps): SliceParts {
     panel.resetView();
     holder.focus = null;
   };
-  const cusp = cuspControl({ model, words, language: deps.language, element: panel.element, go, view, handle, deps, withComplex, showLoop });
+  const cusp = cuspControl({ robot, model, words, language: deps.language, element: panel.element, go, view, handle, deps, withComplex, showLoop });
   panel.element.append(go);
   const legend = deps.addLegend(panel, [
     { kind: 'input', label: words.legendRegions, sample: () => legendSample('regions') },
@@ -927,15 +946,16 @@ const CUSP_DATA = [
   'cuspEndPhi', 'cuspEndTheta', 'cuspAllReal', 'cuspMinType2', 'cuspMinInverseKappa', 'cuspSignKept', 'cuspApproach',
 ] as const;
 
-type CuspControlDeps = {
-  model: ThreeRRRModel;
+type CuspControlDeps<G, C> = {
+  robot: SliceRobot<G, C>;
+  model: LegsTriangleModel<G>;
   words: SliceWords;
   language: 'en' | 'es';
   element: HTMLElement;
   go: HTMLButtonElement;
-  view: SliceView;
+  view: SliceView<C>;
   handle: Handle;
-  deps: SlicePanelDeps;
+  deps: SlicePanelDeps<G>;
   withComplex: () => boolean;
   /** Brings the loop (and the way to it) into view. */
   showLoop: (points: readonly Angles[], radius: number) => void;
@@ -949,22 +969,22 @@ type CuspControlDeps = {
  * `running`, `done` (the loop was completed), `stopped`, `refused` (data-cusp-refused: `complex`, `unreachable`,
  * `middle`) or `none` (no cusp with a loop); data-cusp-outcome `other`, `itself` or `failed` (what the measured run did);
  * data-cusp-press-root / -press-phi, -start-root / -start-phi (at the loop's start), -end-root / -end-phi (φ in radians),
- * -end-theta (θ1,θ2 in radians where the run ended or was stopped), -all-real, -min-type2, -min-inverse-kappa,
+ * -end-theta (the first two joints where the run ended or was stopped: θ1,θ2 in radians, ρ1,ρ2), -all-real, -min-type2, -min-inverse-kappa,
  * -sign-kept, -direction (`ccw`, `cw`), -approach (the index of the loop's start in the run's vertices: 0, no move).
  */
-function cuspControl(c: CuspControlDeps): { press: () => void } {
-  const { model, words, element: el, go, view, deps } = c;
-  const say: CuspSpeech = { words, locale: c.language };
+function cuspControl<G, C>(c: CuspControlDeps<G, C>): { press: () => void } {
+  const { robot, model, words, element: el, go, view, deps } = c;
+  const say: CuspSpeech = { words, locale: c.language, jointText: robot.jointText };
   let running: { stop: () => void } | null = null;
-  /** A test of whether the lab is still exactly as it is now: cranks, shown root and its φ (what a notice speaks of). */
+  /** A test of whether the lab is still exactly as it is now: joints, shown root and its φ (what a notice speaks of). */
   const stillAsNow = (): (() => boolean) => {
-    const theta = [...model.state.theta];
+    const theta = [...model.joints];
     const slot = model.chosenSlot;
     const re = model.chosenRoot?.phi.re, im = model.chosenRoot?.phi.im;
-    return () => model.chosenSlot === slot && model.chosenRoot?.phi.re === re && model.chosenRoot?.phi.im === im && model.state.theta.every((v, i) => v === theta[i]);
+    return () => model.chosenSlot === slot && model.chosenRoot?.phi.re === re && model.chosenRoot?.phi.im === im && model.joints.every((v, i) => v === theta[i]);
   };
   /** The real roots now nearest the two solutions the loop exchanges, by number. */
-  const exchangedRoots = (plan: Extract<CuspPlan, { kind: 'run' }>): ExchangedRoots => {
+  const exchangedRoots = (plan: Extract<CuspPlan<C>, { kind: 'run' }>): ExchangedRoots => {
     const near = (phi: number): number => {
       let best = -1, gap = 1e-3;
       for (const r of model.roots) {
@@ -988,7 +1008,7 @@ function cuspControl(c: CuspControlDeps): { press: () => void } {
     const root = model.chosenRoot;
     const pressSlot = model.chosenSlot;
     const pressPhi = root?.phi.re ?? Number.NaN;
-    const plan = planCuspRun(model.state.geometry, model.state.theta, pressPhi, root?.real === true);
+    const plan = planCuspRun(robot, model.state.geometry, model.joints, pressPhi, root?.real === true);
     el.dataset.cuspPressRoot = String(pressSlot + 1);
     el.dataset.cuspPressPhi = String(pressPhi);
     deps.setComplexOverlay(null);
@@ -1048,7 +1068,7 @@ function cuspControl(c: CuspControlDeps): { press: () => void } {
         cuspEndRoot: String(run.endSlot + 1),
         cuspStartPhi: String(run.startPhi),
         cuspEndPhi: String(run.endPhi),
-        cuspEndTheta: `${String(model.state.theta[0])},${String(model.state.theta[1])}`,
+        cuspEndTheta: `${String(model.joints[0])},${String(model.joints[1])}`,
         cuspAllReal: String(run.allReal),
         cuspMinType2: String(run.minType2),
         cuspMinInverseKappa: String(run.minInverseKappa),
@@ -1064,13 +1084,13 @@ function cuspControl(c: CuspControlDeps): { press: () => void } {
       if (run.outcome === 'done' && !c.withComplex()) deps.onShowComplex();
       deps.onDrag(false);
     };
-    running = runCuspPlan(plan, {
+    running = runCuspPlan(robot, plan, {
       model,
       frame: (task) => requestAnimationFrame(task),
       move: (theta) => {
         driving = true;
         try {
-          model.setTheta(theta);
+          model.setJoints(theta);
         } finally {
           driving = false;
         }

@@ -1,17 +1,32 @@
-// Follows the six forward roots of the 3RRR by continuity, so the chosen assembly mode never jumps to another by itself (issue 3 §2).
+// Follows the six forward roots of a robot whose forward problem is three legs to a triangle (the 3RRR, the 3-RPR) by continuity, so the chosen assembly mode never jumps to another by itself (issue 3 §2).
 //
 // Each root keeps a slot (its number and colour). After a change of θ or of the design the new roots are matched to the
 // slots: the chosen slot first, to the root nearest its previous φ (complex plane) and G, then the others greedily by
-// distance. A change of θ is taken in steps of at most MAX_STEP, halved near close roots (issue 11 §3), so the matching
+// distance. A change of the joints (θ, or ρ) is taken in steps of at most the solver's maxStep, halved near close roots (issue 11 §3), so the matching
 // stays local even in a fast drag and around a cusp. G is part of the distance because with equal distal bars distinct
 // assemblies share φ along whole curves of the slice.
-// A link rebuilds the slots from the order it carries (threeRRRRootOrder.ts).
-import { FORWARD_FIELDS, FORWARD_STRIDE, threeRRRForwardInto, wrapAngle, type Complex, type ThreeRRRGeometry } from '../core';
+// A link rebuilds the slots from the order it carries (rootOrder.ts).
+import { FORWARD_FIELDS, FORWARD_STRIDE, wrapAngle, type Complex } from '../core';
+import type { TrackedRoot, Triple } from './legsTriangleModel';
 import { linkOrder } from './rootOrder';
-import type { TrackedRoot, Triple } from '../robots/threeRRR/model/threeRRRPosture';
 
-/** Largest step of any joint angle between two matchings (radians). */
-const MAX_STEP = Math.PI / 180;
+/** The robot's forward solver, as the tracker calls it. */
+export type LegsTriangleSolver<G> = {
+  /** The six forward roots at the joints (a, b, c) into `out` (FORWARD_STRIDE layout): 6, or 0 when degenerate. */
+  forwardInto: (g: G, a: number, b: number, c: number, out: Float64Array) => number;
+  /** Length over which platform distances count like radians of φ (the largest platform or leg length). */
+  scale: (g: G) => number;
+  /** True when the joints are angles (a change is taken the short way round). */
+  periodic: boolean;
+  /** Largest step of any joint between two matchings (3RRR: 1°; 3-RPR: 1/360 of the stroke). */
+  maxStep: (g: G) => number;
+};
+
+const same = (d: number): number => d;
+
+/** The 3RRR's step: 1° of a crank (radians). */
+export const ANGLE_STEP = Math.PI / 180;
+
 /** Smallest step the ambiguity rule halves down to (radians): below it two roots coincide for the solver. */
 const MIN_STEP = 1e-7;
 /** Cap on the solves of one change, so a pathological jump costs at most a few ms; past it the rest is one step. */
@@ -24,7 +39,7 @@ export function phiDistance(a: Complex, b: Complex): number {
   return Math.hypot(wrapAngle(a.re - b.re), a.im - b.im);
 }
 
-export class RootTracker {
+export class RootTracker<G> {
   /** Roots by slot (slot i at index i); empty when the forward problem is degenerate. */
   roots: TrackedRoot[] = [];
   /** The chosen slot. */
@@ -47,13 +62,15 @@ export class RootTracker {
   /** order[s] = index in `buffer` of slot s's root. */
   private readonly order = [0, 1, 2, 3, 4, 5];
 
+  constructor(private readonly solver: LegsTriangleSolver<G>) {}
+
   /**
    * Solves afresh, the chosen one nearest to `near`. Slots are in the core's order (real roots by φ first), or, given
    * `slotsInLinkOrder` (a link's `roots`), the slot of each root in link order.
    */
-  reset(g: ThreeRRRGeometry, theta: Triple<number>, near: Complex, slotsInLinkOrder: readonly number[] | null = null): void {
-    this.count = threeRRRForwardInto(g, theta[0], theta[1], theta[2], this.buffer);
-    this.scale = Math.max(g.h, g.b1, g.b2, g.b3);
+  reset(g: G, theta: Triple<number>, near: Complex, slotsInLinkOrder: readonly number[] | null = null): void {
+    this.count = this.solver.forwardInto(g, theta[0], theta[1], theta[2], this.buffer);
+    this.scale = this.solver.scale(g);
     for (let s = 0; s < 6; s++) this.order[s] = s;
     if (slotsInLinkOrder && this.count === 6) {
       const phis: Complex[] = [];
@@ -72,28 +89,29 @@ export class RootTracker {
   }
 
   /**
-   * Re-solves after θ moved from `from` to `to` (or only the design changed, when they are equal), following every slot.
+   * Re-solves after the joints moved from `from` to `to` (or only the design changed, when they are equal), following every slot.
    * The steps are halved wherever the chosen root's match is ambiguous (threeRRRFollowRoot's rule): the root nearest its
    * last one must be at most a quarter as far as the second nearest, so each step stays well below the gap to the
    * nearest other root and the chosen root cannot swap with a neighbour however close they come (around a cusp).
    */
-  follow(g: ThreeRRRGeometry, from: Triple<number>, to: Triple<number>): void {
-    const d0 = wrapAngle(to[0] - from[0]);
-    const d1 = wrapAngle(to[1] - from[1]);
-    const d2 = wrapAngle(to[2] - from[2]);
-    this.scale = Math.max(g.h, g.b1, g.b2, g.b3);
+  follow(g: G, from: Triple<number>, to: Triple<number>): void {
+    const turn = this.solver.periodic ? wrapAngle : same;
+    const d0 = turn(to[0] - from[0]);
+    const d1 = turn(to[1] - from[1]);
+    const d2 = turn(to[2] - from[2]);
+    this.scale = this.solver.scale(g);
     // Followed step by step, so a root that turns real and complex again within one change is caught too.
     let real = this.chosenRoot?.real === true;
     let turned = this.turnedComplex;
     const length = Math.max(Math.abs(d0), Math.abs(d1), Math.abs(d2));
-    const longest = length > 0 ? Math.min(1, MAX_STEP / length) : 1;
+    const longest = length > 0 ? Math.min(1, this.solver.maxStep(g) / length) : 1;
     let done = 0;
     let h = longest;
     let solves = 0;
     while (done < 1) {
       const next = Math.min(1, done + h);
       const last = next === 1;
-      this.count = threeRRRForwardInto(g, last ? to[0] : from[0] + d0 * next, last ? to[1] : from[1] + d1 * next, last ? to[2] : from[2] + d2 * next, this.buffer);
+      this.count = this.solver.forwardInto(g, last ? to[0] : from[0] + d0 * next, last ? to[1] : from[1] + d1 * next, last ? to[2] : from[2] + d2 * next, this.buffer);
       solves++;
       if (this.count > 0 && this.hasSlots && length > 0) {
         // Past the budget, or where two roots truly coincide (no step makes the match unambiguous), the step is taken as is.

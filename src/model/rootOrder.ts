@@ -1,6 +1,6 @@
-// The 3RRR link's `roots` key: the six forward roots' numbers listed in a history-free order, so a link rebuilds the numbering the lab had (issue 10 §2).
+// The `roots` key of a legs-triangle robot's link (3RRR, 3-RPR): the six forward roots' numbers listed in a history-free order, so a link rebuilds the numbering the lab had (issue 10 §2).
 //
-// The lab numbers the roots by continuity (threeRRRRoots.ts), so the numbers depend on how the student got there. A link
+// The lab numbers the roots by continuity (legsTriangleRoots.ts), so the numbers depend on how the student got there. A link
 // cannot replay that history; it lists instead, for the roots sorted by a rule that only looks at the roots themselves,
 // which number each one had. The rule has to survive a link's rounding (angles to ~1e-10): it sorts by Re φ alone, not
 // real roots first, because near a singularity a pair of close real roots may come back as a close complex pair; a
@@ -10,7 +10,7 @@
 import { wrapAngle, type Complex } from '../core';
 import { notice } from './notice';
 import type { Parsed } from './queryValues';
-import type { TrackedRoot } from '../robots/threeRRR/model/threeRRRPosture';
+import type { TrackedRoot } from './legsTriangleModel';
 
 /** Roots whose Re φ differ by at most this (radians) are ordered by Im φ: a conjugate pair, as the solver rounds it. */
 export const SAME_RE = 1e-6;

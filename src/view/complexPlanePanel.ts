@@ -1,7 +1,6 @@
-// 3RRR panel p2 (forward mode): the complex plane of φ, Re φ over [−π, π] and Im φ, with the six roots as numbered coloured circles and the chosen one in a black square.
+// Panel p2 (forward mode) of a legs-triangle robot (3RRR, 3-RPR): the complex plane of φ, Re φ over [−π, π] and Im φ, with the six roots as numbered coloured circles and the chosen one in a black square.
 import { wrapAngle, type Vec2 } from '../core';
-import type { ThreeRRRModel } from '../robots/threeRRR/model/ThreeRRRModel';
-import type { TrackedRoot } from '../robots/threeRRR/model/threeRRRPosture';
+import type { LegsTriangleModel, TrackedRoot } from '../model/legsTriangleModel';
 import { CanvasPanel } from './CanvasPanel';
 import { loadPart, type LazyParts } from './lazyParts';
 import { Handle } from './Handle';
@@ -80,7 +79,7 @@ export type RootOverlay = (ctx: Sketch, t: ViewTransform, disc: (slot: number) =
 const LABEL_INTERVAL_MS = 300;
 
 export function complexPlanePanel(
-  model: ThreeRRRModel,
+  model: LegsTriangleModel<unknown>,
   text: Catalogue,
   format: (v: number, digits: number) => string,
   dragging: () => boolean,

@@ -1,12 +1,13 @@
 // Loads the lab's lazy parts: in a build as classic scripts from dist/lazy/ (these load in sandboxed frames, where
-// dynamic import() is refused for want of CORS), in dev straight from the sources.
-import lazyFiles from 'virtual:lazy-parts';
+// dynamic import() is refused for want of CORS), in dev straight from the sources (the entries of vite.config.ts).
+import lazyFiles, { sources } from 'virtual:lazy-parts';
+import type { ThreeRPRGeometry, ThreeRRRGeometry } from '../core';
 import type * as DexterityPart from '../lazy/dexterityPart';
 import type * as ExpressionPart from '../lazy/expressionPart';
 import type * as SharePart from '../lazy/sharePart';
 import type * as SpanishPart from '../lazy/spanishPart';
 import type * as TaskCurvesPart from '../robots/threeRRR/lazy/taskCurvesPart';
-import type * as SlicePart from '../lazy/slicePart';
+import type { SlicePartModule } from '../lazy/slicePart';
 import type * as PathsPart from '../lazy/pathsPart';
 import type * as EmbedPart from '../lazy/embedPart';
 import type * as HintPart from '../lazy/hintPart';
@@ -20,7 +21,9 @@ export interface LazyParts {
   spanish: typeof SpanishPart;
   dexterity: typeof DexterityPart;
   taskCurves: typeof TaskCurvesPart;
-  slice: typeof SlicePart;
+  /** The 3RRR's and the 3-RPR's slice parts (src/robots/<robot>/lazy/slicePart.ts, the shared slice on each one's adapter). */
+  slice: SlicePartModule<ThreeRRRGeometry>;
+  threeRPRSlice: SlicePartModule<ThreeRPRGeometry>;
   paths: typeof PathsPart;
   embed: typeof EmbedPart;
   hint: typeof HintPart;
@@ -30,22 +33,9 @@ export interface LazyParts {
 
 type PartName = keyof LazyParts;
 
-// Folded away in a build (import.meta.env.DEV is false there), so the sources do not become module chunks.
-const devSources: { [K in PartName]: () => Promise<LazyParts[K]> } | null = import.meta.env.DEV
-  ? {
-      share: () => import('../lazy/sharePart'),
-      expression: () => import('../lazy/expressionPart'),
-      spanish: () => import('../lazy/spanishPart'),
-      dexterity: () => import('../lazy/dexterityPart'),
-      taskCurves: () => import('../robots/threeRRR/lazy/taskCurvesPart'),
-      slice: () => import('../lazy/slicePart'),
-      paths: () => import('../lazy/pathsPart'),
-      embed: () => import('../lazy/embedPart'),
-      hint: () => import('../lazy/hintPart'),
-      ticks: () => import('../lazy/ticksPart'),
-      notice: () => import('../lazy/noticePart'),
-    }
-  : null;
+// Folded away in a build (import.meta.env.DEV is false there), so the sources do not become module chunks. In dev the
+// virtual module imports each entry of vite.config.ts (classicChunksPlugin), so this file names no robot's part.
+const devSources = import.meta.env.DEV ? sources : null;
 
 /**
  * The URL of a built part's script, for a part that runs as a Web Worker (it defines no exports for the page); in dev
@@ -83,7 +73,8 @@ function loadScript<K extends PartName>(name: K): Promise<LazyParts[K]> {
 export function loadPart<K extends PartName>(name: K): Promise<LazyParts[K]> {
   const known = loading.get(name) as Promise<LazyParts[K]> | undefined;
   if (known) return known;
-  const promise = devSources ? devSources[name]() : loadScript(name);
+  const source = devSources?.[name];
+  const promise = devSources ? (source ? (source() as Promise<LazyParts[K]>) : Promise.reject(new Error(`lazy part ${name} is not in vite.config.ts`))) : loadScript(name);
   loading.set(name, promise);
   promise.catch(() => loading.delete(name));
   return promise;

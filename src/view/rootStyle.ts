@@ -1,5 +1,5 @@
 // How forward roots look in both panels: six colour-blind-safe colours (Okabe–Ito) plus a number, and the root's spoken name.
-import type { TrackedRoot } from '../robots/threeRRR/model/threeRRRPosture';
+import type { TrackedRoot } from '../model/legsTriangleModel';
 import { fill, type Catalogue } from '../i18n/en';
 
 /** Okabe & Ito (2008) palette without its yellow (too light on white); every root also carries its number. */

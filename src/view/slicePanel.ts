@@ -1,20 +1,31 @@
-// p2's switch in forward mode between the complex φ plane and the joint-space slice (θ1, θ2) at θ3 (issue 11 §2), both at once where the screen has room: the slice panel, its drawing and computing are the lazy part "slice", loaded on first show; the page lends it what is page-wide.
+// p2's switch in forward mode between the complex φ plane and the joint-space slice of a legs-triangle robot (the 3RRR's (θ1, θ2) at θ3, the 3-RPR's (ρ1, ρ2) at ρ3; issue 11 §2, issue 22 S6), both at once where the screen has room: the slice panel, its drawing and computing are the robot's lazy slice part, loaded on first show; the page lends it what is page-wide.
 import type { Catalogue } from '../i18n/en';
+import type { LegsTriangleModel } from '../model/legsTriangleModel';
 import type { RootOverlay } from './complexPlanePanel';
-import type { ThreeRRRModel } from '../robots/threeRRR/model/ThreeRRRModel';
-import type { P2View } from '../robots/threeRRR/model/threeRRRQuery';
-import type { CuspNotice, SliceParts } from '../lazy/slicePart';
+import type { CuspNotice, SliceParts, SlicePartModule } from '../lazy/slicePart';
 import { CanvasPanel, type DrawLayer } from './CanvasPanel';
 import { requestFrame } from './frameScheduler';
 import { Handle } from './Handle';
-import { loadPart } from './lazyParts';
 import { addLegend } from './Legend';
+
+/** What p2 shows in forward mode (the `view` URL key). */
+export type P2View = 'complex' | 'slice';
 
 export type SliceSwitch = {
   readonly view: P2View;
   setView: (view: P2View) => void;
   /** After every model change. */
   update: () => void;
+};
+
+/** The robot's slice: its lazy part, and the words of the page's first load that name it. */
+export type SliceSource<G> = {
+  /** Loads the robot's slice part (loadPart of its name). */
+  load: () => Promise<SlicePartModule<G>>;
+  /** The switch's label, e.g. "Slice θ1θ2". */
+  showSlice: string;
+  /** The slice point's hint, e.g. "Drag to set both angles at once.". */
+  hintDragBoth: string;
 };
 
 export type SliceHooks = {
@@ -30,7 +41,7 @@ export type SliceHooks = {
   pathLayer: DrawLayer;
 };
 
-export function threeRRRSliceSwitch(model: ThreeRRRModel, text: Catalogue, complex: CanvasPanel, hooks: SliceHooks): SliceSwitch {
+export function sliceSwitch<G>(model: LegsTriangleModel<G>, source: SliceSource<G>, text: Catalogue, complex: CanvasPanel, hooks: SliceHooks): SliceSwitch {
   let view: P2View = 'complex';
   let slice: SliceParts | null = null;
   let loading = false;
@@ -50,11 +61,12 @@ export function threeRRRSliceSwitch(model: ThreeRRRModel, text: Catalogue, compl
     show();
     if (next === 'slice' && !slice && !loading) {
       loading = true;
-      void loadPart('slice').then((part) => {
+      void source.load().then((part) => {
         slice = part.createSlicePanel({
           model,
           language: hooks.language,
           text,
+          hintDragBoth: source.hintDragBoth,
           CanvasPanel,
           Handle,
           addLegend: (panel, items) => addLegend(panel, text, items),
@@ -78,7 +90,7 @@ export function threeRRRSliceSwitch(model: ThreeRRRModel, text: Catalogue, compl
   const button = showSliceButton;
   button.type = 'button';
   button.className = 'p2-switch';
-  button.textContent = text.showSlice;
+  button.textContent = source.showSlice;
   button.addEventListener('click', () => {
     setView('slice');
   });
@@ -90,7 +102,7 @@ export function threeRRRSliceSwitch(model: ThreeRRRModel, text: Catalogue, compl
     },
     setView,
     update: () => {
-      // Hidden in inverse mode, where θ3 changes with every move of the platform: nothing to compute there.
+      // Hidden in inverse mode, where the fixed joint changes with every move of the platform: nothing to compute there.
       if (view === 'slice' && model.state.mode === 'fk') slice?.update();
     },
   };

@@ -1,10 +1,11 @@
 // "Go around the cusp" without a page (issue 20 §1): the plan (which loop, which way round, the straight move to its start, or why not), the run on the lab's own model (continuity checked by the test's own follower on the forward solver), two loops back to the first solution, a stop, and the notice's words and numbers.
 import { describe, expect, test } from 'vitest';
-import { threeRRRConditionNumber, threeRRRForward, threeRRRJacobians, wrapAngle, type ThreeRRRGeometry } from '../../../src/core';
+import { threeRRRConditionNumber, threeRRRForward, threeRRRJacobians, wrapAngle, type ThreeRRRCusp, type ThreeRRRGeometry } from '../../../src/core';
 import { cuspRefusalMessage, cuspRunMessage, twoDigits } from '../../../src/lazy/cuspMessage';
 import { APPROACH_STEP, planCuspRun, type Angles, type CuspPlan, type CuspRunPlan } from '../../../src/lazy/cuspPlan';
 import { LOOP_MS, runCuspPlan, type CuspRunResult } from '../../../src/lazy/cuspRun';
 import { sliceWords } from '../../../src/i18n/sliceWords';
+import { THREE_RRR_SLICE } from '../../../src/robots/threeRRR/lazy/threeRRRSliceRobot';
 import { ThreeRRRModel } from '../../../src/robots/threeRRR/model/ThreeRRRModel';
 import { THREE_RRR_PRESETS } from '../../../src/robots/threeRRR/model/threeRRRPresets';
 import type { Triple } from '../../../src/robots/threeRRR/model/threeRRRPosture';
@@ -23,9 +24,9 @@ function modelAt(t1: number, t2: number, phiDeg: number): ThreeRRRModel {
   return m;
 }
 
-const planFor = (m: ThreeRRRModel): CuspPlan => planCuspRun(m.state.geometry, m.state.theta, m.chosenRoot?.phi.re ?? NaN, m.chosenRoot?.real === true);
+const planFor = (m: ThreeRRRModel): CuspPlan<ThreeRRRCusp> => planCuspRun(THREE_RRR_SLICE, m.state.geometry, m.state.theta, m.chosenRoot?.phi.re ?? NaN, m.chosenRoot?.real === true);
 
-function expectRun(plan: CuspPlan): CuspRunPlan {
+function expectRun(plan: CuspPlan<ThreeRRRCusp>): CuspRunPlan<ThreeRRRCusp> {
   if (plan.kind !== 'run') throw new Error(`planned ${plan.kind}, not a run`);
   return plan;
 }
@@ -33,11 +34,11 @@ function expectRun(plan: CuspPlan): CuspRunPlan {
 type Moved = { theta: Triple<number>; phi: number; slot: number };
 
 /** Runs a plan on the model to its end with 60 fake frames a second; returns the result and every move the model made. */
-function runToEnd(m: ThreeRRRModel, plan: CuspRunPlan, stopAfterMs = Infinity): { run: CuspRunResult; moves: Moved[]; frames: number } {
+function runToEnd(m: ThreeRRRModel, plan: CuspRunPlan<ThreeRRRCusp>, stopAfterMs = Infinity): { run: CuspRunResult; moves: Moved[]; frames: number } {
   const queue: ((now: number) => void)[] = [];
   const moves: Moved[] = [];
   const ended: { result: CuspRunResult | null } = { result: null };
-  const run = runCuspPlan(plan, {
+  const run = runCuspPlan(THREE_RRR_SLICE, plan, {
     model: m,
     frame: (task) => queue.push(task),
     move: (theta) => {
@@ -140,7 +141,7 @@ describe('the plan', () => {
 
   test('a complex shown solution is refused', () => {
     const m = new ThreeRRRModel(CUSP);
-    expect(planCuspRun(G, m.state.theta, 1, false).kind).toBe('complex');
+    expect(planCuspRun(THREE_RRR_SLICE, G, m.state.theta, 1, false).kind).toBe('complex');
   });
 
   test('away from the start: a straight move of (θ1, θ2) in steps ≤ 0.25°, then the loop; by continuity, not the nearest φ at the start', () => {

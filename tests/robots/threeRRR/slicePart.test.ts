@@ -1,16 +1,16 @@
-// The slice part's computing (issue 11 §2, issue 20 §2): what the worker sends is the core's count grid, curves and cusps of the slice, a grid built a few rows at a time gives the same curves, and a zoomed view's window raster counts what the forward solver finds at its cells' centres.
+// The 3RRR's slice part's computing (issue 11 §2, issue 20 §2): what the worker sends is the core's count grid, curves and cusps of the slice, a grid built a few rows at a time gives the same curves, and a zoomed view's window raster counts what the forward solver finds at its cells' centres.
 import { describe, expect, test } from 'vitest';
 import { threeRRRCusps, threeRRRForward, threeRRRJointSingularCurves, threeRRRRealCountGrid, type ThreeRRRGeometry } from '../../../src/core';
 import { realCountGridDone, realCountGridRows } from '../../../src/core/threeRRR/threeRRRRealCount';
-import { computeSlice, countWindowNodes, regionLabels, SLICE_SIDE, sliceWindow } from '../../../src/lazy/slicePart';
-import { ViewTransform } from '../../../src/view/ViewTransform';
+import { computeSlice, countWindowNodes, SLICE_SIDE } from '../../../src/lazy/slicePart';
+import { THREE_RRR_SLICE } from '../../../src/robots/threeRRR/lazy/threeRRRSliceRobot';
 
 const SIX_REAL: ThreeRRRGeometry = { Qx: 1, Rx: 0.5, Ry: 0.866025, h: 0.38, a1: 0.36, b1: 0.59, a2: 0.36, b2: 0.59, a3: 0.36, b3: 0.59 };
 const THETA3 = (130.67 * Math.PI) / 180;
 
 describe('computeSlice', () => {
   test('is the core’s 128² count grid, joint singular curves and cusps of the slice', () => {
-    const slice = computeSlice(SIX_REAL, THETA3);
+    const slice = computeSlice(THREE_RRR_SLICE, SIX_REAL, THETA3);
     expect(slice.n).toBe(SLICE_SIDE);
     expect([...slice.counts]).toEqual([...threeRRRRealCountGrid(SIX_REAL, THETA3, SLICE_SIDE)]);
     expect(slice.curves).toEqual(threeRRRJointSingularCurves(SIX_REAL, THETA3));
@@ -33,27 +33,11 @@ describe('computeSlice', () => {
   });
 });
 
-describe('regionLabels', () => {
-  test('one number per connected region of equal count, at the cell nearest its centroid; regions under 1/400 of the square get none', () => {
-    const n = 40;
-    const counts = new Uint8Array(n * n);
-    // Left half 2, right half 4, a 2-cell island of 6 (too small for a number) in the right half.
-    for (let j = 0; j < n; j++) for (let i = 0; i < n; i++) counts[j * n + i] = i < 20 ? 2 : 4;
-    counts[10 * n + 30] = 6;
-    counts[10 * n + 31] = 6;
-    const labels = regionLabels({ n, counts });
-    expect(labels.map((l) => l.count).sort()).toEqual([2, 4]);
-    const left = labels.find((l) => l.count === 2);
-    expect(left && Math.abs(left.i - 9.5) <= 0.5 && Math.abs(left.j - 19.5) <= 0.5).toBe(true);
-    for (const l of labels) expect(counts[l.j * n + l.i]).toBe(l.count);
-  });
-});
-
 describe('the window raster of a zoomed view', () => {
   test('over the whole square it is the core’s count grid, cell for cell', () => {
     const n = 40;
     const counts = new Uint8Array(n * n);
-    countWindowNodes(SIX_REAL, THETA3, { x0: -Math.PI, x1: Math.PI, y0: -Math.PI, y1: Math.PI, nx: n, ny: n }, counts, 0, n * n);
+    countWindowNodes(THREE_RRR_SLICE, SIX_REAL, THETA3, { x0: -Math.PI, x1: Math.PI, y0: -Math.PI, y1: Math.PI, nx: n, ny: n }, counts, 0, n * n);
     expect([...counts]).toEqual([...threeRRRRealCountGrid(SIX_REAL, THETA3, n)]);
   });
 
@@ -61,8 +45,8 @@ describe('the window raster of a zoomed view', () => {
     const w = { x0: -0.4, x1: 0.5, y0: -2.9, y1: -2.3, nx: 30, ny: 20 };
     const counts = new Uint8Array(w.nx * w.ny);
     // In two runs, as the frames route does it.
-    countWindowNodes(SIX_REAL, THETA3, w, counts, 0, 250);
-    countWindowNodes(SIX_REAL, THETA3, w, counts, 250, w.nx * w.ny);
+    countWindowNodes(THREE_RRR_SLICE, SIX_REAL, THETA3, w, counts, 0, 250);
+    countWindowNodes(THREE_RRR_SLICE, SIX_REAL, THETA3, w, counts, 250, w.nx * w.ny);
     const seen = new Set<number>();
     for (let j = 0; j < w.ny; j++) {
       for (let i = 0; i < w.nx; i++) {
@@ -75,42 +59,5 @@ describe('the window raster of a zoomed view', () => {
     }
     // The window holds a boundary between regions (the cusp's horn is near), not one flat count.
     expect(seen.size).toBeGreaterThan(1);
-  });
-
-  test('is asked for only when the full raster’s cells would show coarse, over the visible part of the square, in at most 200² cells of about 2 px', () => {
-    const t = new ViewTransform();
-    const square = { xMin: -Math.PI, xMax: Math.PI, yMin: -Math.PI, yMax: Math.PI };
-    // The square on 300 px: full cells of 2.3 px, fine enough.
-    t.fit(square, { x0: 0, y0: 0, x1: 300, y1: 300 }, 0);
-    expect(sliceWindow(t, 300, 300)).toBeNull();
-    // Zoomed in 6 times about a point: a window inside the square and inside the view.
-    t.zoomAt(120, 200, 6);
-    const w = sliceWindow(t, 300, 300);
-    expect(w).not.toBeNull();
-    if (!w) return;
-    const seen = t.visible(300, 300);
-    expect(w.x0).toBeGreaterThanOrEqual(Math.max(-Math.PI, seen.xMin) - 1e-12);
-    expect(w.x1).toBeLessThanOrEqual(Math.min(Math.PI, seen.xMax) + 1e-12);
-    expect(w.y0).toBeGreaterThanOrEqual(Math.max(-Math.PI, seen.yMin) - 1e-12);
-    expect(w.y1).toBeLessThanOrEqual(Math.min(Math.PI, seen.yMax) + 1e-12);
-    expect(w.nx * w.ny).toBeLessThanOrEqual(200 * 200);
-    expect(((w.x1 - w.x0) * t.scale) / w.nx).toBeLessThanOrEqual(2.5);
-    // Panned off the square entirely: nothing to compute.
-    t.pan(5000, 0);
-    expect(sliceWindow(t, 300, 300)).toBeNull();
-  });
-
-  test('region numbers of a grid wider than tall: one per region, inside it', () => {
-    const n = 60;
-    const rows = 30;
-    const counts = new Uint8Array(n * rows);
-    // Bottom half 4, top half 2.
-    for (let j = 0; j < rows; j++) for (let i = 0; i < n; i++) counts[j * n + i] = j < 15 ? 4 : 2;
-    const labels = regionLabels({ n, rows, counts });
-    expect(labels.map((l) => l.count).sort()).toEqual([2, 4]);
-    for (const l of labels) {
-      expect(l.j).toBeLessThan(rows);
-      expect(counts[l.j * n + l.i]).toBe(l.count);
-    }
   });
 });

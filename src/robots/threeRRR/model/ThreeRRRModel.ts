@@ -5,6 +5,7 @@ import {
   distance,
   signOf,
   sub,
+  threeRRRForwardInto,
   threeRRRInverseBranch,
   threeRRRJacobians,
   threeRRRLinesMeet,
@@ -19,7 +20,8 @@ import {
 import { Emitter } from '../../../model/Emitter';
 import type { KinematicsMode, LabChange } from '../../../model/labTypes';
 import { lengthOk, offsetOk, POSITION_RANGE } from '../../../model/limits';
-import { RootTracker } from '../../../model/legsTriangleRoots';
+import type { LegsTriangleModel } from '../../../model/legsTriangleModel';
+import { ANGLE_STEP, RootTracker, type LegsTriangleSolver } from '../../../model/legsTriangleRoots';
 import {
   threeRRRForwardPosture,
   threeRRRInversePosture,
@@ -54,13 +56,21 @@ export type SingularityAid = {
   type2: number;
 };
 
+/** The 3RRR's forward solver as the root tracker calls it: cranks (θ1, θ2, θ3), distances over the largest bar. */
+const ROOT_SOLVER: LegsTriangleSolver<ThreeRRRGeometry> = {
+  forwardInto: threeRRRForwardInto,
+  scale: (g) => Math.max(g.h, g.b1, g.b2, g.b3),
+  periodic: true,
+  maxStep: () => ANGLE_STEP,
+};
+
 const flip = (s: Sign): Sign => (s === 1 ? -1 : 1);
 const finitePoint = (p: Vec2): boolean => Number.isFinite(p.x) && Number.isFinite(p.y);
 
-export class ThreeRRRModel {
+export class ThreeRRRModel implements LegsTriangleModel<ThreeRRRGeometry> {
   readonly changed = new Emitter<LabChange>();
   private inputs: ThreeRRRInputs;
-  private readonly tracker = new RootTracker();
+  private readonly tracker = new RootTracker(ROOT_SOLVER);
   private postureCache: ThreeRRRPosture | null = null;
   private workspaceKey: { g: ThreeRRRGeometry; phi: number } | null = null;
   private workspaceCache: Arc[] = [];
@@ -100,6 +110,19 @@ export class ThreeRRRModel {
   /** The chosen root is complex because it met another one at a singularity while followed (not tapped or loaded so). */
   get chosenTurnedComplex(): boolean {
     return this.inputs.mode === 'fk' && this.tracker.turnedComplex;
+  }
+
+  /** The cranks of the drawn posture (the shared p2 views' joints). */
+  get joints(): Triple<number> {
+    return this.posture.theta;
+  }
+
+  setJoints(joints: Triple<number>): void {
+    this.setTheta(joints);
+  }
+
+  get closedPose(): Pose | null {
+    return this.posture.pose;
   }
 
   /** Boundary of the constant-orientation workspace at the drawn φ; rebuilt only when the design or φ changed. */

@@ -15,7 +15,8 @@ import {
 } from '../../../core';
 import type { KinematicsMode } from '../../../model/labTypes';
 
-export type Triple<T> = readonly [T, T, T];
+export type { Triple, TrackedRoot } from '../../../model/legsTriangleModel';
+import type { Triple, TrackedRoot } from '../../../model/legsTriangleModel';
 
 export type ThreeRRRInputs = {
   mode: KinematicsMode;
@@ -29,8 +30,6 @@ export type ThreeRRRInputs = {
   workingModes: Triple<Sign>;
 };
 
-/** One forward root as the lab shows it: `slot` is its identity (colour, number) kept by continuity across changes. */
-export type TrackedRoot = { slot: number; phi: Complex; real: boolean; pose: Pose };
 
 export type ThreeRRRPosture = {
   P: Vec2;

@@ -21,7 +21,7 @@ import { Readout, type ReadoutField } from '../../../view/Readout';
 import { labLayout, showNotice } from '../../../view/labLayout';
 import { complexPlanePanel } from '../../../view/complexPlanePanel';
 import { threeRRRRobotPanel } from './robotPanel';
-import { threeRRRSliceSwitch, type SliceSwitch } from '../../../view/slicePanel';
+import { threeRRRSliceSwitch, type SliceSwitch } from './slicePanel';
 import type { CuspNotice } from '../../../lazy/slicePart';
 
 /** What the page gives a lab; the embedding options are optional so the lab also works on a bare page. */
