@@ -2,7 +2,8 @@
 import { defineConfig, devices } from '@playwright/test';
 import { chromiumLaunchOptions } from './e2e/support/browser';
 
-const port = 4174;
+// BENCH_PORT lets parallel worktrees benchmark at once (each on its own port).
+const port = Number(process.env.BENCH_PORT ?? 4174);
 
 export default defineConfig({
   testDir: 'bench/browser',

@@ -1,4 +1,4 @@
-// Vitest benchmarks for the 3-RPR core (issue 22 §5): forward (all six roots, against the 3RRR's per call), the slice with cusps after a ρ3 change (≤ 60 ms), the no-worker slice task's frame share, type-2 curves after a φ change, inverse and workspace.
+// Vitest benchmarks for the 3-RPR core (issue 22 §5): forward (all six roots, against the 3RRR's per call), the slice with cusps after a ρ3 change (≤ 60 ms; also as the lab's slice worker computes it), the no-worker slice task's frame share, type-2 curves after a φ change, inverse and workspace.
 //
 // Each forward iteration loops over every reference case (0, 2, 4 and 6 real roots, the literature design) and a
 // row of the literature slice, so the per-call time is the reported mean divided by the call count.
@@ -21,6 +21,8 @@ import {
   type SliceTask,
   type ThreeRPRJointSlice,
 } from '../src/core';
+import { boxWindow, computeSlice, countWindowNodes } from '../src/lazy/slicePart';
+import { THREE_RPR_SLICE } from '../src/robots/threeRPR/lazy/threeRPRSliceRobot';
 
 const literature = THREE_RPR_PRESETS.find((p) => p.id === 'literature');
 const defaults = THREE_RPR_PRESETS.find((p) => p.id === 'default');
@@ -68,6 +70,17 @@ for (const p of [defaults, literature]) {
       'threeRPRJointSlice (128² counts + curves + cusps, one grid solve) after a ρ3 change',
       () => {
         sink += threeRPRJointSlice(p.geometry, next()).cusps.length;
+      },
+      { iterations: 20, warmupIterations: 3 },
+    );
+    // What the lab's slice worker does per request (the shared slice part on the 3-RPR's adapter): the coarse 32² picture, then the slice.
+    const coarse = new Uint8Array(32 * 32);
+    bench(
+      'the slice part’s worker job (32² coarse counts, then computeSlice: 128² counts + curves + cusps) after a ρ3 change',
+      () => {
+        const r = next();
+        countWindowNodes(THREE_RPR_SLICE, p.geometry, r, boxWindow(THREE_RPR_SLICE.box(p.geometry), 32), coarse, 0, coarse.length);
+        sink += computeSlice(THREE_RPR_SLICE, p.geometry, r).cusps.length + (coarse[0] ?? 0);
       },
       { iterations: 20, warmupIterations: 3 },
     );

@@ -366,7 +366,7 @@ export function createSliceView<G, C>(robot: SliceRobot<G, C>, deps: SliceViewDe
     shown = s;
     rasterImage.show(shades(s.counts, s.n, s.n), s.n, s.n);
     const n = s.n;
-    const w = boxWindow(robot.box(model.state.geometry), n);
+    const w = boxWindow(robot.box(key?.g ?? model.state.geometry), n);
     labels = regionLabels(s).map((l) => ({ x: windowX(w, l.i), y: windowY(w, l.j), count: l.count }));
     if (lastTransform) placeRaster(lastTransform);
   };
