@@ -1,10 +1,12 @@
-// Vitest benchmarks for the 3RRR singularities: type-2 curves after a φ change, and the joint-space slice (region counts, curves, cusps) after a θ3 change.
+// Vitest benchmarks for the 3RRR singularities: type-2 curves after a φ change, and the joint-space slice (region counts, curves, cusps) after a θ3 change, also as the lab's slice worker computes it.
 //
 // Each iteration moves φ or θ3 a little, so every call misses the one-entry memos and does the whole computation, as
 // after a drag step. Targets (issue 11 §6): task curves ≤ 2 ms; the slice with regions and cusps ≤ 60 ms.
 import { bench, describe } from 'vitest';
 import cases from '../tests/fixtures/singular-cases.json';
 import { threeRRRCusps, threeRRRJointSingularCurves, threeRRRJointSliceTask, threeRRRRealCountGrid, stepBudget, threeRRRTaskSingularCurves, type Sign, type ThreeRRRJointSliceTask } from '../src/core';
+import { boxWindow, computeSlice, countWindowNodes } from '../src/lazy/slicePart';
+import { THREE_RRR_SLICE } from '../src/robots/threeRRR/lazy/threeRRRSliceRobot';
 
 let sink = 0;
 
@@ -26,6 +28,18 @@ for (const c of cases) {
         sink += threeRRRRealCountGrid(c.geometry, theta3, 128).length;
         sink += threeRRRJointSingularCurves(c.geometry, theta3).length;
         sink += threeRRRCusps(c.geometry, theta3).length;
+      },
+      { iterations: 20, warmupIterations: 3 },
+    );
+    // What the lab's slice worker does per request (the shared slice part on the 3RRR's adapter): the coarse 32² picture, then the slice.
+    const coarse = new Uint8Array(32 * 32);
+    let partTheta3 = c.joint.theta3;
+    bench(
+      'the slice part’s worker job (32² coarse counts, then computeSlice) after a θ3 change',
+      () => {
+        partTheta3 = partTheta3 > c.joint.theta3 + 0.05 ? c.joint.theta3 - 0.05 : partTheta3 + 1e-3;
+        countWindowNodes(THREE_RRR_SLICE, c.geometry, partTheta3, boxWindow(THREE_RRR_SLICE.box(c.geometry), 32), coarse, 0, coarse.length);
+        sink += computeSlice(THREE_RRR_SLICE, c.geometry, partTheta3).cusps.length + (coarse[0] ?? 0);
       },
       { iterations: 20, warmupIterations: 3 },
     );
