@@ -1,6 +1,7 @@
 // p2's switch in forward mode between the complex φ plane and the joint-space slice of a legs-triangle robot (the 3RRR's (θ1, θ2) at θ3, the 3-RPR's (ρ1, ρ2) at ρ3; issue 11 §2, issue 22 S6), both at once where the screen has room: the slice panel, its drawing and computing are the robot's lazy slice part, loaded on first show; the page lends it what is page-wide.
 import type { Catalogue } from '../i18n/en';
 import type { LegsTriangleModel } from '../model/legsTriangleModel';
+import type { P2View } from '../model/p2View';
 import type { RootOverlay } from './complexPlanePanel';
 import type { CuspNotice, SliceParts, SlicePartModule } from '../lazy/slicePart';
 import { CanvasPanel, type DrawLayer } from './CanvasPanel';
@@ -8,8 +9,7 @@ import { requestFrame } from './frameScheduler';
 import { Handle } from './Handle';
 import { addLegend } from './Legend';
 
-/** What p2 shows in forward mode (the `view` URL key). */
-export type P2View = 'complex' | 'slice';
+export type { P2View };
 
 export type SliceSwitch = {
   readonly view: P2View;

@@ -1,7 +1,6 @@
 // The 3RRR lab's URL schema: robot=3rrr, mode, the ten design keys, t1..t3, x, y, phi, phiIm (degrees), wm, roots, view (p2's view); read and written by the one query mechanism (robotQuery.ts).
 import { threeRRRForward, threeRRRInverseBranch, type Complex, type Pose, type Sign } from '../../../core';
-import type { Notice } from '../../../model/notice';
-import { buildQuery, parseChoice, radians, readValue } from '../../../model/queryValues';
+import { buildQuery, radians } from '../../../model/queryValues';
 import { FK_ANGLE, IK_ANGLE, IK_POSITION, LENGTH, OFFSET, readRobotQuery, robotQueryKeys, writeRobotQuery, type PostureRule, type QueryResult, type RobotQuerySchema } from '../../../model/robotQuery';
 import { parseRootOrder, rootOrderKey } from '../../../model/rootOrder';
 import { phiDistance } from '../../../model/legsTriangleRoots';
@@ -113,11 +112,5 @@ export function threeRRRQuery(
   return buildQuery(writeRobotQuery(THREE_RRR_QUERY, s.mode, s.geometry, posture));
 }
 
-/** What p2 shows in forward mode: the complex φ plane or the joint-space slice (θ1, θ2) at θ3 (issue 11 §2). */
-export type P2View = 'complex' | 'slice';
-const P2_VIEWS: readonly P2View[] = ['complex', 'slice'];
-
-/** The `view` key: p2's view, or undefined (absent, or refused with a notice in `notices`). */
-export function parseP2View(params: URLSearchParams, notices: Notice[]): P2View | undefined {
-  return readValue(params, 'view', (raw) => parseChoice('view', raw, P2_VIEWS), notices);
-}
+/** p2's view (complex φ plane or the slice (θ1, θ2) at θ3): the shared `view` key. */
+export { parseP2View, type P2View } from '../../../model/p2View';
