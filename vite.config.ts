@@ -18,7 +18,7 @@ export default defineConfig({
       dexterityWorker: 'src/lazy/dexterityWorker.ts',
       taskCurves: 'src/robots/threeRRR/lazy/taskCurvesPart.ts',
       slice: 'src/robots/threeRRR/lazy/slicePart.ts',
-      threeRPRSlice: 'src/robots/threeRPR/lazy/slicePart.ts',
+      threeRPRSlice: 'src/robots/threeRPR/lazy/threeRPRSlicePart.ts',
       paths: 'src/lazy/pathsPart.ts',
       embed: 'src/lazy/embedPart.ts',
       hint: 'src/lazy/hintPart.ts',
