@@ -88,13 +88,14 @@ export function runCuspPlan<G, C>(robot: SliceRobot<G, C>, plan: CuspRunPlan<C>,
   };
   const measure = (): void => {
     const root = model.chosenRoot;
-    const pose = model.closedPose;
     result.endSlot = model.chosenSlot;
     result.endPhi = root?.phi.re ?? Number.NaN;
-    if (root?.real !== true || !pose) {
+    if (root?.real !== true) {
       result.allReal = false;
       return;
     }
+    // A real root's pose closes every loop: the posture drawn.
+    const pose = root.pose;
     const joints = model.joints;
     const type2 = robot.type2(g, joints, pose);
     const sign = type2 > 0 ? 1 : type2 < 0 ? -1 : 0;

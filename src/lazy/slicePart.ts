@@ -639,10 +639,8 @@ export function createSliceView<G, C>(robot: SliceRobot<G, C>, deps: SliceViewDe
 export type SlicePanelDeps<G> = {
   model: LegsTriangleModel<G>;
   language: 'en' | 'es';
-  /** The page's catalogue, for the words it already has (reset view, the switch back). */
+  /** The page's catalogue, for the words it already has (reset view, the switch back, the 3RRR's drag hint). */
   text: Catalogue;
-  /** The slice point's hint, in the robot's words (the 3RRR: "Drag to set both angles at once."). */
-  hintDragBoth: string;
   CanvasPanel: typeof CanvasPanel;
   Handle: typeof Handle;
   addLegend: (panel: CanvasPanel, items: readonly LegendItem[]) => HTMLElement;
@@ -871,7 +869,7 @@ export function createSlicePanel<G, C>(robot: SliceRobot<G, C>, deps: SlicePanel
     name: robot.handleName,
     position: () => ({ x: model.joints[0], y: model.joints[1] }),
     role: () => (model.state.mode === 'fk' ? 'drag' : 'inactive'),
-    hint: () => deps.hintDragBoth,
+    hint: () => robot.dragHint(deps.text, deps.language),
     drag: (q) => {
       const b = box();
       model.setJoints([clamp(q.x, b.xMin, b.xMax), clamp(q.y, b.yMin, b.yMax), model.joints[2]]);

@@ -6,6 +6,7 @@
 import type { Pose } from '../core';
 import type { SliceRootFollowing } from '../core/sliceRootFollow';
 import type { SliceTask } from '../core/sliceTask';
+import type { Catalogue } from '../i18n/en';
 import type { SliceWords } from '../i18n/sliceWords';
 import type { Triple } from '../model/legsTriangleModel';
 
@@ -60,6 +61,8 @@ export type SliceRobot<G, C> = {
   ticks: 'angle' | 'length';
   /** The slice's and the cusp loop's words. */
   words: { en: SliceWords; es: SliceWords };
+  /** The slice point's hint, from the page's catalogue or the robot's words (the 3RRR: "Drag to set both angles at once."). */
+  dragHint: (text: Catalogue, language: 'en' | 'es') => string;
   /** A joint value as the notice says it, without unit (the words carry it): '−12.3' degrees, '0.777'. */
   jointText: (locale: string, v: number) => string;
   /** One key press's step of the slice point (fine: with Shift). */

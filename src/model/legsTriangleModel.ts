@@ -5,7 +5,7 @@ import type { KinematicsMode, LabChange } from './labTypes';
 
 export type Triple<T> = readonly [T, T, T];
 
-/** One forward root as the lab shows it: `slot` is its identity (colour, number) kept by continuity across changes. */
+/** One forward root as the lab shows it: `slot` is its identity (colour, number) kept by continuity across changes; a real root's pose closes every loop. */
 export type TrackedRoot = { slot: number; phi: Complex; real: boolean; pose: Pose };
 
 /**
@@ -27,6 +27,4 @@ export interface LegsTriangleModel<G> {
   readonly joints: Triple<number>;
   /** Forward input: the chosen root is followed by continuity from the previous joints. */
   setJoints(joints: Triple<number>): void;
-  /** The drawn pose when every loop closes (the chosen root is real), else null. */
-  readonly closedPose: Pose | null;
 }

@@ -2,7 +2,7 @@
 //
 // Each root keeps a slot (its number and colour). After a change of θ or of the design the new roots are matched to the
 // slots: the chosen slot first, to the root nearest its previous φ (complex plane) and G, then the others greedily by
-// distance. A change of the joints (θ, or ρ) is taken in steps of at most the solver's maxStep, halved near close roots (issue 11 §3), so the matching
+// distance. A change of the joints (θ, or ρ) is taken in steps of at most the solver's step, halved near close roots (issue 11 §3), so the matching
 // stays local even in a fast drag and around a cusp. G is part of the distance because with equal distal bars distinct
 // assemblies share φ along whole curves of the slice.
 // A link rebuilds the slots from the order it carries (rootOrder.ts).
@@ -13,16 +13,14 @@ import { linkOrder } from './rootOrder';
 /** The robot's forward solver, as the tracker calls it. */
 export type LegsTriangleSolver<G> = {
   /** The six forward roots at the joints (a, b, c) into `out` (FORWARD_STRIDE layout): 6, or 0 when degenerate. */
-  forwardInto: (g: G, a: number, b: number, c: number, out: Float64Array) => number;
+  solve: (g: G, a: number, b: number, c: number, out: Float64Array) => number;
   /** Length over which platform distances count like radians of φ (the largest platform or leg length). */
   scale: (g: G) => number;
-  /** True when the joints are angles (a change is taken the short way round). */
-  periodic: boolean;
-  /** Largest step of any joint between two matchings (3RRR: 1°; 3-RPR: 1/360 of the stroke). */
-  maxStep: (g: G) => number;
+  /** A change of the joints as followed: angles (the default, wrapAngle) go the short way round; lengths give it as is. */
+  turn?: (d: number) => number;
+  /** Largest step of any joint between two matchings: 1° of an angle unless given (the 3-RPR: 1/360 of the stroke). */
+  step?: (g: G) => number;
 };
-
-const same = (d: number): number => d;
 
 /** The 3RRR's step: 1° of a crank (radians). */
 export const ANGLE_STEP = Math.PI / 180;
@@ -69,7 +67,7 @@ export class RootTracker<G> {
    * `slotsInLinkOrder` (a link's `roots`), the slot of each root in link order.
    */
   reset(g: G, theta: Triple<number>, near: Complex, slotsInLinkOrder: readonly number[] | null = null): void {
-    this.count = this.solver.forwardInto(g, theta[0], theta[1], theta[2], this.buffer);
+    this.count = this.solver.solve(g, theta[0], theta[1], theta[2], this.buffer);
     this.scale = this.solver.scale(g);
     for (let s = 0; s < 6; s++) this.order[s] = s;
     if (slotsInLinkOrder && this.count === 6) {
@@ -95,7 +93,7 @@ export class RootTracker<G> {
    * nearest other root and the chosen root cannot swap with a neighbour however close they come (around a cusp).
    */
   follow(g: G, from: Triple<number>, to: Triple<number>): void {
-    const turn = this.solver.periodic ? wrapAngle : same;
+    const turn = this.solver.turn ?? wrapAngle;
     const d0 = turn(to[0] - from[0]);
     const d1 = turn(to[1] - from[1]);
     const d2 = turn(to[2] - from[2]);
@@ -104,14 +102,14 @@ export class RootTracker<G> {
     let real = this.chosenRoot?.real === true;
     let turned = this.turnedComplex;
     const length = Math.max(Math.abs(d0), Math.abs(d1), Math.abs(d2));
-    const longest = length > 0 ? Math.min(1, this.solver.maxStep(g) / length) : 1;
+    const longest = length > 0 ? Math.min(1, (this.solver.step?.(g) ?? ANGLE_STEP) / length) : 1;
     let done = 0;
     let h = longest;
     let solves = 0;
     while (done < 1) {
       const next = Math.min(1, done + h);
       const last = next === 1;
-      this.count = this.solver.forwardInto(g, last ? to[0] : from[0] + d0 * next, last ? to[1] : from[1] + d1 * next, last ? to[2] : from[2] + d2 * next, this.buffer);
+      this.count = this.solver.solve(g, last ? to[0] : from[0] + d0 * next, last ? to[1] : from[1] + d1 * next, last ? to[2] : from[2] + d2 * next, this.buffer);
       solves++;
       if (this.count > 0 && this.hasSlots && length > 0) {
         // Past the budget, or where two roots truly coincide (no step makes the match unambiguous), the step is taken as is.

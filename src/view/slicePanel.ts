@@ -24,8 +24,6 @@ export type SliceSource<G> = {
   load: () => Promise<SlicePartModule<G>>;
   /** The switch's label, e.g. "Slice θ1θ2". */
   showSlice: string;
-  /** The slice point's hint, e.g. "Drag to set both angles at once.". */
-  hintDragBoth: string;
 };
 
 export type SliceHooks = {
@@ -66,7 +64,6 @@ export function sliceSwitch<G>(model: LegsTriangleModel<G>, source: SliceSource<
           model,
           language: hooks.language,
           text,
-          hintDragBoth: source.hintDragBoth,
           CanvasPanel,
           Handle,
           addLegend: (panel, items) => addLegend(panel, text, items),

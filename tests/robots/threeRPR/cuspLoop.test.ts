@@ -7,7 +7,6 @@ import {
   threeRPRInverse,
   threeRPRJacobians,
   wrapAngle,
-  type Pose,
   type ThreeRPRCusp,
   type ThreeRPRGeometry,
 } from '../../../src/core';
@@ -61,11 +60,6 @@ class ForwardModel implements LegsTriangleModel<ThreeRPRGeometry> {
     this.joints = joints;
     this.tracker.follow(this.state.geometry, from, joints);
     this.changed.emit({ geometry: false, mode: false, posture: true });
-  }
-
-  get closedPose(): Pose | null {
-    const root = this.chosenRoot;
-    return root?.real ? root.pose : null;
   }
 }
 

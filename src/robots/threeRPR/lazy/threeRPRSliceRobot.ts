@@ -8,6 +8,9 @@ import type { SliceRobot } from '../../../lazy/sliceRobot';
 import { formatFixed } from '../../../view/formatNumber';
 import { threeRPRSliceWords } from './threeRPRSliceWords';
 
+/** The slice point's hint (the 3RRR's says "angles"). */
+const THREE_RPR_DRAG_HINT = { en: 'Drag to set both leg lengths at once.', es: 'Arrastre para fijar a la vez las dos longitudes de las patas.' } as const;
+
 export const THREE_RPR_SLICE: SliceRobot<ThreeRPRGeometry, ThreeRPRCusp> = {
   periodic: false,
   box: (g) => ({ xMin: g.rmin, xMax: g.rmax, yMin: g.rmin, yMax: g.rmax }),
@@ -26,6 +29,7 @@ export const THREE_RPR_SLICE: SliceRobot<ThreeRPRGeometry, ThreeRPRCusp> = {
   axisNames: { x: 'ρ1', y: 'ρ2' },
   ticks: 'length',
   words: threeRPRSliceWords,
+  dragHint: (_text, language) => THREE_RPR_DRAG_HINT[language],
   // Lengths to three decimals, a typographic minus (none is negative in the stroke).
   jointText: (locale, v) => formatFixed(locale, v, 3).replace('-', '−'),
   nudge: (_g, fine) => (fine ? 0.001 : 0.01),

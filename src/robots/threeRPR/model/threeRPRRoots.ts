@@ -3,10 +3,11 @@ import { threeRPRDesignSize, threeRPRForwardInto, type ThreeRPRGeometry } from '
 import { RootTracker, type LegsTriangleSolver } from '../../../model/legsTriangleRoots';
 
 export const THREE_RPR_ROOT_SOLVER: LegsTriangleSolver<ThreeRPRGeometry> = {
-  forwardInto: threeRPRForwardInto,
+  solve: threeRPRForwardInto,
   scale: threeRPRDesignSize,
-  periodic: false,
-  maxStep: (g) => (g.rmax - g.rmin) / 360,
+  // Lengths: a change is the change itself.
+  turn: (d) => d,
+  step: (g) => (g.rmax - g.rmin) / 360,
 };
 
 /** The six 3-RPR forward roots, followed by continuity (slots keep their numbers). */

@@ -37,6 +37,8 @@ export const THREE_RRR_SLICE: SliceRobot<ThreeRRRGeometry, ThreeRRRCusp> = {
   axisNames: { x: 'θ1', y: 'θ2' },
   ticks: 'angle',
   words: sliceWords,
+  // The page's words, shared with the five-bar's θ1θ2 point.
+  dragHint: (text) => text.hintDragBoth,
   jointText: degreesText,
   nudge: (_g, fine) => (fine ? 0.1 : 1) * DEG,
 };

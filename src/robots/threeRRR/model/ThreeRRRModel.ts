@@ -21,7 +21,7 @@ import { Emitter } from '../../../model/Emitter';
 import type { KinematicsMode, LabChange } from '../../../model/labTypes';
 import { lengthOk, offsetOk, POSITION_RANGE } from '../../../model/limits';
 import type { LegsTriangleModel } from '../../../model/legsTriangleModel';
-import { ANGLE_STEP, RootTracker, type LegsTriangleSolver } from '../../../model/legsTriangleRoots';
+import { RootTracker, type LegsTriangleSolver } from '../../../model/legsTriangleRoots';
 import {
   threeRRRForwardPosture,
   threeRRRInversePosture,
@@ -58,10 +58,8 @@ export type SingularityAid = {
 
 /** The 3RRR's forward solver as the root tracker calls it: cranks (θ1, θ2, θ3), distances over the largest bar. */
 const ROOT_SOLVER: LegsTriangleSolver<ThreeRRRGeometry> = {
-  forwardInto: threeRRRForwardInto,
+  solve: threeRRRForwardInto,
   scale: (g) => Math.max(g.h, g.b1, g.b2, g.b3),
-  periodic: true,
-  maxStep: () => ANGLE_STEP,
 };
 
 const flip = (s: Sign): Sign => (s === 1 ? -1 : 1);
@@ -119,10 +117,6 @@ export class ThreeRRRModel implements LegsTriangleModel<ThreeRRRGeometry> {
 
   setJoints(joints: Triple<number>): void {
     this.setTheta(joints);
-  }
-
-  get closedPose(): Pose | null {
-    return this.posture.pose;
   }
 
   /** Boundary of the constant-orientation workspace at the drawn φ; rebuilt only when the design or φ changed. */

@@ -21,7 +21,8 @@ import { Readout, type ReadoutField } from '../../../view/Readout';
 import { labLayout, showNotice } from '../../../view/labLayout';
 import { complexPlanePanel } from '../../../view/complexPlanePanel';
 import { threeRRRRobotPanel } from './robotPanel';
-import { threeRRRSliceSwitch, type SliceSwitch } from './slicePanel';
+import { loadPart } from '../../../view/lazyParts';
+import { sliceSwitch, type SliceSwitch } from '../../../view/slicePanel';
 import type { CuspNotice } from '../../../lazy/slicePart';
 
 /** What the page gives a lab; the embedding options are optional so the lab also works on a bare page. */
@@ -108,7 +109,7 @@ export class ThreeRRRLab implements LabController {
     const complex = complexPlanePanel(model, text, this.format, () => this.dragging);
     this.complex = complex.panel;
     this.rootHandles = complex.handles;
-    this.slice = threeRRRSliceSwitch(model, text, complex.panel, {
+    this.slice = sliceSwitch(model, { load: () => loadPart('slice'), showSlice: text.showSlice }, text, complex.panel, {
       language: options.locale.startsWith('es') ? 'es' : 'en',
       setComplexOverlay: complex.setOverlay,
       onDrag,
