@@ -47,11 +47,19 @@ function boundaryBroken(from, to) {
  * A robot's view code (its declaration, its part, its views) takes the page's view modules and words only through
  * src/view/robotKit.ts: a robot built as a lazy part gets the kit from the page, and any other import of the page's
  * modules would be a copy with its own state (a second frame scheduler, panel set, drag count, loaded-parts map).
- * Types may come from anywhere; a robot's model and its worker-capable lazy parts never see the kit.
+ * Types may come from anywhere; a robot's model and its worker-capable lazy parts never see the kit. The views shared
+ * by robots of one kind (src/view/legsTriangle/: the 3RRR's and the 3-RPR's complex φ plane and slice switch) are
+ * robot view code too: they take the page through the kit, and only robot code imports them.
  */
 function kitBroken(from, to, typeOnly) {
-  if (typeOnly || !/^src\/robots\/[^/]+\/(?:view\/.+|[^/]+)$/.test(from)) return null;
-  if (!/^src\/(?:view|i18n)(?:\/|$)/.test(to) || to === 'src/view/robotKit') return null;
+  if (typeOnly) return null;
+  const library = /^src\/view\/legsTriangle\//;
+  // The page itself never imports the robots' view library: its modules are bundled into each robot part that uses them.
+  if (library.test(to) && !library.test(from) && !/^src\/robots\//.test(from)) {
+    return "src/view/legsTriangle/ is the robots' view library, bundled into their parts: only robot code imports it.";
+  }
+  if (!/^src\/robots\/[^/]+\/(?:view\/.+|[^/]+)$/.test(from) && !library.test(from)) return null;
+  if (!/^src\/(?:view|i18n)(?:\/|$)/.test(to) || to === 'src/view/robotKit' || library.test(to)) return null;
   return "a robot's view code takes the page's view modules and words from src/view/robotKit.ts (types aside).";
 }
 

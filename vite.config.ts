@@ -17,10 +17,11 @@ export default defineConfig({
       dexterity: 'src/lazy/dexterityPart.ts',
       taskCurves: 'src/robots/threeRRR/lazy/taskCurvesPart.ts',
       slice: 'src/robots/threeRRR/lazy/slicePart.ts',
+      threeRPRSlice: 'src/robots/threeRPR/lazy/threeRPRSlicePart.ts',
       paths: 'src/lazy/pathsPart.ts',
       embed: 'src/lazy/embedPart.ts',
       hint: 'src/lazy/hintPart.ts',
-      ticks: 'src/robots/threeRRR/lazy/ticksPart.ts',
+      ticks: 'src/lazy/ticksPart.ts',
       notice: 'src/lazy/noticePart.ts',
       // Robots other than the default one (issue 21 §3): they use the page's modules through src/view/robotKit.ts.
       threeRRR: { entry: 'src/robots/threeRRR/threeRRRPart.ts', kit: true },

@@ -8,6 +8,7 @@ import type * as SpanishPart from '../lazy/spanishPart';
 import type * as PathsPart from '../lazy/pathsPart';
 import type * as EmbedPart from '../lazy/embedPart';
 import type * as HintPart from '../lazy/hintPart';
+import type * as TicksPart from '../lazy/ticksPart';
 import type * as NoticePart from '../lazy/noticePart';
 
 /**
@@ -23,6 +24,8 @@ export interface LazyParts {
   paths: typeof PathsPart;
   embed: typeof EmbedPart;
   hint: typeof HintPart;
+  /** The complex φ plane's plot (box, grid, zoom-adaptive ticks), shared by the legs-triangle robots. */
+  ticks: typeof TicksPart;
   notice: typeof NoticePart;
 }
 

@@ -5,7 +5,11 @@
 import type { Vec2 } from '../../core';
 import type { Catalogue } from '../../i18n/en';
 import type { HandleAction, HandleDecl, PresetDecl, RobotDeclaration } from '../../view/robot';
-import { CanvasPanel, fill, grid } from '../../view/robotKit';
+import { fill, loadPart } from '../../view/robotKit';
+import { complexPlanePanel } from '../../view/legsTriangle/complexPlanePanel';
+import { rootRows } from '../../view/legsTriangle/rootRows';
+import { sliceSwitch } from '../../view/legsTriangle/slicePanel';
+import type { CuspNotice } from '../../lazy/legsTriangleSlice';
 import { ThreeRPRModel } from './model/ThreeRPRModel';
 import { threeRPRWarmUp } from './model/warmUp';
 import { threeRPRTools } from './tools/threeRPRTools';
@@ -108,6 +112,7 @@ const handles: readonly HandleDecl<ThreeRPRModel>[] = [
   geometry('A3', (m) => m.posture.A3, (m, q) => m.moveA3(q)),
   geometry('B2', (m) => m.posture.B2, (m, q) => m.moveB2(q)),
   geometry('B3', (m) => m.posture.B3, (m, q) => m.moveB3(q)),
+  ...rootRows<ThreeRPRModel>((text) => words(text).hintTapRoot),
 ];
 
 const PRESET_LABELS: Readonly<Record<string, (t: ThreeRPRText) => string>> = {
@@ -193,22 +198,31 @@ export const threeRPRRobot: RobotDeclaration<ThreeRPRModel> = {
       handles: handles.filter((h) => h.panel === 'p1'),
       table,
     });
-    // p2: the complex φ plane and the slice come with the shared legs-triangle views (branch h22-slice).
-    const side = new CanvasPanel({
-      className: 'panel-complex',
-      label: text.complexPanel,
-      zoomable: false,
-      home: () => ({ xMin: -180, xMax: 180, yMin: -90, yMax: 90 }),
-      drawStatic: grid,
-      drawDynamic: () => undefined,
-      onViewChange: () => undefined,
+    /** What the last cusp loop did, said while the legs stay where it ended. */
+    let cuspNotice: CuspNotice | null = null;
+    const complex = complexPlanePanel(model, text, context.format, context.dragging, handles.filter((h) => h.panel === 'p2'), table);
+    const slice = sliceSwitch(model, { load: () => loadPart('threeRPRSlice'), showSlice: text.showSlice }, text, complex.panel, {
+      language: context.options.locale.startsWith('es') ? 'es' : 'en',
+      setComplexOverlay: complex.setOverlay,
+      onDrag: context.onDrag,
+      onViewChange: () => {
+        // A short screen's tab names the view p2 shows (issue 20 §2).
+        const tab = context.labElement().querySelector('.side-tab[data-tab="p2"]');
+        if (tab) tab.textContent = slice.view === 'slice' ? text.showSlice : text.tabComplexPlane;
+        context.options.onStateChange();
+      },
+      onCuspRun: (notice) => {
+        cuspNotice = notice;
+        context.refresh();
+      },
+      pathLayer: context.pathP2,
     });
     return {
       robotPanel: robot.panel,
-      sidePanel: side,
+      sidePanel: complex.panel,
       legend: robot.legend,
       toolPanel: null,
-      handles: robot.handles,
+      handles: [...robot.handles, ...complex.handles],
       branchLine: () => {
         const chosen = model.chosenRoot;
         const realCount = model.roots.filter((r) => r.real).length;
@@ -229,6 +243,8 @@ export const threeRPRRobot: RobotDeclaration<ThreeRPRModel> = {
         const still = !context.dragging();
         const g = model.state.geometry;
         const range = { min: context.format(g.rmin, 2), max: context.format(g.rmax, 2) };
+        // The cusp loop's word, while the lab is as it left it (also why a complex root was not taken round).
+        if (cuspNotice?.holds()) return { message: cuspNotice.text, info: true, still };
         if (p.reason === 'fk-complex') {
           const realCount = model.roots.filter((r) => r.real).length;
           return { message: model.chosenTurnedComplex ? text.fkComplex : realCount === 0 ? text.fkNoReal : text.fkComplexChosen, still };
@@ -267,15 +283,17 @@ export const threeRPRRobot: RobotDeclaration<ThreeRPRModel> = {
           }
         }
         robot.taskCurves.update(context.dragging());
+        slice.update();
       },
       dragEnded: () => {
         // The drag's end draws the exact type-2 curves (drafts only while it lasted).
         robot.taskCurves.update(false);
         context.refresh();
       },
+      queryEntries: () => (slice.view === 'slice' ? [['view', 'slice']] : []),
       applyQuery: (params, notices) => {
-        // view=slice is read (and checked) now; p2 shows the complex plane until the shared slice view comes.
-        parseP2View(params, notices);
+        const view = parseP2View(params, notices);
+        if (view) slice.setView(view);
       },
     };
   },

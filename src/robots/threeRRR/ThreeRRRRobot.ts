@@ -2,16 +2,17 @@
 import type { Sign, Vec2 } from '../../core';
 import type { Catalogue } from '../../i18n/en';
 import type { HandleAction, HandleDecl, PresetDecl, RobotDeclaration } from '../../view/robot';
-import { fill, robotCanvasOptions } from '../../view/robotKit';
+import { fill, loadPart, robotCanvasOptions } from '../../view/robotKit';
 import { ThreeRRRModel } from './model/ThreeRRRModel';
 import { THREE_RRR_PRESETS } from './model/threeRRRPresets';
 import { threeRRRWarmUp } from './model/warmUp';
 import type { ThreeRRRInputs, Triple } from './model/threeRRRPosture';
 import { parseP2View, parseThreeRRRQuery, THREE_RRR_KEYS, threeRRRQuery } from './model/threeRRRQuery';
-import type { CuspNotice } from './lazy/slicePart';
-import { complexPlanePanel } from './view/complexPlanePanel';
+import type { CuspNotice } from '../../lazy/legsTriangleSlice';
+import { complexPlanePanel } from '../../view/legsTriangle/complexPlanePanel';
+import { rootRows } from '../../view/legsTriangle/rootRows';
 import { threeRRRRobotPanel } from './view/robotPanel';
-import { threeRRRSliceSwitch } from './view/slicePanel';
+import { sliceSwitch } from '../../view/legsTriangle/slicePanel';
 import { threeRRRText, threeRRRUnreachable, type ThreeRRRText } from './view/words';
 import { threeRRRTools } from './tools/threeRRRTools';
 
@@ -74,29 +75,6 @@ function geometry(name: string, at: (m: ThreeRRRModel) => Vec2, move: (m: ThreeR
   return { name, kind: 'geometry', panel: 'p1', at, fk: action, ik: action };
 }
 
-/** A forward root in the complex φ plane: tap to show that solution (the panel is hidden in inverse mode). */
-function root(slot: number): HandleDecl<ThreeRRRModel> {
-  const hint = (text: Catalogue): string => words(text).hintTapRoot;
-  return {
-    name: `root${slot + 1}`,
-    kind: 'root',
-    panel: 'p2',
-    // Its place in the plane (Re φ, Im φ); the panel fans out discs that would hide each other.
-    at: (m) => {
-      const r = m.roots[slot];
-      return r ? { x: r.phi.re, y: r.phi.im } : { x: Number.NaN, y: Number.NaN };
-    },
-    fk: {
-      tap: (m) => {
-        m.chooseRoot(slot);
-      },
-      when: (m) => m.roots[slot] !== undefined,
-      hint,
-    },
-    ik: { tap: () => undefined, when: () => false, hint },
-  };
-}
-
 /** The interaction table (DESIGN.md §5), 3RRR rows. */
 const handles: readonly HandleDecl<ThreeRRRModel>[] = [
   crank(0),
@@ -142,7 +120,7 @@ const handles: readonly HandleDecl<ThreeRRRModel>[] = [
   geometry('E', (m) => m.posture.E, (m, q) => m.moveElbow(1, q)),
   geometry('F', (m) => m.posture.F, (m, q) => m.moveElbow(2, q)),
   geometry('A', (m) => m.posture.A, (m, q) => m.moveA(q)),
-  ...[0, 1, 2, 3, 4, 5].map(root),
+  ...rootRows<ThreeRRRModel>((text) => words(text).hintTapRoot),
 ];
 
 const PRESET_LABELS: Readonly<Record<string, (text: Catalogue) => string>> = {
@@ -216,7 +194,7 @@ export const threeRRRRobot: RobotDeclaration<ThreeRRRModel> = {
     let drawnBase: readonly [number, number, number] = [Number.NaN, Number.NaN, Number.NaN];
     const robot = threeRRRRobotPanel(model, text, p1);
     const complex = complexPlanePanel(model, text, context.format, context.dragging, handles.filter((h) => h.panel === 'p2'), p1.table);
-    const slice = threeRRRSliceSwitch(model, text, complex.panel, {
+    const slice = sliceSwitch(model, { load: () => loadPart('slice'), showSlice: text.showSlice }, text, complex.panel, {
       language: context.options.locale.startsWith('es') ? 'es' : 'en',
       setComplexOverlay: complex.setOverlay,
       onDrag: context.onDrag,

@@ -7,7 +7,6 @@
 import {
   angleOf,
   distance,
-  threeRPRForwardInto,
   threeRPRInStroke,
   threeRPRInverse,
   threeRPRShape,
@@ -25,7 +24,8 @@ import {
 import { Emitter } from '../../../model/Emitter';
 import type { KinematicsMode, LabChange } from '../../../model/labTypes';
 import { lengthOk, offsetOk, POSITION_RANGE } from '../../../model/limits';
-import { ForwardRootTracker, type ForwardSolver, type TrackedRoot, type Triple } from '../../../model/rootTracker';
+import type { LegsTriangleModel, TrackedRoot, Triple } from '../../../model/legsTriangleModel';
+import { ThreeRPRRootTracker } from './threeRPRRoots';
 import { closedPreset } from './threeRPRPresets';
 import { threeRPRForwardPosture, threeRPRInversePosture, type ThreeRPRInputs, type ThreeRPRPosture } from './threeRPRPosture';
 
@@ -36,23 +36,15 @@ export const THREE_RPR_DEFAULT: ThreeRPRInputs = DEFAULT_PRESET
   ? closedPreset(DEFAULT_PRESET)
   : { mode: 'fk', geometry: THREE_RPR_DEFAULT_GEOMETRY, rho: [1, 1, 1], target: { x: 0, y: 0, phi: 0 }, rootPhi: { re: 0, im: 0 } };
 
-/** The 3-RPR's forward kernel for the shared root tracker: lengths (not periodic), steps of 1 % of the stroke. */
-const SOLVER: ForwardSolver<ThreeRPRGeometry> = {
-  solve: threeRPRForwardInto,
-  scale: (g) => Math.max(g.d1, g.d2, g.d3),
-  maxStep: (g) => 0.01 * Math.max(g.rmax - g.rmin, 0.05),
-  periodic: false,
-};
-
 /** A leg held at an end of its stroke by the last change. */
 export type StrokeStop = { leg: 0 | 1 | 2; end: 'min' | 'max'; at: number };
 
 const finitePoint = (p: Vec2): boolean => Number.isFinite(p.x) && Number.isFinite(p.y);
 
-export class ThreeRPRModel {
+export class ThreeRPRModel implements LegsTriangleModel<ThreeRPRGeometry> {
   readonly changed = new Emitter<LabChange>();
   private inputs: ThreeRPRInputs;
-  private readonly tracker = new ForwardRootTracker(SOLVER);
+  private readonly tracker = new ThreeRPRRootTracker();
   private postureCache: ThreeRPRPosture | null = null;
   private workspaceKey: { g: ThreeRPRGeometry; phi: number } | null = null;
   private workspaceCache: Arc[] = [];

@@ -1,7 +1,7 @@
 // Derives what the 3-RPR looks like from the lab state and the chosen forward root: joints, legs within their stroke, and the "broken" drawing.
 import { polar, sub, threeRPRInStroke, threeRPRInverse, threeRPRPlatform, type Complex, type Pose, type ThreeRPRGeometry, type Vec2 } from '../../../core';
 import type { KinematicsMode } from '../../../model/labTypes';
-import type { TrackedRoot, Triple } from '../../../model/rootTracker';
+import type { TrackedRoot, Triple } from '../../../model/legsTriangleModel';
 
 export type ThreeRPRInputs = {
   mode: KinematicsMode;

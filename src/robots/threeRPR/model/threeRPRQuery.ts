@@ -8,7 +8,8 @@ import { LENGTH_RANGE } from '../../../model/limits';
 import { notice, type Notice } from '../../../model/notice';
 import { buildQuery, parseChoice, readValue } from '../../../model/queryValues';
 import { IK_ANGLE, IK_POSITION, LENGTH, OFFSET, readRobotQuery, robotQueryKeys, writeRobotQuery, type PostureRule, type QueryResult, type RobotQuerySchema } from '../../../model/robotQuery';
-import { phiDistance, type Triple } from '../../../model/rootTracker';
+import { phiDistance } from '../../../model/legsTriangleRoots';
+import type { Triple } from '../../../model/legsTriangleModel';
 import type { ThreeRPRInputs } from './threeRPRPosture';
 
 /** A leg length may be 0 (Bi on Ai) up to the longest length the lab accepts. */

@@ -1,15 +1,13 @@
-// 3RRR panel p2 (forward mode): the complex plane of φ, Re φ over [−π, π] and Im φ, with the six roots as numbered coloured circles and the chosen one in a black square.
-import { wrapAngle, type Vec2 } from '../../../core';
-import type { ThreeRRRModel } from '../model/ThreeRRRModel';
-import type { TrackedRoot } from '../model/threeRRRPosture';
-import type { LazyParts } from '../../../view/lazyParts';
-import type { HandleTableOptions } from '../../../view/handleTable';
-import type { HandleDecl } from '../../../view/robot';
-import { CanvasPanel, Handle, handleSpec, loadPart, palette } from '../../../view/robotKit';
-import { rootName, type ThreeRRRText } from './words';
-import { rootColour } from './rootStyle';
-import type { Sketch } from '../../../view/vectorSketch';
-import type { ViewTransform } from '../../../view/ViewTransform';
+// Panel p2 (forward mode) of a legs-triangle robot (3RRR, 3-RPR): the complex plane of φ, Re φ over [−π, π] and Im φ, with the six roots as numbered coloured circles and the chosen one in a black square.
+import { wrapAngle, type Vec2 } from '../../core';
+import type { LegsTriangleModel, TrackedRoot } from '../../model/legsTriangleModel';
+import type { LazyParts } from '../lazyParts';
+import type { HandleTableOptions } from '../handleTable';
+import type { HandleDecl, RobotModel } from '../robot';
+import { CanvasPanel, Handle, handleSpec, loadPart, palette } from '../robotKit';
+import { rootColour, rootName, type LegsTriangleText } from './rootStyle';
+import type { Sketch } from '../vectorSketch';
+import type { ViewTransform } from '../ViewTransform';
 
 const PI = Math.PI;
 /** Im φ shown over ±IM; roots beyond are pinned to the border with an arrow. */
@@ -79,13 +77,13 @@ export type RootOverlay = (ctx: Sketch, t: ViewTransform, disc: (slot: number) =
 /** While a drag runs, a root's spoken name is rebuilt at most this often (every change of its name costs accessibility work). */
 const LABEL_INTERVAL_MS = 300;
 
-export function complexPlanePanel(
-  model: ThreeRRRModel,
-  text: ThreeRRRText,
+export function complexPlanePanel<M extends LegsTriangleModel<unknown> & RobotModel>(
+  model: M,
+  text: LegsTriangleText,
   format: (v: number, digits: number) => string,
   dragging: () => boolean,
-  /** The six root rows of the interaction table (ThreeRRRRobot.ts), by slot. */
-  rows: readonly HandleDecl<ThreeRRRModel>[],
+  /** The six root rows of the robot's interaction table (its <Robot>Robot.ts), by slot. */
+  rows: readonly HandleDecl<M>[],
   table: HandleTableOptions,
 ): { panel: CanvasPanel; handles: Handle[]; setOverlay: (layer: RootOverlay | null) => void } {
   const handles: Handle[] = [];
