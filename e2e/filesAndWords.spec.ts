@@ -2,7 +2,7 @@
 import { readFileSync } from 'node:fs';
 import { expect, test, type Locator, type Page } from '@playwright/test';
 import { palette } from '../src/view/palette';
-import { ROOT_COLOURS } from '../src/view/legsTriangle/rootStyle';
+import { ROOT_COLOURS } from '../src/view/legsTriangle/rootColours';
 import { settle } from './support/gestures';
 import { readValue, watchConsole } from './support/lab';
 

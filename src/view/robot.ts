@@ -184,7 +184,7 @@ export type RobotDeclaration<M extends RobotModel = RobotModel> = {
   readonly id: RobotId;
   /** The robot's name in the page's words (the switcher's label lives in the registry, src/robots/index.ts). */
   readonly name: (text: Catalogue) => string;
-  /** CSS class of the lab, e.g. 'lab-five-bar'. */
+  /** CSS classes of the lab, e.g. 'lab-five-bar' (space-separated: a robot may also take the styles of its kind). */
   readonly className: string;
   /** The mode selector's radio group name, e.g. 'five-bar-mode'. */
   readonly modeSelectorName: string;

@@ -31,7 +31,8 @@ export const THREE_RPR_PRESETS: readonly ThreeRPRPreset[] = [
     // (threeRPRCuspLoop, radius ≈ 0.088) brings back as the other outer one, φ ≈ 46.2°, real and non-singular throughout.
     id: 'cusp',
     geometry: THREE_RPR_LITERATURE_GEOMETRY,
-    rho: [0.777, 1.4298, 1.2],
+    // Exactly the loop's start (threeRPRCuspLoop's first point), so the press goes round at once, back to these lengths.
+    rho: [0.7770238426430476, 1.4297760130548587, 1.2],
     phi: 1.3107,
   },
 ];

@@ -145,7 +145,8 @@ export function legsOutside(t: ThreeRPRText, reaches: readonly boolean[]): strin
 export const threeRPRRobot: RobotDeclaration<ThreeRPRModel> = {
   id: '3rpr',
   name: (text) => words(text).name,
-  className: 'lab-3rpr',
+  // The second class: the legs-triangle labs' shared styles (src/view/legsTriangle/legsTriangle.css).
+  className: 'lab-3rpr lab-legs-triangle',
   modeSelectorName: 'three-rpr-mode',
   p2: { kind: 'complex-plane', tab: (text) => words(text).tabComplexPlane },
   geometry: GEOMETRY_KEYS.map((key) => ({ key, kind: POSITION_KEYS.has(key) ? 'position' : 'length' })),

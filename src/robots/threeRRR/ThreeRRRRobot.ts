@@ -143,7 +143,8 @@ const pose = (m: ThreeRRRModel, key: 'x' | 'y' | 'phi'): number | null => (m.sta
 export const threeRRRRobot: RobotDeclaration<ThreeRRRModel> = {
   id: '3rrr',
   name: (text) => text.threeRRR,
-  className: 'lab-3rrr',
+  // The second class: the legs-triangle labs' shared styles (src/view/legsTriangle/legsTriangle.css).
+  className: 'lab-3rrr lab-legs-triangle',
   modeSelectorName: 'three-rrr-mode',
   p2: { kind: 'complex-plane', tab: (text) => words(text).tabComplexPlane },
   geometry: GEOMETRY_KEYS.map((key) => ({ key, kind: key === 'Qx' || key === 'Rx' || key === 'Ry' ? 'position' : 'length' })),

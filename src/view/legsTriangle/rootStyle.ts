@@ -1,4 +1,4 @@
-// How forward roots look in both p2 views of a legs-triangle robot: six colour-blind-safe colours (Okabe–Ito) plus a number, the root's spoken name, and the words the shared views need of the robot's catalogue.
+// How forward roots are named in both p2 views of a legs-triangle robot (their colours: rootColours.ts), and the words the shared views need of the robot's catalogue.
 import type { TrackedRoot } from '../../model/legsTriangleModel';
 import type { Catalogue } from '../../i18n/en';
 import { fill } from '../robotKit';
@@ -11,10 +11,7 @@ export type LegsTriangleWords = Record<
 /** The page's catalogue with those words. */
 export type LegsTriangleText = Catalogue & LegsTriangleWords;
 
-/** Okabe & Ito (2008) palette without its yellow (too light on white); every root also carries its number. */
-export const ROOT_COLOURS = ['#e69f00', '#56b4e9', '#009e73', '#0072b2', '#d55e00', '#cc79a7'] as const;
-
-export const rootColour = (slot: number): string => ROOT_COLOURS[slot % ROOT_COLOURS.length] ?? '#000000';
+export { ROOT_COLOURS, rootColour } from './rootColours';
 
 const DEGREE = 180 / Math.PI;
 

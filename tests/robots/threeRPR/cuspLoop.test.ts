@@ -204,7 +204,11 @@ describe('Go around the cusp on the 3-RPR (cusp preset)', () => {
     const exchanged = { a: run.endSlot, phiA: plan.loop.startPhi, b: -1, phiB: plan.loop.endPhi };
     const text = cuspRunMessage(say, plan, run, exchanged);
     expect(text).toMatch(/leg lengths/);
-    expect(text).toContain(`Root ${String(run.endSlot + 1)}`);
+    // The preset stands at the loop's start: no straight move first, so the notice opens with the outcome (not "Root n, from φ = …").
+    expect(plan.loopFrom).toBe(0);
+    expect(text).toMatch(/^Same leg lengths, another real assembly/);
+    expect(text).toContain(`root ${String(run.endSlot + 1)} is at φ`);
+    expect(text).toContain(`not ${(plan.loop.startPhi * 180 / Math.PI).toFixed(1)}°`);
     expect(text).toContain(`${(run.endPhi * 180 / Math.PI).toFixed(1)}°`);
     const spanish = cuspRunMessage({ ...say, words: threeRPRSliceWords.es, locale: 'es' }, plan, run, exchanged);
     expect(spanish).toMatch(/longitudes de las patas/);
