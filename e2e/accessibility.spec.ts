@@ -17,7 +17,7 @@ const announcer = (page: Page) => page.locator('[data-testid="announcer"]');
 
 async function open(page: Page, query: string): Promise<void> {
   await page.goto(`./?${query}`);
-  await expect(page.locator('.lab:not([hidden]) [data-param="L1"], .lab:not([hidden]) [data-param="a1"]').first()).toHaveAttribute('data-value', /\d/);
+  await expect(page.locator('.lab:not([hidden]) [data-param="L1"], .lab:not([hidden]) [data-param="a1"], .lab:not([hidden]) [data-param="d1"]').first()).toHaveAttribute('data-value', /\d/);
   await settle(page);
 }
 
@@ -104,6 +104,11 @@ test.describe('axe finds no violations', () => {
     ['3RRR embedded', 'robot=3rrr&embed=1'],
     ['3RRR embedded, inverse', 'robot=3rrr&embed=1&mode=ik'],
     ['Spanish', 'robot=3rrr&lang=es'],
+    ['3-RPR forward', 'robot=3rpr'],
+    ['3-RPR inverse', 'robot=3rpr&mode=ik'],
+    ['3-RPR slice', 'robot=3rpr&preset=literature&view=slice'],
+    ['3-RPR embedded', 'robot=3rpr&embed=1'],
+    ['3-RPR Spanish', 'robot=3rpr&lang=es'],
   ];
   for (const [state, query] of states) {
     test(state, async ({ page }) => {
@@ -121,8 +126,8 @@ test.describe('axe finds no violations', () => {
     }
   });
 
-  test('with the legend open, in both labs', async ({ page }) => {
-    for (const robot of ['five-bar', '3rrr']) {
+  test('with the legend open, in every lab', async ({ page }) => {
+    for (const robot of ['five-bar', '3rrr', '3rpr']) {
       await open(page, `robot=${robot}`);
       await page.locator('.lab:not([hidden]) .legend-toggle').click();
       await expect(page.locator('.lab:not([hidden]) .legend-list')).toBeVisible();

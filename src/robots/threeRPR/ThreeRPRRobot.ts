@@ -6,16 +6,14 @@ import type { Vec2 } from '../../core';
 import type { Catalogue } from '../../i18n/en';
 import type { HandleAction, HandleDecl, PresetDecl, RobotDeclaration } from '../../view/robot';
 import { fill, loadPart } from '../../view/robotKit';
-import { complexPlanePanel } from '../../view/legsTriangle/complexPlanePanel';
+import { legsTriangleP2 } from '../../view/legsTriangle/legsTriangleP2';
 import { rootRows } from '../../view/legsTriangle/rootRows';
-import { sliceSwitch } from '../../view/legsTriangle/slicePanel';
-import type { CuspNotice } from '../../lazy/legsTriangleSlice';
 import { ThreeRPRModel } from './model/ThreeRPRModel';
 import { threeRPRWarmUp } from './model/warmUp';
 import { threeRPRTools } from './tools/threeRPRTools';
 import type { ThreeRPRInputs } from './model/threeRPRPosture';
 import { THREE_RPR_LAB_PRESETS } from './model/threeRPRPresets';
-import { parseP2View, parseThreeRPRQuery, THREE_RPR_KEYS, threeRPRQuery } from './model/threeRPRQuery';
+import { parseThreeRPRQuery, THREE_RPR_KEYS, threeRPRQuery } from './model/threeRPRQuery';
 import { along, centroid, threeRPRRobotPanel } from './view/robotPanel';
 import { threeRPRText, type ThreeRPRText } from './view/words';
 
@@ -199,25 +197,8 @@ export const threeRPRRobot: RobotDeclaration<ThreeRPRModel> = {
       handles: handles.filter((h) => h.panel === 'p1'),
       table,
     });
-    /** What the last cusp loop did, said while the legs stay where it ended. */
-    let cuspNotice: CuspNotice | null = null;
-    const complex = complexPlanePanel(model, text, context.format, context.dragging, handles.filter((h) => h.panel === 'p2'), table);
-    const slice = sliceSwitch(model, { load: () => loadPart('threeRPRSlice'), showSlice: text.showSlice }, text, complex.panel, {
-      language: context.options.locale.startsWith('es') ? 'es' : 'en',
-      setComplexOverlay: complex.setOverlay,
-      onDrag: context.onDrag,
-      onViewChange: () => {
-        // A short screen's tab names the view p2 shows (issue 20 §2).
-        const tab = context.labElement().querySelector('.side-tab[data-tab="p2"]');
-        if (tab) tab.textContent = slice.view === 'slice' ? text.showSlice : text.tabComplexPlane;
-        context.options.onStateChange();
-      },
-      onCuspRun: (notice) => {
-        cuspNotice = notice;
-        context.refresh();
-      },
-      pathLayer: context.pathP2,
-    });
+    const p2 = legsTriangleP2(model, text, context, handles.filter((h) => h.panel === 'p2'), table, () => loadPart('threeRPRSlice'));
+    const complex = p2.complex;
     return {
       robotPanel: robot.panel,
       sidePanel: complex.panel,
@@ -245,7 +226,8 @@ export const threeRPRRobot: RobotDeclaration<ThreeRPRModel> = {
         const g = model.state.geometry;
         const range = { min: context.format(g.rmin, 2), max: context.format(g.rmax, 2) };
         // The cusp loop's word, while the lab is as it left it (also why a complex root was not taken round).
-        if (cuspNotice?.holds()) return { message: cuspNotice.text, info: true, still };
+        const cusp = p2.cuspNotice();
+        if (cusp) return { message: cusp.text, info: true, still };
         if (p.reason === 'fk-complex') {
           const realCount = model.roots.filter((r) => r.real).length;
           return { message: model.chosenTurnedComplex ? text.fkComplex : realCount === 0 ? text.fkNoReal : text.fkComplexChosen, still };
@@ -284,18 +266,15 @@ export const threeRPRRobot: RobotDeclaration<ThreeRPRModel> = {
           }
         }
         robot.taskCurves.update(context.dragging());
-        slice.update();
+        p2.update();
       },
       dragEnded: () => {
         // The drag's end draws the exact type-2 curves (drafts only while it lasted).
         robot.taskCurves.update(false);
         context.refresh();
       },
-      queryEntries: () => (slice.view === 'slice' ? [['view', 'slice']] : []),
-      applyQuery: (params, notices) => {
-        const view = parseP2View(params, notices);
-        if (view) slice.setView(view);
-      },
+      queryEntries: p2.queryEntries,
+      applyQuery: p2.applyQuery,
     };
   },
   capabilities: {

@@ -7,12 +7,10 @@ import { ThreeRRRModel } from './model/ThreeRRRModel';
 import { THREE_RRR_PRESETS } from './model/threeRRRPresets';
 import { threeRRRWarmUp } from './model/warmUp';
 import type { ThreeRRRInputs, Triple } from './model/threeRRRPosture';
-import { parseP2View, parseThreeRRRQuery, THREE_RRR_KEYS, threeRRRQuery } from './model/threeRRRQuery';
-import type { CuspNotice } from '../../lazy/legsTriangleSlice';
-import { complexPlanePanel } from '../../view/legsTriangle/complexPlanePanel';
+import { parseThreeRRRQuery, THREE_RRR_KEYS, threeRRRQuery } from './model/threeRRRQuery';
+import { legsTriangleP2 } from '../../view/legsTriangle/legsTriangleP2';
 import { rootRows } from '../../view/legsTriangle/rootRows';
 import { threeRRRRobotPanel } from './view/robotPanel';
-import { sliceSwitch } from '../../view/legsTriangle/slicePanel';
 import { threeRRRText, threeRRRUnreachable, type ThreeRRRText } from './view/words';
 import { threeRRRTools } from './tools/threeRRRTools';
 
@@ -189,28 +187,11 @@ export const threeRRRRobot: RobotDeclaration<ThreeRRRModel> = {
   views: (model, context) => {
     const text = threeRRRText(context.text);
     const p1 = robotCanvasOptions(context, handles, text);
-    /** What the last cusp loop did, said while the cranks stay where it ended. */
-    let cuspNotice: CuspNotice | null = null;
     /** Qx, Rx, Ry of the base drawn on p1's static layer. */
     let drawnBase: readonly [number, number, number] = [Number.NaN, Number.NaN, Number.NaN];
     const robot = threeRRRRobotPanel(model, text, p1);
-    const complex = complexPlanePanel(model, text, context.format, context.dragging, handles.filter((h) => h.panel === 'p2'), p1.table);
-    const slice = sliceSwitch(model, { load: () => loadPart('slice'), showSlice: text.showSlice }, text, complex.panel, {
-      language: context.options.locale.startsWith('es') ? 'es' : 'en',
-      setComplexOverlay: complex.setOverlay,
-      onDrag: context.onDrag,
-      onViewChange: () => {
-        // A short screen's tab names the view p2 shows (issue 20 §2).
-        const tab = context.labElement().querySelector('.side-tab[data-tab="p2"]');
-        if (tab) tab.textContent = slice.view === 'slice' ? text.showSlice : text.tabComplexPlane;
-        context.options.onStateChange();
-      },
-      onCuspRun: (notice) => {
-        cuspNotice = notice;
-        context.refresh();
-      },
-      pathLayer: context.pathP2,
-    });
+    const p2 = legsTriangleP2(model, text, context, handles.filter((h) => h.panel === 'p2'), p1.table, () => loadPart('slice'));
+    const complex = p2.complex;
     return {
       robotPanel: robot.panel,
       sidePanel: complex.panel,
@@ -241,7 +222,8 @@ export const threeRRRRobot: RobotDeclaration<ThreeRRRModel> = {
         const p = model.posture;
         const still = !context.dragging();
         // The cusp loop's word, while the lab is as it left it (also why a complex root was not taken round).
-        if (cuspNotice?.holds()) return { message: cuspNotice.text, info: true, still };
+        const cusp = p2.cuspNotice();
+        if (cusp) return { message: cusp.text, info: true, still };
         // "Met another one at a singularity" only when it did; a root tapped or loaded complex is said to be complex.
         if (p.reason === 'fk-complex') {
           const realCount = model.roots.filter((r) => r.real).length;
@@ -283,18 +265,15 @@ export const threeRRRRobot: RobotDeclaration<ThreeRRRModel> = {
           }
         }
         robot.taskCurves.update(context.dragging());
-        slice.update();
+        p2.update();
       },
       dragEnded: () => {
         // The drag's end draws the exact type-2 curves (drafts only while it lasted); names held back catch up.
         robot.taskCurves.update(false);
         context.refresh();
       },
-      queryEntries: () => (slice.view === 'slice' ? [['view', 'slice']] : []),
-      applyQuery: (params, notices) => {
-        const view = parseP2View(params, notices);
-        if (view) slice.setView(view);
-      },
+      queryEntries: p2.queryEntries,
+      applyQuery: p2.applyQuery,
     };
   },
   capabilities: {

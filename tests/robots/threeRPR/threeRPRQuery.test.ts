@@ -5,7 +5,8 @@ import { formatNotice } from '../../../src/i18n';
 import { en } from '../../../src/i18n/en';
 import type { Notice } from '../../../src/model/notice';
 import { ThreeRPRModel } from '../../../src/robots/threeRPR/model/ThreeRPRModel';
-import { parseP2View, parseThreeRPRQuery, threeRPRQuery, THREE_RPR_KEYS } from '../../../src/robots/threeRPR/model/threeRPRQuery';
+import { parseThreeRPRQuery, threeRPRQuery, THREE_RPR_KEYS } from '../../../src/robots/threeRPR/model/threeRPRQuery';
+import { parseP2View } from '../../../src/model/p2View';
 
 const DEG = Math.PI / 180;
 

@@ -6,7 +6,7 @@
 import { threeRPRForward, threeRPRInverse, threeRPRInStroke, type Pose, type ThreeRPRGeometry } from '../../../core';
 import { LENGTH_RANGE } from '../../../model/limits';
 import { notice, type Notice } from '../../../model/notice';
-import { buildQuery, parseChoice, readValue } from '../../../model/queryValues';
+import { buildQuery } from '../../../model/queryValues';
 import { IK_ANGLE, IK_POSITION, LENGTH, OFFSET, readRobotQuery, robotQueryKeys, writeRobotQuery, type PostureRule, type QueryResult, type RobotQuerySchema } from '../../../model/robotQuery';
 import { phiDistance } from '../../../model/legsTriangleRoots';
 import type { Triple } from '../../../model/legsTriangleModel';
@@ -108,13 +108,4 @@ export function parseThreeRPRQuery(params: URLSearchParams, base: ThreeRPRInputs
 /** The lab state as a query: `rho` the drawn lengths, `pose` the drawn pose (the real parts for a complex root). */
 export function threeRPRQuery(s: ThreeRPRInputs, rho: Triple<number>, pose: Pose): string {
   return buildQuery(writeRobotQuery(THREE_RPR_QUERY, s.mode, s.geometry, { r1: rho[0], r2: rho[1], r3: rho[2], ...pose }));
-}
-
-/** What p2 shows in forward mode: the complex φ plane or the joint-space slice (ρ1, ρ2) at ρ3. */
-export type P2View = 'complex' | 'slice';
-const P2_VIEWS: readonly P2View[] = ['complex', 'slice'];
-
-/** The `view` key: p2's view, or undefined (absent, or refused with a notice in `notices`). */
-export function parseP2View(params: URLSearchParams, notices: Notice[]): P2View | undefined {
-  return readValue(params, 'view', (raw) => parseChoice('view', raw, P2_VIEWS), notices);
 }

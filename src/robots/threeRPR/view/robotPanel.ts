@@ -4,13 +4,13 @@ import type { DrawLayer } from '../../../view/CanvasPanel';
 import type { HandleTableOptions } from '../../../view/handleTable';
 import type { HandleDecl } from '../../../view/robot';
 import {
-  addLegend, baseGrounds, BROKEN_DASH, CanvasPanel, geometryHandles, grid, Handle, handleSpec, inputHandles, joints, NO_DASH, openEnds, palette, strokeArcs, strokeSegments,
+  addLegend, baseGrounds, BROKEN_DASH, CanvasPanel, geometryHandles, grid, Handle, handleSpec, inputHandles, joints, NO_DASH, openEnds, palette, strokeArcs, strokeSegments, loadPart,
 } from '../../../view/robotKit';
 import type { Bounds, ViewTransform } from '../../../view/ViewTransform';
 import type { Sketch } from '../../../view/vectorSketch';
 import type { ThreeRPRModel } from '../model/ThreeRPRModel';
 import type { ThreeRPRText } from './words';
-import { taskCurvesLayer, type TaskCurvesLayer } from './taskCurvesLayer';
+import { taskCurvesLayer, type TaskCurvesLayer } from '../../../view/legsTriangle/taskCurvesLayer';
 
 export type RobotPanelOptions = {
   geometryLocked: () => boolean;
@@ -165,7 +165,7 @@ export function threeRPRRobotPanel(model: ThreeRPRModel, text: ThreeRPRText, opt
   });
 
   for (const row of options.handles) handles.push(new Handle(panel, handleSpec(row, model, options.table)));
-  const curves = taskCurvesLayer(model, panel);
+  const curves = taskCurvesLayer(model, panel, () => loadPart('threeRPRTaskCurves'));
   taskCurves = curves;
   const showCurves = { pressed: () => curves.shownInForward, set: curves.setShownInForward };
   const legend = addLegend(panel, text, [

@@ -6,12 +6,12 @@ import type { Handle } from '../../../view/Handle';
 import type { RobotCanvasOptions } from '../../../view/robotCanvas';
 import {
   addLegend, AID_DASH, baseGrounds, BROKEN_DASH, geometryHandles, inputHandles, joints, NO_DASH, openEnds, palette, robotCanvas, strokeArcs,
-  strokeSegments,
+  strokeSegments, loadPart,
 } from '../../../view/robotKit';
 import type { Bounds, ViewTransform } from '../../../view/ViewTransform';
 import type { Sketch } from '../../../view/vectorSketch';
 import type { ThreeRRRText } from './words';
-import { taskCurvesLayer, type TaskCurvesLayer } from './taskCurvesLayer';
+import { taskCurvesLayer, type TaskCurvesLayer } from '../../../view/legsTriangle/taskCurvesLayer';
 
 const mid = (a: Vec2, b: Vec2): Vec2 => ({ x: (a.x + b.x) / 2, y: (a.y + b.y) / 2 });
 
@@ -124,7 +124,7 @@ export function threeRRRRobotPanel(
       options.overlay(ctx, t, w, h);
     },
   });
-  const curves = taskCurvesLayer(model, panel);
+  const curves = taskCurvesLayer(model, panel, () => loadPart('taskCurves'));
   taskCurves = curves;
   const showCurves = { pressed: () => curves.shownInForward, set: curves.setShownInForward };
   const legend = addLegend(panel, text, [

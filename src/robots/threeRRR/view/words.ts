@@ -1,7 +1,6 @@
 // The 3RRR lab's own words (en and es): they travel with its lazy part, not in the page's first load.
 import type { Catalogue } from '../../../i18n/en';
 import { fill } from '../../../view/robotKit';
-import type { TrackedRoot } from '../model/threeRRRPosture';
 
 export const threeRRREn = {
   complexPanel: 'Complex plane of φ: the six forward solutions',
@@ -97,15 +96,4 @@ export function threeRRRUnreachable(text: ThreeRRRText, reaches: readonly [boole
   if (names.length === 0) return '';
   const chains = names.length === 2 ? fill(text.chainsAnd, { first: names[0] ?? '', second: names[1] ?? '' }) : (names[0] ?? '');
   return fill(text.reachSomePlatform, { chains });
-}
-
-const DEGREE = 180 / Math.PI;
-
-/** "root 2: φ = 35.2°, real" or "root 3: φ = 12.0° + 48.1°i, complex". */
-export function rootName(text: ThreeRRRText, root: TrackedRoot, format: (v: number, digits: number) => string): string {
-  const n = String(root.slot + 1);
-  const re = format(root.phi.re * DEGREE, 1);
-  if (root.real) return fill(text.rootReal, { n, re });
-  const im = root.phi.im * DEGREE;
-  return fill(text.rootComplex, { n, re, sign: im < 0 ? '−' : '+', im: format(Math.abs(im), 1) });
 }
