@@ -60,14 +60,18 @@ const allScenarios: Scenario[] = [
   { name: '3-RPR φ (inverse)', kind: 'input', url: RPR, mode: 'Inverse kinematics', handle: 'φ', path: circle(25) },
   { name: '3-RPR A3', kind: 'geometry', url: RPR, handle: 'A3', path: loop(20, 20) },
   { name: '3-RPR B2', kind: 'geometry', url: RPR, handle: 'B2', path: loop(20, 20) },
+  { name: '3-RPR root tap', kind: 'tap', url: RPR, handle: 'root', path: () => ({ dx: 0, dy: 0 }) },
   // Issue 13: a path played back (a tap on Play, 80 frames, each moving the robot), per update: the target of an input drag.
   { name: 'five-bar path playback (inverse)', kind: 'play', url: `${FIVE}&mode=ik&path=seg_0.5_1.85_1_1.2`, handle: '.path-play', path: () => ({ dx: 0, dy: 0 }) },
   { name: '3RRR path playback (forward)', kind: 'play', url: `${RRR}&path=joint_-35_82.2_-157.2_5_42.2_-117.2`, handle: '.path-play', path: () => ({ dx: 0, dy: 0 }) },
+  { name: '3-RPR path playback (forward)', kind: 'play', url: `${RPR}&path=joint_1.513_0.978_0.76_1.613_0.878_0.86`, handle: '.path-play', path: () => ({ dx: 0, dy: 0 }) },
   // Issue 12: the same drags with the dexterity map shown (a geometry drag recomputes it as drafts in the worker).
   { name: 'five-bar θ1, map', kind: 'input', url: `${FIVE}&dex=map,vel`, handle: 'θ1', path: loop(40, 30) },
   { name: 'five-bar B1, map', kind: 'geometry', url: `${FIVE}&dex=map`, handle: 'B1', path: loop(30, 30) },
   { name: '3RRR θ1, map', kind: 'input', url: `${RRR}&dex=map,vel`, handle: 'θ1', path: loop(30, 25) },
   { name: '3RRR D, map', kind: 'geometry', url: `${RRR}&dex=map`, handle: 'D', path: loop(20, 20) },
+  { name: '3-RPR ρ1, map', kind: 'input', url: `${RPR}&dex=map,vel`, handle: 'ρ1', path: loop(30, 25) },
+  { name: '3-RPR B2, map', kind: 'geometry', url: `${RPR}&dex=map`, handle: 'B2', path: loop(20, 20) },
 ];
 /** BENCH_ONLY=regex keeps the scenarios whose name matches (the control page always runs): for quick A/B probes. */
 const only = process.env.BENCH_ONLY ? new RegExp(process.env.BENCH_ONLY) : null;
