@@ -81,6 +81,33 @@ test('the five-bar loads no 3RRR code; a switch loads it once, without a reload,
   expect(errors).toEqual([]);
 });
 
+test('the 3RRR and the 3-RPR side by side: each loads its own part once, their shared p2 styles come in once, and undo goes back across the switch @once', async ({ page }) => {
+  const parts: string[] = [];
+  page.on('request', (r) => {
+    const m = /\/lazy\/(threeRRR|threeRPR)-[0-9a-f]+\.js$/.exec(r.url());
+    if (m?.[1]) parts.push(m[1]);
+  });
+  await page.goto('./?robot=3rrr');
+  await expect(page.locator(`${shown}.lab-3rrr`)).toBeVisible();
+  const t1 = await readValue(page, 'theta1');
+  await page.getByRole('radio', { name: '3-RPR' }).check();
+  await expect(page.locator(`${shown}.lab-3rpr`)).toBeVisible();
+  await expect.poll(() => new URL(page.url()).searchParams.get('robot')).toBe('3rpr');
+  await expect(page.locator('[data-param="rho1"]').first()).toHaveAttribute('data-value', /\d/);
+  // Its p2: the complex φ plane with six root discs, and its own switch to the slice, styled by the shared sheet.
+  await expect(page.locator(`${shown} .handle-root`)).toHaveCount(6);
+  await expect(page.getByRole('button', { name: 'Slice ρ1ρ2' })).toBeVisible();
+  expect(await page.locator(`${shown} .p2-switch`).evaluate((b) => getComputedStyle(b).position)).toBe('absolute');
+  expect(await page.locator('style[data-sheet="legsTriangle"]').count()).toBe(1);
+  await page.getByRole('button', { name: 'Undo' }).click();
+  await expect(page.locator(`${shown}.lab-3rrr`)).toBeVisible();
+  expect(await readValue(page, 'theta1')).toBeCloseTo(t1, 9);
+  await page.getByRole('button', { name: 'Redo' }).click();
+  await expect(page.locator(`${shown}.lab-3rpr`)).toBeVisible();
+  expect(parts.sort()).toEqual(['threeRPR', 'threeRRR']);
+  expect(errors).toEqual([]);
+});
+
 test('where the 3RRR part cannot load, the lab on screen stays and a notice says why @once', async ({ page, context }) => {
   // As offline before a first visit cached the part (the service worker would fail to install on it too).
   await context.route(PART, (route) => route.abort());
