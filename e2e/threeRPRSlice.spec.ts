@@ -42,6 +42,16 @@ async function recordSamples(page: Page): Promise<void> {
   }, POSTURE_KEYS);
 }
 
+/** The root discs of the complex φ plane, left to right: each one's Re φ (degrees) as its name says it. */
+async function discsLeftToRight(page: Page): Promise<number[]> {
+  const discs = await page.locator(`${lab} .panel-complex [data-handle^="root"]`).evaluateAll((els) =>
+    els.map((e) => ({ x: e.getBoundingClientRect().x, name: e.getAttribute('aria-label') ?? '' })),
+  );
+  return discs
+    .sort((a, b) => a.x - b.x)
+    .map((d) => Number((/φ = ([−-]?[\d.]+)°/.exec(d.name)?.[1] ?? 'NaN').replace('−', '-')));
+}
+
 let errors: string[] = [];
 test.beforeEach(({ page }) => {
   errors = watchConsole(page);
@@ -98,8 +108,13 @@ test('Go around the cusp (the cusp preset): another real assembly at the same le
   const detSign = Math.sign(threeRPRJacobians(g, [before.rho1, before.rho2, before.rho3], { x: before.x, y: before.y, phi: rad(before.phi) }).detA);
   await recordSamples(page);
   await tapButton(page, `${slice} .cusp-go`);
+  await expect(page.locator(slice)).toHaveAttribute('data-cusp-run', 'running');
+  // The loop, a few px across on the whole slice, is brought into view: its circle drawn at least 60 px wide.
+  await expect.poll(async () => (await page.locator(`${slice} svg path[stroke="#b4009e"]`).first().boundingBox())?.width ?? 0).toBeGreaterThan(60);
   await expect(page.locator(slice)).toHaveAttribute('data-cusp-run', 'done', { timeout: 30_000 });
   await settle(page);
+  // …and stays in view after the run (the notice's arrival does not refit the slice); on a phone p2 shows the φ plane.
+  if (await page.locator(slice).isVisible()) expect((await page.locator(`${slice} svg path[stroke="#b4009e"]`).first().boundingBox())?.width ?? 0).toBeGreaterThan(60);
   const samples = await page.evaluate(() => (window as unknown as { samples: Sample[] }).samples);
   // One sample per drawn frame of a ~5 s loop.
   expect(samples.length).toBeGreaterThan(20);
@@ -122,6 +137,12 @@ test('Go around the cusp (the cusp preset): another real assembly at the same le
   expect(angleGap(before.phi, 75.1)).toBeLessThan(0.1);
   expect(angleGap(after.phi, 46.2)).toBeLessThan(0.1);
   await expect(page.locator(slice)).toHaveAttribute('data-cusp-outcome', 'other');
+  // The φ plane (on a phone it is shown again after the loop) draws the discs in the order of their Re φ, also where
+  // close ones are fanned out side by side: the swap shows as a swap of numbers, not of places.
+  const order = await discsLeftToRight(page);
+  expect(order).toHaveLength(6);
+  expect(order.every(Number.isFinite)).toBe(true);
+  for (let i = 1; i < order.length; i++) expect(order[i] ?? NaN).toBeGreaterThanOrEqual((order[i - 1] ?? NaN) - 0.05);
   await expect(page.locator(`${lab} .notice`)).toContainText('another real assembly');
   expect(poseGap(g, after)).toBeLessThan(1e-8);
   // One gesture, one undo step.

@@ -18,7 +18,7 @@ import type { LegendItem } from '../view/Legend';
 import { NO_DASH, palette } from '../view/palette';
 import type { Box } from '../view/panelFit';
 import type { Sketch } from '../view/vectorSketch';
-import type { Bounds, ViewTransform } from '../view/ViewTransform';
+import type { ViewTransform } from '../view/ViewTransform';
 import { cuspOutcome, cuspRefusalMessage, cuspRunMessage, type CuspSpeech, type ExchangedRoots } from './cuspMessage';
 import { planCuspRun, type Angles, type CuspPlan } from './cuspPlan';
 import { runCuspPlan, type CuspRunResult } from './cuspRun';
@@ -822,7 +822,7 @@ export function createSlicePanel<G, C>(robot: SliceRobot<G, C>, deps: SlicePanel
   const style = document.createElement('style');
   style.textContent = SLICE_CSS;
   document.head.append(style);
-  const holder: { view: SliceView<C> | null; handle: Handle | null; focus: Bounds | null } = { view: null, handle: null, focus: null };
+  const holder: { view: SliceView<C> | null; handle: Handle | null } = { view: null, handle: null };
   const roomForBoth = typeof matchMedia === 'function' ? matchMedia(BOTH_VIEWS) : null;
   roomForBoth?.addEventListener('change', deps.onLayoutChange);
   const withComplex = (): boolean => roomForBoth?.matches === true;
@@ -832,7 +832,7 @@ export function createSlicePanel<G, C>(robot: SliceRobot<G, C>, deps: SlicePanel
     zoomable: true,
     resetLabel: deps.text.resetView,
     // The cusp loop's window when it is being shown, else the slice's box.
-    home: () => holder.focus ?? box(),
+    home: box,
     // The tick labels' room around the box (its buttons never cover them, issue 20 §2).
     room: () => {
       const px = axisFontPx();
@@ -887,8 +887,8 @@ export function createSlicePanel<G, C>(robot: SliceRobot<G, C>, deps: SlicePanel
   });
   /**
    * Brings the cusp loop into view when it is drawn small (a whole slice shows an 8° loop a few px across) or off
-   * screen: the panel fits a window about it once (a fit, as the reset-view button does; the button then shows the whole
-   * slice again).
+   * screen: the panel fits a window about it once and keeps it as a chosen view (a later refit, as when the notice
+   * makes room, would undo it otherwise); the fit button then shows the whole slice again.
    */
   const showLoop = (points: readonly Angles[], radius: number): void => {
     const t = panel.transform;
@@ -905,9 +905,7 @@ export function createSlicePanel<G, C>(robot: SliceRobot<G, C>, deps: SlicePanel
     // At least three loop diameters across, so the horn and the curves crossed show; more room below for the buttons.
     const side = Math.max(xMax - xMin, yMax - yMin, 6 * radius);
     const cx = (xMin + xMax) / 2, cy = (yMin + yMax) / 2;
-    holder.focus = { xMin: cx - 0.7 * side, xMax: cx + 0.7 * side, yMin: cy - 0.95 * side, yMax: cy + 0.7 * side };
-    panel.resetView();
-    holder.focus = null;
+    panel.showBounds({ xMin: cx - 0.7 * side, xMax: cx + 0.7 * side, yMin: cy - 0.95 * side, yMax: cy + 0.7 * side });
   };
   const cusp = cuspControl({ robot, model, words, language: deps.language, element: panel.element, go, view, handle, deps, withComplex, showLoop });
   panel.element.append(go);

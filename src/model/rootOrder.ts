@@ -9,7 +9,7 @@
 // agree to about 1e-5 rad (near a double root rounding moves them by its square root), where their drawings agree too.
 import { wrapAngle, type Complex } from '../core';
 import { notice } from './notice';
-import type { Parsed } from './queryValues';
+import { radians, type Parsed } from './queryValues';
 import type { TrackedRoot } from './legsTriangleModel';
 
 /** Roots whose Re φ differ by at most this (radians) are ordered by Im φ: a conjugate pair, as the solver rounds it. */
@@ -52,3 +52,11 @@ export function parseRootOrder(key: string, raw: string): Parsed<number[]> {
   if (!/^[1-6]{6}$/.test(text) || new Set(text).size !== 6) return { ok: false, notice: notice('noticeRootOrder', { key, raw: text }) };
   return { ok: true, value: Array.from(text, (c) => Number(c) - 1) };
 }
+
+/**
+ * Im φ of the chosen root in a link (degrees). It grows without bound only as a root nears t = ±i, where the solver's
+ * digits are gone anyway; the lab writes at most this, and compares roots with Im φ clipped to it.
+ */
+export const PHI_IM_RANGE = { min: -3600, max: 3600 } as const;
+const PHI_IM_MAX = radians(PHI_IM_RANGE.max);
+export const clipIm = (p: Complex): Complex => ({ re: p.re, im: Math.max(-PHI_IM_MAX, Math.min(PHI_IM_MAX, p.im)) });

@@ -87,6 +87,8 @@ export class CanvasPanel {
   private readonly handles: Handle[] = [];
   private pinchDistance = 0;
   private viewTouched = false;
+  /** What fitHome fits instead of the home view, while showBounds runs. */
+  private focus: Bounds | null = null;
   private cachedRect: DOMRect | null = null;
   /**
    * What the panel's own buttons cover (reset view, Legend, p2's switches) and the overlays added with addCover (the
@@ -225,6 +227,18 @@ export class CanvasPanel {
     this.fitHome();
   }
 
+  /**
+   * Fits `bounds` once as the home view is fitted (clear of the buttons), and leaves it as a view the student chose:
+   * later refits (a resize, a notice's room) keep it, and the fit button goes home again. For a view brought to
+   * something the student is to watch (the cusp loop).
+   */
+  showBounds(bounds: Bounds): void {
+    this.focus = bounds;
+    this.fitHome();
+    this.focus = null;
+    this.viewTouched = true;
+  }
+
   /** Re-fits the default view if the user has not panned or zoomed (e.g. after the geometry grew). */
   refitIfUntouched(): void {
     if (!this.viewTouched) this.fitHome();
@@ -312,7 +326,7 @@ export class CanvasPanel {
   private fitHome(): void {
     const { width, height } = this;
     if (width === 0 || height === 0) return;
-    const home = this.options.home();
+    const home = this.focus ?? this.options.home();
     const room = this.options.room?.();
     const whole = { x0: 0, y0: 0, x1: width, y1: height };
     const free = freeAreas(width, height, this.buttonBoxes);

@@ -169,18 +169,18 @@ export const threeRPRRobot: RobotDeclaration<ThreeRPRModel> = {
   closed: (m) => m.posture.closed,
   query: {
     read: (params, model) => {
-      const { state, notices } = parseThreeRPRQuery(params, model.state);
+      const { state, notices, slotsInLinkOrder } = parseThreeRPRQuery(params, model.state);
       return {
         state,
         notices,
         apply: () => {
-          model.apply(state);
+          model.apply(state, slotsInLinkOrder);
         },
       };
     },
     write: (m) => {
       const p = m.posture;
-      return threeRPRQuery(m.state, p.rho, { x: p.B1.x, y: p.B1.y, phi: p.phi });
+      return threeRPRQuery(m.state, p.rho, { x: p.B1.x, y: p.B1.y, phi: p.phi }, { roots: m.roots, chosen: m.chosenRoot });
     },
     keys: THREE_RPR_KEYS,
   },

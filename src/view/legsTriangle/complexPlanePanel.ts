@@ -56,7 +56,12 @@ function shownRoots(roots: readonly TrackedRoot[], scale: number): ShownRoot[] {
         }
       });
     }
-    group.sort((a, b) => a - b);
+    // Side by side in the order of their true places (Re φ, then Im φ), so the discs read as the axis does and each
+    // leader runs straight to its root; ties by slot.
+    group.sort((a, b) => {
+      const p = shown[a]?.at, q = shown[b]?.at;
+      return p && q ? p.x - q.x || p.y - q.y || a - b : a - b;
+    });
     if (group.length < 2) return;
     const cx = group.reduce((sum, j) => sum + (shown[j]?.at.x ?? 0), 0) / group.length;
     const cy = group.reduce((sum, j) => sum + (shown[j]?.at.y ?? 0), 0) / group.length;

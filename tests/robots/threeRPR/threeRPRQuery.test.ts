@@ -115,3 +115,61 @@ describe('refused values keep the state and say why', () => {
     expect(notices).toHaveLength(1);
   });
 });
+
+describe('the roots in a link (roots, phiIm)', () => {
+  const linkOf = (m: ThreeRPRModel): string => {
+    const p = m.posture;
+    return threeRPRQuery(m.state, p.rho, { x: p.B1.x, y: p.B1.y, phi: p.phi }, { roots: m.roots, chosen: m.chosenRoot });
+  };
+  const numbering = (m: ThreeRPRModel): [number, number][] => m.roots.map((r) => [r.slot, Math.round(r.phi.re * 1e6) / 1e6]);
+
+  test('a link rebuilds the numbering the lab had after legs moved, and the same chosen root', () => {
+    const m = new ThreeRPRModel();
+    // Long moves renumber nothing in the lab, but a fresh numbering of the end state would differ from the lab's.
+    for (let k = 0; k < 20; k++) m.setLeg(0, m.state.rho[0] - 0.03);
+    for (let k = 0; k < 20; k++) m.setLeg(2, m.state.rho[2] + 0.03);
+    const link = new URLSearchParams(linkOf(m));
+    expect(link.get('roots')).toMatch(/^[1-6]{6}$/);
+    const { state, notices, slotsInLinkOrder } = parseThreeRPRQuery(link, new ThreeRPRModel().state);
+    expect(notices).toEqual([]);
+    const back = new ThreeRPRModel();
+    back.apply(state, slotsInLinkOrder);
+    expect(back.chosenSlot).toBe(m.chosenSlot);
+    expect(numbering(back)).toEqual(numbering(m));
+    // Without the key the roots are numbered afresh, the chosen one still the one nearest φ.
+    link.delete('roots');
+    const fresh = parseThreeRPRQuery(link, new ThreeRPRModel().state);
+    expect(fresh.slotsInLinkOrder).toBeNull();
+    const renumbered = new ThreeRPRModel();
+    renumbered.apply(fresh.state, fresh.slotsInLinkOrder);
+    expect(numbering(renumbered)).not.toEqual(numbering(m));
+  });
+
+  test('phiIm picks a complex root, and the link says it', () => {
+    const m = new ThreeRPRModel();
+    const complex = m.roots.find((r) => !r.real);
+    if (!complex) throw new Error('the default has complex roots');
+    m.chooseRoot(complex.slot);
+    const link = new URLSearchParams(linkOf(m));
+    expect(Number(link.get('phiIm'))).toBeCloseTo((complex.phi.im * 180) / Math.PI, 6);
+    const { state, slotsInLinkOrder } = parseThreeRPRQuery(link, new ThreeRPRModel().state);
+    const back = new ThreeRPRModel();
+    back.apply(state, slotsInLinkOrder);
+    expect(back.chosenRoot?.real).toBe(false);
+    expect(back.chosenRoot?.phi.im).toBeCloseTo(complex.phi.im, 8);
+    expect(back.chosenSlot).toBe(complex.slot);
+  });
+
+  test('a bad roots value gets a notice and numbers afresh; inverse mode writes neither key', () => {
+    const m = new ThreeRPRModel();
+    const link = new URLSearchParams(linkOf(m));
+    link.set('roots', '112345');
+    const { notices, slotsInLinkOrder } = parseThreeRPRQuery(link, new ThreeRPRModel().state);
+    expect(notices.map((n) => formatNotice(en, n)).join(' ')).toMatch(/roots=112345/);
+    expect(slotsInLinkOrder).toBeNull();
+    m.setMode('ik');
+    const ik = new URLSearchParams(linkOf(m));
+    expect(ik.has('roots')).toBe(false);
+    expect(ik.has('phiIm')).toBe(false);
+  });
+});

@@ -234,10 +234,10 @@ export class ThreeRPRModel implements LegsTriangleModel<ThreeRPRGeometry> {
   }
 
   /** Replaces inputs wholesale (URL, typed values, presets); the caller has validated them. The roots are numbered afresh. */
-  apply(patch: Partial<ThreeRPRInputs>): void {
+  apply(patch: Partial<ThreeRPRInputs>, slotsInLinkOrder: readonly number[] | null = null): void {
     this.inputs = { ...this.inputs, ...patch };
     this.strokeStop = null;
-    this.resetRoots();
+    this.resetRoots(slotsInLinkOrder);
     this.update({}, 'all', true);
   }
 
@@ -264,9 +264,9 @@ export class ThreeRPRModel implements LegsTriangleModel<ThreeRPRGeometry> {
     return true;
   }
 
-  private resetRoots(): void {
+  private resetRoots(slotsInLinkOrder: readonly number[] | null = null): void {
     const s = this.inputs;
-    if (s.mode === 'fk') this.tracker.reset(s.geometry, s.rho, s.rootPhi);
+    if (s.mode === 'fk') this.tracker.reset(s.geometry, s.rho, s.rootPhi, slotsInLinkOrder);
   }
 
   private update(patch: Partial<ThreeRPRInputs>, kind: 'posture' | 'mode' | 'all', geometryChanged = false): void {

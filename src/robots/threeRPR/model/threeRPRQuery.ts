@@ -1,4 +1,4 @@
-// The 3-RPR lab's URL schema: robot=3rpr, mode, the eight design keys, r1..r3 (leg lengths), x, y, phi (degrees), view; read and written by the one query mechanism (robotQuery.ts).
+// The 3-RPR lab's URL schema: robot=3rpr, mode, the eight design keys, r1..r3 (leg lengths), x, y, phi, phiIm (degrees), roots, view; read and written by the one query mechanism (robotQuery.ts).
 //
 // What the mechanism cannot check key by key is checked here, each refused value leaving the state's with a notice
 // in the words every robot uses (noticeOutOfRange): d1, d2, d3 must make a triangle (each side within the range the
@@ -9,7 +9,8 @@ import { notice, type Notice } from '../../../model/notice';
 import { buildQuery } from '../../../model/queryValues';
 import { IK_ANGLE, IK_POSITION, LENGTH, OFFSET, readRobotQuery, robotQueryKeys, writeRobotQuery, type PostureRule, type QueryResult, type RobotQuerySchema } from '../../../model/robotQuery';
 import { phiDistance } from '../../../model/legsTriangleRoots';
-import type { Triple } from '../../../model/legsTriangleModel';
+import { clipIm, parseRootOrder, PHI_IM_RANGE, rootOrderKey } from '../../../model/rootOrder';
+import type { TrackedRoot, Triple } from '../../../model/legsTriangleModel';
 import type { ThreeRPRInputs } from './threeRPRPosture';
 
 /** A leg length may be 0 (Bi on Ai) up to the longest length the lab accepts. */
@@ -20,9 +21,19 @@ const FK_DERIVED_POSITION = { ...IK_POSITION, derivedIn: 'fk' } as const;
 export const THREE_RPR_QUERY = {
   robot: '3rpr',
   geometry: { A2x: OFFSET, A3x: OFFSET, A3y: OFFSET, d1: LENGTH, d2: LENGTH, d3: LENGTH, rmin: { kind: 'length', range: LEG_RANGE }, rmax: LENGTH },
-  // In forward mode the lengths set the pose: x and y are then only what the lab wrote of the drawn pose, and φ only
-  // picks the assembly (the root nearest it).
-  posture: { r1: FK_LENGTH, r2: FK_LENGTH, r3: FK_LENGTH, x: FK_DERIVED_POSITION, y: FK_DERIVED_POSITION, phi: IK_ANGLE },
+  // In forward mode the lengths set the pose: x and y are then only what the lab wrote of the drawn pose, and φ (with
+  // Im φ) only picks the assembly (the root nearest it); the roots' numbers number the six as the link's lab did. In
+  // inverse mode Im φ and the numbers are checked and not used.
+  posture: {
+    r1: FK_LENGTH,
+    r2: FK_LENGTH,
+    r3: FK_LENGTH,
+    x: FK_DERIVED_POSITION,
+    y: FK_DERIVED_POSITION,
+    phi: IK_ANGLE,
+    phiIm: { kind: 'angle', range: PHI_IM_RANGE, optional: true },
+    roots: { parse: parseRootOrder, optional: true },
+  },
   labKeys: ['view'],
 } as const satisfies RobotQuerySchema;
 
@@ -55,8 +66,11 @@ function checkDesign(params: URLSearchParams, g: ThreeRPRGeometry, base: ThreeRP
   }
 }
 
-/** The 3-RPR query read on top of a state; every refused value leaves the state's and adds a notice. */
-export function parseThreeRPRQuery(params: URLSearchParams, base: ThreeRPRInputs): QueryResult<ThreeRPRInputs> {
+/**
+ * The 3-RPR query read on top of a state; every refused value leaves the state's and adds a notice. `slotsInLinkOrder`
+ * (from `roots`, for ThreeRPRModel.apply) numbers the forward roots as the link's lab did, or is null to number them afresh.
+ */
+export function parseThreeRPRQuery(params: URLSearchParams, base: ThreeRPRInputs): QueryResult<ThreeRPRInputs> & { slotsInLinkOrder: number[] | null } {
   const late: Notice[] = [];
   /**
    * Forward: the lengths (each within the stroke) close on the root nearest φ, real or complex (drawn broken from a
@@ -86,9 +100,9 @@ export function parseThreeRPRQuery(params: URLSearchParams, base: ThreeRPRInputs
         close: (own) => {
           const roots = threeRPRForward(geometry, rho);
           if (!own && !roots.some((root) => root.real)) return false;
-          const near = { re: target.phi, im: 0 };
+          const near = clipIm({ re: target.phi, im: v.phiIm ?? 0 });
           let best = roots[0];
-          for (const root of roots) if (best && phiDistance(root.phi, near) < phiDistance(best.phi, near)) best = root;
+          for (const root of roots) if (best && phiDistance(clipIm(root.phi), near) < phiDistance(clipIm(best.phi), near)) best = root;
           return best !== undefined && set(rho, best.pose, best.phi.im);
         },
       },
@@ -102,10 +116,17 @@ export function parseThreeRPRQuery(params: URLSearchParams, base: ThreeRPRInputs
     };
   };
   const read = readRobotQuery(THREE_RPR_QUERY, params, base, posture);
-  return { state: read.state, notices: [...read.notices, ...late] };
+  // The roots' numbers only in forward mode.
+  return { state: read.state, notices: [...read.notices, ...late], slotsInLinkOrder: (read.state.mode === 'fk' && read.given.roots) || null };
 }
 
-/** The lab state as a query: `rho` the drawn lengths, `pose` the drawn pose (the real parts for a complex root). */
-export function threeRPRQuery(s: ThreeRPRInputs, rho: Triple<number>, pose: Pose): string {
-  return buildQuery(writeRobotQuery(THREE_RPR_QUERY, s.mode, s.geometry, { r1: rho[0], r2: rho[1], r3: rho[2], ...pose }));
+/**
+ * The lab state as a query: `rho` the drawn lengths, `pose` the drawn pose (the real parts for a complex root); in
+ * forward mode `forward` adds the chosen root's Im φ (when it is complex, clipped to PHI_IM_RANGE) and the roots' numbers.
+ */
+export function threeRPRQuery(s: ThreeRPRInputs, rho: Triple<number>, pose: Pose, forward: { roots: readonly TrackedRoot[]; chosen: TrackedRoot | null } | null = null): string {
+  const fk = s.mode === 'fk' ? forward : null;
+  const phiIm = (fk?.chosen && clipIm(fk.chosen.phi).im) || undefined;
+  const roots = (fk && rootOrderKey(fk.roots)) || undefined;
+  return buildQuery(writeRobotQuery(THREE_RPR_QUERY, s.mode, s.geometry, { r1: rho[0], r2: rho[1], r3: rho[2], ...pose, phiIm, roots }));
 }

@@ -169,6 +169,8 @@ export function threeRPRRobotPanel(model: ThreeRPRModel, text: ThreeRPRText, opt
   taskCurves = curves;
   const showCurves = { pressed: () => curves.shownInForward, set: curves.setShownInForward };
   const legend = addLegend(panel, text, [
+    { kind: 'input', label: text.legendLeg, sample: legSample },
+    { kind: 'input', label: text.legendStroke, sample: strokeSample },
     { kind: 'workspace' },
     { kind: 'singular', only: 'ik' },
     { kind: 'singular', only: 'fk', label: text.legendTaskCurvesShow, toggle: showCurves },
@@ -178,6 +180,25 @@ export function threeRPRRobotPanel(model: ThreeRPRModel, text: ThreeRPRText, opt
   ]);
   return { panel, handles, legend, taskCurves: curves };
 }
+
+const SVG = 'http://www.w3.org/2000/svg';
+
+/** A 28×14 legend sample of SVG lines `[x1, y1, x2, y2, colour, width, dash]`, drawn as p1 draws them. */
+function sampleOf(lines: readonly [number, number, number, number, string, number, string][]): SVGElement {
+  const box = document.createElementNS(SVG, 'svg');
+  for (const [k, v] of Object.entries({ width: '28', height: '14', viewBox: '0 0 28 14', 'aria-hidden': 'true', focusable: 'false' })) box.setAttribute(k, v);
+  for (const [x1, y1, x2, y2, stroke, width, dash] of lines) {
+    const line = document.createElementNS(SVG, 'line');
+    for (const [k, v] of Object.entries({ x1, y1, x2, y2, stroke, 'stroke-width': width, 'stroke-dasharray': dash || 'none' })) line.setAttribute(k, String(v));
+    box.append(line);
+  }
+  return box;
+}
+
+/** The leg: the wide sleeve at the base and the rod out of it. */
+const legSample = (): SVGElement => sampleOf([[2, 7, 26, 7, palette.distal, 3.5, ''], [2, 7, 12, 7, palette.bar, 8, '']]);
+/** The stroke: the dotted reach and the ticks at its ends. */
+const strokeSample = (): SVGElement => sampleOf([[4, 7, 24, 7, palette.axis, 1.5, '2 4'], [4, 2, 4, 12, palette.muted, 2, ''], [24, 2, 24, 12, palette.muted, 2, '']]);
 
 function drawPlatform(ctx: Sketch, t: ViewTransform, A: Vec2, B: Vec2, C: Vec2, solid: boolean): void {
   const a = t.toView(A);

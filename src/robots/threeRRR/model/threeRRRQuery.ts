@@ -1,18 +1,12 @@
 // The 3RRR lab's URL schema: robot=3rrr, mode, the ten design keys, t1..t3, x, y, phi, phiIm (degrees), wm, roots, view (p2's view); read and written by the one query mechanism (robotQuery.ts).
 import { threeRRRForward, threeRRRInverseBranch, type Complex, type Pose, type Sign } from '../../../core';
-import { buildQuery, radians } from '../../../model/queryValues';
+import { buildQuery } from '../../../model/queryValues';
 import { FK_ANGLE, IK_ANGLE, IK_POSITION, LENGTH, OFFSET, readRobotQuery, robotQueryKeys, writeRobotQuery, type PostureRule, type QueryResult, type RobotQuerySchema } from '../../../model/robotQuery';
-import { parseRootOrder, rootOrderKey } from '../../../model/rootOrder';
+import { clipIm, parseRootOrder, PHI_IM_RANGE, rootOrderKey } from '../../../model/rootOrder';
 import { phiDistance } from '../../../model/legsTriangleRoots';
 import type { ThreeRRRInputs, TrackedRoot, Triple } from './threeRRRPosture';
 
-/**
- * Im φ of the chosen root (degrees). It grows without bound only as a root nears t = ±i, where the solver's digits are
- * gone anyway; the lab writes at most this, and compares roots with Im φ clipped to it.
- */
-export const PHI_IM_RANGE = { min: -3600, max: 3600 } as const;
-const PHI_IM_MAX = radians(PHI_IM_RANGE.max);
-const clipIm = (p: Complex): Complex => ({ re: p.re, im: Math.max(-PHI_IM_MAX, Math.min(PHI_IM_MAX, p.im)) });
+export { PHI_IM_RANGE } from '../../../model/rootOrder';
 
 const FK_DERIVED_POSITION = { ...IK_POSITION, derivedIn: 'fk' } as const;
 
