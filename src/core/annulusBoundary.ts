@@ -22,12 +22,22 @@ const TWO_PI = 2 * Math.PI;
  */
 const PIECE_TOLERANCE = 1e-12;
 
+/**
+ * Circles whose centres and radii agree to rounding are one circle: their "crossings" are noise (centres 5e-324
+ * apart with equal radii cut each other at ±90°), and keeping both drew every arc twice (found by the property test).
+ */
+function coincident(c: Vec2, r: number, c2: Vec2, r2: number): boolean {
+  const scale = PIECE_TOLERANCE * Math.max(1, r, r2);
+  return Math.hypot(c2.x - c.x, c2.y - c.y) <= scale && Math.abs(r - r2) <= scale;
+}
+
 /** Angles (in [0, 2π)) on circle (c, r) where it meets circle (c2, r2); none when they are disjoint, nested or coincident. */
 function crossingAngles(c: Vec2, r: number, c2: Vec2, r2: number, out: number[]): void {
   const dx = c2.x - c.x;
   const dy = c2.y - c.y;
   const d = Math.hypot(dx, dy);
-  if (d === 0 || d > r + r2 || d < Math.abs(r - r2)) return;
+  // Concentric to rounding: nested or coincident, no crossing (an angle from a centre offset of 1e-300 is noise).
+  if (d <= PIECE_TOLERANCE * Math.max(1, r, r2) || d > r + r2 || d < Math.abs(r - r2)) return;
   const base = Math.atan2(dy, dx);
   const cosHalf = Math.min(1, Math.max(-1, (d * d + r * r - r2 * r2) / (2 * d * r)));
   const half = Math.acos(cosHalf);
@@ -56,9 +66,7 @@ export function annulusIntersectionBoundary(annuli: readonly Annulus[]): Arc[] {
   const cuts: number[] = [];
   circles.forEach((circle, i) => {
     // A circle identical to an earlier one would draw the same arcs twice.
-    const duplicate = circles.some(
-      (o, j) => j < i && o.radius === circle.radius && o.center.x === circle.center.x && o.center.y === circle.center.y,
-    );
+    const duplicate = circles.some((o, j) => j < i && coincident(o.center, o.radius, circle.center, circle.radius));
     if (duplicate) return;
     cuts.length = 0;
     circles.forEach((other, j) => {

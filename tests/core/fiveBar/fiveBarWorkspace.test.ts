@@ -113,6 +113,19 @@ describe('fiveBarWorkspace', () => {
     expect(rayCrossings(arcs, p) % 2).toBe(0);
   });
 
+  test('identical annuli whose centres are a subnormal apart (b = 5e-324) bound the workspace once (found by the property test above)', () => {
+    const g = { b: 5e-324, L1: 2.9999999807681887, L2: 2.999999945051968, L3: 2.999999945051968, L4: 2.9999999807681887 };
+    const arcs = fiveBarWorkspace(g);
+    // One outer and one inner circle, each whole: the two annuli are the same annulus.
+    expect(arcs.map((a) => [a.annulus, a.kind, a.end - a.start])).toEqual([
+      [0, 'outer', TWO_PI],
+      [0, 'inner', TWO_PI],
+    ]);
+    const p = { x: -0.979496493935585 * (g.L1 + g.L2), y: -0.2014612052589655 * (g.L1 + g.L2) };
+    expect(fiveBarInverse(g, p)).toHaveLength(4);
+    expect(rayCrossings(arcs, p) % 2).toBe(1);
+  });
+
   test('disjoint annuli give no arcs', () => {
     expect(fiveBarWorkspace({ b: 10, L1: 1, L2: 1, L3: 1, L4: 1 })).toEqual([]);
   });
