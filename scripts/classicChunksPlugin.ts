@@ -52,6 +52,18 @@ async function buildPart(name: string, part: PartEntry): Promise<string> {
   return chunk.code;
 }
 
+/**
+ * In dev, each part's loader from the same list the build uses, as the source of a module: a part is found by its
+ * name, not by a file-name convention (two robots' taskCurvesPart.ts once met in a glob and the 3RRR loaded the 3-RPR's).
+ */
+function devSources(parts: Record<string, PartEntry>): string {
+  const entries = Object.entries(parts).map(([name, part]) => {
+    const entry = typeof part === 'string' ? part : part.entry;
+    return `${JSON.stringify(name)}: () => import(${JSON.stringify(`/${entry}`)})`;
+  });
+  return `{ ${entries.join(', ')} }`;
+}
+
 export function classicChunksPlugin(parts: Record<string, PartEntry>): Plugin {
   const files = new Map<string, { hash: string; code: string }>();
   let isBuild = false;
@@ -74,9 +86,11 @@ export function classicChunksPlugin(parts: Record<string, PartEntry>): Plugin {
     },
     load(id) {
       if (id !== RESOLVED_ID) return null;
-      // In dev the page imports the sources directly (see src/view/lazyParts.ts), so the map is empty there.
+      // In dev the page imports the sources directly (see src/view/lazyParts.ts), so the map is empty there, and
+      // `sources` gives each part's entry from this plugin's own list (a build has none: the first load stays as it is).
       const map = Object.fromEntries([...files].map(([name, f]) => [name, f.hash]));
-      return `export default ${JSON.stringify(map)};`;
+      const sources = isBuild ? 'null' : devSources(parts);
+      return `export default ${JSON.stringify(map)};\nexport const sources = ${sources};`;
     },
     generateBundle() {
       for (const [name, { hash, code }] of files) this.emitFile({ type: 'asset', fileName: lazyFile(name, hash), source: code });

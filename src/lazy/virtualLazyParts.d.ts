@@ -2,4 +2,6 @@
 declare module 'virtual:lazy-parts' {
   const files: Readonly<Record<string, string>>;
   export default files;
+  /** In dev, each part's source by its name (vite.config.ts's list); null in a build. */
+  export const sources: Readonly<Record<string, () => Promise<unknown>>> | null;
 }

@@ -1,6 +1,6 @@
 // Loads the lab's lazy parts: in a build as classic scripts from dist/lazy/ (these load in sandboxed frames, where
 // dynamic import() is refused for want of CORS), in dev straight from the sources.
-import lazyFiles from 'virtual:lazy-parts';
+import lazyFiles, { sources as partSources } from 'virtual:lazy-parts';
 import type * as DexterityPart from '../lazy/dexterityPart';
 import type * as ExpressionPart from '../lazy/expressionPart';
 import type * as SharePart from '../lazy/sharePart';
@@ -32,15 +32,12 @@ export interface LazyParts {
 type PartName = keyof LazyParts;
 
 // Folded away in a build (import.meta.env.DEV is false there), so the sources do not become module chunks. A part's
-// source is src/lazy/<name>Part.ts, a robot's lazy view src/robots/<robot>/lazy/<name>Part.ts, a robot src/robots/<robot>/<name>Part.ts.
-const devSources: Record<string, () => Promise<unknown>> | null = import.meta.env.DEV
-  ? import.meta.glob(['../lazy/*Part.ts', '../robots/*/lazy/*Part.ts', '../robots/*/*Part.ts'])
-  : null;
+// source is the entry vite.config.ts lists for its name (the build's list: scripts/classicChunksPlugin.ts).
+const devSources: Readonly<Record<string, () => Promise<unknown>>> | null = import.meta.env.DEV ? partSources : null;
 
 /** A part's source in dev, by its name. */
-function devSource(sources: Record<string, () => Promise<unknown>>, name: string): Promise<unknown> {
-  const path = Object.keys(sources).find((p) => p.endsWith(`/${name}Part.ts`));
-  const load = path === undefined ? undefined : sources[path];
+function devSource(sources: Readonly<Record<string, () => Promise<unknown>>>, name: string): Promise<unknown> {
+  const load = sources[name];
   return load ? load() : Promise.reject(new Error(`lazy part ${name} has no source`));
 }
 
