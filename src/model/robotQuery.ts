@@ -181,3 +181,13 @@ export const robotQueryKeys = (s: RobotQuerySchema): string[] => [
   'path',
   'at',
 ];
+
+/** True when every key of `params` is one of `keys` (and there is at least one): a query that changes only those. */
+export function onlyKeys(params: URLSearchParams, keys: ReadonlySet<string>): boolean {
+  let any = false;
+  for (const key of params.keys()) {
+    if (!keys.has(key)) return false;
+    any = true;
+  }
+  return any;
+}

@@ -169,12 +169,12 @@ export const threeRPRRobot: RobotDeclaration<ThreeRPRModel> = {
   closed: (m) => m.posture.closed,
   query: {
     read: (params, model) => {
-      const { state, notices, slotsInLinkOrder } = parseThreeRPRQuery(params, model.state);
+      const { state, notices, slotsInLinkOrder, followJoints } = parseThreeRPRQuery(params, model.state);
       return {
         state,
         notices,
         apply: () => {
-          model.apply(state, slotsInLinkOrder);
+          model.apply(state, slotsInLinkOrder, followJoints);
         },
       };
     },

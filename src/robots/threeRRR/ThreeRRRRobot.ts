@@ -167,12 +167,12 @@ export const threeRRRRobot: RobotDeclaration<ThreeRRRModel> = {
   closed: (m) => m.posture.closed,
   query: {
     read: (params, model) => {
-      const { state, notices, slotsInLinkOrder } = parseThreeRRRQuery(params, model.state);
+      const { state, notices, slotsInLinkOrder, followJoints } = parseThreeRRRQuery(params, model.state);
       return {
         state,
         notices,
         apply: () => {
-          model.apply(state, slotsInLinkOrder);
+          model.apply(state, slotsInLinkOrder, followJoints);
         },
       };
     },

@@ -145,6 +145,40 @@ describe('the roots in a link (roots, phiIm)', () => {
     expect(numbering(renumbered)).not.toEqual(numbering(m));
   });
 
+  test('a typed ρ (a query of leg lengths alone, as the Values sheet sends) is followed as a drag: no root renumbered, past a merge of two roots too', () => {
+    // The default's ρ1 from 1.513 to 1.6 takes two real roots into a complex pair; the shown root 4 (φ ≈ 70°) stays real.
+    const typed = new ThreeRPRModel();
+    const dragged = new ThreeRPRModel();
+    const before = numbering(typed);
+    for (const value of [1.55, 1.6]) {
+      const read = parseThreeRPRQuery(new URLSearchParams([['r1', String(value)]]), typed.state);
+      expect(read.notices).toEqual([]);
+      expect(read.followJoints).toBe(true);
+      typed.apply(read.state, read.slotsInLinkOrder, read.followJoints);
+      dragged.setLeg(0, value);
+    }
+    expect(typed.state.rho).toEqual(dragged.state.rho);
+    expect(typed.chosenSlot).toBe(dragged.chosenSlot);
+    expect(typed.chosenSlot).toBe(3);
+    expect(numbering(typed)).toEqual(numbering(dragged));
+    expect(typed.roots.filter((r) => r.real)).toHaveLength(2);
+    // The shown root is the one that was shown, moved on (not the nearest of a fresh numbering).
+    expect(Math.abs(wrapAngle((typed.chosenRoot?.phi.re ?? NaN) - (before[3]?.[1] ?? NaN)))).toBeLessThan(2 * (Math.PI / 180));
+    // A fresh numbering of the same lengths differs: this is what a typed value used to do.
+    const fresh = new ThreeRPRModel();
+    fresh.apply(typed.state);
+    expect(numbering(fresh)).not.toEqual(numbering(typed));
+  });
+
+  test('a query that names more than leg lengths (a link, a mode, a design key) is not followed', () => {
+    const m = new ThreeRPRModel();
+    for (const q of ['r1=1.6&phi=28.6', 'r1=1.6&roots=123456', 'd1=0.9', 'mode=ik', 'robot=3rpr&r1=1.6']) {
+      expect(parseThreeRPRQuery(new URLSearchParams(q), m.state).followJoints, q).toBe(false);
+    }
+    m.setMode('ik');
+    expect(parseThreeRPRQuery(new URLSearchParams('r1=1.6'), m.state).followJoints).toBe(false);
+  });
+
   test('phiIm picks a complex root, and the link says it', () => {
     const m = new ThreeRPRModel();
     const complex = m.roots.find((r) => !r.real);

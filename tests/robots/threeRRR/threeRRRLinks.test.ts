@@ -79,6 +79,33 @@ function crossSingularity(m: ThreeRRRModel, past: number): void {
 
 const ROOTS = [1, 2, 3, 4, 5, 6] as const;
 
+describe('a typed θ (a query of cranks alone, as the Values sheet sends) is followed as a drag', () => {
+  const numbering = (m: ThreeRRRModel): string[] => m.roots.map((r) => `${String(r.slot)}:${r.phi.re.toFixed(6)}:${r.phi.im.toFixed(6)}`);
+  test.each([-10, -20])('θ1 typed %i° away: the same numbers and the same shown root as a drag there (a fresh numbering differs)', (delta) => {
+    const typed = new ThreeRRRModel();
+    const dragged = new ThreeRRRModel();
+    const t = typed.state.theta;
+    const to: [number, number, number] = [t[0] + delta * DEG, t[1], t[2]];
+    const read = parseThreeRRRQuery(new URLSearchParams([['t1', String(to[0] / DEG)]]), typed.state);
+    expect(read.notices).toEqual([]);
+    expect(read.followJoints).toBe(true);
+    typed.apply(read.state, read.slotsInLinkOrder, read.followJoints);
+    dragged.setTheta(to);
+    expect(typed.chosenSlot).toBe(dragged.chosenSlot);
+    expect(numbering(typed)).toEqual(numbering(dragged));
+    const fresh = new ThreeRRRModel();
+    fresh.apply(typed.state);
+    expect(fresh.chosenSlot !== typed.chosenSlot || numbering(fresh).join() !== numbering(typed).join()).toBe(true);
+  });
+
+  test('a query that names more than cranks, or inverse mode, is read afresh', () => {
+    const m = new ThreeRRRModel();
+    for (const q of ['t1=10&phi=20', 't1=10&roots=123456', 'a1=0.9', 'mode=ik']) expect(parseThreeRRRQuery(new URLSearchParams(q), m.state).followJoints, q).toBe(false);
+    m.setMode('ik');
+    expect(parseThreeRRRQuery(new URLSearchParams('t1=10'), m.state).followJoints).toBe(false);
+  });
+});
+
 describe('a link brings back the chosen root, its number and every other root\'s number', () => {
   test.each(THREE_RRR_PRESETS.flatMap((p) => ROOTS.map((k) => [p.id, k] as const)))('preset %s, root %i chosen', (id, k) => {
     const m = fromPreset(id);

@@ -233,11 +233,18 @@ export class ThreeRPRModel implements LegsTriangleModel<ThreeRPRGeometry> {
     };
   }
 
-  /** Replaces inputs wholesale (URL, typed values, presets); the caller has validated them. The roots are numbered afresh. */
-  apply(patch: Partial<ThreeRPRInputs>, slotsInLinkOrder: readonly number[] | null = null): void {
+  /**
+   * Replaces inputs wholesale (URL, typed values, presets); the caller has validated them. `slotsInLinkOrder` (a link's
+   * `roots`) numbers the roots as the link's lab did; `followLegs` (a typed ρ: only the legs changed, in forward mode)
+   * follows the roots from the lengths before as a drag would, so none is renumbered; else they are numbered afresh.
+   */
+  apply(patch: Partial<ThreeRPRInputs>, slotsInLinkOrder: readonly number[] | null = null, followLegs = false): void {
+    const from = this.inputs.rho;
+    const follow = followLegs && this.inputs.mode === 'fk' && patch.mode !== 'ik';
     this.inputs = { ...this.inputs, ...patch };
     this.strokeStop = null;
-    this.resetRoots(slotsInLinkOrder);
+    if (follow) this.tracker.follow(this.inputs.geometry, from, this.inputs.rho);
+    else this.resetRoots(slotsInLinkOrder);
     this.update({}, 'all', true);
   }
 

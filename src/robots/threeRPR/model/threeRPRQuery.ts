@@ -7,7 +7,7 @@ import { threeRPRForward, threeRPRInverse, threeRPRInStroke, type Pose, type Thr
 import { LENGTH_RANGE } from '../../../model/limits';
 import { notice, type Notice } from '../../../model/notice';
 import { buildQuery } from '../../../model/queryValues';
-import { IK_ANGLE, IK_POSITION, LENGTH, OFFSET, readRobotQuery, robotQueryKeys, writeRobotQuery, type PostureRule, type QueryResult, type RobotQuerySchema } from '../../../model/robotQuery';
+import { IK_ANGLE, IK_POSITION, LENGTH, OFFSET, onlyKeys, readRobotQuery, robotQueryKeys, writeRobotQuery, type PostureRule, type QueryResult, type RobotQuerySchema } from '../../../model/robotQuery';
 import { phiDistance } from '../../../model/legsTriangleRoots';
 import { clipIm, parseRootOrder, PHI_IM_RANGE, rootOrderKey } from '../../../model/rootOrder';
 import type { TrackedRoot, Triple } from '../../../model/legsTriangleModel';
@@ -66,11 +66,19 @@ function checkDesign(params: URLSearchParams, g: ThreeRPRGeometry, base: ThreeRP
   }
 }
 
+/** The forward inputs: a query of these alone is a typed ρ. */
+const LEG_KEYS: ReadonlySet<string> = new Set(['r1', 'r2', 'r3']);
+
 /**
  * The 3-RPR query read on top of a state; every refused value leaves the state's and adds a notice. `slotsInLinkOrder`
- * (from `roots`, for ThreeRPRModel.apply) numbers the forward roots as the link's lab did, or is null to number them afresh.
+ * (from `roots`, for ThreeRPRModel.apply) numbers the forward roots as the link's lab did, or is null to number them afresh;
+ * `followJoints` says the query gave only leg lengths, in forward mode (a typed ρ), which the model follows from the
+ * lengths before as a drag would.
  */
-export function parseThreeRPRQuery(params: URLSearchParams, base: ThreeRPRInputs): QueryResult<ThreeRPRInputs> & { slotsInLinkOrder: number[] | null } {
+export function parseThreeRPRQuery(
+  params: URLSearchParams,
+  base: ThreeRPRInputs,
+): QueryResult<ThreeRPRInputs> & { slotsInLinkOrder: number[] | null; followJoints: boolean } {
   const late: Notice[] = [];
   /**
    * Forward: the lengths (each within the stroke) close on the root nearest φ, real or complex (drawn broken from a
@@ -116,8 +124,14 @@ export function parseThreeRPRQuery(params: URLSearchParams, base: ThreeRPRInputs
     };
   };
   const read = readRobotQuery(THREE_RPR_QUERY, params, base, posture);
-  // The roots' numbers only in forward mode.
-  return { state: read.state, notices: [...read.notices, ...late], slotsInLinkOrder: (read.state.mode === 'fk' && read.given.roots) || null };
+  // The roots' numbers only in forward mode; a query of leg lengths alone (a typed ρ) is followed, as a drag would.
+  const forward = read.state.mode === 'fk' && base.mode === 'fk';
+  return {
+    state: read.state,
+    notices: [...read.notices, ...late],
+    slotsInLinkOrder: (forward && read.given.roots) || null,
+    followJoints: forward && onlyKeys(params, LEG_KEYS),
+  };
 }
 
 /**

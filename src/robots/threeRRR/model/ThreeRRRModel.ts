@@ -285,11 +285,16 @@ export class ThreeRRRModel implements LegsTriangleModel<ThreeRRRGeometry> {
 
   /**
    * Replaces inputs wholesale (URL, typed values, presets); the caller has validated them. `slotsInLinkOrder` (a link's
-   * `roots` key, threeRRRRootOrder.ts) numbers the roots as the link's lab did; without it they are numbered afresh.
+   * `roots` key, threeRRRRootOrder.ts) numbers the roots as the link's lab did; `followCranks` (a typed θ: only the
+   * cranks changed, in forward mode) follows the roots from the angles before as a drag would, so none is renumbered;
+   * else they are numbered afresh.
    */
-  apply(patch: Partial<ThreeRRRInputs>, slotsInLinkOrder: readonly number[] | null = null): void {
+  apply(patch: Partial<ThreeRRRInputs>, slotsInLinkOrder: readonly number[] | null = null, followCranks = false): void {
+    const from = this.inputs.theta;
+    const follow = followCranks && this.inputs.mode === 'fk' && patch.mode !== 'ik';
     this.inputs = { ...this.inputs, ...patch };
-    this.resetRoots(slotsInLinkOrder);
+    if (follow) this.tracker.follow(this.inputs.geometry, from, this.inputs.theta);
+    else this.resetRoots(slotsInLinkOrder);
     this.update({}, 'all', true);
   }
 

@@ -4,6 +4,7 @@ import { buildQuery } from '../../../model/queryValues';
 import { FK_ANGLE, IK_ANGLE, IK_POSITION, LENGTH, OFFSET, readRobotQuery, robotQueryKeys, writeRobotQuery, type PostureRule, type QueryResult, type RobotQuerySchema } from '../../../model/robotQuery';
 import { clipIm, parseRootOrder, PHI_IM_RANGE, rootOrderKey } from '../../../model/rootOrder';
 import { phiDistance } from '../../../model/legsTriangleRoots';
+import { onlyKeys } from '../../../model/robotQuery';
 import type { ThreeRRRInputs, TrackedRoot, Triple } from './threeRRRPosture';
 
 export { PHI_IM_RANGE } from '../../../model/rootOrder';
@@ -37,9 +38,13 @@ export type ForwardRoots = { roots: readonly TrackedRoot[]; chosen: TrackedRoot 
 
 /**
  * The 3RRR query read on top of a state: besides the state, `slotsInLinkOrder` (from `roots`, for ThreeRRRModel.apply)
- * numbers the forward roots as the link's lab did, or is null to number them afresh.
+ * numbers the forward roots as the link's lab did, or is null to number them afresh; `followJoints` says the query gave
+ * only cranks, in forward mode (a typed θ), which the model follows from the angles before as a drag would.
  */
-export type ThreeRRRQueryResult = QueryResult<ThreeRRRInputs> & { slotsInLinkOrder: number[] | null };
+export type ThreeRRRQueryResult = QueryResult<ThreeRRRInputs> & { slotsInLinkOrder: number[] | null; followJoints: boolean };
+
+/** The forward inputs: a query of these alone is a typed θ. */
+const CRANK_KEYS: ReadonlySet<string> = new Set(['t1', 't2', 't3']);
 
 /**
  * Forward: φ (or the previous one) and Im φ pick the nearest root, real or complex, so the mode's own angles always
@@ -84,7 +89,8 @@ const posture: PostureRule<typeof THREE_RRR_QUERY, ThreeRRRInputs> = (v, state) 
 export function parseThreeRRRQuery(params: URLSearchParams, base: ThreeRRRInputs): ThreeRRRQueryResult {
   const read = readRobotQuery(THREE_RRR_QUERY, params, base, posture);
   // The roots' numbers only in forward mode.
-  return { ...read, slotsInLinkOrder: (read.state.mode === 'fk' && read.given.roots) || null };
+  const forward = read.state.mode === 'fk' && base.mode === 'fk';
+  return { ...read, slotsInLinkOrder: (forward && read.given.roots) || null, followJoints: forward && onlyKeys(params, CRANK_KEYS) };
 }
 
 /**
