@@ -33,6 +33,19 @@ test('a drag is one undo step; undo and redo restore the angles exactly, by butt
   expect(errors).toEqual([]);
 });
 
+test('Ctrl+Z with the mode radio focused undoes the switch (a radio has no typed text to undo) @once', async ({ page }) => {
+  await page.goto('./?robot=3rpr');
+  await page.getByLabel('Inverse kinematics').check();
+  expect(await mode(page)).toBe('ik');
+  await expect(page.getByLabel('Inverse kinematics')).toBeFocused();
+  await page.getByLabel('Inverse kinematics').press('ControlOrMeta+z');
+  await settle(page);
+  expect(await mode(page)).toBe('fk');
+  await page.getByLabel('Forward kinematics').press('ControlOrMeta+Shift+z');
+  await settle(page);
+  expect(await mode(page)).toBe('ik');
+});
+
 test('panning is not an undo step', async ({ page }) => {
   await page.goto('./?robot=five-bar');
   const panel = page.locator('.lab:not([hidden]) .panel-robot');

@@ -368,11 +368,15 @@ function stepHistory(direction: 'undo' | 'redo'): void {
   shell.setUndoable(history.canUndo, history.canRedo);
 }
 
+/** Input types that hold no typed text, so no undo of their own: Ctrl+Z on a focused mode radio is the lab's. */
+const NO_TEXT_INPUTS: ReadonlySet<string> = new Set(['radio', 'checkbox', 'button', 'submit', 'reset', 'range', 'color', 'file', 'image']);
+
 // Ctrl/Cmd+Z undoes, Shift+Ctrl/Cmd+Z (or Ctrl+Y) redoes; in a text field the field's own undo is left alone.
 document.addEventListener('keydown', (e) => {
   if (!(e.ctrlKey || e.metaKey) || e.altKey) return;
   const target = e.target as HTMLElement | null;
-  if (target && (target.isContentEditable || ['INPUT', 'TEXTAREA', 'SELECT'].includes(target.tagName))) return;
+  const textField = target instanceof HTMLInputElement ? !NO_TEXT_INPUTS.has(target.type) : target?.tagName === 'TEXTAREA';
+  if (target && (target.isContentEditable || textField)) return;
   const key = e.key.toLowerCase();
   if (key === 'z' || key === 'y') {
     e.preventDefault();
