@@ -87,3 +87,24 @@ test('in inverse mode the sheet sets the gripper position; the sheet leaves the 
   await page.keyboard.press('Escape');
   await expect(page.locator('.parameter-sheet')).toBeHidden();
 });
+
+test('3-RPR: a stroke that would leave legs out is refused naming those legs; a typed ρ keeps the shown root and every number', async ({ page }) => {
+  await page.goto('./?robot=3rpr');
+  const lab = '.lab:not([hidden])';
+  await expect(page.locator(`${lab} .branch-line`)).toHaveAttribute('data-root', '4');
+  await page.getByRole('button', { name: 'Values' }).click();
+  const keys = ['rmin', 'rmax', 'rho1', 'rho2', 'rho3', 'x', 'y', 'phi'] as const;
+  const before = await readValues(page, keys);
+  // The default's ρ2 = 0.978 and ρ3 = 0.760 are below a stroke from 1.
+  const refused = await typeValue(page, 'rmin', '1');
+  expect(refused).toContain('Impossible');
+  expect(refused).toContain('Past the stroke 1.00…2.00: Legs 2 and 3.');
+  expect(await readValues(page, keys)).toEqual(before);
+  // ρ1 typed past the meeting of two real roots (1.513 → 1.6): root 4 is still shown, as a drag there shows it.
+  const link = (): URLSearchParams => new URL(page.url()).searchParams;
+  expect(await typeValue(page, 'r1', '1.6')).toContain('set to');
+  await expect(page.locator(`${lab} .branch-line`)).toHaveAttribute('data-root', '4');
+  await expect(page.locator(`${lab} .branch-line`)).toHaveAttribute('data-real-count', '2');
+  expect(await readValue(page, 'phi')).toBeCloseTo(70.2, 1);
+  await expect.poll(() => link().get('r1')).toBe('1.6');
+});

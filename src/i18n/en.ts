@@ -77,6 +77,7 @@ export const en = {
   sheetLoading: 'Loading the expression parser…',
   sheetLoadFailed: 'The expression parser could not be loaded here; plain numbers (and “30 deg”) still work.',
   sheetImpossible: 'Impossible: with {key} = {value} the robot cannot close in this posture. Nothing changed.',
+  sheetImpossibleCause: 'Impossible: with {key} = {value} the robot cannot close in this posture. {cause} Nothing changed.',
   sheetDone: '{key} set to {value}.',
   sheetRefused: 'Not applied: {reason}. Nothing changed.',
   // Accessibility (issue 4 §5): legend, handle kinds, keyboard pan and zoom.

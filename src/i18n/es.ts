@@ -74,6 +74,7 @@ export const es: Partial<Catalogue> = {
   sheetLoading: 'Cargando el intérprete de expresiones…',
   sheetLoadFailed: 'No se pudo cargar el intérprete de expresiones aquí; los números simples (3,1416 o 3.1416) y «30 deg» siguen funcionando.',
   sheetImpossible: 'Imposible: con {key} = {value} el robot no puede cerrarse en esta postura. No se cambió nada.',
+  sheetImpossibleCause: 'Imposible: con {key} = {value} el robot no puede cerrarse en esta postura. {cause} No se cambió nada.',
   sheetDone: '{key} vale ahora {value}.',
   sheetRefused: 'No aplicado: {reason}. No se cambió nada.',
   legendTitle: 'Leyenda',

@@ -166,6 +166,10 @@ export class Lab<M extends RobotModel> implements LabController {
     return this.robotDeclaration.closed(this.model);
   }
 
+  get openCause(): string {
+    return this.views.notice().cause ?? '';
+  }
+
   get parameters(): ParameterSpec[] {
     const m = this.model;
     const geometry = this.robotDeclaration.geometry.map((g): ParameterSpec => ({ key: g.key, label: g.key, kind: g.kind, value: () => m.state.geometry[g.key] ?? null }));

@@ -54,6 +54,8 @@ export interface LabController {
   resetView(): void;
   /** True when the drawn posture is a real, closed solution. */
   readonly closed: boolean;
+  /** Why the drawn posture is open, in one sentence where the robot can say it ('' otherwise). */
+  readonly openCause: string;
   /** The design parameters and the inputs of the current mode, for the parameter sheet. */
   readonly parameters: readonly ParameterSpec[];
   /** Opens or closes the path tool (issue 13). */

@@ -184,9 +184,12 @@ export class ParameterSheet {
       const reason = notices.map((n) => formatNotice(this.text, relabelled(n, row.spec.key, row.spec.label, row.input.value.trim()))).join('; ');
       this.report(row, fill(this.text.sheetRefused, { reason }), false);
     } else if (wasClosed && !isClosed()) {
+      // The robot's own words for why, where it has them (the 3-RPR: which legs a new stroke leaves out), read before the restore.
+      const cause = lab.openCause;
       restore();
       lab.resetView();
-      this.report(row, fill(this.text.sheetImpossible, { key: row.spec.label, value: shown }), false);
+      const words = { key: row.spec.label, value: shown, cause };
+      this.report(row, fill(cause ? this.text.sheetImpossibleCause : this.text.sheetImpossible, words), false);
     } else {
       row.input.dataset.dirty = 'false';
       this.report(row, fill(this.text.sheetDone, { key: row.spec.label, value: shown }), true);

@@ -123,7 +123,13 @@ export type RobotViewContext = {
 export type BranchLine = { readonly text: string; readonly data: Readonly<Record<string, string>> };
 
 /** The notice over p1: '' for none; `info` for an information (not a warning); `still` false while it must not move p1. */
-export type LabNotice = { readonly message: string; readonly info?: boolean; readonly still?: boolean };
+export type LabNotice = {
+  readonly message: string;
+  readonly info?: boolean;
+  readonly still?: boolean;
+  /** Why the posture is open, as one short sentence without advice (the Values sheet quotes it when it refuses a value). */
+  readonly cause?: string;
+};
 
 /** A robot's views for one lab: its panels and handles, and the robot-specific words and reactions. */
 export type RobotViews = {

@@ -233,8 +233,11 @@ export const threeRPRRobot: RobotDeclaration<ThreeRPRModel> = {
           return { message: model.chosenTurnedComplex ? text.fkComplex : realCount === 0 ? text.fkNoReal : text.fkComplexChosen, still };
         }
         if (p.reason === 'fk-degenerate') return { message: text.fkDegenerate, still };
-        if (p.reason === 'fk-outside-stroke') return { message: fill(text.fkOutsideStroke, { legs: legsOutside(text, p.legReaches), ...range }), still };
-        if (p.reason === 'ik-outside-stroke') return { message: fill(text.ikOutsideStroke, { legs: legsOutside(text, p.legReaches), ...range }), still };
+        if (p.reason === 'fk-outside-stroke' || p.reason === 'ik-outside-stroke') {
+          const legs = legsOutside(text, p.legReaches);
+          const message = fill(p.reason === 'fk-outside-stroke' ? text.fkOutsideStroke : text.ikOutsideStroke, { legs, ...range });
+          return { message, still, cause: fill(text.strokeCause, { legs, ...range }) };
+        }
         const stop = model.strokeStop;
         if (stop) {
           const message = fill(text.strokeStop, { leg: String(stop.leg + 1), end: stop.end === 'min' ? text.strokeShort : text.strokeLong, value: context.format(stop.at, 3) });
