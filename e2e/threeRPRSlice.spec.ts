@@ -151,3 +151,19 @@ test('Go around the cusp (the cusp preset): another real assembly at the same le
   const undone = await readValues(page, POSTURE_KEYS);
   for (const k of POSTURE_KEYS) expect(undone[k], k).toBe(before[k]);
 });
+
+test('a complex root tapped, then inverse mode: it starts from the last real posture and says so, until the platform moves', async ({ page }) => {
+  await page.goto('./?robot=3rpr');
+  await expect(page.locator(`${lab} .branch-line`)).toHaveAttribute('data-real-count', '4');
+  const real = await readValues(page, ['x', 'y', 'phi']);
+  await tap(page, await handleCentre(page, 'root5'));
+  await settle(page);
+  await expect(page.locator(`${lab} .branch-line`)).toHaveAttribute('data-root-real', 'false');
+  await page.getByRole('radio', { name: 'Inverse kinematics' }).check();
+  await settle(page);
+  await expect(page.locator(`${lab} .notice`)).toContainText('starts from the last real posture');
+  expect(await readValues(page, ['x', 'y', 'phi'])).toEqual(real);
+  const at = await handleCentre(page, 'B1');
+  await drag(page, at, { x: at.x + 10, y: at.y - 6 }, 4);
+  await expect(page.locator(`${lab} .notice`)).not.toContainText('last real posture');
+});

@@ -238,6 +238,7 @@ export const threeRPRRobot: RobotDeclaration<ThreeRPRModel> = {
           const message = fill(p.reason === 'fk-outside-stroke' ? text.fkOutsideStroke : text.ikOutsideStroke, { legs, ...range });
           return { message, still, cause: fill(text.strokeCause, { legs, ...range }) };
         }
+        if (model.startedFromLastReal) return { message: text.ikFromLastReal, info: true, still };
         const stop = model.strokeStop;
         if (stop) {
           const message = fill(text.strokeStop, { leg: String(stop.leg + 1), end: stop.end === 'min' ? text.strokeShort : text.strokeLong, value: context.format(stop.at, 3) });

@@ -231,6 +231,7 @@ export const threeRRRRobot: RobotDeclaration<ThreeRRRModel> = {
         }
         if (p.reason === 'fk-degenerate') return { message: text.fkDegenerate, still };
         if (p.reason === 'ik-outside-workspace') return { message: fill(text.ikOutside3, { chains: threeRRRUnreachable(text, p.chainReaches) }), still };
+        if (model.startedFromLastReal) return { message: text.ikFromLastReal, info: true, still };
         if (model.singularityAid) return { message: text.singularAid, info: true, still };
         return { message: '', still };
       },

@@ -160,3 +160,22 @@ describe('rubber geometry handles keep the platform where it is', () => {
 test('the default state is the default preset', () => {
   expect(THREE_RPR_LAB_PRESETS[0]?.state).toEqual(THREE_RPR_DEFAULT);
 });
+
+describe('inverse mode from an open forward posture', () => {
+  test('from a complex root it starts at the last real pose and says so until the robot moves; from a real one it says nothing', () => {
+    const m = new ThreeRPRModel();
+    const real = m.posture.pose;
+    m.setMode('ik');
+    expect(m.startedFromLastReal).toBe(false);
+    m.setMode('fk');
+    const complex = m.roots.find((r) => !r.real);
+    if (!complex) throw new Error('the default has complex roots');
+    m.chooseRoot(complex.slot);
+    expect(m.posture.pose).toBeNull();
+    m.setMode('ik');
+    expect(m.startedFromLastReal).toBe(true);
+    expectPose(m.posture.pose, real);
+    m.setTarget({ ...m.state.target, x: m.state.target.x + 0.01 });
+    expect(m.startedFromLastReal).toBe(false);
+  });
+});

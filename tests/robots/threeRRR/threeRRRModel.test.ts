@@ -260,3 +260,20 @@ describe('ThreeRRRModel inputs stay inside what a link restores', () => {
     expect(ik.state.target.phi).toBeCloseTo((50 * Math.PI) / 180, 12);
   });
 });
+
+describe('inverse mode from an open forward posture', () => {
+  test('from a complex root it says it starts from the last real posture, until the robot moves', () => {
+    const m = new ThreeRRRModel();
+    const complex = m.roots.find((r) => !r.real);
+    if (!complex) throw new Error('the default has complex roots');
+    m.chooseRoot(complex.slot);
+    m.setMode('ik');
+    expect(m.startedFromLastReal).toBe(true);
+    expect(m.posture.pose).not.toBeNull();
+    m.setTarget({ ...m.state.target, x: m.state.target.x + 0.01 });
+    expect(m.startedFromLastReal).toBe(false);
+    m.setMode('fk');
+    m.setMode('ik');
+    expect(m.startedFromLastReal).toBe(false);
+  });
+});

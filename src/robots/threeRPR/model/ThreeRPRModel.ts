@@ -50,6 +50,11 @@ export class ThreeRPRModel implements LegsTriangleModel<ThreeRPRGeometry> {
   private workspaceCache: Arc[] = [];
   /** The leg the last forward change stopped at an end of its stroke, or null. */
   strokeStop: StrokeStop | null = null;
+  /**
+   * True from a switch to inverse mode made while the forward posture was open (a complex root, a leg past its stroke)
+   * until the robot next moves: inverse mode then starts from the last real posture, which the lab says.
+   */
+  startedFromLastReal = false;
 
   constructor(initial: ThreeRPRInputs = THREE_RPR_DEFAULT) {
     this.inputs = initial;
@@ -99,6 +104,7 @@ export class ThreeRPRModel implements LegsTriangleModel<ThreeRPRGeometry> {
     if (mode === this.inputs.mode) return;
     const p = this.posture;
     this.strokeStop = null;
+    this.startedFromLastReal = mode === 'ik' && !p.pose;
     if (mode === 'ik') this.update({ mode, target: p.pose ?? this.inputs.target }, 'mode');
     else {
       this.inputs = { ...this.inputs, mode, rho: p.rho, rootPhi: { re: p.pose?.phi ?? this.inputs.target.phi, im: 0 } };
@@ -277,6 +283,7 @@ export class ThreeRPRModel implements LegsTriangleModel<ThreeRPRGeometry> {
   }
 
   private update(patch: Partial<ThreeRPRInputs>, kind: 'posture' | 'mode' | 'all', geometryChanged = false): void {
+    if (kind !== 'mode') this.startedFromLastReal = false;
     this.inputs = { ...this.inputs, ...patch };
     this.settle();
     this.changed.emit({ geometry: geometryChanged, mode: kind !== 'posture', posture: true });

@@ -67,6 +67,11 @@ const finitePoint = (p: Vec2): boolean => Number.isFinite(p.x) && Number.isFinit
 
 export class ThreeRRRModel implements LegsTriangleModel<ThreeRRRGeometry> {
   readonly changed = new Emitter<LabChange>();
+  /**
+   * True from a switch to inverse mode made while the forward posture was open (a complex root) until the robot next
+   * moves: inverse mode then starts from the last real posture, which the lab says.
+   */
+  startedFromLastReal = false;
   private inputs: ThreeRRRInputs;
   private readonly tracker = new RootTracker(ROOT_SOLVER);
   private postureCache: ThreeRRRPosture | null = null;
@@ -149,6 +154,7 @@ export class ThreeRRRModel implements LegsTriangleModel<ThreeRRRGeometry> {
   setMode(mode: KinematicsMode): void {
     if (mode === this.inputs.mode) return;
     const p = this.posture;
+    this.startedFromLastReal = mode === 'ik' && !p.pose;
     if (mode === 'ik') {
       this.update({ mode, target: p.pose ?? this.inputs.target, workingModes: p.workingModes ?? this.inputs.workingModes }, 'mode');
     } else {
@@ -338,6 +344,7 @@ export class ThreeRRRModel implements LegsTriangleModel<ThreeRRRGeometry> {
   }
 
   private update(patch: Partial<ThreeRRRInputs>, kind: 'posture' | 'mode' | 'all', geometryChanged = false): void {
+    if (kind !== 'mode') this.startedFromLastReal = false;
     const wmChanged = patch.workingModes !== undefined;
     this.inputs = { ...this.inputs, ...patch };
     this.settle();

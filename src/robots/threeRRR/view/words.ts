@@ -22,6 +22,7 @@ export const threeRRREn = {
   // {chains}: the sentence saying which chains cannot reach (reachSomePlatform or reachNonePlatform).
   ikOutside3: 'Outside the workspace for this orientation: no real solution. {chains}',
   singularAid: 'Close to a singularity: the dashed lines DA, EB, FC nearly meet at one point (ringed); at the singularity they meet exactly.',
+  ikFromLastReal: 'Inverse mode starts from the last real posture: the root shown in forward mode was not a real assembly.',
   threeRRRPresetDefault: 'Default',
   announceThreeRRR: 'θ1 {t1}°, θ2 {t2}°, θ3 {t3}°, platform at ({x}, {y}), φ {phi}°, root {root}, working modes {wm}.',
   threeRRRPresetSixReal: 'Symmetric, six real solutions',
@@ -58,6 +59,7 @@ export const threeRRREs: ThreeRRRWords = {
   fkDegenerate: 'Este diseño tiene un continuo de ensamblajes para estos ángulos; se muestra la última postura.',
   ikOutside3: 'Fuera del espacio de trabajo para esta orientación: sin solución real. {chains}',
   singularAid: 'Cerca de una singularidad: las rectas discontinuas DA, EB, FC casi se cortan en un punto (marcado); en la singularidad se cortan exactamente.',
+  ikFromLastReal: 'El modo inverso parte de la última postura real: la raíz mostrada en modo directo no era un ensamblaje real.',
   threeRRRPresetDefault: 'Por defecto',
   announceThreeRRR: 'θ1 {t1}°, θ2 {t2}°, θ3 {t3}°, plataforma en ({x}; {y}), φ {phi}°, raíz {root}, modos de trabajo {wm}.',
   threeRRRPresetSixReal: 'Simétrico, seis soluciones reales',
