@@ -101,6 +101,9 @@ test('inverse mode: dragging B1 translates the platform (φ unchanged) and the l
   expect(Math.hypot(after.x - before.x, after.y - before.y)).toBeGreaterThan(0.01);
   expect(after.phi).toBe(before.phi);
   await expectLengthsOnInverse(page);
+  // The live region names the legs and the pose, and no root: inverse mode has one solution.
+  await expect(page.locator('[data-testid="announcer"]')).toContainText('platform B1 at', { timeout: 5000 });
+  await expect(page.locator('[data-testid="announcer"]')).not.toContainText('root');
 });
 
 test('inverse mode: dragging the rotation handle turns the platform about B1 (B1 unchanged)', async ({ page }) => {

@@ -250,14 +250,15 @@ export const threeRPRRobot: RobotDeclaration<ThreeRPRModel> = {
         const p = model.posture;
         if (!p.pose) return null;
         const f = context.format;
-        return fill(text.announce, {
+        // Inverse mode has one solution: no root to name.
+        return fill(model.state.mode === 'fk' ? text.announce : text.announceInverse, {
           r1: f(p.rho[0], 3),
           r2: f(p.rho[1], 3),
           r3: f(p.rho[2], 3),
           x: f(p.pose.x, 2),
           y: f(p.pose.y, 2),
           phi: f(deg(p.pose.phi), 1),
-          root: model.state.mode === 'fk' ? String(model.chosenSlot + 1) : '—',
+          root: String(model.chosenSlot + 1),
         });
       },
       changed: (change) => {
