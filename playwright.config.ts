@@ -3,8 +3,6 @@ import { defineConfig, devices } from '@playwright/test';
 import { chromiumLaunchOptions } from './e2e/support/browser';
 
 const port = Number(process.env.E2E_PORT ?? 4173);
-/** The dev server's port for the `dev` project (npm run dev serves 5173; this one is the tests' own). */
-const devPort = Number(process.env.E2E_DEV_PORT ?? 4175);
 
 export default defineConfig({
   testDir: 'e2e',
@@ -35,26 +33,18 @@ export default defineConfig({
       grepInvert: /@desktop-only|@once/,
       use: { ...devices['Galaxy Tab S4'], browserName: 'chromium' },
     },
-    // `npm run dev` as a student or a developer runs it: the sources through the Vite dev server, lazy parts included.
+    // `npm run dev` as a student or a developer runs it: the sources through the Vite dev server (the spec starts it), lazy parts included.
     {
       name: 'dev',
       testMatch: '**/devServer.spec.ts',
       testIgnore: [],
-      use: { ...devices['Desktop Chrome'], viewport: { width: 1280, height: 800 }, baseURL: `http://127.0.0.1:${devPort}/` },
+      use: { ...devices['Desktop Chrome'], viewport: { width: 1280, height: 800 } },
     },
   ],
-  webServer: [
-    {
-      command: `npx vite build --logLevel warn && npx vite preview --host 127.0.0.1 --port ${port} --strictPort --bypass-lock`,
-      url: `http://127.0.0.1:${port}/`,
-      reuseExistingServer: !process.env.CI,
-      timeout: 120_000,
-    },
-    {
-      command: `npx vite --host 127.0.0.1 --port ${devPort} --strictPort --logLevel warn`,
-      url: `http://127.0.0.1:${devPort}/`,
-      reuseExistingServer: !process.env.CI,
-      timeout: 120_000,
-    },
-  ],
+  webServer: {
+    command: `npx vite build --logLevel warn && npx vite preview --host 127.0.0.1 --port ${port} --strictPort --bypass-lock`,
+    url: `http://127.0.0.1:${port}/`,
+    reuseExistingServer: !process.env.CI,
+    timeout: 120_000,
+  },
 });

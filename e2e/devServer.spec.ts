@@ -1,6 +1,27 @@
 // `npm run dev` in a real browser (project `dev`, the Vite dev server, not the build): every lazy part loads from its source by its name, so each robot's curves, slice, map, paths, sheet and Spanish work there as in the build.
+import { fileURLToPath } from 'node:url';
 import { expect, test, type Page } from '@playwright/test';
+import { createServer, type ViteDevServer } from 'vite';
 import { watchConsole } from './support/lab';
+
+// The dev server lives only while these tests run (started here, not as a web server of the whole run, so its start and
+// its dependency scan do not load the machine under the other projects' tests), on a free port, watching no files.
+test.describe.configure({ mode: 'serial' });
+let server: ViteDevServer | null = null;
+let base = '';
+test.beforeAll(async () => {
+  server = await createServer({
+    root: fileURLToPath(new URL('..', import.meta.url)),
+    logLevel: 'warn',
+    server: { host: '127.0.0.1', port: Number(process.env.E2E_DEV_PORT ?? 4175), strictPort: false, watch: null },
+  });
+  await server.listen();
+  base = server.resolvedUrls?.local[0] ?? '';
+  expect(base, 'the dev server listens').not.toBe('');
+});
+test.afterAll(async () => {
+  await server?.close();
+});
 
 const lab = '.lab:not([hidden])';
 
@@ -19,9 +40,10 @@ test.afterEach(() => {
   expect(loads, 'page loads (a reload by the dev server is one more)').toBe(visits);
 });
 
-async function visit(page: Page, url: string): Promise<void> {
+/** Opens `query` (the lab's own URL options) on the dev server. */
+async function visit(page: Page, query: string): Promise<void> {
   visits++;
-  await page.goto(url);
+  await page.goto(new URL(query, base).href);
 }
 
 for (const [robot, slice] of [

@@ -320,7 +320,9 @@ test.describe('in a frame sandboxed without storage', () => {
     const hint = frame.locator('.lab:not([hidden]) .first-hint');
     // The frame loads its lab first, then the hint in idle time (a loaded machine can take a while for both).
     await expect(frame.locator('[data-param="theta1"]')).toHaveText('120.0', { timeout: 15_000 });
-    await expect.poll(() => parts.some((u) => u.includes('/lazy/hint-')), { message: `the hint part loads (${parts.join(', ')})`, timeout: 15_000 }).toBe(true);
+    // Idle time is what the hint waits for: CI once saw none for 15 s in this frame while the other worker ran (the lab
+    // itself had loaded), so the wait is the test's half.
+    await expect.poll(() => parts.some((u) => u.includes('/lazy/hint-')), { message: `the hint part loads (${parts.join(', ')})`, timeout: 30_000 }).toBe(true);
     await expect(hint).toBeVisible();
     await expect(hint).toContainText(WORDS.fiveBarFk);
     await hint.getByRole('button', { name: 'Dismiss the hint' }).click();
