@@ -2,7 +2,7 @@
 import { expect, test, type Page } from '@playwright/test';
 import { threeRPRForward, threeRPRInverse, type ThreeRPRGeometry } from '../src/core';
 import { drag, settle } from './support/gestures';
-import { angleGap, deg, handleCentre, rad, readoutTexts, readValues, watchConsole } from './support/lab';
+import { angleGap, deg, handleCentre, rad, readoutTexts, readValues, watchConsole, withHintsDone } from './support/lab';
 
 const GEOMETRY_KEYS = ['A2x', 'A3x', 'A3y', 'd1', 'd2', 'd3', 'rmin', 'rmax'] as const;
 const POSE_KEYS = ['x', 'y', 'phi'] as const;
@@ -41,6 +41,9 @@ async function expectLengthsOnInverse(page: Page): Promise<void> {
 let errors: string[] = [];
 test.beforeEach(async ({ page }) => {
   errors = watchConsole(page);
+  // These tests drag the handles where they measured them: the first-visit hint, arriving in idle time, may have p1 make
+  // room for it on a phone between the two (CI once saw a crank drag miss its moved disc). The hint's own tests: firstStep.spec.
+  await withHintsDone(page);
   await page.goto('./?robot=3rpr');
   await expect(page.locator(`${lab} [data-param="rho1"]`)).toHaveAttribute('data-value', /\d/);
 });

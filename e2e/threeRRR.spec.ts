@@ -2,7 +2,7 @@
 import { expect, test, type Page } from '@playwright/test';
 import { threeRRRForward, threeRRRInverse, threeRRRInverseBranch, THREE_RRR_WORKING_MODES, type ThreeRRRGeometry } from '../src/core';
 import { drag, insideAny, settle, tap } from './support/gestures';
-import { angleGap, deg, expectStillTheLab, FUZZ_ACTIONS, fuzzSeed, handleCentre, labDocument, rad, readoutTexts, readValue, readValues, watchConsole } from './support/lab';
+import { angleGap, deg, expectStillTheLab, FUZZ_ACTIONS, fuzzSeed, handleCentre, labDocument, rad, readoutTexts, readValue, readValues, watchConsole, withHintsDone } from './support/lab';
 
 const GEOMETRY_KEYS = ['Qx', 'Rx', 'Ry', 'h', 'a1', 'b1', 'a2', 'b2', 'a3', 'b3'] as const;
 const POSE_KEYS = ['x', 'y', 'phi'] as const;
@@ -48,6 +48,9 @@ async function expectAnglesOnInverse(page: Page): Promise<void> {
 let errors: string[] = [];
 test.beforeEach(async ({ page }) => {
   errors = watchConsole(page);
+  // These tests drag the handles where they measured them: the first-visit hint, arriving in idle time, may have p1 make
+  // room for it on a phone between the two (CI once saw a crank drag miss its moved disc). The hint's own tests: firstStep.spec.
+  await withHintsDone(page);
   await page.goto('./?robot=3rrr');
   await expect(page.locator(`${lab} [data-param="theta1"]`)).toHaveAttribute('data-value', /\d/);
 });

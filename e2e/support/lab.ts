@@ -132,7 +132,7 @@ export async function differingShare(page: Page, a: Buffer, b: Buffer): Promise<
 export async function withHintsDone(page: Page): Promise<void> {
   await page.addInitScript(() => {
     try {
-      localStorage.setItem('m-parola-hints', 'five-bar:fk five-bar:ik 3rrr:fk 3rrr:ik');
+      localStorage.setItem('m-parola-hints', 'five-bar:fk five-bar:ik 3rrr:fk 3rrr:ik 3rpr:fk 3rpr:ik');
     } catch {
       // A frame sandboxed without storage: its hint shows, as it would for a student.
     }
