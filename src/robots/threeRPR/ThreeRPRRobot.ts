@@ -7,6 +7,7 @@ import type { Catalogue } from '../../i18n/en';
 import type { HandleAction, HandleDecl, PresetDecl, RobotDeclaration } from '../../view/robot';
 import { fill, loadPart } from '../../view/robotKit';
 import { legsTriangleP2 } from '../../view/legsTriangle/legsTriangleP2';
+import { rootLine, rootsNotice, rootsQueryRead } from '../../view/legsTriangle/legsTriangleLines';
 import { rootRows } from '../../view/legsTriangle/rootRows';
 import { ThreeRPRModel } from './model/ThreeRPRModel';
 import { threeRPRWarmUp } from './model/warmUp';
@@ -168,16 +169,7 @@ export const threeRPRRobot: RobotDeclaration<ThreeRPRModel> = {
   createModel: (state) => new ThreeRPRModel(state),
   closed: (m) => m.posture.closed,
   query: {
-    read: (params, model) => {
-      const { state, notices, slotsInLinkOrder, followJoints } = parseThreeRPRQuery(params, model.state);
-      return {
-        state,
-        notices,
-        apply: () => {
-          model.apply(state, slotsInLinkOrder, followJoints);
-        },
-      };
-    },
+    read: rootsQueryRead(parseThreeRPRQuery),
     write: (m) => {
       const p = m.posture;
       return threeRPRQuery(m.state, p.rho, { x: p.B1.x, y: p.B1.y, phi: p.phi }, { roots: m.roots, chosen: m.chosenRoot });
@@ -206,39 +198,21 @@ export const threeRPRRobot: RobotDeclaration<ThreeRPRModel> = {
       toolPanel: null,
       handles: [...robot.handles, ...complex.handles],
       branchLine: () => {
-        const chosen = model.chosenRoot;
-        const realCount = model.roots.filter((r) => r.real).length;
-        const parts: string[] = [];
-        if (chosen) parts.push(fill(text.rootLine, { n: String(chosen.slot + 1), kind: chosen.real ? text.rootKindReal : text.rootKindComplex, count: String(realCount) }));
-        parts.push(text.noWorkingModes);
-        return {
-          text: parts.join(' · '),
-          data: {
-            root: chosen ? String(chosen.slot + 1) : '',
-            rootReal: chosen ? String(chosen.real) : '',
-            realCount: model.state.mode === 'fk' ? String(realCount) : '',
-          },
-        };
+        const { part, data } = rootLine(model, text);
+        return { text: [...(part ? [part] : []), text.noWorkingModes].join(' · '), data };
       },
       notice: () => {
         const p = model.posture;
         const still = !context.dragging();
         const g = model.state.geometry;
         const range = { min: context.format(g.rmin, 2), max: context.format(g.rmax, 2) };
-        // The cusp loop's word, while the lab is as it left it (also why a complex root was not taken round).
-        const cusp = p2.cuspNotice();
-        if (cusp) return { message: cusp.text, info: true, still };
-        if (p.reason === 'fk-complex') {
-          const realCount = model.roots.filter((r) => r.real).length;
-          return { message: model.chosenTurnedComplex ? text.fkComplex : realCount === 0 ? text.fkNoReal : text.fkComplexChosen, still };
-        }
-        if (p.reason === 'fk-degenerate') return { message: text.fkDegenerate, still };
+        const roots = rootsNotice(model, text, p2.cuspNotice(), still);
+        if (roots) return roots;
         if (p.reason === 'fk-outside-stroke' || p.reason === 'ik-outside-stroke') {
           const legs = legsOutside(text, p.legReaches);
           const message = fill(p.reason === 'fk-outside-stroke' ? text.fkOutsideStroke : text.ikOutsideStroke, { legs, ...range });
           return { message, still, cause: fill(text.strokeCause, { legs, ...range }) };
         }
-        if (model.startedFromLastReal) return { message: text.ikFromLastReal, info: true, still };
         const stop = model.strokeStop;
         if (stop) {
           const message = fill(text.strokeStop, { leg: String(stop.leg + 1), end: stop.end === 'min' ? text.strokeShort : text.strokeLong, value: context.format(stop.at, 3) });

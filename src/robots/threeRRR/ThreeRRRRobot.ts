@@ -9,6 +9,7 @@ import { threeRRRWarmUp } from './model/warmUp';
 import type { ThreeRRRInputs, Triple } from './model/threeRRRPosture';
 import { parseThreeRRRQuery, THREE_RRR_KEYS, threeRRRQuery } from './model/threeRRRQuery';
 import { legsTriangleP2 } from '../../view/legsTriangle/legsTriangleP2';
+import { rootLine, rootsNotice, rootsQueryRead } from '../../view/legsTriangle/legsTriangleLines';
 import { rootRows } from '../../view/legsTriangle/rootRows';
 import { threeRRRRobotPanel } from './view/robotPanel';
 import { threeRRRText, threeRRRUnreachable, type ThreeRRRText } from './view/words';
@@ -166,16 +167,7 @@ export const threeRRRRobot: RobotDeclaration<ThreeRRRModel> = {
   createModel: (state) => new ThreeRRRModel(state),
   closed: (m) => m.posture.closed,
   query: {
-    read: (params, model) => {
-      const { state, notices, slotsInLinkOrder, followJoints } = parseThreeRRRQuery(params, model.state);
-      return {
-        state,
-        notices,
-        apply: () => {
-          model.apply(state, slotsInLinkOrder, followJoints);
-        },
-      };
-    },
+    read: rootsQueryRead(parseThreeRRRQuery),
     write: (m) => {
       const p = m.posture;
       const s = m.state;
@@ -199,39 +191,20 @@ export const threeRRRRobot: RobotDeclaration<ThreeRRRModel> = {
       toolPanel: null,
       handles: [...robot.handles, ...complex.handles],
       branchLine: () => {
-        const p = model.posture;
-        const wm = p.workingModes;
-        const chosen = model.chosenRoot;
-        const realCount = model.roots.filter((r) => r.real).length;
-        const parts: string[] = [];
-        if (chosen) {
-          parts.push(fill(text.rootLine, { n: String(chosen.slot + 1), kind: chosen.real ? text.rootKindReal : text.rootKindComplex, count: String(realCount) }));
-        }
-        parts.push(`${text.workingModes}: ${wm ? wm.map(signText).join('') : '—'}`);
+        const wm = model.posture.workingModes;
+        const { part, data } = rootLine(model, text);
+        const modes = `${text.workingModes}: ${wm ? wm.map(signText).join('') : '—'}`;
         return {
-          text: parts.join(' · '),
-          data: {
-            workingModes: wm ? wm.map(signCode).join('') : '',
-            root: chosen ? String(chosen.slot + 1) : '',
-            rootReal: chosen ? String(chosen.real) : '',
-            realCount: model.state.mode === 'fk' ? String(realCount) : '',
-          },
+          text: [...(part ? [part] : []), modes].join(' · '),
+          data: { workingModes: wm ? wm.map(signCode).join('') : '', ...data },
         };
       },
       notice: () => {
         const p = model.posture;
         const still = !context.dragging();
-        // The cusp loop's word, while the lab is as it left it (also why a complex root was not taken round).
-        const cusp = p2.cuspNotice();
-        if (cusp) return { message: cusp.text, info: true, still };
-        // "Met another one at a singularity" only when it did; a root tapped or loaded complex is said to be complex.
-        if (p.reason === 'fk-complex') {
-          const realCount = model.roots.filter((r) => r.real).length;
-          return { message: model.chosenTurnedComplex ? text.fkComplex : realCount === 0 ? text.fkNoReal : text.fkComplexChosen, still };
-        }
-        if (p.reason === 'fk-degenerate') return { message: text.fkDegenerate, still };
+        const roots = rootsNotice(model, text, p2.cuspNotice(), still);
+        if (roots) return roots;
         if (p.reason === 'ik-outside-workspace') return { message: fill(text.ikOutside3, { chains: threeRRRUnreachable(text, p.chainReaches) }), still };
-        if (model.startedFromLastReal) return { message: text.ikFromLastReal, info: true, still };
         if (model.singularityAid) return { message: text.singularAid, info: true, still };
         return { message: '', still };
       },
