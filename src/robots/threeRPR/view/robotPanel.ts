@@ -11,6 +11,7 @@ import type { Sketch } from '../../../view/vectorSketch';
 import type { ThreeRPRModel } from '../model/ThreeRPRModel';
 import type { ThreeRPRText } from './words';
 import { taskCurvesLayer, type TaskCurvesLayer } from '../../../view/legsTriangle/taskCurvesLayer';
+import { drawPlatform, jointLabelStyle, labelAway } from '../../../view/legsTriangle/platformDrawing';
 
 export type RobotPanelOptions = {
   geometryLocked: () => boolean;
@@ -57,17 +58,10 @@ export const along = (a: Vec2, end: Vec2, length: number, at: number): Vec2 => {
 /** The platform's centroid, where the rotation handle sits. */
 export const centroid = (a: Vec2, b: Vec2, c: Vec2): Vec2 => ({ x: (a.x + b.x + c.x) / 3, y: (a.y + b.y + c.y) / 3 });
 
-const LABEL_FONT = '600 12px system-ui, sans-serif';
-
-/** A label a little outside the robot, away from `centre`. */
-function label(ctx: Sketch, t: ViewTransform, p: Vec2, centre: Vec2, text: string): void {
-  const v = t.toView(p);
-  const c = t.toView(centre);
-  const dx = v.x - c.x;
-  const dy = v.y - c.y;
-  const n = Math.hypot(dx, dy) || 1;
-  ctx.fillText(text, v.x + (16 * dx) / n, v.y + (16 * dy) / n);
-}
+/** A label a little outside the robot, away from `centre` (16 px: clear of the sleeves' width). */
+const label = (ctx: Sketch, t: ViewTransform, p: Vec2, centre: Vec2, text: string): void => {
+  labelAway(ctx, t, p, centre, text, 16);
+};
 
 export function threeRPRRobotPanel(model: ThreeRPRModel, text: ThreeRPRText, options: RobotPanelOptions): { panel: CanvasPanel; handles: Handle[]; legend: HTMLElement; taskCurves: TaskCurvesLayer } {
   const handles: Handle[] = [];
@@ -89,10 +83,7 @@ export function threeRPRRobotPanel(model: ThreeRPRModel, text: ThreeRPRText, opt
       strokeSegments(ctx, t, [[p.A1, p.A2], [p.A2, p.A3], [p.A3, p.A1]], palette.axis, 2, [4, 4]);
       ctx.setLineDash(NO_DASH);
       const centre = centroid(p.A1, p.A2, p.A3);
-      ctx.font = LABEL_FONT;
-      ctx.fillStyle = palette.text;
-      ctx.textAlign = 'center';
-      ctx.textBaseline = 'middle';
+      jointLabelStyle(ctx);
       label(ctx, t, p.A1, centre, 'A1');
       label(ctx, t, p.A2, centre, 'A2');
       label(ctx, t, p.A3, centre, 'A3');
@@ -152,10 +143,7 @@ export function threeRPRRobotPanel(model: ThreeRPRModel, text: ThreeRPRText, opt
       else inputHandles(ctx, t, legs, 7);
       if (!options.geometryLocked()) geometryHandles(ctx, t, [p.A2, p.A3, p.B2, p.B3], [8, 8, 7, 7]);
 
-      ctx.font = LABEL_FONT;
-      ctx.fillStyle = palette.text;
-      ctx.textAlign = 'center';
-      ctx.textBaseline = 'middle';
+      jointLabelStyle(ctx);
       const c = centroid(p.B1, p.B2, p.B3);
       label(ctx, t, p.B1, c, 'B1');
       label(ctx, t, p.B2, c, 'B2');
@@ -200,23 +188,3 @@ const legSample = (): SVGElement => sampleOf([[2, 7, 26, 7, palette.distal, 3.5,
 /** The stroke: the dotted reach and the ticks at its ends. */
 const strokeSample = (): SVGElement => sampleOf([[4, 7, 24, 7, palette.axis, 1.5, '2 4'], [4, 2, 4, 12, palette.muted, 2, ''], [24, 2, 24, 12, palette.muted, 2, '']]);
 
-function drawPlatform(ctx: Sketch, t: ViewTransform, A: Vec2, B: Vec2, C: Vec2, solid: boolean): void {
-  const a = t.toView(A);
-  const b = t.toView(B);
-  const c = t.toView(C);
-  ctx.beginPath();
-  ctx.moveTo(a.x, a.y);
-  ctx.lineTo(b.x, b.y);
-  ctx.lineTo(c.x, c.y);
-  ctx.closePath();
-  ctx.globalAlpha = solid ? 0.3 : 0.12;
-  ctx.fillStyle = palette.platform;
-  ctx.fill();
-  ctx.globalAlpha = 1;
-  ctx.lineWidth = 3;
-  ctx.lineJoin = 'round';
-  ctx.strokeStyle = solid ? palette.platform : palette.broken;
-  ctx.setLineDash(solid ? NO_DASH : BROKEN_DASH);
-  ctx.stroke();
-  ctx.lineJoin = 'miter';
-}

@@ -12,6 +12,7 @@ import type { Bounds, ViewTransform } from '../../../view/ViewTransform';
 import type { Sketch } from '../../../view/vectorSketch';
 import type { ThreeRRRText } from './words';
 import { taskCurvesLayer, type TaskCurvesLayer } from '../../../view/legsTriangle/taskCurvesLayer';
+import { drawPlatform, jointLabelStyle, labelAway } from '../../../view/legsTriangle/platformDrawing';
 
 const mid = (a: Vec2, b: Vec2): Vec2 => ({ x: (a.x + b.x) / 2, y: (a.y + b.y) / 2 });
 
@@ -38,25 +39,10 @@ function home(model: ThreeRRRModel): Bounds {
   return { xMin: Math.min(...xs) - pad, xMax: Math.max(...xs) + pad, yMin: Math.min(...ys) - pad, yMax: Math.max(...ys) + pad };
 }
 
-const LABEL_FONT = '600 12px system-ui, sans-serif';
-
-/** Text style of the joint labels, set once before a run of `label` calls. */
-function labelStyle(ctx: Sketch): void {
-  ctx.font = LABEL_FONT;
-  ctx.fillStyle = palette.text;
-  ctx.textAlign = 'center';
-  ctx.textBaseline = 'middle';
-}
-
-/** A label a little outside the robot, away from `centre`. */
-function label(ctx: Sketch, t: ViewTransform, p: Vec2, centre: Vec2, text: string): void {
-  const v = t.toView(p);
-  const c = t.toView(centre);
-  const dx = v.x - c.x;
-  const dy = v.y - c.y;
-  const n = Math.hypot(dx, dy) || 1;
-  ctx.fillText(text, v.x + (15 * dx) / n, v.y + (15 * dy) / n);
-}
+/** A label a little outside the robot, away from `centre` (15 px). */
+const label = (ctx: Sketch, t: ViewTransform, p: Vec2, centre: Vec2, text: string): void => {
+  labelAway(ctx, t, p, centre, text, 15);
+};
 
 export function threeRRRRobotPanel(
   model: ThreeRRRModel,
@@ -73,7 +59,7 @@ export function threeRRRRobotPanel(
       strokeSegments(ctx, t, [[p.P, p.Q], [p.Q, p.R], [p.R, p.P]], palette.axis, 2, [4, 4]);
       ctx.setLineDash(NO_DASH);
       const centre = { x: (p.P.x + p.Q.x + p.R.x) / 3, y: (p.P.y + p.Q.y + p.R.y) / 3 };
-      labelStyle(ctx);
+      jointLabelStyle(ctx);
       label(ctx, t, p.P, centre, 'P');
       label(ctx, t, p.Q, centre, 'Q');
       label(ctx, t, p.R, centre, 'R');
@@ -114,7 +100,7 @@ export function threeRRRRobotPanel(
       else inputHandles(ctx, t, cranks, 7);
       if (!options.geometryLocked()) geometryHandles(ctx, t, [p.Q, p.R, p.D, p.E, p.F, p.A], [8, 8, 7]);
 
-      labelStyle(ctx);
+      jointLabelStyle(ctx);
       label(ctx, t, p.D, p.G, 'D');
       label(ctx, t, p.E, p.G, 'E');
       label(ctx, t, p.F, p.G, 'F');
@@ -133,27 +119,6 @@ export function threeRRRRobotPanel(
     { kind: 'singular', only: 'fk', label: text.legendTaskCurvesShow, toggle: showCurves },
     { kind: 'input' }, ...(options.geometryLocked() ? [] : [{ kind: 'geometry' } as const]), { kind: 'broken' }, { kind: 'aid' }]);
   return { panel, handles, legend, taskCurves: curves };
-}
-
-function drawPlatform(ctx: Sketch, t: ViewTransform, A: Vec2, B: Vec2, C: Vec2, solid: boolean): void {
-  const a = t.toView(A);
-  const b = t.toView(B);
-  const c = t.toView(C);
-  ctx.beginPath();
-  ctx.moveTo(a.x, a.y);
-  ctx.lineTo(b.x, b.y);
-  ctx.lineTo(c.x, c.y);
-  ctx.closePath();
-  ctx.globalAlpha = solid ? 0.3 : 0.12;
-  ctx.fillStyle = palette.platform;
-  ctx.fill();
-  ctx.globalAlpha = 1;
-  ctx.lineWidth = 3;
-  ctx.lineJoin = 'round';
-  ctx.strokeStyle = solid ? palette.platform : palette.broken;
-  ctx.setLineDash(solid ? NO_DASH : BROKEN_DASH);
-  ctx.stroke();
-  ctx.lineJoin = 'miter';
 }
 
 /** Lines DA, EB, FC extended across the panel, and a ring where they (nearly) meet. */
